@@ -1,0 +1,1 @@
+# bucketdem_analysis: measured data, compare, diagnose (issue 4). Not yet written.

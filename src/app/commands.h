@@ -1,0 +1,21 @@
+// Subcommands of the bucketdem executable. Each takes the arguments after its
+// name and returns the process exit code (see README: exit codes).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace app {
+
+using Args = std::vector<std::string>;
+
+// exit codes shared by all subcommands
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;     // the command ran and found a failure (e.g. images differ)
+inline constexpr int kExitUsage = 2;       // bad command line
+inline constexpr int kExitBadInput = 3;    // invalid scene, asset or data file
+inline constexpr int kExitSimulation = 4;  // the simulation blew up
+
+int bench_command(const Args& args);
+
+}  // namespace app

@@ -1,0 +1,44 @@
+// bucketdem: command-line entry point; dispatches to the subcommands.
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+
+#include "app/commands.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  std::function<int(const app::Args&)> run;
+};
+
+const Command kCommands[] = {
+    {"bench", "time the engine on a settled bed of N particles", app::bench_command},
+};
+
+void print_help() {
+  std::printf("bucketdem %s - DEM simulation of a loader bucket digging a gravel pile\n\n", BUCKETDEM_VERSION);
+  std::printf("usage: bucketdem COMMAND [options]   (bucketdem COMMAND --help for details)\n\ncommands:\n");
+  for (const Command& c : kCommands) std::printf("  %-12s %s\n", c.name, c.summary);
+  std::printf("\nexit codes: 0 ok, 1 failure found, 2 bad command line, 3 bad input file, 4 simulation blew up\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    print_help();
+    return argc < 2 ? app::kExitUsage : app::kExitOk;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("bucketdem %s\n", BUCKETDEM_VERSION);
+    return app::kExitOk;
+  }
+  const app::Args args(argv + 2, argv + argc);
+  for (const Command& c : kCommands)
+    if (argv[1] == std::string(c.name)) return c.run(args);
+  std::fprintf(stderr, "bucketdem: unknown command '%s' (try bucketdem --help)\n", argv[1]);
+  return app::kExitUsage;
+}

@@ -1,0 +1,51 @@
+// Contact detection between two convex polyhedra by the common plane (Cundall),
+// found with the shortest link method and warm-started from the previous step.
+//
+// Conventions: the normal points from A to B. gap(n) = min_B(x.n) - max_A(x.n);
+// the common plane maximises the gap over unit n. gap > 0: disjoint (the gap is
+// the length of the shortest link); gap < 0: overlapping, -gap is the smallest
+// penetration depth and n the direction that attains it.
+#pragma once
+
+#include <span>
+
+#include "dem/convex_polyhedron.h"
+#include "dem/types.h"
+
+namespace dem {
+
+// A convex body placed in the world: body-frame topology plus world vertices.
+// world_vertices[i] == pose.to_world(scale * shape->vertices()[i]).
+struct PlacedConvex {
+  const ConvexPolyhedron* shape = nullptr;
+  Pose pose;
+  double scale = 1.0;
+  std::span<const Vec3> world_vertices;
+};
+
+// What a pair remembers between steps: the last common-plane normal (A to B).
+struct PlaneCache {
+  Vec3 normal = Vec3::Zero();
+  bool valid = false;
+};
+
+struct ContactGeometry {
+  bool touching = false;        // the bodies overlap (gap < 0)
+  double gap_m = 0.0;           // signed gap along normal (m); negative = overlap depth
+  Vec3 normal = Vec3::UnitZ();  // unit, from A to B
+  Vec3 point_m = Vec3::Zero();  // contact point (world, m): centre of the overlap region; valid if touching
+  Vec3 plane_point_m = Vec3::Zero();  // a point of the common plane (mid-way between the supports)
+  int iterations = 0;           // search effort, for diagnostics and benchmarks
+};
+
+// Finds the common plane of A and B. The cache is read as the warm start and
+// overwritten with the new normal. Pairs whose gap along the cached normal
+// exceeds margin_m are reported as disjoint without a full search (the plane
+// still separates them); gap_m is then a lower bound of the true gap.
+ContactGeometry find_common_plane(const PlacedConvex& a, const PlacedConvex& b, PlaneCache& cache,
+                                  double margin_m);
+
+// support of a placed body: max over world vertices of x.n, with the vertex index
+int support_vertex(std::span<const Vec3> world_vertices, const Vec3& n, double& height_m);
+
+}  // namespace dem

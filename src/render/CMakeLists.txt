@@ -1,0 +1,1 @@
+# bucketdem_render: headless OpenGL renderer (issue 5). Not yet written.

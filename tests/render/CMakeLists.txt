@@ -1,0 +1,1 @@
+# render tests (issue 5)

@@ -1,0 +1,7 @@
+file(GLOB SCENE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(SCENE_TEST_SOURCES)
+  add_executable(scene_tests ${SCENE_TEST_SOURCES})
+  target_link_libraries(scene_tests PRIVATE bucketdem_scene GTest::gtest_main bucketdem_warnings)
+  target_compile_definitions(scene_tests PRIVATE BUCKETDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(scene_tests PROPERTIES LABELS scene DISCOVERY_TIMEOUT 60)
+endif()
