@@ -1,5 +1,6 @@
 # bucketdem: the command-line tool. Each subcommand lives in its own *_command.cpp.
 file(GLOB BUCKETDEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bucketdem ${BUCKETDEM_APP_SOURCES})
-target_link_libraries(bucketdem PRIVATE bucketdem_dem bucketdem_scene bucketdem_warnings)
-target_compile_definitions(bucketdem PRIVATE BUCKETDEM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(bucketdem PRIVATE bucketdem_dem bucketdem_scene bucketdem_render bucketdem_warnings)
+target_compile_definitions(bucketdem PRIVATE BUCKETDEM_VERSION="${PROJECT_VERSION}"
+  BUCKETDEM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -17,5 +17,6 @@ inline constexpr int kExitBadInput = 3;    // invalid scene, asset or data file
 inline constexpr int kExitSimulation = 4;  // the simulation blew up
 
 int bench_command(const Args& args);
+int imgdiff_command(const Args& args);  // imgdiff_command.cpp
 
 }  // namespace app

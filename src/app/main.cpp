@@ -16,6 +16,7 @@ struct Command {
 
 const Command kCommands[] = {
     {"bench", "time the engine on a settled bed of N particles", app::bench_command},
+    {"imgdiff", "compare two rendered PNGs (jitter-tolerant); exit 1 if they differ", app::imgdiff_command},
 };
 
 void print_help() {

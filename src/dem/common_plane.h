@@ -7,6 +7,7 @@
 // penetration depth and n the direction that attains it.
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 #include "dem/convex_polyhedron.h"
@@ -23,10 +24,16 @@ struct PlacedConvex {
   std::span<const Vec3> world_vertices;
 };
 
-// What a pair remembers between steps: the last common-plane normal (A to B).
+// What a pair remembers between steps: the last common-plane normal (A to B),
+// and the vertex pairs of the last shortest link (GJK simplex, indices into A's
+// and B's vertices), which lets the next search confirm an unchanged contact
+// in one GJK iteration. A default-constructed cache means "new pair".
 struct PlaneCache {
   Vec3 normal = Vec3::Zero();
   bool valid = false;
+  std::int8_t link_size = 0;  // 0 to 3 vertex pairs
+  std::int8_t link_a[3] = {0, 0, 0};
+  std::int8_t link_b[3] = {0, 0, 0};
 };
 
 struct ContactGeometry {

@@ -163,15 +163,19 @@ void ConvexPolyhedron::build_derived() {
 }
 
 MassProperties ConvexPolyhedron::mass_properties() const {
-  // signed tetrahedra (origin, a, b, c) over a fan of every face
+  // signed tetrahedra (r, a, b, c) over a fan of every face, with r the vertex
+  // mean: integrating about a point inside keeps the parallel-axis shift exact
+  Vec3 r = Vec3::Zero();
+  for (const Vec3& v : vertices_) r += v;
+  r /= static_cast<double>(vertices_.size());
   double volume = 0.0;
   Vec3 first = Vec3::Zero();
-  Mat3 second = Mat3::Zero();  // integral of x x^T over the solid
+  Mat3 second = Mat3::Zero();  // integral of x x^T over the solid, x relative to r
   for (const auto& face : faces_) {
-    const Vec3& a = vertices_[face[0]];
+    const Vec3 a = vertices_[face[0]] - r;
     for (size_t i = 1; i + 1 < face.size(); ++i) {
-      const Vec3& b = vertices_[face[i]];
-      const Vec3& c = vertices_[face[i + 1]];
+      const Vec3 b = vertices_[face[i]] - r;
+      const Vec3 c = vertices_[face[i + 1]] - r;
       const double v = a.dot(b.cross(c)) / 6.0;
       const Vec3 s = a + b + c;
       volume += v;
@@ -182,8 +186,9 @@ MassProperties ConvexPolyhedron::mass_properties() const {
   MassProperties mp;
   mp.volume_m3 = volume;
   if (volume == 0.0) return mp;
-  mp.centroid_m = first / volume;
-  const Mat3 central = second - volume * mp.centroid_m * mp.centroid_m.transpose();
+  const Vec3 offset = first / volume;
+  mp.centroid_m = r + offset;
+  const Mat3 central = second - volume * offset * offset.transpose();
   mp.inertia_per_density_m5 = central.trace() * Mat3::Identity() - central;
   return mp;
 }

@@ -1,0 +1,3 @@
+#version 330 core
+// depth only
+void main() {}

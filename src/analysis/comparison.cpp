@@ -1,0 +1,127 @@
+#include "analysis/comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace analysis {
+
+Record ScatterBand::centre_record() const {
+  Record r;
+  r.time_s = time_s;
+  r.force_N = centre_N;
+  return r;
+}
+
+ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind kind, double k) {
+  if (replicates.empty()) throw std::invalid_argument("band: no replicate records");
+  if (kind == BandKind::mean_std && replicates.size() < 2)
+    throw std::invalid_argument("band: mean +- k std needs at least two replicates");
+  std::vector<Component> components = replicates.front().components();
+  for (const Record& r : replicates) {
+    const std::vector<Component> both = common_components(replicates.front(), r);
+    components.erase(std::remove_if(components.begin(), components.end(),
+                                    [&](Component c) { return std::find(both.begin(), both.end(), c) == both.end(); }),
+                     components.end());
+  }
+  ScatterBand band;
+  band.time_s = replicates.front().time_s;
+  band.replicates = replicates.size();
+  const std::size_t n = band.time_s.size();
+  const auto count = static_cast<double>(replicates.size());
+  for (Component c : components) {
+    const auto ci = static_cast<std::size_t>(c);
+    band.centre_N[ci].resize(n);
+    band.half_width_N[ci].resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      double sum = 0.0, lo = replicates.front().force(c)[i], hi = lo;
+      for (const Record& r : replicates) {
+        sum += r.force(c)[i];
+        lo = std::min(lo, r.force(c)[i]);
+        hi = std::max(hi, r.force(c)[i]);
+      }
+      if (kind == BandKind::min_max) {
+        band.centre_N[ci][i] = 0.5 * (lo + hi);
+        band.half_width_N[ci][i] = 0.5 * (hi - lo);
+      } else {
+        const double m = sum / count;
+        double squares = 0.0;
+        for (const Record& r : replicates) squares += (r.force(c)[i] - m) * (r.force(c)[i] - m);
+        band.centre_N[ci][i] = m;
+        band.half_width_N[ci][i] = k * std::sqrt(squares / (count - 1.0));
+      }
+    }
+  }
+  return band;
+}
+
+ScatterBand band_from_single(const Record& simulated) {
+  check_consistent(simulated);
+  ScatterBand band;
+  band.time_s = simulated.time_s;
+  band.replicates = 1;
+  for (Component c : simulated.components()) {
+    band.centre_N[static_cast<std::size_t>(c)] = simulated.force(c);
+    band.half_width_N[static_cast<std::size_t>(c)].assign(simulated.size(), 0.0);
+  }
+  return band;
+}
+
+const ComponentComparison* Comparison::find(std::optional<Phase> phase, Component c) const {
+  for (const ComponentComparison& cc : components)
+    if (cc.phase == phase && cc.component == c) return &cc;
+  return nullptr;
+}
+
+namespace {
+
+ComponentComparison judge(const Record& measured, const ScatterBand& band, Component c, std::size_t begin,
+                          std::size_t end, double noise_sigma_N, const SignificanceOptions& options) {
+  ComponentComparison out;
+  out.component = c;
+  out.samples = end - begin;
+  const auto ci = static_cast<std::size_t>(c);
+  const double noise_width_N = options.noise_sigmas * noise_sigma_N;
+  double residual_sum = 0.0, tolerance_sum = 0.0;
+  std::size_t outside = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double r = measured.force(c)[i] - band.centre_N[ci][i];
+    const double h = band.half_width_N[ci][i];
+    const double tau = std::sqrt(h * h + noise_width_N * noise_width_N);
+    residual_sum += r;
+    tolerance_sum += tau;
+    if (std::abs(r) > tau) ++outside;
+  }
+  const auto n = static_cast<double>(out.samples);
+  out.mean_residual_N = residual_sum / n;
+  out.mean_tolerance_N = tolerance_sum / n;
+  out.outside_fraction = static_cast<double>(outside) / n;
+  const bool offset = std::abs(out.mean_residual_N) > out.mean_tolerance_N;
+  const bool shape = out.outside_fraction > options.max_outside_fraction;
+  out.significant = offset || shape;
+  out.reason = offset && shape ? "offset and shape" : offset ? "offset" : shape ? "shape" : "";
+  return out;
+}
+
+}  // namespace
+
+Comparison compare(const Record& measured, const ScatterBand& band, const PhaseSegmentation& phases,
+                   const PerComponent& noise_sigma_N, const SignificanceOptions& options) {
+  const Record centre = band.centre_record();
+  Comparison result;
+  result.metrics = compute_metrics(measured, centre, phases);
+  const std::vector<Component> components = common_components(measured, centre);
+  auto add = [&](std::optional<Phase> phase, std::size_t begin, std::size_t end) {
+    for (Component c : components) {
+      ComponentComparison cc = judge(measured, band, c, begin, end, noise_sigma_N[static_cast<std::size_t>(c)], options);
+      cc.phase = phase;
+      result.any_significant = result.any_significant || cc.significant;
+      result.components.push_back(std::move(cc));
+    }
+  };
+  add(std::nullopt, 0, measured.size());
+  for (const PhaseInterval& interval : phases.intervals) add(interval.phase, interval.begin, interval.end);
+  return result;
+}
+
+}  // namespace analysis

@@ -1,0 +1,80 @@
+// Measured vs simulated, allowing for the simulation's own scatter. DEM is
+// chaotic: replicate runs with different pile seeds differ, and a difference
+// from the measurement only counts when it stands out of that scatter and of
+// the measurement noise.
+//
+// The band: per sample and component a centre c_i and half-width h_i, from
+// replicate records (mean +- k std, or min..max) or given directly.
+//
+// The rule, per phase and component, with r_i = meas_i - c_i, sigma_n the
+// measurement's white-noise level and tolerance tau_i = sqrt(h_i^2 + (k_n sigma_n)^2)
+// (the band and the noise widen the tolerance in quadrature, both as ~2-sigma widths):
+//   - offset:  |mean(r)| > mean(tau): the phase-mean difference lies outside the
+//              average tolerance. Deliberately conservative: a per-sample width
+//              is compared with a mean, so a flagged offset is well outside the scatter.
+//   - shape:   the fraction of samples with |r_i| > tau_i exceeds
+//              max_outside_fraction (0.25; a 2-sigma band leaves ~5% outside when
+//              the measurement is just another realisation, min..max of 3 replicates ~50%:
+//              use mean +- 2 std for few replicates).
+// A difference is significant if either holds; `reason` says which.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/metrics.h"
+#include "analysis/phases.h"
+#include "analysis/record.h"
+
+namespace analysis {
+
+struct ScatterBand {
+  std::vector<double> time_s;
+  std::array<std::vector<double>, 3> centre_N;      // indexed by Component; empty if absent
+  std::array<std::vector<double>, 3> half_width_N;  // >= 0
+  std::size_t replicates = 0;
+
+  // the centre as a record (forces only), for metrics
+  Record centre_record() const;
+};
+
+enum class BandKind { mean_std, min_max };
+
+// From replicate simulated records on identical times. mean_std: centre = mean,
+// half-width = k x sample std (needs >= 2 replicates); min_max: centre = mid-range,
+// half-width = half the range (k unused).
+ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind kind = BandKind::mean_std,
+                                 double k = 2.0);
+// A single run: zero width (only the measurement noise is tolerated).
+ScatterBand band_from_single(const Record& simulated);
+
+struct SignificanceOptions {
+  double noise_sigmas = 2.0;         // k_n
+  double max_outside_fraction = 0.25;
+};
+
+struct ComponentComparison {
+  std::optional<Phase> phase;  // nullopt: whole record
+  Component component;
+  std::size_t samples = 0;
+  double mean_residual_N = 0.0;   // mean(meas - centre)
+  double mean_tolerance_N = 0.0;  // mean(tau)
+  double outside_fraction = 0.0;
+  bool significant = false;
+  std::string reason;  // "offset", "shape", "offset and shape" or ""
+};
+
+struct Comparison {
+  MetricsTable metrics;  // simulated = the band's centre
+  std::vector<ComponentComparison> components;  // whole record first, then per phase
+  bool any_significant = false;
+  const ComponentComparison* find(std::optional<Phase> phase, Component c) const;
+};
+
+// measured on the band's times (1e-9 s); noise_sigma_N per component, e.g. from preprocess().
+Comparison compare(const Record& measured, const ScatterBand& band, const PhaseSegmentation& phases,
+                   const PerComponent& noise_sigma_N, const SignificanceOptions& options = {});
+
+}  // namespace analysis

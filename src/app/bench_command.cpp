@@ -1,0 +1,92 @@
+// bucketdem bench: times the engine on a settled dense bed of N mixed polyhedra.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "app/commands.h"
+#include "app/options.h"
+#include "app/test_bed.h"
+#include "dem/state_hash.h"
+#include "dem/step.h"
+
+namespace app {
+namespace {
+
+constexpr const char* kHelp = R"(usage: bucketdem bench [--particles N] [--threads T] [--steps S] [--json]
+                       [--seed K] [--cache DIR] [--assets DIR]
+
+Builds (or loads from the cache) a settled bed of N polyhedra of the paper's sizes
+(GSD 10-20 mm, D50 14 mm, the six prototypes in equal numbers) in a box, then times
+S steps of it and prints particle-steps per second, contact pairs per step, the
+split of time between the stages and the memory per particle.
+
+  --particles N   number of particles (default 17000)
+  --threads T     OpenMP threads (default: all cores)
+  --steps S       timed steps (default 200)
+  --json          print one JSON object instead of text
+  --seed K        seed of the bed (default 1)
+  --cache DIR     where settled beds are kept (default output/cache)
+  --assets DIR    folder holding prototypes.yaml (default: the source tree's assets/)
+)";
+
+}  // namespace
+
+int bench_command(const Args& args) {
+  Options o(args, kHelp);
+  if (o.help()) return kExitOk;
+  const int particles = o.integer("--particles", 17000, 10, 10'000'000);
+  const int threads = o.integer("--threads", omp_get_num_procs(), 1, 1024);
+  const int steps = o.integer("--steps", 200, 1, 100'000'000);
+  const bool json = o.flag("--json");
+  const int seed = o.integer("--seed", 1, 0, 1 << 30);
+  const std::filesystem::path cache = o.text("--cache", "output/cache");
+  const std::filesystem::path assets = o.text("--assets", default_asset_dir());
+  if (!o.finish()) return kExitUsage;
+
+  omp_set_num_threads(threads);
+  TestBed bed = make_settled_bed(assets, particles, static_cast<std::uint64_t>(seed), cache, !json);
+  dem::State& s = bed.state;
+  s.work.neighbour_s = s.work.detection_s = s.work.force_s = s.work.integration_s = 0.0;
+  const std::int64_t builds0 = s.neighbours.builds;
+  double contacts = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < steps; ++i) {
+    dem::step(bed.model, s);
+    for (const auto& g : s.work.particle_contact) contacts += g.touching ? 1.0 : 0.0;
+    for (const auto& g : s.work.part_contact) contacts += g.touching ? 1.0 : 0.0;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double rate = static_cast<double>(particles) * steps / seconds;
+  const MemoryUse mem = memory_use(s);
+  const dem::Workspace& w = s.work;
+  if (json) {
+    std::printf(
+        "{\"particles\": %d, \"threads\": %d, \"steps\": %d, \"seconds\": %.6f, \"particle_steps_per_s\": %.1f, "
+        "\"contacts_per_step\": %.1f, \"candidate_pairs\": %zu, \"neighbour_rebuilds\": %lld, \"dt_s\": %.4g, "
+        "\"time_split_s\": {\"neighbours\": %.4f, \"detection\": %.4f, \"forces\": %.4f, \"integration\": %.4f}, "
+        "\"state_bytes_per_particle\": %.0f, \"workspace_bytes_per_particle\": %.0f, \"state_hash\": \"%016llx\"}\n",
+        particles, threads, steps, seconds, rate, contacts / steps, s.neighbours.particle_pairs.size(),
+        static_cast<long long>(s.neighbours.builds - builds0), bed.model.dt_s, w.neighbour_s, w.detection_s, w.force_s,
+        w.integration_s, mem.state_bytes / particles, mem.workspace_bytes / particles,
+        static_cast<unsigned long long>(dem::state_hash(s)));
+  } else {
+    std::printf("bench: %d particles, %d thread(s), %d steps of dt = %.4g s in %.3f s\n", particles, threads, steps,
+                bed.model.dt_s, seconds);
+    std::printf("  %.0f particle-steps/s, %.1f contacts per step (%zu candidate pairs, %lld list rebuilds)\n", rate,
+                contacts / steps, s.neighbours.particle_pairs.size(),
+                static_cast<long long>(s.neighbours.builds - builds0));
+    const double total = w.neighbour_s + w.detection_s + w.force_s + w.integration_s;
+    std::printf("  time: neighbours %.0f%%, contact detection %.0f%%, forces %.0f%%, integration %.0f%%\n",
+                100 * w.neighbour_s / total, 100 * w.detection_s / total, 100 * w.force_s / total,
+                100 * w.integration_s / total);
+    std::printf("  memory: %.0f B/particle of State (saved), %.0f B/particle of workspace\n",
+                mem.state_bytes / particles, mem.workspace_bytes / particles);
+  }
+  return kExitOk;
+}
+
+}  // namespace app

@@ -1,0 +1,240 @@
+#include "dem/common_plane.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "dem/gjk.h"
+#include "dem/minkowski_search.h"
+#include "dem/overlap_region.h"
+#include "dem/support.h"
+
+namespace dem {
+namespace {
+
+constexpr int kMaxVertices = 32;
+constexpr int kMaxOuterIterations = 32;
+
+// gap(n) = min_B x.n - max_A x.n with the supporting vertices and heights
+struct GapEval {
+  double gap_m;
+  double top_a_m;     // max over A of x.n
+  double bottom_b_m;  // min over B of x.n
+  int ia, ib;
+};
+
+GapEval gap_along(const PlacedConvex& a, const PlacedConvex& b, const Vec3& n) {
+  GapEval g;
+  double hb = 0.0;
+  g.ia = support_index(a.world_vertices, n, g.top_a_m);
+  g.ib = support_index(b.world_vertices, -n, hb);
+  g.bottom_b_m = -hb;
+  g.gap_m = g.bottom_b_m - g.top_a_m;
+  return g;
+}
+
+struct Plane {
+  Vec3 normal;
+  double gap_m;
+  bool exact_link = false;  // found by a converged GJK on the real bodies (disjoint)
+  Vec3 link_mid_m = Vec3::Zero();
+  // |x| of a boundary point x of B - A met on the way (infinite if none)
+  double boundary_radius_m = INFINITY;
+};
+
+// Shortest link method from a start normal. While the gap along n is
+// negative, B is virtually moved along n by -gap + eps so that the bodies are
+// disjoint; GJK's shortest link of that pair is the next n. Each step cannot
+// lower the gap (gap'(m) = gap(m) + t n.m is maximised at the new m and
+// n.m <= 1), and at a fixed point the gap is stationary on the sphere: a local
+// maximum. Once the gap is positive, one plain GJK gives the exact distance.
+Plane shortest_link(const PlacedConvex& a, const PlacedConvex& b, Vec3 n, double gap_m, double length_m,
+                    GjkSimplex& simplex, int& iterations) {
+  const auto va = a.world_vertices, vb = b.world_vertices;
+  // separation of the virtually moved pair: small enough for long steps, large
+  // enough for a well-conditioned direction of the link
+  const double eps_m = 1e-3 * length_m;
+  Plane p{n, gap_m};
+  for (int k = 0; k < kMaxOuterIterations; ++k) {
+    ++iterations;
+    if (p.gap_m > 0.0) {
+      const GjkResult r = gjk_distance(va, vb, Vec3::Zero(), p.normal, length_m, simplex);
+      iterations += r.iterations;
+      if (!r.intersecting && r.distance_m > 0.0) {
+        p.normal = r.closest_m / r.distance_m;
+        p.gap_m = r.distance_m;
+        p.exact_link = true;
+        p.link_mid_m = 0.5 * (r.witness_a_m + r.witness_b_m);
+      }
+      return p;  // intersecting here can only be round-off at a gap ~ 0: keep p
+    }
+    const double t_m = -p.gap_m + eps_m;
+    const GjkResult r = gjk_distance(va, vb, t_m * p.normal, p.normal, length_m, simplex);
+    iterations += r.iterations;
+    if (r.intersecting || !(r.distance_m > 0.0)) break;
+    // the closest point of the moved pair, moved back, lies on the boundary of B - A
+    p.boundary_radius_m = std::min(p.boundary_radius_m, (r.closest_m - t_m * p.normal).norm());
+    const Vec3 m = r.closest_m / r.distance_m;
+    const double gm = gap_along(a, b, m).gap_m;
+    if (!(gm > p.gap_m + 1e-15 * length_m)) break;  // fixed point (to round-off)
+    p.normal = m;
+    p.gap_m = gm;
+  }
+  return p;
+}
+
+// A full search for a pair without history. Disjoint pairs: GJK is exact
+// and global. Overlapping pairs: the complete Minkowski-face search.
+Plane cold_search(const PlacedConvex& a, const PlacedConvex& b, double length_m, GjkSimplex& simplex,
+                  int& iterations) {
+  Vec3 n = b.pose.position_m - a.pose.position_m;
+  n = n.squaredNorm() > 0.0 ? n.normalized() : Vec3::UnitZ();
+  {
+    const GjkResult r = gjk_distance(a.world_vertices, b.world_vertices, Vec3::Zero(), n, length_m, simplex);
+    iterations += r.iterations;
+    if (!r.intersecting && r.distance_m > 0.0) {
+      Plane p{r.closest_m / r.distance_m, r.distance_m, true, 0.5 * (r.witness_a_m + r.witness_b_m)};
+      return p;
+    }
+  }
+  // overlapping: the gap has local maxima, search every face of B - A
+  const AxisGap m = max_gap_over_minkowski_faces(a, b);
+  simplex = GjkSimplex{};
+  return Plane{m.normal, gap_along(a, b, m.normal).gap_m};
+}
+
+// The climb stops at a local maximum of the gap, and the contact may have moved
+// on to another face of B - A since the last step. Any face nearer to the
+// origin than the boundary point met by the climb is made of features near the
+// overlap slab: search those. If one separates, the pair is disjoint after all.
+void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
+                      double length_m, Plane& p, GjkSimplex& simplex, int& iterations) {
+  const GapEval g = gap_along(a, b, p.normal);
+  const double r_m = p.boundary_radius_m;
+  // a better face by round-off only: keep the climb's plane and its simplex
+  const AxisGap m = max_gap_over_minkowski_faces(a, fa, b, fb, p.normal, g.bottom_b_m - r_m, g.top_a_m + r_m,
+                                                 p.gap_m + 1e-12 * length_m);
+  ++iterations;
+  if (!(m.gap_m > p.gap_m + 1e-12 * length_m)) return;
+  // the gap along the new normal, from the supports (the search's value assumes its features)
+  const double gm = gap_along(a, b, m.normal).gap_m;
+  if (!(gm > p.gap_m)) return;
+  if (gm > 0.0) {
+    p = shortest_link(a, b, m.normal, gm, length_m, simplex, iterations);
+  } else {
+    p = Plane{m.normal, gm};
+    simplex = GjkSimplex{};
+  }
+}
+
+void check(const PlacedConvex& body) {
+  if (body.shape == nullptr) throw std::invalid_argument("find_common_plane: body without shape");
+  if (body.world_vertices.size() != body.shape->vertices().size())
+    throw std::invalid_argument("find_common_plane: world_vertices do not match the shape");
+  if (body.world_vertices.size() > kMaxVertices)
+    throw std::length_error("find_common_plane: shapes are limited to 32 vertices");
+}
+
+GjkSimplex cached_link(const PlaneCache& cache, const PlacedConvex& a, const PlacedConvex& b) {
+  GjkSimplex s;
+  const int na = static_cast<int>(a.world_vertices.size()), nb = static_cast<int>(b.world_vertices.size());
+  for (int k = 0; k < cache.link_size && k < 3; ++k) {
+    if (cache.link_a[k] < 0 || cache.link_a[k] >= na || cache.link_b[k] < 0 || cache.link_b[k] >= nb)
+      return GjkSimplex{};  // a cache from other shapes: ignore it
+    s.ia[k] = cache.link_a[k];
+    s.ib[k] = cache.link_b[k];
+    s.size = k + 1;
+  }
+  return s;
+}
+
+void store_link(const GjkSimplex& s, PlaneCache& cache) {
+  // a 4-point simplex only remains when the origin was inside: nothing to keep
+  cache.link_size = static_cast<std::int8_t>(s.size <= 3 ? s.size : 0);
+  for (int k = 0; k < cache.link_size; ++k) {
+    cache.link_a[k] = static_cast<std::int8_t>(s.ia[k]);
+    cache.link_b[k] = static_cast<std::int8_t>(s.ib[k]);
+  }
+}
+
+}  // namespace
+
+int support_vertex(std::span<const Vec3> world_vertices, const Vec3& n, double& height_m) {
+  return support_index(world_vertices, n, height_m);
+}
+
+namespace {
+
+// everything past the quick test: search, contact point, cache update.
+// Kept out of line so that the quick test stays small.
+[[gnu::noinline]] ContactGeometry full_query(const PlacedConvex& a, const PlacedConvex& b, PlaneCache& cache,
+                                             const GapEval* cached_gap) {
+  ContactGeometry out;
+  // the smaller body sets the scale of the round-off thresholds
+  const double length_m =
+      std::min(a.scale * a.shape->bounding_radius_m(), b.scale * b.shape->bounding_radius_m());
+  Plane p;
+  // world face planes, computed on first use
+  std::optional<WorldFaces> fa, fb;
+  auto faces = [&] {
+    if (!fa) {
+      fa.emplace(a);
+      fb.emplace(b);
+    }
+  };
+  if (cached_gap != nullptr) {
+    const GapEval& g = *cached_gap;
+    GjkSimplex simplex = cached_link(cache, a, b);
+    p = shortest_link(a, b, cache.normal, g.gap_m, length_m, simplex, out.iterations);
+    if (!p.exact_link) {
+      faces();
+      complete_locally(a, *fa, b, *fb, length_m, p, simplex, out.iterations);
+    }
+    store_link(simplex, cache);
+  } else {
+    GjkSimplex simplex;
+    p = cold_search(a, b, length_m, simplex, out.iterations);
+    store_link(simplex, cache);
+  }
+  out.normal = p.normal;
+  out.gap_m = p.gap_m;
+  out.touching = p.gap_m < 0.0;
+  cache.normal = p.normal;
+  cache.valid = true;
+  const GapEval g = gap_along(a, b, p.normal);
+  if (out.touching) {
+    Vec3 c;
+    faces();
+    if (!overlap_centroid(a, *fa, b, *fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, c))
+      c = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
+    out.point_m = c;
+    // the common plane lies half-way between the two supporting planes
+    const double mid_m = 0.5 * (g.top_a_m + g.bottom_b_m);
+    out.plane_point_m = c + (mid_m - c.dot(p.normal)) * p.normal;
+  } else if (p.exact_link) {
+    out.plane_point_m = p.link_mid_m;
+  } else {
+    out.plane_point_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
+  }
+  return out;
+}
+
+}  // namespace
+
+ContactGeometry find_common_plane(const PlacedConvex& a, const PlacedConvex& b, PlaneCache& cache,
+                                  double margin_m) {
+  check(a);
+  check(b);
+  if (!cache.valid) return full_query(a, b, cache, nullptr);
+  const GapEval g = gap_along(a, b, cache.normal);
+  if (!(g.gap_m > margin_m)) return full_query(a, b, cache, &g);
+  // the old plane still separates the pair by more than the margin
+  ContactGeometry out;
+  out.gap_m = g.gap_m;
+  out.normal = cache.normal;
+  out.plane_point_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
+  return out;
+}
+
+}  // namespace dem

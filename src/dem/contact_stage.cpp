@@ -1,0 +1,185 @@
+#include "dem/contact_stage.h"
+
+#include "dem/neighbour_search.h"
+
+namespace dem {
+namespace {
+
+PlacedConvex placed_particle(const Model& model, const State& state, int i) {
+  const Workspace& w = state.work;
+  const size_t k = static_cast<size_t>(i);
+  const ConvexPolyhedron& shape = model.shapes[static_cast<size_t>(state.particles.shape[k])].shape;
+  return PlacedConvex{&shape,
+                      Pose{state.particles.position_m[k], state.particles.orientation[k]},
+                      state.particles.size_m[k],
+                      {w.world_vertices_m.data() + w.vertex_begin[k], shape.vertices().size()}};
+}
+
+PlacedConvex placed_part(const Model& model, const State& state, int body, int part) {
+  const auto& verts = state.work.part_world_vertices_m[static_cast<size_t>(state.work.part_begin[static_cast<size_t>(body)] + part)];
+  return PlacedConvex{&model.bodies[static_cast<size_t>(body)].parts[static_cast<size_t>(part)].shape,
+                      state.bodies[static_cast<size_t>(body)].pose, 1.0, {verts.data(), verts.size()}};
+}
+
+}  // namespace
+
+void update_world_geometry(const Model& model, State& state) {
+  Particles& p = state.particles;
+  Workspace& w = state.work;
+  const int n = static_cast<int>(p.size());
+  if (w.vertex_begin.size() != p.size() + 1) {
+    w.vertex_begin.assign(p.size() + 1, 0);
+    for (size_t i = 0; i < p.size(); ++i)
+      w.vertex_begin[i + 1] = w.vertex_begin[i] + static_cast<int>(model.shapes[static_cast<size_t>(p.shape[i])].shape.vertices().size());
+    w.world_vertices_m.resize(static_cast<size_t>(w.vertex_begin.back()));
+  }
+  w.angular_velocity_rad_s.resize(p.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    const Mat3 R = p.orientation[k].toRotationMatrix();
+    const auto& verts = model.shapes[static_cast<size_t>(p.shape[k])].shape.vertices();
+    Vec3* out = w.world_vertices_m.data() + w.vertex_begin[k];
+    for (size_t v = 0; v < verts.size(); ++v) out[v] = p.position_m[k] + R * (p.size_m[k] * verts[v]);
+    // omega = R I^-1 R^T L
+    const Vec3 body_l = R.transpose() * p.angular_momentum_kg_m2_s[k];
+    w.angular_velocity_rad_s[k] = R * body_l.cwiseQuotient(p.inertia_kg_m2[k]);
+  }
+  w.part_begin.assign(model.bodies.size() + 1, 0);
+  for (size_t b = 0; b < model.bodies.size(); ++b)
+    w.part_begin[b + 1] = w.part_begin[b] + static_cast<int>(model.bodies[b].parts.size());
+  w.part_world_vertices_m.resize(static_cast<size_t>(w.part_begin.back()));
+  for (size_t b = 0; b < model.bodies.size(); ++b)
+    for (size_t q = 0; q < model.bodies[b].parts.size(); ++q) {
+      auto& out = w.part_world_vertices_m[static_cast<size_t>(w.part_begin[b]) + q];
+      const auto& verts = model.bodies[b].parts[q].shape.vertices();
+      out.resize(verts.size());
+      for (size_t v = 0; v < verts.size(); ++v) out[v] = state.bodies[b].pose.to_world(verts[v]);
+    }
+}
+
+void detect_contacts(const Model& model, State& state) {
+  Workspace& w = state.work;
+  auto& pairs = state.neighbours.particle_pairs;
+  w.particle_contact.resize(pairs.size());
+  const int np = static_cast<int>(pairs.size());
+#pragma omp parallel for schedule(dynamic, 512)
+  for (int k = 0; k < np; ++k) {
+    ParticlePair& pair = pairs[static_cast<size_t>(k)];
+    ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
+    const Vec3 d = state.particles.position_m[static_cast<size_t>(pair.b)] - state.particles.position_m[static_cast<size_t>(pair.a)];
+    const double reach = particle_radius_m(model, state, static_cast<size_t>(pair.a)) +
+                         particle_radius_m(model, state, static_cast<size_t>(pair.b));
+    if (d.squaredNorm() > reach * reach) {  // bounding spheres apart: nothing to search
+      g = ContactGeometry{};
+      continue;
+    }
+    g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane, 0.0);
+  }
+  auto& part_pairs = state.neighbours.part_pairs;
+  w.part_contact.resize(part_pairs.size());
+  const int nq = static_cast<int>(part_pairs.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int k = 0; k < nq; ++k) {
+    PartPair& pair = part_pairs[static_cast<size_t>(k)];
+    w.part_contact[static_cast<size_t>(k)] = find_common_plane(
+        placed_particle(model, state, pair.particle), placed_part(model, state, pair.body, pair.part), pair.plane, 0.0);
+  }
+}
+
+void compute_contact_forces(const Model& model, State& state) {
+  Workspace& w = state.work;
+  const Particles& p = state.particles;
+  auto& pairs = state.neighbours.particle_pairs;
+  w.particle_force.resize(pairs.size());
+  const ContactParameters& pp = model.parameters(kParticleMaterial, kParticleMaterial);
+  const int np = static_cast<int>(pairs.size());
+#pragma omp parallel for schedule(dynamic, 512)
+  for (int k = 0; k < np; ++k) {
+    ParticlePair& pair = pairs[static_cast<size_t>(k)];
+    const ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
+    ContactForce& f = w.particle_force[static_cast<size_t>(k)];
+    if (!g.touching) {
+      pair.history = ContactHistory{};
+      f = ContactForce{};
+      continue;
+    }
+    const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
+    const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(g.point_m - p.position_m[a]);
+    const Vec3 vb = p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(g.point_m - p.position_m[b]);
+    const double m_eff = p.mass_kg[a] * p.mass_kg[b] / (p.mass_kg[a] + p.mass_kg[b]);
+    f = contact_force(pp, -g.gap_m, g.normal, vb - va, m_eff, model.dt_s, pair.history);
+  }
+  auto& part_pairs = state.neighbours.part_pairs;
+  w.part_force.resize(part_pairs.size());
+  const int nq = static_cast<int>(part_pairs.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int k = 0; k < nq; ++k) {
+    PartPair& pair = part_pairs[static_cast<size_t>(k)];
+    const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
+    ContactForce& f = w.part_force[static_cast<size_t>(k)];
+    if (!g.touching) {
+      pair.history = ContactHistory{};
+      f = ContactForce{};
+      continue;
+    }
+    const size_t a = static_cast<size_t>(pair.particle);
+    const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
+    const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(g.point_m - p.position_m[a]);
+    const Vec3 vb = body.velocity_m_s + body.angular_velocity_rad_s.cross(g.point_m - body.pose.position_m);
+    const int material = model.bodies[static_cast<size_t>(pair.body)].parts[static_cast<size_t>(pair.part)].material;
+    f = contact_force(model.parameters(kParticleMaterial, material), -g.gap_m, g.normal, vb - va, p.mass_kg[a],
+                      model.dt_s, pair.history);
+  }
+}
+
+void accumulate_forces(const Model&, State& state) {
+  Workspace& w = state.work;
+  Particles& p = state.particles;
+  const int n = static_cast<int>(p.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    for (int e = w.adjacency_begin[k]; e < w.adjacency_begin[k + 1]; ++e) {
+      const int slot = w.adjacency[static_cast<size_t>(e)];
+      const size_t pair = static_cast<size_t>(slot / 2);
+      if (!w.particle_contact[pair].touching) continue;
+      const Vec3 f = (slot % 2 == 1) ? w.particle_force[pair].force_on_b_N : Vec3(-w.particle_force[pair].force_on_b_N);
+      force += f;
+      torque += (w.particle_contact[pair].point_m - p.position_m[k]).cross(f);
+    }
+    for (int e = w.part_adjacency_begin[k]; e < w.part_adjacency_begin[k + 1]; ++e) {
+      const size_t pair = static_cast<size_t>(w.part_adjacency[static_cast<size_t>(e)]);
+      if (!w.part_contact[pair].touching) continue;
+      const Vec3 f = -w.part_force[pair].force_on_b_N;
+      force += f;
+      torque += (w.part_contact[pair].point_m - p.position_m[k]).cross(f);
+    }
+    p.force_N[k] = force;
+    p.torque_N_m[k] = torque;
+  }
+  for (size_t b = 0; b < state.bodies.size(); ++b) {
+    BodyState& body = state.bodies[b];
+    std::fill(body.part_force_N.begin(), body.part_force_N.end(), Vec3::Zero());
+    std::fill(body.part_torque_N_m.begin(), body.part_torque_N_m.end(), Vec3::Zero());
+  }
+  const auto& part_pairs = state.neighbours.part_pairs;
+  for (size_t k = 0; k < part_pairs.size(); ++k) {
+    if (!w.part_contact[k].touching) continue;
+    BodyState& body = state.bodies[static_cast<size_t>(part_pairs[k].body)];
+    const Vec3& f = w.part_force[k].force_on_b_N;
+    body.part_force_N[static_cast<size_t>(part_pairs[k].part)] += f;
+    body.part_torque_N_m[static_cast<size_t>(part_pairs[k].part)] += (w.part_contact[k].point_m - body.pose.position_m).cross(f);
+  }
+  for (BodyState& body : state.bodies) {
+    body.force_N.setZero();
+    body.torque_N_m.setZero();
+    for (size_t q = 0; q < body.part_force_N.size(); ++q) {
+      body.force_N += body.part_force_N[q];
+      body.torque_N_m += body.part_torque_N_m[q];
+    }
+  }
+}
+
+}  // namespace dem

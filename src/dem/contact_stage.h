@@ -1,0 +1,21 @@
+// The contact stages of a step: world geometry, detection, forces, accumulation.
+#pragma once
+
+#include "dem/model.h"
+#include "dem/state.h"
+
+namespace dem {
+
+// world vertices of particles and active parts, particle angular velocities
+void update_world_geometry(const Model& model, State& state);
+
+// common planes of the listed pairs (per-pair results in state.work)
+void detect_contacts(const Model& model, State& state);
+
+// the contact law on touching pairs; updates the contact history
+void compute_contact_forces(const Model& model, State& state);
+
+// per-particle and per-part sums, in a fixed order whatever the thread count
+void accumulate_forces(const Model& model, State& state);
+
+}  // namespace dem

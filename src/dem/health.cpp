@@ -1,0 +1,30 @@
+// Blow-up detection: a diagnosis people can act on, not a crash later.
+#include <cmath>
+#include <sstream>
+
+#include "dem/step.h"
+
+namespace dem {
+
+void check_health(const Model& model, const State& state) {
+  const Particles& p = state.particles;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position_m[i];
+    const Vec3& v = p.velocity_m_s[i];
+    std::ostringstream why;
+    if (!x.allFinite() || !v.allFinite() || !p.angular_momentum_kg_m2_s[i].allFinite()) {
+      why << "particle " << i << " has a non-finite position or velocity";
+    } else if (v.norm() > model.max_speed_m_s) {
+      why << "particle " << i << " moves at " << v.norm() << " m/s, above the limit of " << model.max_speed_m_s
+          << " m/s (is dt = " << model.dt_s << " s too large for the stiffest contact?)";
+    } else if ((x.array() < model.domain_min_m.array()).any() || (x.array() > model.domain_max_m.array()).any()) {
+      why << "particle " << i << " left the domain at (" << x.x() << ", " << x.y() << ", " << x.z() << ") m";
+    } else {
+      continue;
+    }
+    why << " at t = " << state.time_s << " s (step " << state.step << ")";
+    throw SimulationError(why.str());
+  }
+}
+
+}  // namespace dem

@@ -1,0 +1,71 @@
+#include "dem/integrator.h"
+
+#include <cmath>
+
+namespace dem {
+namespace {
+
+// exact flow of the free body restricted to rotation about body axis k for time h:
+// the body turns by angle pi_k / I_k * h about its k axis, so in the body frame the
+// angular momentum turns the other way
+void rotate_about_axis(int k, double h, const Vec3& inertia, Vec3& body_momentum, Quat& q) {
+  const double angle = body_momentum[k] / inertia[k] * h;
+  const Eigen::AngleAxisd turn(angle, Vec3::Unit(k));
+  body_momentum = turn.inverse() * body_momentum;
+  q = q * Quat(turn);
+}
+
+double damped(double force, double velocity, double alpha) {
+  // Cundall's local damping: a fraction of the force opposing the motion
+  return force - alpha * std::abs(force) * (velocity > 0.0 ? 1.0 : velocity < 0.0 ? -1.0 : 0.0);
+}
+
+}  // namespace
+
+void rotate_free_body(Quat& q, const Vec3& angular_momentum_world, const Vec3& inertia, double dt) {
+  Vec3 pi = q.conjugate() * angular_momentum_world;
+  // symmetric Strang splitting 1-2-3-2-1: second order, symplectic, time-reversible
+  rotate_about_axis(0, 0.5 * dt, inertia, pi, q);
+  rotate_about_axis(1, 0.5 * dt, inertia, pi, q);
+  rotate_about_axis(2, dt, inertia, pi, q);
+  rotate_about_axis(1, 0.5 * dt, inertia, pi, q);
+  rotate_about_axis(0, 0.5 * dt, inertia, pi, q);
+  q.normalize();
+}
+
+void integrate_particles(const Model& model, State& state) {
+  Particles& p = state.particles;
+  const Workspace& w = state.work;
+  const double dt = model.dt_s;
+  const double alpha = model.global_damping;
+  const int n = static_cast<int>(p.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    Vec3 force = p.force_N[k] + p.mass_kg[k] * model.gravity_m_s2;
+    Vec3 torque = p.torque_N_m[k];
+    if (alpha > 0.0) {
+      const Vec3& omega = w.angular_velocity_rad_s[k];
+      for (int c = 0; c < 3; ++c) {
+        force[c] = damped(force[c], p.velocity_m_s[k][c], alpha);
+        torque[c] = damped(torque[c], omega[c], alpha);
+      }
+    }
+    p.velocity_m_s[k] += (dt / p.mass_kg[k]) * force;
+    p.position_m[k] += dt * p.velocity_m_s[k];
+    p.angular_momentum_kg_m2_s[k] += dt * torque;
+    rotate_free_body(p.orientation[k], p.angular_momentum_kg_m2_s[k], p.inertia_kg_m2[k], dt);
+  }
+}
+
+void advance_bodies(const Model& model, State& state) {
+  const double dt = model.dt_s;
+  for (BodyState& b : state.bodies) {
+    b.pose.position_m += dt * b.velocity_m_s;
+    const double rate = b.angular_velocity_rad_s.norm();
+    if (rate > 0.0)
+      b.pose.orientation = (Quat(Eigen::AngleAxisd(rate * dt, b.angular_velocity_rad_s / rate)) * b.pose.orientation).normalized();
+  }
+}
+
+}  // namespace dem

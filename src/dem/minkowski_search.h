@@ -1,0 +1,36 @@
+// A complete search of the common plane of two overlapping polyhedra: the
+// gap is largest along a face normal of the Minkowski difference B - A, and
+// those are the face normals of A, the reversed face normals of B, and the
+// cross products of the edge pairs whose arcs on the Gauss map cross (the
+// other edge pairs give no face of B - A and are skipped without a support
+// evaluation). Used for pairs without history that overlap, where a local
+// climb of the gap may stop at a local maximum.
+#pragma once
+
+#include "dem/common_plane.h"
+#include "dem/world_faces.h"
+
+namespace dem {
+
+struct AxisGap {
+  Vec3 normal = Vec3::UnitZ();  // unit, A to B
+  double gap_m = 0.0;           // min_B x.n - max_A x.n
+};
+
+// the direction of largest gap over all faces of B - A (exact for overlapping
+// pairs; a lower bound of the distance for disjoint ones)
+AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const PlacedConvex& b);
+
+// The same over the faces of B - A made of features of A that reach the height
+// min_height_a_m along n and features of B that reach down to max_height_b_m.
+// If B - A has a boundary point x with |x| <= R, then with
+// min_height_a = min_B(x.n) - R and max_height_b = max_A(x.n) + R this misses
+// no face of B - A nearer to the origin than R: the result is still exact for
+// overlapping pairs, and positive for disjoint ones. Only faces with a gap
+// above better_than_m are looked at; if none, the gap returned is -infinity.
+// fa, fb: the world face planes of a and b.
+AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
+                                     const WorldFaces& fb, const Vec3& n, double min_height_a_m,
+                                     double max_height_b_m, double better_than_m);
+
+}  // namespace dem

@@ -1,0 +1,136 @@
+#include "dem/overlap_region.h"
+
+#include <bit>
+#include <cstdint>
+
+namespace dem {
+namespace {
+
+constexpr int kMaxPolygon = 32 + WorldFaces::kMax;  // each clipping plane adds at most one vertex
+
+// running sums of the cones from an apex on the boundary of A ∩ B (all of
+// non-negative volume, as A ∩ B is convex: no cancellation)
+struct Moments {
+  bool have_apex = false;
+  Vec3 apex_m = Vec3::Zero();
+  double volume6_m3 = 0.0;                // 6 x volume
+  Vec3 moment_m4 = Vec3::Zero();         // sum of 6 x volume x (centroid - apex) x 4
+};
+
+// clips the polygon p (n vertices, counter-clockwise from outside, d: their
+// signed distances to the plane) to the side d <= 0; returns the new count
+int clip(const Vec3* p, const double* d, int n, Vec3* out) {
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    const int j = i + 1 == n ? 0 : i + 1;
+    if (d[i] <= 0.0) out[m++] = p[i];
+    if ((d[i] <= 0.0) != (d[j] <= 0.0)) out[m++] = p[i] + (d[i] / (d[i] - d[j])) * (p[j] - p[i]);
+  }
+  return m;
+}
+
+void add_fan(const Vec3* p, int n, Moments& mom) {
+  if (!mom.have_apex) {
+    mom.have_apex = true;
+    mom.apex_m = p[0];
+  }
+  // fan of tetrahedra (apex, p0, pi, pi+1)
+  const Vec3 a0 = p[0] - mom.apex_m;
+  for (int i = 1; i + 1 < n; ++i) {
+    const Vec3 a1 = p[i] - mom.apex_m, a2 = p[i + 1] - mom.apex_m;
+    const double v6 = a0.dot(a1.cross(a2));
+    mom.volume6_m3 += v6;
+    mom.moment_m4 += v6 * (a0 + a1 + a2);
+  }
+}
+
+// the faces of a body with a vertex inside the overlap slab: only those can
+// bound A ∩ B, and only their planes can cut the other body's faces inside the
+// slab (a slice of a convex body is bounded by the faces that cross it)
+struct SlabFaces {
+  int count = 0;
+  int index[WorldFaces::kMax];
+};
+
+SlabFaces slab_faces(const PlacedConvex& x, const Vec3& dir, double level_m) {
+  const auto v = x.world_vertices;
+  bool in[32];
+  for (size_t i = 0; i < v.size(); ++i) in[i] = v[i].dot(dir) >= level_m;
+  SlabFaces out;
+  const auto& faces = x.shape->faces();
+  for (size_t f = 0; f < faces.size(); ++f) {
+    bool any = false;
+    for (int i : faces[f]) any = any || in[i];
+    if (any) out.index[out.count++] = static_cast<int>(f);
+  }
+  return out;
+}
+
+// adds the slab faces of x, clipped to the other body's slab planes, to the moments
+void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const WorldFaces& other,
+                       const SlabFaces& theirs, Moments& mom) {
+  const auto v = x.world_vertices;
+  // signed distances of the vertices to the other's planes, shared by the
+  // faces, and for each vertex the set of planes it is outside of (bit k)
+  double dist[32][WorldFaces::kMax];
+  std::uint64_t outside[32];
+  bool known[32] = {};
+  Vec3 buf[2][kMaxPolygon];
+  double d[kMaxPolygon];
+  for (int fi = 0; fi < mine.count; ++fi) {
+    const auto& face = x.shape->faces()[mine.index[fi]];
+    std::uint64_t any_out = 0, all_out = ~std::uint64_t{0};
+    for (int i : face) {
+      if (!known[i]) {
+        known[i] = true;
+        outside[i] = 0;
+        for (int k = 0; k < theirs.count; ++k) {
+          const int f = theirs.index[k];
+          dist[i][k] = other.normal[f].dot(v[i]) - other.offset_m[f];
+          outside[i] |= std::uint64_t{dist[i][k] > 0.0} << k;
+        }
+      }
+      any_out |= outside[i];
+      all_out &= outside[i];
+    }
+    // a plane with every vertex outside empties the face; planes with every
+    // vertex inside leave it alone
+    if (all_out != 0) continue;
+    int n = static_cast<int>(face.size());
+    for (int i = 0; i < n; ++i) buf[0][i] = v[face[i]];
+    int cur = 0;
+    bool first = true;
+    for (std::uint64_t bits = any_out; bits != 0 && n >= 3; bits &= bits - 1) {
+      const int k = std::countr_zero(bits);
+      const int f = theirs.index[k];
+      bool cut = false;
+      for (int i = 0; i < n; ++i) {
+        // the first cut sees the face's own vertices; later ones new vertices
+        d[i] = first ? dist[face[i]][k] : other.normal[f].dot(buf[cur][i]) - other.offset_m[f];
+        cut = cut || d[i] > 0.0;
+      }
+      first = false;
+      if (!cut) continue;
+      n = clip(buf[cur], d, n, buf[1 - cur]);
+      cur = 1 - cur;
+    }
+    if (n >= 3) add_fan(buf[cur], n, mom);
+  }
+}
+
+}  // namespace
+
+bool overlap_centroid(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
+                      const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, Vec3& centroid_m) {
+  const SlabFaces sa = slab_faces(a, n, bottom_b_m - tol_m);
+  const SlabFaces sb = slab_faces(b, -n, -top_a_m - tol_m);
+  Moments mom;
+  add_clipped_faces(a, sa, pb, sb, mom);
+  add_clipped_faces(b, sb, pa, sa, mom);
+  if (!(mom.volume6_m3 > 0.0)) return false;
+  // tetrahedron centroid = apex + (a0 + a1 + a2) / 4
+  centroid_m = mom.apex_m + mom.moment_m4 / (4.0 * mom.volume6_m3);
+  return true;
+}
+
+}  // namespace dem

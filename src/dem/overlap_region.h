@@ -1,0 +1,24 @@
+// The contact point of an overlapping pair: the centroid of the overlap
+// volume A ∩ B. Its boundary is made of the faces of A clipped to B and the
+// faces of B clipped to A; cones from one boundary point over those polygons
+// give the volume and centroid (divergence theorem). A face-to-face contact
+// then gets the depth-weighted centre of the contact area, on the deeper side
+// of a tilted face: the restoring torque of a cube on a plate. (The centroid
+// of the vertices of A ∩ B does not do that: a face pressed in on all its
+// corners keeps its vertex centroid in the middle whatever the tilt.)
+#pragma once
+
+#include "dem/common_plane.h"
+#include "dem/world_faces.h"
+
+namespace dem {
+
+// n: the contact normal (A to B); top_a_m = max over A of x.n, bottom_b_m = min
+// over B of x.n: only features inside the slab [bottom_b_m, top_a_m] (widened by
+// tol_m) can belong to A ∩ B, so only those are clipped.
+// Returns false if A ∩ B has no volume to round-off.
+// fa, fb: the world face planes of a and b.
+bool overlap_centroid(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
+                      const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, Vec3& centroid_m);
+
+}  // namespace dem

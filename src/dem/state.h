@@ -1,0 +1,100 @@
+// dem::State: everything that changes while stepping. Every stage of a step is
+// stage(const Model&, State&). A checkpoint is a State (plus the Model's hash).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dem/common_plane.h"
+#include "dem/contact_law.h"
+#include "dem/types.h"
+
+namespace dem {
+
+// per-particle arrays, index = particle id (structure of arrays: the hot loops
+// touch only what they need)
+struct Particles {
+  // static per particle
+  std::vector<int> shape;                   // index into Model::shapes
+  std::vector<double> size_m;               // equal-volume cube side: volume = size^3
+  std::vector<double> mass_kg;
+  std::vector<Vec3> inertia_kg_m2;          // principal moments
+  // dynamic
+  std::vector<Vec3> position_m;             // centroid
+  std::vector<Quat> orientation;            // body (principal) frame to world
+  std::vector<Vec3> velocity_m_s;
+  std::vector<Vec3> angular_momentum_kg_m2_s;  // world frame
+  // results of the last step (for output)
+  std::vector<Vec3> force_N;
+  std::vector<Vec3> torque_N_m;
+
+  size_t size() const { return position_m.size(); }
+};
+
+struct BodyState {
+  Pose pose;                                     // body frame to world
+  Vec3 velocity_m_s = Vec3::Zero();              // of the body origin
+  Vec3 angular_velocity_rad_s = Vec3::Zero();    // world frame
+  bool active = true;                            // inactive bodies (a removed gate) touch nothing
+  // soil forces on the body from the last step (N, and N m about the body origin)
+  Vec3 force_N = Vec3::Zero();
+  Vec3 torque_N_m = Vec3::Zero();
+  std::vector<Vec3> part_force_N;
+  std::vector<Vec3> part_torque_N_m;
+};
+
+// a candidate pair of the neighbour list with what it remembers
+struct ParticlePair {
+  int a, b;  // a < b
+  PlaneCache plane;
+  ContactHistory history;
+};
+
+struct PartPair {
+  int particle;
+  int body, part;
+  PlaneCache plane;  // normal from the particle (A) to the part (B)
+  ContactHistory history;
+};
+
+// Verlet neighbour lists: pairs whose bounding spheres are within the skin
+struct NeighbourLists {
+  std::vector<ParticlePair> particle_pairs;  // sorted by (a, b)
+  std::vector<PartPair> part_pairs;          // sorted by (body, part, particle)
+  std::vector<Vec3> reference_position_m;    // particle positions at the last build
+  std::vector<Pose> reference_body_pose;     // body poses at the last build
+  std::vector<char> reference_body_active;   // body active flags at the last build
+  bool valid = false;
+  std::int64_t builds = 0;
+};
+
+// Values recomputed from the rest of the State at every step; never saved.
+struct Workspace {
+  std::vector<int> vertex_begin;           // particle i's world vertices start here
+  std::vector<Vec3> world_vertices_m;
+  std::vector<Vec3> angular_velocity_rad_s;  // per particle, world frame
+  std::vector<int> part_begin;                         // global index of body b's first part
+  std::vector<std::vector<Vec3>> part_world_vertices_m;  // [part_begin[body] + part]
+  // per-pair results of contact detection and forces
+  std::vector<ContactGeometry> particle_contact;
+  std::vector<ContactForce> particle_force;
+  std::vector<ContactGeometry> part_contact;
+  std::vector<ContactForce> part_force;
+  // adjacency: for particle i, entries [adjacency_begin[i], adjacency_begin[i+1]) of
+  // adjacency (pair index * 2 + side, side 0 = a, 1 = b) in increasing pair order
+  std::vector<int> adjacency_begin, adjacency;
+  std::vector<int> part_adjacency_begin, part_adjacency;
+  // time per stage (s), accumulated
+  double neighbour_s = 0, detection_s = 0, force_s = 0, integration_s = 0;
+};
+
+struct State {
+  double time_s = 0.0;
+  std::int64_t step = 0;
+  Particles particles;
+  std::vector<BodyState> bodies;  // one per Model::bodies
+  NeighbourLists neighbours;
+  Workspace work;
+};
+
+}  // namespace dem

@@ -1,0 +1,12 @@
+# Writes OUT: a C++ table {file name, GLSL source} of every file in FILES (cmake -P script).
+set(body "// generated from shaders/ by embed_shaders.cmake - do not edit\n#include \"render/embedded_shaders.h\"\nnamespace render {\nconst EmbeddedShader kEmbeddedShaders[] = {\n")
+set(count 0)
+foreach(f IN LISTS FILES)
+  get_filename_component(name ${f} NAME)
+  file(READ ${f} text)
+  string(APPEND body "  {\"${name}\", R\"glsl(${text})glsl\"},\n")
+  math(EXPR count "${count} + 1")
+endforeach()
+string(APPEND body "};\nconst int kEmbeddedShaderCount = ${count};\n}  // namespace render\n")
+file(WRITE ${OUT}.tmp "${body}")
+file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)

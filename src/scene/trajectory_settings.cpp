@@ -1,0 +1,47 @@
+#include "scene/trajectory_settings.h"
+
+#include <array>
+#include <numbers>
+
+namespace scene {
+
+TrajectorySettings read_trajectory_settings(const Config& t) {
+  constexpr double kRad = std::numbers::pi / 180.0;
+  static const std::array<std::string, 2> kinds{"operator", "csv"};
+  TrajectorySettings out;
+  out.kind = t.get_choice("kind", "operator", kinds, "where the bucket's motion comes from");
+  if (out.kind == "csv") {
+    out.csv_file = t.require_file("file", "CSV of time_s,x_m,z_m,pitch_deg (docs/trajectory.md)");
+    return out;
+  }
+  const Config start = t.section("start");
+  out.start.x_m = start.get<double>("x_m", -0.30, {}, "m", "cutting edge position along the bin at t = 0");
+  out.start.z_m = start.require<double>("z_m", Range::at_least(0.0), "m",
+                                        "cutting edge height above the floor at t = 0 (the paper's h)");
+  out.start.pitch_rad = kRad * start.get<double>("pitch_deg", 0.0, Range{-90, 90}, "deg", "initial pitch");
+
+  const Config op = t.section("operator");
+  OperatorSettings& s = out.operator_settings;
+  const OperatorSettings d;
+  s.push_speed_m_s = op.get<double>("push_speed_m_s", d.push_speed_m_s, Range::positive(), "m/s",
+                                    "horizontal speed of the push");
+  s.force_limit_N = op.get<double>("force_limit_N", d.force_limit_N, Range::positive(), "N",
+                                   "horizontal soil force that ends the push");
+  s.max_push_distance_m = op.get<double>("max_push_distance_m", d.max_push_distance_m, Range::positive(), "m",
+                                         "push length that ends the push if the force limit is never reached");
+  s.rotate_rate_rad_s = kRad * op.get<double>("rotate_rate_deg_s", d.rotate_rate_rad_s / kRad, Range::at_least(0),
+                                              "deg/s", "curl rate after the push (cutting edge up)");
+  s.lift_speed_m_s = op.get<double>("lift_speed_m_s", d.lift_speed_m_s, Range::at_least(0), "m/s",
+                                    "vertical speed after the push");
+  s.max_pitch_rad = kRad * op.get<double>("max_pitch_deg", d.max_pitch_rad / kRad, Range{-90, 180}, "deg",
+                                          "the curl stops at this pitch");
+  s.max_lift_m = op.get<double>("max_lift_m", d.max_lift_m, Range::positive(), "m",
+                                "rise after the push at which the bucket holds");
+  s.separation_force_N = op.get<double>("separation_force_N", d.separation_force_N, Range::positive(), "N",
+                                        "|horizontal force| below this counts as clear of the pile");
+  s.separation_time_s = op.get<double>("separation_time_s", d.separation_time_s, Range::positive(), "s",
+                                       "clear for this long: separated, hold");
+  return out;
+}
+
+}  // namespace scene

@@ -1,0 +1,154 @@
+// Analytic checks of the contact law through the whole step: impacts, friction
+// on an incline, rest on a plate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "dem/particles.h"
+#include "dem/step.h"
+#include "test_shapes.h"
+
+namespace dem {
+namespace {
+
+constexpr double kSize = 0.014;  // m
+
+// a cube resting face-down just above the floor (z = 0), gravity off unless asked
+State cube_above_floor(const Model& m, double gap_m, const Vec3& velocity_m_s) {
+  State s;
+  init_bodies(m, s);
+  add_particle(m, s, 0, kSize, Pose{Vec3(0, 0, 0.5 * kSize + gap_m), Quat::Identity()}, velocity_m_s);
+  return s;
+}
+
+// normal impact on the floor; returns the rebound speed ratio
+double rebound_ratio(double damping_ratio, double dt_s) {
+  Model m = test::model_with_floor();
+  m.gravity_m_s2.setZero();
+  m.dt_s = dt_s;
+  ContactParameters p;
+  p.damping_ratio = damping_ratio;
+  m.set_parameters(0, 1, p);
+  State s = cube_above_floor(m, 1e-4, Vec3(0, 0, -0.5));
+  while (s.particles.velocity_m_s[0].z() < 0.0 || s.particles.position_m[0].z() < 0.5 * kSize + 1e-4) step(m, s);
+  return s.particles.velocity_m_s[0].z() / 0.5;
+}
+
+TEST(ContactPhysics, UndampedImpactConservesKineticEnergy) {
+  // the linear spring is integrated by leapfrog: the energy error over one contact
+  // scales as (omega dt)^2. At dt = 1e-5 s, omega dt = dt sqrt(KN / m) = 0.044 for a
+  // 14 mm cube, so the rebound speed must match within 0.5 %.
+  EXPECT_NEAR(rebound_ratio(0.0, 1e-5), 1.0, 5e-3);
+}
+
+// independent oracle: the 1-D spring-dashpot with the no-tension clip, integrated
+// by RK4 with a step 1000 times finer than the contact time
+double oracle_restitution(double beta) {
+  const double m = 2400.0 * kSize * kSize * kSize, k = 1.30e5, c = 2.0 * beta * std::sqrt(m * k);
+  auto accel = [&](double x, double v) { return std::max(0.0, k * x + c * v) / m; };  // x: overlap (m), v = dx/dt (approach)
+  double x = 0.0, v = 0.5;  // approach speed (m/s)
+  const double h = std::numbers::pi * std::sqrt(m / k) / 1000.0;
+  do {  // state (x, v): dx/dt = v, dv/dt = -accel
+    const double k1x = v, k1v = -accel(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = -accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = -accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = -accel(x + h * k3x, v + h * k3v);
+    x += h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    v += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  } while (x > 0.0);
+  return -v / 0.5;
+}
+
+TEST(ContactPhysics, DampedImpactReboundsWithTheRestitutionOfBetaD) {
+  for (double beta : {0.02, 0.1, 0.3}) {
+    // the no-tension clip ends the contact before the overlap closes, so e sits above
+    // the textbook exp(-pi beta / sqrt(1 - beta^2)); the oracle integrates the same law
+    const double textbook = std::exp(-std::numbers::pi * beta / std::sqrt(1.0 - beta * beta));
+    const double e = oracle_restitution(beta);
+    EXPECT_GE(e, textbook - 1e-9);
+    // the engine's leapfrog at dt = 1e-5 s (omega dt = 0.044): within 0.5 %
+    EXPECT_NEAR(rebound_ratio(beta, 1e-5), e, 5e-3) << "beta " << beta;
+  }
+  // for the paper's beta_d = 0.02 the clip hardly matters: e = 0.94
+  EXPECT_NEAR(oracle_restitution(0.02), 0.94, 0.005);
+  // different damping ratios must give measurably different rebounds
+  EXPECT_GT(rebound_ratio(0.0, 1e-5) - rebound_ratio(0.1, 1e-5), 0.2);
+}
+
+TEST(ContactPhysics, ImpactAtThePaperTimeStepStaysStable) {
+  // at the default dt = 1.216e-4 s, omega dt = 0.54 for a 14 mm cube: still stable,
+  // the rebound within 10 % of elastic (the discretisation error of so few steps)
+  EXPECT_NEAR(rebound_ratio(0.0, 1.216e-4), 1.0, 0.10);
+}
+
+// cube on a plate tilted by theta: gravity tilted instead of the plate
+Vec3 slide_velocity_after(double theta_deg, double time_s, double& accel_m_s2) {
+  Model m = test::model_with_floor();
+  m.dt_s = 1e-5;  // resolve the contact well (omega dt = 0.044): this checks friction, not the integrator
+  const double theta = theta_deg * std::numbers::pi / 180.0;
+  m.gravity_m_s2 = 9.81 * Vec3(std::sin(theta), 0, -std::cos(theta));
+  State s = cube_above_floor(m, -m.gravity_m_s2.norm() * 0.0066 / 1.3e5, Vec3::Zero());
+  // settle the normal contact first with sideways motion blocked by friction
+  const int settle = static_cast<int>(0.05 / m.dt_s);
+  for (int i = 0; i < settle; ++i) step(m, s);
+  const Vec3 v0 = s.particles.velocity_m_s[0];
+  const int n = static_cast<int>(time_s / m.dt_s);
+  for (int i = 0; i < n; ++i) step(m, s);
+  accel_m_s2 = (s.particles.velocity_m_s[0].x() - v0.x()) / (n * m.dt_s);
+  return s.particles.velocity_m_s[0];
+}
+
+TEST(ContactPhysics, CubeOnInclineBelowFrictionAngleStays) {
+  double a = 0.0;
+  const Vec3 v = slide_velocity_after(30.0, 0.3, a);
+  EXPECT_LT(v.norm(), 1e-4);
+}
+
+TEST(ContactPhysics, CubeOnInclineAboveFrictionAngleSlidesWithCoulombAcceleration) {
+  const double theta = 40.0 * std::numbers::pi / 180.0;
+  const double expected = 9.81 * (std::sin(theta) - std::tan(35.0 * std::numbers::pi / 180.0) * std::cos(theta));
+  double a = 0.0;
+  slide_velocity_after(40.0, 0.3, a);
+  EXPECT_NEAR(a, expected, 0.02 * expected);
+}
+
+TEST(ContactPhysics, CubeRestingFaceDownStaysAtRest) {
+  Model m = test::model_with_floor();
+  State s = cube_above_floor(m, 0.5e-3, Vec3::Zero());
+  for (int i = 0; i < static_cast<int>(0.5 / m.dt_s); ++i) step(m, s);
+  const Vec3 x0 = s.particles.position_m[0];
+  const Quat q0 = s.particles.orientation[0];
+  double worst_speed = 0.0, worst_spin = 0.0;
+  for (int i = 0; i < static_cast<int>(0.5 / m.dt_s); ++i) {
+    step(m, s);
+    worst_speed = std::max(worst_speed, s.particles.velocity_m_s[0].norm());
+    worst_spin = std::max(worst_spin, s.work.angular_velocity_rad_s[0].norm());
+  }
+  EXPECT_LT((s.particles.position_m[0] - x0).norm(), 1e-7);  // no creep
+  EXPECT_LT(s.particles.orientation[0].angularDistance(q0), 1e-6);  // no rocking
+  EXPECT_LT(worst_speed, 1e-5);
+  EXPECT_LT(worst_spin, 1e-3);
+  // it rests on the floor with the weight balanced
+  EXPECT_NEAR(s.bodies[0].force_N.z(), -s.particles.mass_kg[0] * 9.81, 1e-3 * s.particles.mass_kg[0] * 9.81);
+}
+
+TEST(ContactPhysics, TiltedCubeFallsFlat) {
+  // a cube landing on an edge must rotate onto a face: the contact point has to
+  // follow the deeper side
+  Model m = test::model_with_floor();
+  State s;
+  init_bodies(m, s);
+  const Quat tilt(Eigen::AngleAxisd(0.2, Vec3::UnitY()));
+  add_particle(m, s, 0, kSize, Pose{Vec3(0, 0, 0.5 * kSize * (std::cos(0.2) + std::sin(0.2)) + 1e-4), tilt});
+  for (int i = 0; i < static_cast<int>(1.0 / m.dt_s); ++i) step(m, s);
+  const Vec3 up = s.particles.orientation[0] * Vec3::UnitZ();
+  // one of the cube's axes must point straight up again
+  const Mat3 r = s.particles.orientation[0].toRotationMatrix();
+  const double best = r.row(2).cwiseAbs().maxCoeff();
+  EXPECT_GT(best, 1.0 - 1e-6) << up.transpose();
+  EXPECT_NEAR(s.particles.position_m[0].z(), 0.5 * kSize, 1e-4);
+}
+
+}  // namespace
+}  // namespace dem

@@ -1,0 +1,52 @@
+// PNG round trip and the Figure-10 montage.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "render/annotations.h"
+#include "render/montage.h"
+#include "render/png_io.h"
+#include "render_test_support.h"
+#include "test_scenes.h"
+
+TEST(Png, RoundTripKeepsPixelsAndOrientation) {
+  render::Image image(5, 3, {10, 20, 30, 255});
+  image.pixel(0, 0)[0] = 200;  // top left
+  const std::string path = (std::filesystem::temp_directory_path() / "bucketdem_png_test.png").string();
+  render::write_png(image, path);
+  const render::Image back = render::read_png(path);
+  EXPECT_EQ(back.width, 5);
+  EXPECT_EQ(back.height, 3);
+  EXPECT_EQ(back.rgba, image.rgba);
+  EXPECT_THROW(render::read_png(path + ".missing"), render::ImageFileError);
+  std::filesystem::remove(path);
+}
+
+TEST(Montage, PlacesPanelsInAGrid) {
+  std::vector<render::Image> panels;
+  for (int i = 0; i < 6; ++i) panels.emplace_back(40, 30, render::Rgba8{std::uint8_t(40 * i), 0, 0, 255});
+  const render::Image m = render::montage(panels, {.columns = 2, .gap_px = 4, .background = {255, 255, 255, 255}});
+  EXPECT_EQ(m.width, 2 * 40 + 3 * 4);
+  EXPECT_EQ(m.height, 3 * 30 + 4 * 4);
+  EXPECT_EQ(m.at(4 + 40 + 4 + 10, 4 + 10)[0], 40);             // panel 1: top right
+  EXPECT_EQ(m.at(4 + 10, 4 + 2 * (30 + 4) + 10)[0], 160);      // panel 4: bottom left
+  EXPECT_EQ(m.at(2, 2)[1], 255);                               // gap
+}
+
+TEST(Annotations, TimeStampHasOneDecimalLikeTheFigure) {
+  EXPECT_EQ(render::time_stamp_text(8.8), "T = 8.8 s");
+  EXPECT_EQ(render::time_stamp_text(0.0), "T = 0.0 s");
+  EXPECT_EQ(render::time_stamp_text(22.04), "T = 22.0 s");
+}
+
+TEST(Font, MissingFontFailsClearly) {
+  render::FrameScene scene = render_test::small_pile_scene();
+  render::RenderSettings s = render_test::small_settings();
+  s.font_path = "/nonexistent/DejaVuSans.ttf";
+  try {
+    render_test::renderer().render(scene, s);
+    FAIL() << "rendered without a font";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("fonts-dejavu-core"), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,151 @@
+#include "scene/tool_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "scene/input_error.h"
+#include "temp_dir.h"
+
+namespace {
+
+using dem::Vec3;
+using scene_test::TempDir;
+
+const std::filesystem::path kBucket = std::filesystem::path(BUCKETDEM_SOURCE_DIR) / "assets" / "bucket.obj";
+constexpr double kThickness_m = 0.006;
+constexpr double kTol_m = 1e-9;
+
+struct Box {
+  Vec3 lo, hi;
+  Vec3 size() const { return hi - lo; }
+};
+
+Box bounds(const dem::ConvexPolyhedron& shape) {
+  Box b{shape.vertices()[0], shape.vertices()[0]};
+  for (const Vec3& v : shape.vertices()) {
+    b.lo = b.lo.cwiseMin(v);
+    b.hi = b.hi.cwiseMax(v);
+  }
+  return b;
+}
+
+const scene::ToolPart& part_named(const std::vector<scene::ToolPart>& parts, const std::string& name) {
+  for (const auto& p : parts)
+    if (p.name == name) return p;
+  throw std::runtime_error("no part " + name);
+}
+
+std::string error_loading(const std::filesystem::path& file) {
+  try {
+    scene::load_tool_mesh(file);
+  } catch (const scene::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ToolMesh, ShippedBucketHasFivePlatesOfTheDocumentedSize) {
+  const auto parts = scene::load_tool_mesh(kBucket);
+  ASSERT_EQ(parts.size(), 5u);
+  const double inner_width_m = 0.31 - 2 * kThickness_m;
+
+  const Box bottom = bounds(part_named(parts, "bottom").shape);
+  EXPECT_NEAR(bottom.size().x(), 0.16, kTol_m);  // depth from the cutting edge to the back plate
+  EXPECT_NEAR(bottom.size().y(), inner_width_m, kTol_m);
+  EXPECT_NEAR(bottom.size().z(), kThickness_m, kTol_m);
+  EXPECT_NEAR(bottom.hi.x(), 0.0, kTol_m);  // the cutting edge is the origin
+  EXPECT_NEAR(bottom.hi.z(), 0.0, kTol_m);
+
+  const Box back = bounds(part_named(parts, "back").shape);
+  EXPECT_NEAR(back.size().x(), kThickness_m, kTol_m);
+  EXPECT_NEAR(back.size().z(), 0.14 + 2 * kThickness_m, kTol_m);  // 0.14 m inside, plus floor and roof
+  EXPECT_NEAR(back.hi.x(), -0.16, kTol_m);
+
+  const Box top = bounds(part_named(parts, "top").shape);
+  EXPECT_NEAR(top.size().x(), 0.07, kTol_m);
+  EXPECT_NEAR(top.lo.z(), 0.14, kTol_m);
+
+  for (const char* name : {"side_left", "side_right"}) {
+    const auto& side = part_named(parts, name).shape;
+    const Box b = bounds(side);
+    EXPECT_NEAR(b.size().y(), kThickness_m, kTol_m) << name;
+    EXPECT_NEAR(b.size().x(), 0.16 + kThickness_m, kTol_m) << name;
+    // the front edge rises 0.10 m above the floor at the cutting edge
+    double front_top_m = -1.0;
+    for (const Vec3& v : side.vertices())
+      if (std::abs(v.x()) < kTol_m) front_top_m = std::max(front_top_m, v.z());
+    EXPECT_NEAR(front_top_m, 0.10, kTol_m) << name;
+    // a pentagonal prism: its volume is the profile's area (shoelace) times the thickness
+    const std::array<std::array<double, 2>, 5> profile{
+        {{0.0, -kThickness_m}, {0.0, 0.10}, {-0.09, 0.146}, {-0.166, 0.146}, {-0.166, -kThickness_m}}};
+    double twice_area = 0.0;
+    for (size_t i = 0; i < profile.size(); ++i) {
+      const auto& p = profile[i];
+      const auto& q = profile[(i + 1) % profile.size()];
+      twice_area += p[0] * q[1] - q[0] * p[1];
+    }
+    EXPECT_NEAR(side.mass_properties().volume_m3, 0.5 * std::abs(twice_area) * kThickness_m, 1e-12) << name;
+  }
+  const Box left = bounds(part_named(parts, "side_left").shape);
+  const Box right = bounds(part_named(parts, "side_right").shape);
+  EXPECT_NEAR(left.hi.y() - right.lo.y(), 0.31, kTol_m);  // overall width
+  EXPECT_GT(left.lo.y(), 0.0);                             // +y is the left side
+}
+
+TEST(ToolMesh, NonConvexPartIsRejectedByName) {
+  TempDir dir;
+  // an L-shaped prism: closed and outward, but its inner corner is a dent
+  const auto file = dir.write("bent.obj",
+                              "o good_box\n"
+                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                              "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"
+                              "o bent_plate\n"
+                              "v 0 0 2\nv 2 0 2\nv 2 1 2\nv 1 1 2\nv 1 2 2\nv 0 2 2\n"
+                              "v 0 0 3\nv 2 0 3\nv 2 1 3\nv 1 1 3\nv 1 2 3\nv 0 2 3\n"
+                              "f 9 14 13 12 11 10\nf 15 16 17 18 19 20\n"
+                              "f 9 10 16 15\nf 10 11 17 16\nf 11 12 18 17\nf 12 13 19 18\nf 13 14 20 19\nf 14 9 15 20\n");
+  const std::string message = error_loading(file);
+  EXPECT_NE(message.find("part 'bent_plate' is not convex"), std::string::npos) << message;
+  EXPECT_EQ(message.find("good_box"), std::string::npos) << message;
+}
+
+TEST(ToolMesh, OpenOrInwardSurfaceIsRejected) {
+  TempDir dir;
+  // a unit cube with its top face missing: every vertex is on the hull, the volume is wrong
+  const auto open = dir.write("open.obj",
+                              "o open_box\n"
+                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                              "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  EXPECT_NE(error_loading(open).find("part 'open_box' is not a closed surface"), std::string::npos);
+  const auto inward = dir.write("inward.obj",
+                                "o inside_out\n"
+                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                "f 1 2 3\nf 1 4 2\nf 2 4 3\nf 1 3 4\n");
+  EXPECT_NE(error_loading(inward).find("part 'inside_out' has its faces wound inwards"), std::string::npos);
+}
+
+TEST(ToolMesh, StlSolidIsOnePart) {
+  TempDir dir;
+  const auto file = dir.write("tet.stl",
+                              "solid tet\n"
+                              "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                              "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                              "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
+                              "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                              "endsolid tet\n");
+  const auto parts = scene::load_tool_mesh(file);
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].shape.vertices().size(), 4u);  // the repeated corners were joined
+  EXPECT_NEAR(parts[0].shape.mass_properties().volume_m3, 1.0 / 6.0, 1e-12);
+}
+
+TEST(ToolMesh, MissingOrUnreadableFile) {
+  TempDir dir;
+  EXPECT_NE(error_loading(dir.path() / "nothing.obj").find("nothing.obj: cannot open the mesh file"),
+            std::string::npos);
+  const auto garbage = dir.write("garbage.obj", "this is not a mesh\n");
+  EXPECT_FALSE(error_loading(garbage).empty());
+}
+
+}  // namespace
