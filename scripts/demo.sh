@@ -4,4 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
-build/bucketdem bench --particles 2000 --threads "$(nproc)" --steps 500
+# until `bucketdem run scenes/demo.yaml` exists (issue 3), the main job is the engine benchmark
+build/bucketdem bench --particles 2000 --threads "$(nproc)" --steps 200

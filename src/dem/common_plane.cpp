@@ -158,14 +158,6 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
   }
 }
 
-}  // namespace
-
-int support_vertex(std::span<const Vec3> world_vertices, const Vec3& n, double& height_m) {
-  return support_index(world_vertices, n, height_m);
-}
-
-namespace {
-
 // everything past the quick test: search, contact point, cache update.
 // Kept out of line so that the quick test stays small.
 [[gnu::noinline]] ContactGeometry full_query(const PlacedConvex& a, const PlacedConvex& b, PlaneCache& cache,
@@ -204,14 +196,18 @@ namespace {
   cache.valid = true;
   const GapEval g = gap_along(a, b, p.normal);
   if (out.touching) {
-    Vec3 c;
+    Vec3 c, area;
     faces();
-    if (!overlap_centroid(a, *fa, b, *fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, c))
+    if (!overlap_centroid(a, *fa, b, *fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, c, area)) {
+      // no volume to round-off: the middle of the supporting features
       c = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
+      area = c;
+    }
     out.point_m = c;
     // the common plane lies half-way between the two supporting planes
     const double mid_m = 0.5 * (g.top_a_m + g.bottom_b_m);
     out.plane_point_m = c + (mid_m - c.dot(p.normal)) * p.normal;
+    out.area_centre_m = area + (mid_m - area.dot(p.normal)) * p.normal;
   } else if (p.exact_link) {
     out.plane_point_m = p.link_mid_m;
   } else {
@@ -235,6 +231,10 @@ ContactGeometry find_common_plane(const PlacedConvex& a, const PlacedConvex& b, 
   out.normal = cache.normal;
   out.plane_point_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
   return out;
+}
+
+int support_vertex(std::span<const Vec3> world_vertices, const Vec3& n, double& height_m) {
+  return support_index(world_vertices, n, height_m);
 }
 
 }  // namespace dem

@@ -42,6 +42,10 @@ struct ContactGeometry {
   Vec3 normal = Vec3::UnitZ();  // unit, from A to B
   Vec3 point_m = Vec3::Zero();  // contact point (world, m): centre of the overlap region; valid if touching
   Vec3 plane_point_m = Vec3::Zero();  // a point of the common plane (mid-way between the supports)
+  // centre of the contact area: A ∩ B projected on the common plane (world, m), valid if
+  // touching. Unlike point_m (the depth-weighted centre) it does not run to the deeper
+  // edge as the overlap vanishes: the place for forces that do not scale with depth (dashpot).
+  Vec3 area_centre_m = Vec3::Zero();
   int iterations = 0;           // search effort, for diagnostics and benchmarks
 };
 

@@ -11,16 +11,16 @@ constexpr double kResetCosine = 0.7071067811865476;  // 45 deg
 
 }  // namespace
 
-ContactForce contact_force(const ContactParameters& p, double overlap_m, const Vec3& normal,
-                           const Vec3& relative_velocity_m_s, double effective_mass_kg, double dt_s,
-                           ContactHistory& history) {
+ContactForce contact_force(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
+                           const Vec3& normal, const Vec3& relative_velocity_m_s, double effective_mass_kg,
+                           double dt_s, ContactHistory& history) {
   ContactForce out;
   const double vn = relative_velocity_m_s.dot(normal);  // > 0: separating
   const Vec3 vt = relative_velocity_m_s - vn * normal;
 
-  // normal: spring on the overlap plus dashpot; never attractive
-  const double cn = 2.0 * p.damping_ratio * std::sqrt(effective_mass_kg * p.normal_stiffness_N_m);
-  out.normal_force_N = std::max(0.0, p.normal_stiffness_N_m * overlap_m - cn * vn);
+  // normal: the elastic force plus a dashpot tuned to its current stiffness; never attractive
+  const double cn = 2.0 * p.damping_ratio * std::sqrt(effective_mass_kg * spring.stiffness_N_m);
+  out.normal_force_N = std::max(0.0, spring.force_N - cn * vn);
 
   // transport the shear history onto the current plane, keeping its magnitude
   Vec3 shear = history.shear_force_N;
@@ -35,7 +35,7 @@ ContactForce contact_force(const ContactParameters& p, double overlap_m, const V
   // incremental shear displacement vt * dt; the spring pulls against it
   shear -= p.shear_stiffness_N_m * dt_s * vt;
 
-  const double limit = p.friction_coefficient() * out.normal_force_N;
+  const double limit = friction_coefficient * out.normal_force_N;
   const double cs = 2.0 * p.damping_ratio * std::sqrt(effective_mass_kg * p.shear_stiffness_N_m);
   Vec3 tangential = shear - cs * vt;
   const double t_norm = tangential.norm();

@@ -1,5 +1,7 @@
-// The contact law of the seed paper's Table II: linear normal and shear springs,
-// Coulomb friction, viscous damping as a ratio of critical. See docs/contact-law.md.
+// The contact law: the seed paper's Table II constants (KN, KS, phi, beta_d) with
+// a volume (Winkler) normal force calibrated so that a face contact of a particle
+// of size d has the normal stiffness KN, incremental shear spring KS, Coulomb
+// friction, viscous damping as a ratio of critical. See docs/contact-law.md.
 #pragma once
 
 #include <cmath>
@@ -30,13 +32,25 @@ struct ContactForce {
   bool sliding = false;
 };
 
+// normal elastic force (N) and its stiffness d F / d depth (N/m) of an overlap of
+// volume V and cross-section S: F = k_w V, k = k_w S, k_w = KN / d_ref^2
+struct NormalSpring {
+  double force_N = 0.0;
+  double stiffness_N_m = 0.0;
+};
+inline NormalSpring winkler_spring(const ContactParameters& p, double volume_m3, double area_m2, double size_ref_m) {
+  const double k_w = p.normal_stiffness_N_m / (size_ref_m * size_ref_m);  // N/m^3
+  return {k_w * volume_m3, k_w * area_m2};
+}
+
 // Force on B at one contact for this step.
-//   overlap_m: penetration depth (> 0); normal: unit, from A to B
+//   spring: the elastic normal force and its stiffness; normal: unit, from A to B
 //   relative_velocity_m_s: velocity of B's material point minus A's at the contact point
 //   effective_mass_kg: m_a m_b / (m_a + m_b); a kinematic body counts as infinite mass
 // Updates the shear history (transported onto the current plane first).
-ContactForce contact_force(const ContactParameters& p, double overlap_m, const Vec3& normal,
-                           const Vec3& relative_velocity_m_s, double effective_mass_kg, double dt_s,
-                           ContactHistory& history);
+//   friction_coefficient: tan(phi), passed in so the hot loop computes no tangent
+ContactForce contact_force(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
+                           const Vec3& normal, const Vec3& relative_velocity_m_s, double effective_mass_kg,
+                           double dt_s, ContactHistory& history);
 
 }  // namespace dem

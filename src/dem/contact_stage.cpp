@@ -1,6 +1,9 @@
 #include "dem/contact_stage.h"
 
+#include <algorithm>
+
 #include "dem/neighbour_search.h"
+#include "dem/overlap_cap.h"
 
 namespace dem {
 namespace {
@@ -19,6 +22,14 @@ PlacedConvex placed_part(const Model& model, const State& state, int body, int p
   const auto& verts = state.work.part_world_vertices_m[static_cast<size_t>(state.work.part_begin[static_cast<size_t>(body)] + part)];
   return PlacedConvex{&model.bodies[static_cast<size_t>(body)].parts[static_cast<size_t>(part)].shape,
                       state.bodies[static_cast<size_t>(body)].pose, 1.0, {verts.data(), verts.size()}};
+}
+
+// the overlap volume between the two support planes of the common-plane normal
+ContactPatch patch_of(const PlacedConvex& a, const PlacedConvex& b, const ContactGeometry& g) {
+  double top_a = 0.0, top_minus_b = 0.0;
+  support_vertex(a.world_vertices, g.normal, top_a);
+  support_vertex(b.world_vertices, -g.normal, top_minus_b);
+  return contact_patch(a, b, g.normal, top_a, -top_minus_b);
 }
 
 }  // namespace
@@ -62,6 +73,7 @@ void detect_contacts(const Model& model, State& state) {
   Workspace& w = state.work;
   auto& pairs = state.neighbours.particle_pairs;
   w.particle_contact.resize(pairs.size());
+  w.particle_patch.resize(pairs.size());
   const int np = static_cast<int>(pairs.size());
 #pragma omp parallel for schedule(dynamic, 512)
   for (int k = 0; k < np; ++k) {
@@ -74,16 +86,21 @@ void detect_contacts(const Model& model, State& state) {
       g = ContactGeometry{};
       continue;
     }
-    g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane, 0.0);
+    const PlacedConvex a = placed_particle(model, state, pair.a), b = placed_particle(model, state, pair.b);
+    g = find_common_plane(a, b, pair.plane, 0.0);
+    if (g.touching) w.particle_patch[static_cast<size_t>(k)] = patch_of(a, b, g);
   }
   auto& part_pairs = state.neighbours.part_pairs;
   w.part_contact.resize(part_pairs.size());
+  w.part_patch.resize(part_pairs.size());
   const int nq = static_cast<int>(part_pairs.size());
 #pragma omp parallel for schedule(dynamic, 256)
   for (int k = 0; k < nq; ++k) {
     PartPair& pair = part_pairs[static_cast<size_t>(k)];
-    w.part_contact[static_cast<size_t>(k)] = find_common_plane(
-        placed_particle(model, state, pair.particle), placed_part(model, state, pair.body, pair.part), pair.plane, 0.0);
+    const PlacedConvex a = placed_particle(model, state, pair.particle), b = placed_part(model, state, pair.body, pair.part);
+    ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
+    g = find_common_plane(a, b, pair.plane, 0.0);
+    if (g.touching) w.part_patch[static_cast<size_t>(k)] = patch_of(a, b, g);
   }
 }
 
@@ -93,6 +110,7 @@ void compute_contact_forces(const Model& model, State& state) {
   auto& pairs = state.neighbours.particle_pairs;
   w.particle_force.resize(pairs.size());
   const ContactParameters& pp = model.parameters(kParticleMaterial, kParticleMaterial);
+  const double pp_mu = pp.friction_coefficient();
   const int np = static_cast<int>(pairs.size());
 #pragma omp parallel for schedule(dynamic, 512)
   for (int k = 0; k < np; ++k) {
@@ -105,13 +123,18 @@ void compute_contact_forces(const Model& model, State& state) {
       continue;
     }
     const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
-    const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(g.point_m - p.position_m[a]);
-    const Vec3 vb = p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(g.point_m - p.position_m[b]);
+    const Vec3& point = w.particle_patch[static_cast<size_t>(k)].point_m;
+    const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]);
+    const Vec3 vb = p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(point - p.position_m[b]);
     const double m_eff = p.mass_kg[a] * p.mass_kg[b] / (p.mass_kg[a] + p.mass_kg[b]);
-    f = contact_force(pp, -g.gap_m, g.normal, vb - va, m_eff, model.dt_s, pair.history);
+    const ContactPatch& patch = w.particle_patch[static_cast<size_t>(k)];
+    const NormalSpring spring = winkler_spring(pp, patch.volume_m3, patch.area_m2, std::min(p.size_m[a], p.size_m[b]));
+    f = contact_force(pp, pp_mu, spring, g.normal, vb - va, m_eff, model.dt_s, pair.history);
   }
   auto& part_pairs = state.neighbours.part_pairs;
   w.part_force.resize(part_pairs.size());
+  std::vector<double> mu(static_cast<size_t>(model.material_count));
+  for (int m = 0; m < model.material_count; ++m) mu[static_cast<size_t>(m)] = model.parameters(kParticleMaterial, m).friction_coefficient();
   const int nq = static_cast<int>(part_pairs.size());
 #pragma omp parallel for schedule(dynamic, 256)
   for (int k = 0; k < nq; ++k) {
@@ -125,11 +148,15 @@ void compute_contact_forces(const Model& model, State& state) {
     }
     const size_t a = static_cast<size_t>(pair.particle);
     const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
-    const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(g.point_m - p.position_m[a]);
-    const Vec3 vb = body.velocity_m_s + body.angular_velocity_rad_s.cross(g.point_m - body.pose.position_m);
+    const Vec3& point = w.part_patch[static_cast<size_t>(k)].point_m;
+    const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]);
+    const Vec3 vb = body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m);
     const int material = model.bodies[static_cast<size_t>(pair.body)].parts[static_cast<size_t>(pair.part)].material;
-    f = contact_force(model.parameters(kParticleMaterial, material), -g.gap_m, g.normal, vb - va, p.mass_kg[a],
-                      model.dt_s, pair.history);
+    const ContactParameters& params = model.parameters(kParticleMaterial, material);
+    const ContactPatch& patch = w.part_patch[static_cast<size_t>(k)];
+    const NormalSpring spring = winkler_spring(params, patch.volume_m3, patch.area_m2, p.size_m[a]);
+    f = contact_force(params, mu[static_cast<size_t>(material)], spring, g.normal, vb - va, p.mass_kg[a], model.dt_s,
+                      pair.history);
   }
 }
 
@@ -147,14 +174,14 @@ void accumulate_forces(const Model&, State& state) {
       if (!w.particle_contact[pair].touching) continue;
       const Vec3 f = (slot % 2 == 1) ? w.particle_force[pair].force_on_b_N : Vec3(-w.particle_force[pair].force_on_b_N);
       force += f;
-      torque += (w.particle_contact[pair].point_m - p.position_m[k]).cross(f);
+      torque += (w.particle_patch[pair].point_m - p.position_m[k]).cross(f);
     }
     for (int e = w.part_adjacency_begin[k]; e < w.part_adjacency_begin[k + 1]; ++e) {
       const size_t pair = static_cast<size_t>(w.part_adjacency[static_cast<size_t>(e)]);
       if (!w.part_contact[pair].touching) continue;
       const Vec3 f = -w.part_force[pair].force_on_b_N;
       force += f;
-      torque += (w.part_contact[pair].point_m - p.position_m[k]).cross(f);
+      torque += (w.part_patch[pair].point_m - p.position_m[k]).cross(f);
     }
     p.force_N[k] = force;
     p.torque_N_m[k] = torque;
@@ -170,7 +197,7 @@ void accumulate_forces(const Model&, State& state) {
     BodyState& body = state.bodies[static_cast<size_t>(part_pairs[k].body)];
     const Vec3& f = w.part_force[k].force_on_b_N;
     body.part_force_N[static_cast<size_t>(part_pairs[k].part)] += f;
-    body.part_torque_N_m[static_cast<size_t>(part_pairs[k].part)] += (w.part_contact[k].point_m - body.pose.position_m).cross(f);
+    body.part_torque_N_m[static_cast<size_t>(part_pairs[k].part)] += (w.part_patch[k].point_m - body.pose.position_m).cross(f);
   }
   for (BodyState& body : state.bodies) {
     body.force_N.setZero();

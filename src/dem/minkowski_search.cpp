@@ -42,8 +42,11 @@ int edge_arcs(const PlacedConvex& body, const WorldFaces& faces, bool reversed, 
   struct Slot {
     int lo, hi;
     int face[2];
+    int next;  // next slot with the same lo
   };
   Slot slots[kMaxEdges];
+  int first[32];  // first slot of each lo vertex
+  for (size_t i = 0; i < body.world_vertices.size(); ++i) first[i] = -1;
   int ns = 0;
   for (int r = 0; r < nreaching; ++r) {
     const auto& face = body.shape->faces()[reaching[r]];
@@ -51,11 +54,12 @@ int edge_arcs(const PlacedConvex& body, const WorldFaces& faces, bool reversed, 
       const int i = face[k], j = face[k + 1 == face.size() ? 0 : k + 1];
       if (!reach[i] && !reach[j]) continue;
       const int lo = i < j ? i : j, hi = i < j ? j : i;
-      int at = 0;
-      while (at < ns && (slots[at].lo != lo || slots[at].hi != hi)) ++at;
-      if (at == ns) {
+      int at = first[lo];
+      while (at >= 0 && slots[at].hi != hi) at = slots[at].next;
+      if (at < 0) {
         if (ns == kMaxEdges) throw std::length_error("minkowski search: more than 96 edges");
-        slots[ns++] = {lo, hi, {-1, -1}};
+        slots[ns] = {lo, hi, {-1, -1}, first[lo]};
+        first[lo] = at = ns++;
       }
       // an edge runs lo -> hi in one of its faces and hi -> lo in the other
       slots[at].face[i < j ? 0 : 1] = reaching[r];

@@ -1,6 +1,7 @@
 #include "dem/overlap_region.h"
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 namespace dem {
@@ -15,6 +16,10 @@ struct Moments {
   Vec3 apex_m = Vec3::Zero();
   double volume6_m3 = 0.0;                // 6 x volume
   Vec3 moment_m4 = Vec3::Zero();         // sum of 6 x volume x (centroid - apex) x 4
+  // the boundary facing +n (towards B) covers the contact area once when projected
+  Vec3 up = Vec3::UnitZ();
+  double area2_m2 = 0.0;         // 2 x projected area
+  Vec3 area_moment_m3 = Vec3::Zero();  // sum of 2 x projected area x (centroid - apex) x 3
 };
 
 // clips the polygon p (n vertices, counter-clockwise from outside, d: their
@@ -35,12 +40,17 @@ void add_fan(const Vec3* p, int n, Moments& mom) {
     mom.apex_m = p[0];
   }
   // fan of tetrahedra (apex, p0, pi, pi+1)
-  const Vec3 a0 = p[0] - mom.apex_m;
+  const Vec3 q0 = p[0] - mom.apex_m;
   for (int i = 1; i + 1 < n; ++i) {
-    const Vec3 a1 = p[i] - mom.apex_m, a2 = p[i + 1] - mom.apex_m;
-    const double v6 = a0.dot(a1.cross(a2));
+    const Vec3 q1 = p[i] - mom.apex_m, q2 = p[i + 1] - mom.apex_m;
+    const double v6 = q0.dot(q1.cross(q2));
     mom.volume6_m3 += v6;
-    mom.moment_m4 += v6 * (a0 + a1 + a2);
+    mom.moment_m4 += v6 * (q0 + q1 + q2);
+    const double up2 = (q1 - q0).cross(q2 - q0).dot(mom.up);
+    if (up2 > 0.0) {
+      mom.area2_m2 += up2;
+      mom.area_moment_m3 += up2 * (q0 + q1 + q2);
+    }
   }
 }
 
@@ -66,9 +76,26 @@ SlabFaces slab_faces(const PlacedConvex& x, const Vec3& dir, double level_m) {
   return out;
 }
 
-// adds the slab faces of x, clipped to the other body's slab planes, to the moments
-void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const WorldFaces& other,
-                       const SlabFaces& theirs, Moments& mom) {
+// true if face f of x lies in the plane of one of the other's slab faces, with
+// the same outward normal: that part of the boundary of A ∩ B is already
+// counted with the other's face (the first body keeps such faces)
+bool coincident(const WorldFaces& mine_planes, int f, const WorldFaces& other, const SlabFaces& theirs,
+                double tol_m) {
+  for (int k = 0; k < theirs.count; ++k) {
+    const int g = theirs.index[k];
+    if (mine_planes.normal[f].dot(other.normal[g]) > 1.0 - 1e-12 &&
+        std::abs(mine_planes.offset_m[f] - other.offset_m[g]) <= tol_m)
+      return true;
+  }
+  return false;
+}
+
+// adds the slab faces of x, clipped to the other body's slab planes, to the
+// moments. Points within tol_m outside a plane count as inside, so that a face
+// lying in a plane of the other body is not cut by round-off. mine_planes: x's
+// own planes, given for the second body only (to skip coincident faces).
+void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const WorldFaces* mine_planes,
+                       const WorldFaces& other, const SlabFaces& theirs, double tol_m, Moments& mom) {
   const auto v = x.world_vertices;
   // signed distances of the vertices to the other's planes, shared by the
   // faces, and for each vertex the set of planes it is outside of (bit k)
@@ -78,6 +105,7 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
   Vec3 buf[2][kMaxPolygon];
   double d[kMaxPolygon];
   for (int fi = 0; fi < mine.count; ++fi) {
+    if (mine_planes != nullptr && coincident(*mine_planes, mine.index[fi], other, theirs, tol_m)) continue;
     const auto& face = x.shape->faces()[mine.index[fi]];
     std::uint64_t any_out = 0, all_out = ~std::uint64_t{0};
     for (int i : face) {
@@ -86,7 +114,7 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
         outside[i] = 0;
         for (int k = 0; k < theirs.count; ++k) {
           const int f = theirs.index[k];
-          dist[i][k] = other.normal[f].dot(v[i]) - other.offset_m[f];
+          dist[i][k] = other.normal[f].dot(v[i]) - other.offset_m[f] - tol_m;
           outside[i] |= std::uint64_t{dist[i][k] > 0.0} << k;
         }
       }
@@ -106,7 +134,7 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
       bool cut = false;
       for (int i = 0; i < n; ++i) {
         // the first cut sees the face's own vertices; later ones new vertices
-        d[i] = first ? dist[face[i]][k] : other.normal[f].dot(buf[cur][i]) - other.offset_m[f];
+        d[i] = first ? dist[face[i]][k] : other.normal[f].dot(buf[cur][i]) - other.offset_m[f] - tol_m;
         cut = cut || d[i] > 0.0;
       }
       first = false;
@@ -121,15 +149,19 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
 }  // namespace
 
 bool overlap_centroid(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
-                      const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, Vec3& centroid_m) {
+                      const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, Vec3& centroid_m,
+                      Vec3& area_centre_m) {
   const SlabFaces sa = slab_faces(a, n, bottom_b_m - tol_m);
   const SlabFaces sb = slab_faces(b, -n, -top_a_m - tol_m);
   Moments mom;
-  add_clipped_faces(a, sa, pb, sb, mom);
-  add_clipped_faces(b, sb, pa, sa, mom);
+  mom.up = n;
+  add_clipped_faces(a, sa, nullptr, pb, sb, tol_m, mom);
+  add_clipped_faces(b, sb, &pb, pa, sa, tol_m, mom);
   if (!(mom.volume6_m3 > 0.0)) return false;
   // tetrahedron centroid = apex + (a0 + a1 + a2) / 4
   centroid_m = mom.apex_m + mom.moment_m4 / (4.0 * mom.volume6_m3);
+  // triangle centroid = apex + (q0 + q1 + q2) / 3
+  area_centre_m = mom.area2_m2 > 0.0 ? mom.apex_m + mom.area_moment_m3 / (3.0 * mom.area2_m2) : centroid_m;
   return true;
 }
 

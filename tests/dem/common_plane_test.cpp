@@ -17,15 +17,6 @@
 namespace dem::test {
 namespace {
 
-// Tolerances. The fast path returns the gap evaluated exactly (to round-off)
-// along its own normal, so a depth error comes from a normal error theta times
-// the lever arm of the supporting features (<= body size, 0.6 m for a plate):
-// GJK ends on exact features or at a relative 1e-14 of |v|^2, which bounds
-// theta near 1e-7 rad. Round-off on world coordinates of ~1 m is ~1e-16 m.
-// 1e-8 m is 1e-6 of a 10 mm particle and ~1e-3 of a realistic DEM overlap.
-constexpr double kDepthTolM = 1e-8;
-constexpr double kAngleTolRad = 1e-6;
-
 ConvexPolyhedron unit_shape(std::vector<Vec3> pts) { return to_principal_frame(ConvexPolyhedron::hull(pts)).shape; }
 
 const std::vector<ConvexPolyhedron>& prototypes() {
@@ -138,59 +129,6 @@ Pair random_pair(std::mt19937_64& rng) {
   return p;
 }
 
-// Compares a fast result with the oracle. A normal is accepted if it is within
-// kAngleTolRad of an oracle axis whose depth is within kDepthTolM of the
-// smallest: near-ties between candidate axes have more than one right answer.
-struct Check {
-  bool ok = true;
-  std::string why;
-  double depth_err_m = 0.0;
-  double angle_err_rad = 0.0;
-};
-
-Check compare(const SatResult& o, bool touching, double gap_m, const Vec3& normal) {
-  Check c;
-  if (touching != o.touching) {
-    c.ok = false;
-    c.why = touching ? "fast path touching, oracle separated" : "fast path separated, oracle touching";
-    return c;
-  }
-  if (!touching) return c;
-  c.depth_err_m = std::abs(-gap_m - o.depth_m);
-  c.angle_err_rad = M_PI;
-  for (const SatAxis& ax : o.axes) {
-    if (ax.depth_m > o.depth_m + kDepthTolM) continue;
-    const double ang = std::atan2(ax.normal.cross(normal).norm(), ax.normal.dot(normal));
-    c.angle_err_rad = std::min(c.angle_err_rad, ang);
-  }
-  if (c.depth_err_m > kDepthTolM) {
-    c.ok = false;
-    c.why = "depth " + std::to_string(-gap_m) + " m vs oracle " + std::to_string(o.depth_m) + " m";
-  } else if (c.angle_err_rad > kAngleTolRad) {
-    c.ok = false;
-    c.why = "normal off every near-optimal axis by " + std::to_string(c.angle_err_rad) + " rad";
-  }
-  return c;
-}
-
-struct Tally {
-  int pairs = 0, touching = 0, failures = 0;
-  double worst_depth_m = 0.0, worst_angle_rad = 0.0;
-  void add(const Check& c, bool t) {
-    ++pairs;
-    touching += t;
-    failures += !c.ok;
-    worst_depth_m = std::max(worst_depth_m, c.depth_err_m);
-    worst_angle_rad = std::max(worst_angle_rad, c.angle_err_rad);
-  }
-  std::string str() const {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "%d pairs, %d touching, %d disagreements, worst depth error %.3g m, worst normal error %.3g rad",
-                  pairs, touching, failures, worst_depth_m, worst_angle_rad);
-    return buf;
-  }
-};
-
 TEST(CommonPlane, CompareDetectsWrongAnswers) {
   std::mt19937_64 rng(7);
   int tested = 0;
@@ -200,11 +138,12 @@ TEST(CommonPlane, CompareDetectsWrongAnswers) {
     if (!o.touching || o.depth_m < 1e-4) continue;
     ++tested;
     EXPECT_TRUE(compare(o, true, -o.depth_m, o.normal).ok);
-    // a normal tilted by 1e-3 rad, a depth off by 1e-7 m, a flipped flag
+    // a normal tilted by 1e-3 rad, a depth off by 1e-7 m, a wrong flag, a reversed normal
     const Vec3 tilted = Eigen::AngleAxisd(1e-3, o.normal.unitOrthogonal()) * o.normal;
     EXPECT_FALSE(compare(o, true, -o.depth_m, tilted).ok);
     EXPECT_FALSE(compare(o, true, -o.depth_m - 1e-7, o.normal).ok);
     EXPECT_FALSE(compare(o, false, 1e-3, o.normal).ok);
+    EXPECT_FALSE(compare(o, true, -o.depth_m, -o.normal).ok);  // A and B swapped
   }
 }
 
@@ -230,6 +169,7 @@ TEST(CommonPlane, ColdAgreesWithOracleOnRandomPairs) {
       for (const Vec3& v : p.a.world) top_a = std::max(top_a, v.dot(g.normal));
       for (const Vec3& v : p.b.world) bottom_b = std::min(bottom_b, v.dot(g.normal));
       EXPECT_NEAR(g.normal.dot(g.plane_point_m), 0.5 * (top_a + bottom_b), 1e-12) << "plane point off the plane";
+      EXPECT_NEAR(g.normal.dot(g.area_centre_m), 0.5 * (top_a + bottom_b), 1e-12) << "area centre off the plane";
     }
   }
   EXPECT_EQ(outside_points, 0);
@@ -309,10 +249,45 @@ TEST(CommonPlane, TiltedCubeOnSlabGetsRestoringPoint) {
     EXPECT_TRUE(plate.world_shape.contains(g.point_m, 1e-12) && cube.world_shape.contains(g.point_m, 1e-12));
     // the cube turned by +tilt about y has its +x side lower: the point must sit
     // on that side, so that the normal force (+z) turns it back (torque_y < 0)
+    // the overlap is a prism along y: its x-z section is the tilted square cut at z = 0
+    std::vector<Eigen::Vector2d> sq, cut;
+    for (const auto& [x, z] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+      const Vec3 w = cube.pose.to_world(cube.scale * 0.5 * Vec3(x, 0, z));
+      sq.emplace_back(w.x(), w.z());
+    }
+    for (size_t i = 0; i < sq.size(); ++i) {  // keep z <= 0
+      const auto& p0 = sq[i];
+      const auto& p1 = sq[(i + 1) % sq.size()];
+      if (p0.y() <= 0.0) cut.push_back(p0);
+      if ((p0.y() <= 0.0) != (p1.y() <= 0.0)) cut.push_back(p0 + (p0.y() / (p0.y() - p1.y())) * (p1 - p0));
+    }
+    double area2 = 0.0;
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < cut.size(); ++i) {  // shoelace
+      const auto& p0 = cut[i];
+      const auto& p1 = cut[(i + 1) % cut.size()];
+      const double cr = p0.x() * p1.y() - p1.x() * p0.y();
+      area2 += cr;
+      c += cr * (p0 + p1);
+    }
+    c /= 3.0 * area2;
+    EXPECT_NEAR(g.point_m.x(), c.x(), 1e-9) << "tilt " << tilt;
+    EXPECT_NEAR(g.point_m.y(), cube.pose.position_m.y(), 1e-9) << "tilt " << tilt;
+    EXPECT_NEAR(g.point_m.z(), c.y(), 1e-9) << "tilt " << tilt;
+    // the contact area is the x-range of the cut section, the whole width in y
+    double xlo = 1e9, xhi = -1e9;
+    for (const auto& q : cut) {
+      xlo = std::min(xlo, q.x());
+      xhi = std::max(xhi, q.x());
+    }
+    EXPECT_NEAR(g.area_centre_m.x(), 0.5 * (xlo + xhi), 1e-9) << "tilt " << tilt;
+    EXPECT_NEAR(g.area_centre_m.y(), cube.pose.position_m.y(), 1e-9) << "tilt " << tilt;
+    EXPECT_NEAR(g.area_centre_m.z(), g.plane_point_m.z(), 1e-12) << "tilt " << tilt;
     const double offset_x = g.point_m.x() - cube.pose.position_m.x();
     const double torque_y = (g.point_m - cube.pose.position_m).cross(Vec3::UnitZ()).y();
     if (tilt == 0.0) {
-      EXPECT_NEAR(offset_x, 0.0, 1e-12);
+      // the clipper counts points within 1e-9 of the radius outside a plane as inside
+      EXPECT_NEAR(offset_x, 0.0, 1e-9);
     } else {
       EXPECT_GT(offset_x * tilt, 0.0) << "tilt " << tilt;
       EXPECT_LT(torque_y * tilt, 0.0) << "tilt " << tilt;
@@ -352,23 +327,49 @@ TEST(CommonPlane, AlignedPairsAgreeWithOracle) {
     PlaneCache cache;
     const ContactGeometry g = find_common_plane(p.a.placed(), p.b.placed(), cache, 0.0);
     Check c = compare(o, g.touching, g.gap_m, g.normal);
+    auto point_inside = [&](const ContactGeometry& r) {
+      const double tol = 1e-9;
+      return !r.touching || (p.a.world_shape.contains(r.point_m, tol) && p.b.world_shape.contains(r.point_m, tol));
+    };
+    EXPECT_TRUE(point_inside(g)) << "aligned pair " << i << ": contact point outside";
     // and warm, one step later
     p.b.pose.position_m += Vec3(1e-6, -2e-6, 1e-6);
     p.b.place();
     const SatResult o2 = sat_query(p.a.world_shape, p.b.world_shape);
     const ContactGeometry g2 = find_common_plane(p.a.placed(), p.b.placed(), cache, 0.0);
     const Check c2 = compare(o2, g2.touching, g2.gap_m, g2.normal);
+    EXPECT_TRUE(point_inside(g2)) << "aligned pair " << i << " (warm): contact point outside";
     tally.add(c, o.touching);
     tally.add(c2, o2.touching);
     if (!c.ok) ADD_FAILURE() << "aligned pair " << i << ": " << c.why;
     if (!c2.ok) ADD_FAILURE() << "aligned pair " << i << " (warm): " << c2.why;
-    if (g.touching && o.touching) {
-      const double tol = 1e-9;
-      EXPECT_TRUE(p.a.world_shape.contains(g.point_m, tol) && p.b.world_shape.contains(g.point_m, tol))
-          << "aligned pair " << i << ": contact point outside";
-    }
   }
   std::printf("[ aligned  ] %s\n", tally.str().c_str());
+}
+
+// side-by-side cubes, faces coplanar or not: the point is the centre of the overlap box
+TEST(CommonPlane, AlignedCubesGetTheCentreOfTheOverlapBox) {
+  Body a, b;
+  a.shape = b.shape = std::make_shared<ConvexPolyhedron>(prototypes()[0]);
+  a.scale = 0.01;
+  b.scale = 0.008;
+  a.pose.position_m = Vec3(0.1, 0.2, 0.3);
+  a.place();
+  for (const Vec3& shift : {Vec3(0, 0, 0), Vec3(0, 0.001, 0), Vec3(0, 0.001, -0.002), Vec3(0, 0.003, 0.001)}) {
+    b.pose.position_m = a.pose.position_m + Vec3(0.009 - 1e-4, 0, 0) + shift;
+    b.place();
+    PlaneCache cache;
+    const ContactGeometry g = find_common_plane(a.placed(), b.placed(), cache, 0.0);
+    ASSERT_TRUE(g.touching);
+    Vec3 lo, hi;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::max(a.pose.position_m[k] - 0.005, b.pose.position_m[k] - 0.004);
+      hi[k] = std::min(a.pose.position_m[k] + 0.005, b.pose.position_m[k] + 0.004);
+    }
+    EXPECT_LT((g.point_m - 0.5 * (lo + hi)).norm(), 1e-9) << "shift " << shift.transpose();
+    EXPECT_LT((g.area_centre_m - 0.5 * (lo + hi)).norm(), 1e-9) << "shift " << shift.transpose();
+    EXPECT_NEAR(g.gap_m, -1e-4, 1e-12);
+  }
 }
 
 TEST(CommonPlane, SameInputsGiveSameBits) {

@@ -83,7 +83,9 @@ TEST(ContactPhysics, ImpactAtThePaperTimeStepStaysStable) {
 }
 
 // cube on a plate tilted by theta: gravity tilted instead of the plate
-Vec3 slide_velocity_after(double theta_deg, double time_s, double& accel_m_s2) {
+// returns the velocity at the end; accel_m_s2 is the mean acceleration along the
+// slope and displacement_m the distance travelled while measuring
+Vec3 slide_velocity_after(double theta_deg, double time_s, double& accel_m_s2, double& displacement_m) {
   Model m = test::model_with_floor();
   m.dt_s = 1e-5;  // resolve the contact well (omega dt = 0.044): this checks friction, not the integrator
   const double theta = theta_deg * std::numbers::pi / 180.0;
@@ -94,22 +96,26 @@ Vec3 slide_velocity_after(double theta_deg, double time_s, double& accel_m_s2) {
   for (int i = 0; i < settle; ++i) step(m, s);
   const Vec3 v0 = s.particles.velocity_m_s[0];
   const int n = static_cast<int>(time_s / m.dt_s);
+  const Vec3 x0 = s.particles.position_m[0];
   for (int i = 0; i < n; ++i) step(m, s);
+  displacement_m = (s.particles.position_m[0] - x0).norm();
   accel_m_s2 = (s.particles.velocity_m_s[0].x() - v0.x()) / (n * m.dt_s);
   return s.particles.velocity_m_s[0];
 }
 
 TEST(ContactPhysics, CubeOnInclineBelowFrictionAngleStays) {
-  double a = 0.0;
-  const Vec3 v = slide_velocity_after(30.0, 0.3, a);
-  EXPECT_LT(v.norm(), 1e-4);
+  double a = 0.0, moved = 0.0;
+  slide_velocity_after(30.0, 0.3, a, moved);
+  // stuck: only the elastic shear (m g sin(theta) / KS = 3e-7 m) and a decaying
+  // rocking remain; sliding at the 40 deg rate would cover a t^2 / 2 = 0.047 m
+  EXPECT_LT(moved, 5e-6);
 }
 
 TEST(ContactPhysics, CubeOnInclineAboveFrictionAngleSlidesWithCoulombAcceleration) {
   const double theta = 40.0 * std::numbers::pi / 180.0;
   const double expected = 9.81 * (std::sin(theta) - std::tan(35.0 * std::numbers::pi / 180.0) * std::cos(theta));
-  double a = 0.0;
-  slide_velocity_after(40.0, 0.3, a);
+  double a = 0.0, moved = 0.0;
+  slide_velocity_after(40.0, 0.3, a, moved);
   EXPECT_NEAR(a, expected, 0.02 * expected);
 }
 

@@ -7,6 +7,7 @@
 #include "dem/random.h"
 #include "dem/state_hash.h"
 #include "dem/step.h"
+#include "dem/time_step.h"
 #include "test_shapes.h"
 
 namespace dem {
@@ -23,6 +24,7 @@ Model box_model() {
     const Vec3 centre = side < 2 ? Vec3(sign * (kHalf + 0.025), 0, wall_h) : Vec3(0, sign * (kHalf + 0.025), wall_h);
     m.bodies[0].parts.push_back({"wall", test::box(half).transformed(Mat3::Identity(), centre, 1.0), 1});
   }
+  m.dt_s = 0.75 * critical_time_step_s(m, 0.010);
   m.domain_min_m = Vec3(-1, -1, -0.1);
   m.domain_max_m = Vec3(1, 1, 1);
   return m;
@@ -31,16 +33,16 @@ Model box_model() {
 State poured(const Model& m, int count, std::uint64_t seed) {
   State s;
   init_bodies(m, s);
-  // sizes 8-12 mm: the largest bounding radius (a 12 mm tetrahedron) is 15 mm, so a
-  // lattice pitch of 31 mm starts every pair apart
-  const double pitch = 0.031;  // m
+  // sizes 10-14 mm: the largest bounding radius (a 14 mm tetrahedron) is 17.5 mm, so a
+  // lattice pitch of 36 mm starts every pair apart
+  const double pitch = 0.036;  // m
   const int per_row = static_cast<int>(2 * kHalf / pitch);
   for (int i = 0; i < count; ++i) {
     const int ix = i % per_row, iy = (i / per_row) % per_row, iz = i / (per_row * per_row);
     const Vec3 jitter(random_uniform(seed, 1, i) - 0.5, random_uniform(seed, 2, i) - 0.5, random_uniform(seed, 3, i) - 0.5);
     const Vec3 x(-kHalf + pitch * (ix + 0.5), -kHalf + pitch * (iy + 0.5), 0.02 + pitch * iz);
     const Quat q = Quat(Eigen::AngleAxisd(6.283 * random_uniform(seed, 4, i), Vec3(jitter + Vec3(0.3, 0.2, 0.1)).normalized()));
-    add_particle(m, s, i % 6, 0.008 + 0.004 * random_uniform(seed, 5, i), Pose{x + 0.0005 * jitter, q});
+    add_particle(m, s, i % 6, 0.010 + 0.004 * random_uniform(seed, 5, i), Pose{x + 0.0005 * jitter, q});
   }
   return s;
 }
@@ -49,7 +51,7 @@ TEST(Pour, FiveHundredParticlesSettleInABox) {
   const Model m = box_model();
   State s = poured(m, 500, 1);
   double ke = 0.0, weight_J = 0.0;
-  for (int i = 0; i < static_cast<int>(1.5 / m.dt_s); ++i) step(m, s);
+  for (int i = 0; i < static_cast<int>(1.2 / m.dt_s); ++i) step(m, s);
   for (size_t i = 0; i < s.particles.size(); ++i) {
     ke += 0.5 * s.particles.mass_kg[i] * s.particles.velocity_m_s[i].squaredNorm();
     weight_J += s.particles.mass_kg[i] * 9.81 * 0.01;  // weight times a particle size

@@ -1,6 +1,8 @@
 #include "sat_oracle.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace dem::test {
@@ -55,7 +57,9 @@ SatResult sat_query(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const 
     const double plus = ia.hi - ib.lo;
     const double minus = ib.hi - ia.lo;
     const SatAxis axis = plus <= minus ? SatAxis{u, plus} : SatAxis{-u, minus};
-    r.axes.push_back(axis);
+    // both orientations are kept: with B centred in A they can tie
+    r.axes.push_back(SatAxis{u, plus});
+    r.axes.push_back(SatAxis{-u, minus});
     if (axis.depth_m <= 0.0) r.touching = false;
     if (axis.depth_m < r.depth_m) {
       r.depth_m = axis.depth_m;
@@ -67,6 +71,46 @@ SatResult sat_query(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const 
     r.normal = Vec3::Zero();
   }
   return r;
+}
+
+Check compare(const SatResult& o, bool touching, double gap_m, const Vec3& normal) {
+  Check c;
+  if (touching != o.touching) {
+    c.ok = false;
+    c.why = touching ? "fast path touching, oracle separated" : "fast path separated, oracle touching";
+    return c;
+  }
+  if (!touching) return c;
+  c.depth_err_m = std::abs(-gap_m - o.depth_m);
+  c.angle_err_rad = M_PI;
+  for (const SatAxis& ax : o.axes) {
+    if (ax.depth_m > o.depth_m + kDepthTolM) continue;
+    const double ang = std::atan2(ax.normal.cross(normal).norm(), ax.normal.dot(normal));
+    c.angle_err_rad = std::min(c.angle_err_rad, ang);
+  }
+  if (c.depth_err_m > kDepthTolM) {
+    c.ok = false;
+    c.why = "depth " + std::to_string(-gap_m) + " m vs oracle " + std::to_string(o.depth_m) + " m";
+  } else if (c.angle_err_rad > kAngleTolRad) {
+    c.ok = false;
+    c.why = "normal off every near-optimal axis by " + std::to_string(c.angle_err_rad) + " rad";
+  }
+  return c;
+}
+
+void Tally::add(const Check& c, bool t) {
+  ++pairs;
+  touching += t;
+  failures += !c.ok;
+  worst_depth_m = std::max(worst_depth_m, c.depth_err_m);
+  worst_angle_rad = std::max(worst_angle_rad, c.angle_err_rad);
+}
+
+std::string Tally::str() const {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%d pairs, %d touching, %d disagreements, worst depth error %.3g m, worst normal error %.3g rad",
+                pairs, touching, failures, worst_depth_m, worst_angle_rad);
+  return buf;
 }
 
 }  // namespace dem::test
