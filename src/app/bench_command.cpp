@@ -17,7 +17,7 @@ namespace app {
 namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem bench [--particles N] [--threads T] [--steps S] [--json]
-                       [--seed K] [--cache DIR] [--assets DIR]
+                       [--seed K] [--cache DIR] [--assets DIR] [--dt S]
 
 Builds (or loads from the cache) a settled bed of N polyhedra of the paper's sizes
 (GSD 10-20 mm, D50 14 mm, the six prototypes in equal numbers) in a box, then times
@@ -31,6 +31,7 @@ split of time between the stages and the memory per particle.
   --seed K        seed of the bed (default 1)
   --cache DIR     where settled beds are kept (default output/cache)
   --assets DIR    folder holding prototypes.yaml (default: the source tree's assets/)
+  --dt S          time step of the timed steps (default: the bed's, 75 % of the critical step)
 )";
 
 }  // namespace
@@ -45,19 +46,34 @@ int bench_command(const Args& args) {
   const int seed = o.integer("--seed", 1, 0, 1 << 30);
   const std::filesystem::path cache = o.text("--cache", "output/cache");
   const std::filesystem::path assets = o.text("--assets", default_asset_dir());
+  const std::string dt_text = o.text("--dt", "");
   if (!o.finish()) return kExitUsage;
 
   omp_set_num_threads(threads);
   TestBed bed = make_settled_bed(assets, particles, static_cast<std::uint64_t>(seed), cache, !json);
   dem::State& s = bed.state;
+  if (!dt_text.empty()) {
+    try {
+      bed.model.dt_s = std::stod(dt_text);
+    } catch (const std::exception&) {
+      std::fprintf(stderr, "bucketdem: --dt expects a number of seconds, got '%s'\n", dt_text.c_str());
+      return kExitUsage;
+    }
+    if (!(bed.model.dt_s > 0.0)) return std::fprintf(stderr, "bucketdem: --dt must be > 0\n"), kExitUsage;
+  }
   s.work.neighbour_s = s.work.detection_s = s.work.force_s = s.work.integration_s = 0.0;
   const std::int64_t builds0 = s.neighbours.builds;
   double contacts = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
+  try {
   for (int i = 0; i < steps; ++i) {
     dem::step(bed.model, s);
     for (const auto& g : s.work.particle_contact) contacts += g.touching ? 1.0 : 0.0;
     for (const auto& g : s.work.part_contact) contacts += g.touching ? 1.0 : 0.0;
+  }
+  } catch (const dem::SimulationError& e) {
+    std::fprintf(stderr, "bucketdem: the simulation blew up: %s\n", e.what());
+    return kExitSimulation;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rate = static_cast<double>(particles) * steps / seconds;

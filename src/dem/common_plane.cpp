@@ -196,13 +196,16 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
   cache.valid = true;
   const GapEval g = gap_along(a, b, p.normal);
   if (out.touching) {
-    Vec3 c, area;
+    OverlapIntegrals overlap;
     faces();
-    if (!overlap_centroid(a, *fa, b, *fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, c, area)) {
+    if (!overlap_integrals(a, *fa, b, *fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, overlap)) {
       // no volume to round-off: the middle of the supporting features
-      c = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
-      area = c;
+      overlap.centroid_m = overlap.area_centre_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
     }
+    const Vec3& c = overlap.centroid_m;
+    const Vec3& area = overlap.area_centre_m;
+    out.overlap_volume_m3 = overlap.volume_m3;
+    out.contact_area_m2 = overlap.contact_area_m2;
     out.point_m = c;
     // the common plane lies half-way between the two supporting planes
     const double mid_m = 0.5 * (g.top_a_m + g.bottom_b_m);

@@ -46,6 +46,8 @@ struct ContactGeometry {
   // touching. Unlike point_m (the depth-weighted centre) it does not run to the deeper
   // edge as the overlap vanishes: the place for forces that do not scale with depth (dashpot).
   Vec3 area_centre_m = Vec3::Zero();
+  double overlap_volume_m3 = 0.0;  // volume of A ∩ B (m^3); valid if touching
+  double contact_area_m2 = 0.0;    // its cross-section facing n (m^2) = d volume / d depth
   int iterations = 0;           // search effort, for diagnostics and benchmarks
 };
 

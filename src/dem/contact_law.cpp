@@ -1,6 +1,7 @@
 #include "dem/contact_law.h"
 
 #include <algorithm>
+#include <numbers>
 
 namespace dem {
 namespace {
@@ -10,6 +11,33 @@ namespace {
 constexpr double kResetCosine = 0.7071067811865476;  // 45 deg
 
 }  // namespace
+
+NormalSpring normal_spring(const ContactParameters& p, const ContactGeometry& g, double size_ref_m) {
+  const double k_w = p.normal_stiffness_N_m / (size_ref_m * size_ref_m);
+  return {k_w * g.overlap_volume_m3, k_w * g.contact_area_m2, g.contact_area_m2};
+}
+
+Vec3 patch_couple(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
+                  double normal_force_N, const Vec3& normal, const Vec3& relative_angular_velocity_rad_s,
+                  double inertia_kg_m2, double dt_s, ContactHistory& history) {
+  const double area = spring.patch_area_m2;
+  const double spin_rad_s = relative_angular_velocity_rad_s.dot(normal);
+  const Vec3 rocking_rad_s = relative_angular_velocity_rad_s - spin_rad_s * normal;
+  const double k_rock = spring.stiffness_N_m * area / (4.0 * std::numbers::pi);  // N m / rad
+  const Vec3 rocking_damping = -2.0 * p.damping_ratio * std::sqrt(inertia_kg_m2 * k_rock) * rocking_rad_s;
+
+  const double k_twist = p.shear_stiffness_N_m * area / (2.0 * std::numbers::pi);  // N m / rad
+  double twist = history.twist_torque_N_m - k_twist * spin_rad_s * dt_s;
+  const double total = twist - 2.0 * p.damping_ratio * std::sqrt(inertia_kg_m2 * k_twist) * spin_rad_s;
+  const double limit = friction_coefficient * normal_force_N * (2.0 / 3.0) * std::sqrt(area / std::numbers::pi);
+  double twist_total = total;
+  if (std::abs(total) > limit) {
+    twist_total = std::copysign(limit, total);
+    twist = twist_total;
+  }
+  history.twist_torque_N_m = twist;
+  return rocking_damping + twist_total * normal;
+}
 
 ContactForce contact_force(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
                            const Vec3& normal, const Vec3& relative_velocity_m_s, double effective_mass_kg,

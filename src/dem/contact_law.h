@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "dem/common_plane.h"
 #include "dem/types.h"
 
 namespace dem {
@@ -24,24 +25,39 @@ struct ContactParameters {
 struct ContactHistory {
   Vec3 shear_force_N = Vec3::Zero();  // elastic shear force on B, in the common plane
   Vec3 last_normal = Vec3::Zero();    // the plane's normal when shear_force_N was last updated
+  double twist_torque_N_m = 0.0;      // elastic torsion of the patch about the normal (on B)
 };
 
 struct ContactForce {
   Vec3 force_on_b_N = Vec3::Zero();  // force on B; A gets the opposite
+  Vec3 torque_on_b_N_m = Vec3::Zero();  // couple on B besides the force's moment; A gets the opposite
   double normal_force_N = 0.0;
   bool sliding = false;
 };
 
-// normal elastic force (N) and its stiffness d F / d depth (N/m) of an overlap of
-// volume V and cross-section S: F = k_w V, k = k_w S, k_w = KN / d_ref^2
+// normal elastic force (N) and its stiffness d F / d depth (N/m)
 struct NormalSpring {
   double force_N = 0.0;
   double stiffness_N_m = 0.0;
+  double patch_area_m2 = 0.0;  // contact area
 };
-inline NormalSpring winkler_spring(const ContactParameters& p, double volume_m3, double area_m2, double size_ref_m) {
-  const double k_w = p.normal_stiffness_N_m / (size_ref_m * size_ref_m);  // N/m^3
-  return {k_w * volume_m3, k_w * area_m2};
-}
+
+// The Winkler spring of an overlap of volume V and contact area S (from contact
+// detection): F = k_w V, k = k_w S, with k_w = KN / d_ref^2 (N/m^3) so that a face
+// of a size-d cube pressed flat has the stiffness KN.
+NormalSpring normal_spring(const ContactParameters& p, const ContactGeometry& g, double size_ref_m);
+
+// The couple of a contact patch (N m, on B), which a single contact point lacks:
+// - rocking damping: the Winkler foundation's dashpots spread over the patch resist
+//   relative rotation about in-plane axes (rocking stiffness k_w A^2 / (4 pi), a disc
+//   of area A), damped at the ratio beta_d;
+// - torsion about the normal: the shear springs spread over the patch give a
+//   torsional spring KS A / (2 pi) with history, damped at beta_d, limited by
+//   Coulomb at tan(phi) F_n r, r = (2/3) sqrt(A / pi) (uniform pressure on a disc).
+// inertia_kg_m2: the smaller principal moment of the pair (reduced for two particles).
+Vec3 patch_couple(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
+                  double normal_force_N, const Vec3& normal, const Vec3& relative_angular_velocity_rad_s,
+                  double inertia_kg_m2, double dt_s, ContactHistory& history);
 
 // Force on B at one contact for this step.
 //   spring: the elastic normal force and its stiffness; normal: unit, from A to B

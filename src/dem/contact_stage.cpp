@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "dem/neighbour_search.h"
-#include "dem/overlap_cap.h"
 
 namespace dem {
 namespace {
@@ -22,14 +21,6 @@ PlacedConvex placed_part(const Model& model, const State& state, int body, int p
   const auto& verts = state.work.part_world_vertices_m[static_cast<size_t>(state.work.part_begin[static_cast<size_t>(body)] + part)];
   return PlacedConvex{&model.bodies[static_cast<size_t>(body)].parts[static_cast<size_t>(part)].shape,
                       state.bodies[static_cast<size_t>(body)].pose, 1.0, {verts.data(), verts.size()}};
-}
-
-// the overlap volume between the two support planes of the common-plane normal
-ContactPatch patch_of(const PlacedConvex& a, const PlacedConvex& b, const ContactGeometry& g) {
-  double top_a = 0.0, top_minus_b = 0.0;
-  support_vertex(a.world_vertices, g.normal, top_a);
-  support_vertex(b.world_vertices, -g.normal, top_minus_b);
-  return contact_patch(a, b, g.normal, top_a, -top_minus_b);
 }
 
 }  // namespace
@@ -73,7 +64,6 @@ void detect_contacts(const Model& model, State& state) {
   Workspace& w = state.work;
   auto& pairs = state.neighbours.particle_pairs;
   w.particle_contact.resize(pairs.size());
-  w.particle_patch.resize(pairs.size());
   const int np = static_cast<int>(pairs.size());
 #pragma omp parallel for schedule(dynamic, 512)
   for (int k = 0; k < np; ++k) {
@@ -86,21 +76,16 @@ void detect_contacts(const Model& model, State& state) {
       g = ContactGeometry{};
       continue;
     }
-    const PlacedConvex a = placed_particle(model, state, pair.a), b = placed_particle(model, state, pair.b);
-    g = find_common_plane(a, b, pair.plane, 0.0);
-    if (g.touching) w.particle_patch[static_cast<size_t>(k)] = patch_of(a, b, g);
+    g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane, 0.0);
   }
   auto& part_pairs = state.neighbours.part_pairs;
   w.part_contact.resize(part_pairs.size());
-  w.part_patch.resize(part_pairs.size());
   const int nq = static_cast<int>(part_pairs.size());
 #pragma omp parallel for schedule(dynamic, 256)
   for (int k = 0; k < nq; ++k) {
     PartPair& pair = part_pairs[static_cast<size_t>(k)];
-    const PlacedConvex a = placed_particle(model, state, pair.particle), b = placed_part(model, state, pair.body, pair.part);
-    ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
-    g = find_common_plane(a, b, pair.plane, 0.0);
-    if (g.touching) w.part_patch[static_cast<size_t>(k)] = patch_of(a, b, g);
+    w.part_contact[static_cast<size_t>(k)] = find_common_plane(
+        placed_particle(model, state, pair.particle), placed_part(model, state, pair.body, pair.part), pair.plane, 0.0);
   }
 }
 
@@ -123,13 +108,16 @@ void compute_contact_forces(const Model& model, State& state) {
       continue;
     }
     const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
-    const Vec3& point = w.particle_patch[static_cast<size_t>(k)].point_m;
+    const Vec3& point = g.plane_point_m;
     const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]);
     const Vec3 vb = p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(point - p.position_m[b]);
     const double m_eff = p.mass_kg[a] * p.mass_kg[b] / (p.mass_kg[a] + p.mass_kg[b]);
-    const ContactPatch& patch = w.particle_patch[static_cast<size_t>(k)];
-    const NormalSpring spring = winkler_spring(pp, patch.volume_m3, patch.area_m2, std::min(p.size_m[a], p.size_m[b]));
+    const NormalSpring spring = normal_spring(pp, g, std::min(p.size_m[a], p.size_m[b]));
     f = contact_force(pp, pp_mu, spring, g.normal, vb - va, m_eff, model.dt_s, pair.history);
+    const double ia = p.inertia_kg_m2[a].minCoeff(), ib = p.inertia_kg_m2[b].minCoeff();
+    f.torque_on_b_N_m = patch_couple(pp, pp_mu, spring, f.normal_force_N, g.normal,
+                                     w.angular_velocity_rad_s[b] - w.angular_velocity_rad_s[a], ia * ib / (ia + ib),
+                                     model.dt_s, pair.history);
   }
   auto& part_pairs = state.neighbours.part_pairs;
   w.part_force.resize(part_pairs.size());
@@ -148,15 +136,17 @@ void compute_contact_forces(const Model& model, State& state) {
     }
     const size_t a = static_cast<size_t>(pair.particle);
     const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
-    const Vec3& point = w.part_patch[static_cast<size_t>(k)].point_m;
+    const Vec3& point = g.plane_point_m;
     const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]);
     const Vec3 vb = body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m);
     const int material = model.bodies[static_cast<size_t>(pair.body)].parts[static_cast<size_t>(pair.part)].material;
     const ContactParameters& params = model.parameters(kParticleMaterial, material);
-    const ContactPatch& patch = w.part_patch[static_cast<size_t>(k)];
-    const NormalSpring spring = winkler_spring(params, patch.volume_m3, patch.area_m2, p.size_m[a]);
+    const NormalSpring spring = normal_spring(params, g, p.size_m[a]);
     f = contact_force(params, mu[static_cast<size_t>(material)], spring, g.normal, vb - va, p.mass_kg[a], model.dt_s,
                       pair.history);
+    f.torque_on_b_N_m = patch_couple(params, mu[static_cast<size_t>(material)], spring, f.normal_force_N, g.normal,
+                                     body.angular_velocity_rad_s - w.angular_velocity_rad_s[a],
+                                     p.inertia_kg_m2[a].minCoeff(), model.dt_s, pair.history);
   }
 }
 
@@ -172,16 +162,17 @@ void accumulate_forces(const Model&, State& state) {
       const int slot = w.adjacency[static_cast<size_t>(e)];
       const size_t pair = static_cast<size_t>(slot / 2);
       if (!w.particle_contact[pair].touching) continue;
-      const Vec3 f = (slot % 2 == 1) ? w.particle_force[pair].force_on_b_N : Vec3(-w.particle_force[pair].force_on_b_N);
+      const double sign = slot % 2 == 1 ? 1.0 : -1.0;
+      const Vec3 f = sign * w.particle_force[pair].force_on_b_N;
       force += f;
-      torque += (w.particle_patch[pair].point_m - p.position_m[k]).cross(f);
+      torque += (w.particle_contact[pair].plane_point_m - p.position_m[k]).cross(f) + sign * w.particle_force[pair].torque_on_b_N_m;
     }
     for (int e = w.part_adjacency_begin[k]; e < w.part_adjacency_begin[k + 1]; ++e) {
       const size_t pair = static_cast<size_t>(w.part_adjacency[static_cast<size_t>(e)]);
       if (!w.part_contact[pair].touching) continue;
       const Vec3 f = -w.part_force[pair].force_on_b_N;
       force += f;
-      torque += (w.part_patch[pair].point_m - p.position_m[k]).cross(f);
+      torque += (w.part_contact[pair].plane_point_m - p.position_m[k]).cross(f) - w.part_force[pair].torque_on_b_N_m;
     }
     p.force_N[k] = force;
     p.torque_N_m[k] = torque;
@@ -197,7 +188,8 @@ void accumulate_forces(const Model&, State& state) {
     BodyState& body = state.bodies[static_cast<size_t>(part_pairs[k].body)];
     const Vec3& f = w.part_force[k].force_on_b_N;
     body.part_force_N[static_cast<size_t>(part_pairs[k].part)] += f;
-    body.part_torque_N_m[static_cast<size_t>(part_pairs[k].part)] += (w.part_patch[k].point_m - body.pose.position_m).cross(f);
+    body.part_torque_N_m[static_cast<size_t>(part_pairs[k].part)] +=
+        (w.part_contact[k].plane_point_m - body.pose.position_m).cross(f) + w.part_force[k].torque_on_b_N_m;
   }
   for (BodyState& body : state.bodies) {
     body.force_N.setZero();

@@ -148,9 +148,8 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
 
 }  // namespace
 
-bool overlap_centroid(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
-                      const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, Vec3& centroid_m,
-                      Vec3& area_centre_m) {
+bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
+                       const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out) {
   const SlabFaces sa = slab_faces(a, n, bottom_b_m - tol_m);
   const SlabFaces sb = slab_faces(b, -n, -top_a_m - tol_m);
   Moments mom;
@@ -158,10 +157,12 @@ bool overlap_centroid(const PlacedConvex& a, const WorldFaces& pa, const PlacedC
   add_clipped_faces(a, sa, nullptr, pb, sb, tol_m, mom);
   add_clipped_faces(b, sb, &pb, pa, sa, tol_m, mom);
   if (!(mom.volume6_m3 > 0.0)) return false;
+  out.volume_m3 = mom.volume6_m3 / 6.0;
   // tetrahedron centroid = apex + (a0 + a1 + a2) / 4
-  centroid_m = mom.apex_m + mom.moment_m4 / (4.0 * mom.volume6_m3);
+  out.centroid_m = mom.apex_m + mom.moment_m4 / (4.0 * mom.volume6_m3);
+  out.contact_area_m2 = 0.5 * mom.area2_m2;
   // triangle centroid = apex + (q0 + q1 + q2) / 3
-  area_centre_m = mom.area2_m2 > 0.0 ? mom.apex_m + mom.area_moment_m3 / (3.0 * mom.area2_m2) : centroid_m;
+  out.area_centre_m = mom.area2_m2 > 0.0 ? mom.apex_m + mom.area_moment_m3 / (3.0 * mom.area2_m2) : out.centroid_m;
   return true;
 }
 

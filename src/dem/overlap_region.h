@@ -17,11 +17,14 @@ namespace dem {
 // over B of x.n: only features inside the slab [bottom_b_m, top_a_m] (widened by
 // tol_m) can belong to A ∩ B, so only those are clipped.
 // Returns false if A ∩ B has no volume to round-off.
-// fa, fb: the world face planes of a and b. area_centre_m: the centroid of the
-// part of the boundary of A ∩ B that faces +n, projected along n: the centre of
-// the contact area (not yet projected on the common plane).
-bool overlap_centroid(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
-                      const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, Vec3& centroid_m,
-                      Vec3& area_centre_m);
+// fa, fb: the world face planes of a and b.
+struct OverlapIntegrals {
+  double volume_m3 = 0.0;             // volume of A ∩ B
+  Vec3 centroid_m = Vec3::Zero();     // its centroid
+  double contact_area_m2 = 0.0;       // the part of its boundary facing +n, projected along n
+  Vec3 area_centre_m = Vec3::Zero();  // the centroid of that area (not yet on the common plane)
+};
+bool overlap_integrals(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
+                       const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out);
 
 }  // namespace dem

@@ -7,7 +7,6 @@
 
 #include "dem/common_plane.h"
 #include "dem/contact_law.h"
-#include "dem/overlap_cap.h"
 #include "dem/types.h"
 
 namespace dem {
@@ -78,10 +77,8 @@ struct Workspace {
   std::vector<std::vector<Vec3>> part_world_vertices_m;  // [part_begin[body] + part]
   // per-pair results of contact detection and forces
   std::vector<ContactGeometry> particle_contact;
-  std::vector<ContactPatch> particle_patch;  // valid where particle_contact is touching
   std::vector<ContactForce> particle_force;
   std::vector<ContactGeometry> part_contact;
-  std::vector<ContactPatch> part_patch;
   std::vector<ContactForce> part_force;
   // adjacency: for particle i, entries [adjacency_begin[i], adjacency_begin[i+1]) of
   // adjacency (pair index * 2 + side, side 0 = a, 1 = b) in increasing pair order

@@ -6,20 +6,27 @@
 
 namespace dem {
 
+double largest_face_area(const ConvexPolyhedron& shape) {
+  double largest = 0.0;
+  for (const auto& face : shape.faces()) {
+    Vec3 twice_area = Vec3::Zero();
+    for (size_t i = 1; i + 1 < face.size(); ++i)
+      twice_area += (shape.vertices()[face[i]] - shape.vertices()[face[0]])
+                        .cross(shape.vertices()[face[i + 1]] - shape.vertices()[face[0]]);
+    largest = std::max(largest, 0.5 * twice_area.norm());
+  }
+  return largest;
+}
+
 double critical_time_step_s(const Model& model, double min_size_m) {
   double stiffest_N_m = 0.0;
   for (const ContactParameters& p : model.pair_parameters)
     stiffest_N_m = std::max({stiffest_N_m, p.normal_stiffness_N_m, p.shear_stiffness_N_m});
-  double lightest_kg = std::numeric_limits<double>::infinity();
-  const double d = min_size_m;
-  for (const ParticleShape& s : model.shapes) {
-    const double mass = model.particle_density_kg_m3 * d * d * d;
-    const double inertia = model.particle_density_kg_m3 * std::pow(d, 5) * s.inertia_per_density_m5.minCoeff();
-    const double lever_m = d * s.shape.bounding_radius_m();
-    lightest_kg = std::min(lightest_kg, 1.0 / (1.0 / mass + lever_m * lever_m / inertia));
-  }
-  // two such bodies in series: half the effective mass
-  return 2.0 * std::sqrt(0.5 * lightest_kg / stiffest_N_m);
+  double area = 0.0;  // unit-volume shapes: face areas in units of d^2
+  for (const ParticleShape& s : model.shapes) area = std::max(area, largest_face_area(s.shape));
+  const double mass_kg = model.particle_density_kg_m3 * min_size_m * min_size_m * min_size_m;
+  // two such bodies in series: half the mass
+  return 2.0 * std::sqrt(0.5 * mass_kg / (stiffest_N_m * std::max(area, 1.0)));
 }
 
 }  // namespace dem

@@ -128,9 +128,9 @@ void BM_CubeOverlapCentroidOnly(benchmark::State& state) {
     double top = -1e9, bottom = 1e9;
     for (const Vec3& v : c.a.world) top = std::max(top, v.dot(n));
     for (const Vec3& v : c.b.world) bottom = std::min(bottom, v.dot(n));
-    Vec3 p, q;
+    dem::OverlapIntegrals p;
     const dem::WorldFaces fa(c.a.placed()), fb(c.b.placed());
-    benchmark::DoNotOptimize(dem::overlap_centroid(c.a.placed(), fa, c.b.placed(), fb, n, top, bottom, 1e-12, p, q));
+    benchmark::DoNotOptimize(dem::overlap_integrals(c.a.placed(), fa, c.b.placed(), fb, n, top, bottom, 1e-12, p));
     benchmark::DoNotOptimize(p);
     benchmark::DoNotOptimize(q);
     i = (i + 1) % cases.size();

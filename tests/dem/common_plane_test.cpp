@@ -281,6 +281,10 @@ TEST(CommonPlane, TiltedCubeOnSlabGetsRestoringPoint) {
       xhi = std::max(xhi, q.x());
     }
     EXPECT_NEAR(g.area_centre_m.x(), 0.5 * (xlo + xhi), 1e-9) << "tilt " << tilt;
+    // volume = section x width, contact area = x-range x width (the Winkler force's inputs);
+    // 1e-6: the clipper counts points within 1e-9 of the plate size outside a plane as inside
+    EXPECT_NEAR(g.overlap_volume_m3, 0.5 * area2 * cube.scale, 1e-6 * 0.5 * area2 * cube.scale) << "tilt " << tilt;
+    EXPECT_NEAR(g.contact_area_m2, (xhi - xlo) * cube.scale, 1e-6 * (xhi - xlo) * cube.scale) << "tilt " << tilt;
     EXPECT_NEAR(g.area_centre_m.y(), cube.pose.position_m.y(), 1e-9) << "tilt " << tilt;
     EXPECT_NEAR(g.area_centre_m.z(), g.plane_point_m.z(), 1e-12) << "tilt " << tilt;
     const double offset_x = g.point_m.x() - cube.pose.position_m.x();

@@ -119,9 +119,16 @@ TEST(ContactPhysics, CubeOnInclineAboveFrictionAngleSlidesWithCoulombAcceleratio
   EXPECT_NEAR(a, expected, 0.02 * expected);
 }
 
-TEST(ContactPhysics, CubeRestingFaceDownStaysAtRest) {
+TEST(ContactPhysics, CubeRestingFaceDownComesToRestAndStays) {
+  // released 1 mrad off flat at its static overlap: the rocking dies out, then
+  // nothing creeps or rocks. (Dropped from a height instead, a flat cube's bounces
+  // amplify any tilt, physically: the leading edge lands first. That is not this test.)
   Model m = test::model_with_floor();
-  State s = cube_above_floor(m, 0.5e-3, Vec3::Zero());
+  State s;
+  init_bodies(m, s);
+  const double mass = 2400.0 * kSize * kSize * kSize, static_overlap = mass * 9.81 / 1.30e5;
+  const Quat tilt(Eigen::AngleAxisd(1e-3, Vec3(1, 1, 0).normalized()));
+  add_particle(m, s, 0, kSize, Pose{Vec3(0, 0, 0.5 * kSize - static_overlap + 0.5 * kSize * 1e-3), tilt});
   for (int i = 0; i < static_cast<int>(0.5 / m.dt_s); ++i) step(m, s);
   const Vec3 x0 = s.particles.position_m[0];
   const Quat q0 = s.particles.orientation[0];
@@ -135,8 +142,9 @@ TEST(ContactPhysics, CubeRestingFaceDownStaysAtRest) {
   EXPECT_LT(s.particles.orientation[0].angularDistance(q0), 1e-6);  // no rocking
   EXPECT_LT(worst_speed, 1e-5);
   EXPECT_LT(worst_spin, 1e-3);
-  // it rests on the floor with the weight balanced
-  EXPECT_NEAR(s.bodies[0].force_N.z(), -s.particles.mass_kg[0] * 9.81, 1e-3 * s.particles.mass_kg[0] * 9.81);
+  // flat again, and the floor carries the weight
+  EXPECT_GT(s.particles.orientation[0].toRotationMatrix()(2, 2), 1.0 - 1e-9);
+  EXPECT_NEAR(s.bodies[0].force_N.z(), -mass * 9.81, 1e-3 * mass * 9.81);
 }
 
 TEST(ContactPhysics, TiltedCubeFallsFlat) {
@@ -154,6 +162,46 @@ TEST(ContactPhysics, TiltedCubeFallsFlat) {
   const double best = r.row(2).cwiseAbs().maxCoeff();
   EXPECT_GT(best, 1.0 - 1e-6) << up.transpose();
   EXPECT_NEAR(s.particles.position_m[0].z(), 0.5 * kSize, 1e-4);
+}
+
+}  // namespace
+}  // namespace dem
+
+namespace dem {
+namespace {
+
+// kinetic (translation + rotation) plus gravitational energy of particle 0 (J)
+double mechanical_energy_J(const State& s, double g) {
+  const Particles& p = s.particles;
+  const Vec3 pi = p.orientation[0].conjugate() * p.angular_momentum_kg_m2_s[0];
+  return 0.5 * p.mass_kg[0] * p.velocity_m_s[0].squaredNorm() +
+         0.5 * (pi.array().square() / p.inertia_kg_m2[0].array()).sum() + p.mass_kg[0] * g * p.position_m[0].z();
+}
+
+TEST(ContactPhysics, DroppedParticlesOfEveryShapeNeverGainEnergy) {
+  // the smallest particles of the default GSD at the paper's dt, in random
+  // orientations, bouncing and tumbling on a plate for 0.8 s: a contact law that
+  // pumps energy throws them higher than they fell from (seen with the depth law:
+  // 12 m/s). Allowed: the elastic energy stored in a contact (< 1 % of the drop
+  // energy at these overlaps) and the leapfrog's bounded energy error.
+  Model m = test::model_with_floor();
+  const double drop_m = 0.02, size = 0.010, g = 9.81;
+  for (int shape = 0; shape < 6; ++shape)
+    for (int trial = 0; trial < 8; ++trial) {
+      State s;
+      init_bodies(m, s);
+      const Vec3 axis = Vec3(std::sin(1.7 * trial + shape), std::cos(2.3 * trial), 0.4 + 0.1 * shape).normalized();
+      add_particle(m, s, shape, size, Pose{Vec3(0, 0, drop_m + 1.3 * size), Quat(Eigen::AngleAxisd(0.9 * trial + 0.3 * shape + 0.1, axis))});
+      const double e0 = mechanical_energy_J(s, g), drop_energy = s.particles.mass_kg[0] * g * drop_m;
+      double worst_gain = 0.0;
+      for (int i = 0; i < static_cast<int>(0.8 / m.dt_s); ++i) {
+        step(m, s);
+        worst_gain = std::max(worst_gain, mechanical_energy_J(s, g) - e0);
+      }
+      EXPECT_LT(worst_gain, 0.01 * drop_energy) << "shape " << shape << " trial " << trial;
+      EXPECT_LT(mechanical_energy_J(s, g), e0 - 0.05 * drop_energy) << "no dissipation? shape " << shape;
+      EXPECT_GT(s.particles.position_m[0].z(), 0.0);
+    }
 }
 
 }  // namespace
