@@ -132,7 +132,6 @@ void BM_CubeOverlapCentroidOnly(benchmark::State& state) {
     const dem::WorldFaces fa(c.a.placed()), fb(c.b.placed());
     benchmark::DoNotOptimize(dem::overlap_integrals(c.a.placed(), fa, c.b.placed(), fb, n, top, bottom, 1e-12, p));
     benchmark::DoNotOptimize(p);
-    benchmark::DoNotOptimize(q);
     i = (i + 1) % cases.size();
   }
   state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
