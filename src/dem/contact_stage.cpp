@@ -1,4 +1,5 @@
 #include "dem/contact_stage.h"
+#include "dem/parallel.h"
 
 #include <algorithm>
 
@@ -36,7 +37,7 @@ void update_world_geometry(const Model& model, State& state) {
     w.world_vertices_m.resize(static_cast<size_t>(w.vertex_begin.back()));
   }
   w.angular_velocity_rad_s.resize(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
     const Mat3 R = p.orientation[k].toRotationMatrix();
@@ -65,7 +66,7 @@ void detect_contacts(const Model& model, State& state) {
   auto& pairs = state.neighbours.particle_pairs;
   w.particle_contact.resize(pairs.size());
   const int np = static_cast<int>(pairs.size());
-#pragma omp parallel for schedule(dynamic, 512)
+#pragma omp parallel for schedule(dynamic, 512) if (np >= kMinParallelItems)
   for (int k = 0; k < np; ++k) {
     ParticlePair& pair = pairs[static_cast<size_t>(k)];
     ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
@@ -81,7 +82,7 @@ void detect_contacts(const Model& model, State& state) {
   auto& part_pairs = state.neighbours.part_pairs;
   w.part_contact.resize(part_pairs.size());
   const int nq = static_cast<int>(part_pairs.size());
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (nq >= kMinParallelItems)
   for (int k = 0; k < nq; ++k) {
     PartPair& pair = part_pairs[static_cast<size_t>(k)];
     w.part_contact[static_cast<size_t>(k)] = find_common_plane(
@@ -97,7 +98,7 @@ void compute_contact_forces(const Model& model, State& state) {
   const ContactParameters& pp = model.parameters(kParticleMaterial, kParticleMaterial);
   const double pp_mu = pp.friction_coefficient();
   const int np = static_cast<int>(pairs.size());
-#pragma omp parallel for schedule(dynamic, 512)
+#pragma omp parallel for schedule(dynamic, 512) if (np >= kMinParallelItems)
   for (int k = 0; k < np; ++k) {
     ParticlePair& pair = pairs[static_cast<size_t>(k)];
     const ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
@@ -124,7 +125,7 @@ void compute_contact_forces(const Model& model, State& state) {
   std::vector<double> mu(static_cast<size_t>(model.material_count));
   for (int m = 0; m < model.material_count; ++m) mu[static_cast<size_t>(m)] = model.parameters(kParticleMaterial, m).friction_coefficient();
   const int nq = static_cast<int>(part_pairs.size());
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (nq >= kMinParallelItems)
   for (int k = 0; k < nq; ++k) {
     PartPair& pair = part_pairs[static_cast<size_t>(k)];
     const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
@@ -154,7 +155,7 @@ void accumulate_forces(const Model&, State& state) {
   Workspace& w = state.work;
   Particles& p = state.particles;
   const int n = static_cast<int>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();

@@ -1,4 +1,5 @@
 #include "dem/integrator.h"
+#include "dem/parallel.h"
 
 #include <cmath>
 
@@ -39,7 +40,7 @@ void integrate_particles(const Model& model, State& state) {
   const double dt = model.dt_s;
   const double alpha = model.global_damping;
   const int n = static_cast<int>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
     Vec3 force = p.force_N[k] + p.mass_kg[k] * model.gravity_m_s2;

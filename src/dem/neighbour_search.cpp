@@ -1,4 +1,5 @@
 #include "dem/neighbour_search.h"
+#include "dem/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -115,7 +116,7 @@ void build_particle_pairs(const Model& model, State& state, const std::vector<do
     const Grid grid = build_grid(x, 2.0 * max_radius + model.skin_m);
     // two passes (count, then fill) so every thread writes its own slots
     std::vector<int> begin(static_cast<size_t>(n) + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= kMinParallelItems)
     for (int i = 0; i < n; ++i) {
       int count = 0;
       for_each_candidate(grid, x, radius, model.skin_m, i, [&](int) { ++count; });
@@ -123,7 +124,7 @@ void build_particle_pairs(const Model& model, State& state, const std::vector<do
     }
     for (int i = 0; i < n; ++i) begin[static_cast<size_t>(i) + 1] += begin[static_cast<size_t>(i)];
     fresh.resize(static_cast<size_t>(begin[static_cast<size_t>(n)]));
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= kMinParallelItems)
     for (int i = 0; i < n; ++i) {
       auto out = fresh.begin() + begin[static_cast<size_t>(i)];
       auto first = out;
