@@ -5,4 +5,6 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 # until `bucketdem run scenes/demo.yaml` exists (issue 3), the main job is the engine benchmark
-build/bucketdem bench --particles 2000 --threads "$(nproc)" --steps 200
+mkdir -p output/demo
+build/bucketdem bench --particles 2000 --threads "$(nproc)" --steps 200 --png output/demo/bed.png
+echo "demo: picture of the settled bed in output/demo/bed.png"

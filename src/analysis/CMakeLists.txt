@@ -1,8 +1,8 @@
 # bucketdem_analysis: measured data (format, validation, preprocessing), phases,
 # metrics, comparison with a scatter band, instrumental effects and their fits (issue 4).
-# Standalone for now: it needs no simulation. diagnose/extend will add bucketdem_scene.
+# Stands on the scene layer (atomic files now; runs of scenes for diagnose later).
 find_package(yaml-cpp REQUIRED)
 file(GLOB BUCKETDEM_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bucketdem_analysis STATIC ${BUCKETDEM_ANALYSIS_SOURCES})
 target_include_directories(bucketdem_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bucketdem_analysis PUBLIC Eigen3::Eigen PRIVATE yaml-cpp bucketdem_warnings)
+target_link_libraries(bucketdem_analysis PUBLIC bucketdem_scene Eigen3::Eigen PRIVATE yaml-cpp bucketdem_warnings)

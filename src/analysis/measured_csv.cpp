@@ -9,7 +9,7 @@
 #include <numbers>
 #include <ostream>
 
-#include "analysis/atomic_file.h"
+#include "scene/atomic_file.h"
 
 namespace analysis {
 
@@ -228,7 +228,9 @@ void write_measured_csv(std::ostream& out, const Record& record) {
 }
 
 void write_measured_csv(const std::filesystem::path& path, const Record& record) {
-  write_file_atomically(path, [&record](std::ostream& out) { write_measured_csv(out, record); });
+  scene::AtomicFile file(path);
+  write_measured_csv(file.stream(), record);
+  file.commit();
 }
 
 }  // namespace analysis

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/atomic_file.h"
+#include "scene/atomic_file.h"
 #include "analysis/validation_error.h"
 
 namespace analysis {
@@ -206,7 +206,9 @@ void write_measured_metadata(std::ostream& out, const MeasuredMetadata& meta) {
 }
 
 void write_measured_metadata(const std::filesystem::path& path, const MeasuredMetadata& meta) {
-  write_file_atomically(path, [&meta](std::ostream& out) { write_measured_metadata(out, meta); });
+  scene::AtomicFile file(path);
+  write_measured_metadata(file.stream(), meta);
+  file.commit();
 }
 
 std::filesystem::path metadata_path_for(const std::filesystem::path& csv_path) {

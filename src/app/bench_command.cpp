@@ -8,16 +8,18 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/frame_of_state.h"
 #include "app/options.h"
 #include "app/test_bed.h"
 #include "dem/state_hash.h"
 #include "dem/step.h"
+#include "render/renderer.h"
 
 namespace app {
 namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem bench [--particles N] [--threads T] [--steps S] [--json]
-                       [--seed K] [--cache DIR] [--assets DIR] [--dt S]
+                       [--seed K] [--cache DIR] [--assets DIR] [--dt S] [--png FILE]
 
 Builds (or loads from the cache) a settled bed of N polyhedra of the paper's sizes
 (GSD 10-20 mm, D50 14 mm, the six prototypes in equal numbers) in a box, then times
@@ -32,6 +34,7 @@ split of time between the stages and the memory per particle.
   --cache DIR     where settled beds are kept (default output/cache)
   --assets DIR    folder holding prototypes.yaml (default: the source tree's assets/)
   --dt S          time step of the timed steps (default: the bed's, 75 % of the critical step)
+  --png FILE      render the bed after the timed steps (1280 x 720, three-quarter view)
 )";
 
 }  // namespace
@@ -47,6 +50,7 @@ int bench_command(const Args& args) {
   const std::filesystem::path cache = o.text("--cache", "output/cache");
   const std::filesystem::path assets = o.text("--assets", default_asset_dir());
   const std::string dt_text = o.text("--dt", "");
+  const std::string png = o.text("--png", "");
   if (!o.finish()) return kExitUsage;
 
   omp_set_num_threads(threads);
@@ -101,6 +105,14 @@ int bench_command(const Args& args) {
                 100 * w.integration_s / total);
     std::printf("  memory: %.0f B/particle of State (saved), %.0f B/particle of workspace\n",
                 mem.state_bytes / particles, mem.workspace_bytes / particles);
+  }
+  if (!png.empty()) {
+    render::RenderSettings settings;
+    settings.camera = render::CameraPreset::three_quarter;
+    const auto r0 = std::chrono::steady_clock::now();
+    render::render_png(frame_of_state(bed.model, s), settings, png);
+    const double render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+    if (!json) std::printf("  rendered %s in %.2f s (including GL start-up)\n", png.c_str(), render_s);
   }
   return kExitOk;
 }

@@ -1,0 +1,40 @@
+#include "app/frame_of_state.h"
+
+namespace app {
+
+render::FrameScene frame_of_state(const dem::Model& model, const dem::State& state) {
+  render::FrameScene frame;
+  for (const dem::ParticleShape& s : model.shapes) {
+    frame.prototypes.push_back(s.shape);
+    frame.prototype_names.push_back(s.name);
+  }
+  const dem::Particles& p = state.particles;
+  for (size_t i = 0; i < p.size(); ++i)
+    frame.particles.push_back({p.shape[i], p.position_m[i], p.orientation[i], p.size_m[i], p.velocity_m_s[i].norm()});
+  double floor_z = 0.0;
+  bool have_floor = false;
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    if (!state.bodies[b].active) continue;
+    for (const dem::KinematicPart& part : model.bodies[b].parts) {
+      dem::Vec3 lo = dem::Vec3::Constant(1e300), hi = dem::Vec3::Constant(-1e300);
+      for (const dem::Vec3& v : part.shape.vertices()) {
+        const dem::Vec3 w = state.bodies[b].pose.to_world(v);
+        lo = lo.cwiseMin(w);
+        hi = hi.cwiseMax(w);
+      }
+      // the lowest-topped wide part is the floor; the renderer draws its own floor there
+      const bool wide = (hi - lo).x() > 4 * (hi - lo).z() && (hi - lo).y() > 4 * (hi - lo).z();
+      if (wide && (!have_floor || hi.z() < floor_z)) {
+        floor_z = hi.z();
+        have_floor = true;
+        continue;
+      }
+      frame.bin_plates.push_back({0.5 * (lo + hi), 0.5 * (hi - lo), dem::Quat::Identity()});
+    }
+  }
+  frame.floor_height_m = floor_z;
+  frame.time_s = state.time_s;
+  return frame;
+}
+
+}  // namespace app
