@@ -1,0 +1,85 @@
+#include "scene/checkpoint.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "dem/particles.h"
+#include "dem/random.h"
+#include "dem/state_hash.h"
+#include "dem/step.h"
+#include "scene/input_error.h"
+#include "scene/prototype_library.h"
+#include "temp_dir.h"
+
+namespace scene {
+namespace {
+
+// a few particles falling into a corner of a floor slab, all touching by the end
+struct Heap {
+  dem::Model model;
+  dem::State state;
+};
+
+Heap falling_heap() {
+  Heap s;
+  s.model.shapes = load_prototype_library(std::filesystem::path(BUCKETDEM_SOURCE_DIR) / "assets/prototypes.yaml");
+  dem::KinematicBody floor;
+  std::vector<dem::Vec3> box;
+  for (int i = 0; i < 8; ++i) box.emplace_back(i & 1 ? 0.2 : -0.2, i & 2 ? 0.2 : -0.2, i & 4 ? 0.0 : -0.05);
+  floor.parts.push_back({"floor", dem::ConvexPolyhedron::hull(box), 1});
+  s.model.bodies.push_back(floor);
+  dem::init_bodies(s.model, s.state);
+  for (int i = 0; i < 60; ++i) {
+    const dem::Vec3 x(0.03 * (i % 4), 0.03 * ((i / 4) % 4), 0.02 + 0.03 * (i / 16));
+    const dem::Quat q(Eigen::AngleAxisd(6.0 * dem::random_uniform(5, 1, i), dem::Vec3(1, 2, 3).normalized()));
+    dem::add_particle(s.model, s.state, i % 6, 0.012, dem::Pose{x, q});
+  }
+  return s;
+}
+
+TEST(Checkpoint, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
+  const scene_test::TempDir dir;
+  Heap a = falling_heap();
+  for (int i = 0; i < 1500; ++i) dem::step(a.model, a.state);
+  save_checkpoint(dir.path() / "mid.ckpt", a.state, 42);
+  for (int i = 0; i < 1500; ++i) dem::step(a.model, a.state);
+
+  Heap b = falling_heap();
+  b.state = load_checkpoint(dir.path() / "mid.ckpt", 42);
+  EXPECT_GT(b.state.neighbours.particle_pairs.size(), 0u);
+  for (int i = 0; i < 1500; ++i) dem::step(b.model, b.state);
+  EXPECT_EQ(dem::state_hash(a.state), dem::state_hash(b.state));
+  EXPECT_EQ(a.state.step, b.state.step);
+
+  // and the check can fail: a checkpoint without its contact history does not resume exactly
+  Heap c = falling_heap();
+  c.state = load_checkpoint(dir.path() / "mid.ckpt", 42);
+  for (auto& pair : c.state.neighbours.particle_pairs) pair.history = dem::ContactHistory{};
+  for (int i = 0; i < 1500; ++i) dem::step(c.model, c.state);
+  EXPECT_NE(dem::state_hash(a.state), dem::state_hash(c.state));
+}
+
+TEST(Checkpoint, RefusesOtherModelsAndDamagedFiles) {
+  const scene_test::TempDir dir;
+  Heap a = falling_heap();
+  save_checkpoint(dir.path() / "x.ckpt", a.state, 7);
+  EXPECT_EQ(checkpoint_model_hash(dir.path() / "x.ckpt"), 7u);
+  EXPECT_THROW(load_checkpoint(dir.path() / "x.ckpt", 8), InputError);
+  EXPECT_THROW(load_checkpoint(dir.path() / "missing.ckpt", 7), InputError);
+  dir.write("garbage.ckpt", "not a checkpoint at all");
+  EXPECT_THROW(load_checkpoint(dir.path() / "garbage.ckpt", 7), InputError);
+  // truncated
+  std::ifstream in(dir.path() / "x.ckpt", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(dir.path() / "cut.ckpt", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  try {
+    load_checkpoint(dir.path() / "cut.ckpt", 7);
+    FAIL() << "a truncated checkpoint loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace scene
