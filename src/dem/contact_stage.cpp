@@ -24,6 +24,25 @@ PlacedConvex placed_part(const Model& model, const State& state, int body, int p
                       state.bodies[static_cast<size_t>(body)].pose, 1.0, {verts.data(), verts.size()}};
 }
 
+// the whole contact law at one touching pair: force at the contact point and the
+// patch couple, from the velocities of the two material points there
+struct PairMotion {
+  Vec3 velocity_a_m_s, velocity_b_m_s;              // at the contact point
+  Vec3 angular_velocity_a_rad_s, angular_velocity_b_rad_s;
+  double effective_mass_kg, rotational_inertia_kg_m2, size_ref_m;
+};
+
+ContactForce pair_force(const ContactParameters& params, double mu, const ContactGeometry& g, const PairMotion& m,
+                        double dt_s, ContactHistory& history) {
+  const NormalSpring spring = normal_spring(params, g, m.size_ref_m);
+  ContactForce f = contact_force(params, mu, spring, g.normal, m.velocity_b_m_s - m.velocity_a_m_s, m.effective_mass_kg,
+                                 dt_s, history);
+  f.torque_on_b_N_m = patch_couple(params, mu, spring, f.normal_force_N, g.normal,
+                                   m.angular_velocity_b_rad_s - m.angular_velocity_a_rad_s, m.rotational_inertia_kg_m2,
+                                   dt_s, history);
+  return f;
+}
+
 }  // namespace
 
 void update_world_geometry(const Model& model, State& state) {
@@ -110,15 +129,15 @@ void compute_contact_forces(const Model& model, State& state) {
     }
     const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
     const Vec3& point = g.plane_point_m;
-    const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]);
-    const Vec3 vb = p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(point - p.position_m[b]);
-    const double m_eff = p.mass_kg[a] * p.mass_kg[b] / (p.mass_kg[a] + p.mass_kg[b]);
-    const NormalSpring spring = normal_spring(pp, g, std::min(p.size_m[a], p.size_m[b]));
-    f = contact_force(pp, pp_mu, spring, g.normal, vb - va, m_eff, model.dt_s, pair.history);
     const double ia = p.inertia_kg_m2[a].minCoeff(), ib = p.inertia_kg_m2[b].minCoeff();
-    f.torque_on_b_N_m = patch_couple(pp, pp_mu, spring, f.normal_force_N, g.normal,
-                                     w.angular_velocity_rad_s[b] - w.angular_velocity_rad_s[a], ia * ib / (ia + ib),
-                                     model.dt_s, pair.history);
+    const PairMotion motion{p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]),
+                            p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(point - p.position_m[b]),
+                            w.angular_velocity_rad_s[a],
+                            w.angular_velocity_rad_s[b],
+                            p.mass_kg[a] * p.mass_kg[b] / (p.mass_kg[a] + p.mass_kg[b]),
+                            ia * ib / (ia + ib),
+                            std::min(p.size_m[a], p.size_m[b])};
+    f = pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history);
   }
   auto& part_pairs = state.neighbours.part_pairs;
   w.part_force.resize(part_pairs.size());
@@ -138,16 +157,17 @@ void compute_contact_forces(const Model& model, State& state) {
     const size_t a = static_cast<size_t>(pair.particle);
     const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
     const Vec3& point = g.plane_point_m;
-    const Vec3 va = p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]);
-    const Vec3 vb = body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m);
     const int material = model.bodies[static_cast<size_t>(pair.body)].parts[static_cast<size_t>(pair.part)].material;
-    const ContactParameters& params = model.parameters(kParticleMaterial, material);
-    const NormalSpring spring = normal_spring(params, g, p.size_m[a]);
-    f = contact_force(params, mu[static_cast<size_t>(material)], spring, g.normal, vb - va, p.mass_kg[a], model.dt_s,
-                      pair.history);
-    f.torque_on_b_N_m = patch_couple(params, mu[static_cast<size_t>(material)], spring, f.normal_force_N, g.normal,
-                                     body.angular_velocity_rad_s - w.angular_velocity_rad_s[a],
-                                     p.inertia_kg_m2[a].minCoeff(), model.dt_s, pair.history);
+    // a kinematic body is infinitely heavy: the particle's mass and inertia alone
+    const PairMotion motion{p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]),
+                            body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m),
+                            w.angular_velocity_rad_s[a],
+                            body.angular_velocity_rad_s,
+                            p.mass_kg[a],
+                            p.inertia_kg_m2[a].minCoeff(),
+                            p.size_m[a]};
+    f = pair_force(model.parameters(kParticleMaterial, material), mu[static_cast<size_t>(material)], g, motion,
+                   model.dt_s, pair.history);
   }
 }
 
