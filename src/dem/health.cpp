@@ -6,7 +6,7 @@
 
 namespace dem {
 
-void check_health(const Model& model, const State& state) {
+void check_health(const Model& model, State& state) {
   const Particles& p = state.particles;
   for (size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position_m[i];
@@ -23,6 +23,19 @@ void check_health(const Model& model, const State& state) {
       continue;
     }
     why << " at t = " << state.time_s << " s (step " << state.step << ")";
+    throw SimulationError(why.str());
+  }
+  double kinetic_J = 0.0, fall_J = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    kinetic_J += 0.5 * p.mass_kg[i] * p.velocity_m_s[i].squaredNorm();
+    fall_J += p.mass_kg[i] * model.gravity_m_s2.norm() * 0.1;
+  }
+  const double before_J = state.checked_kinetic_energy_J;
+  state.checked_kinetic_energy_J = kinetic_J;
+  if (before_J >= 0.0 && kinetic_J > 100.0 * before_J + fall_J) {
+    std::ostringstream why;
+    why << "the kinetic energy jumped from " << before_J << " J to " << kinetic_J << " J since the last check, at t = "
+        << state.time_s << " s (step " << state.step << "): contacts are injecting energy (time step too large?)";
     throw SimulationError(why.str());
   }
 }

@@ -91,6 +91,7 @@ struct Workspace {
 struct State {
   double time_s = 0.0;
   std::int64_t step = 0;
+  double checked_kinetic_energy_J = -1.0;  // at the last health check (< 0: none yet); not saved
   Particles particles;
   std::vector<BodyState> bodies;  // one per Model::bodies
   NeighbourLists neighbours;

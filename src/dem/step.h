@@ -15,7 +15,10 @@ struct SimulationError : std::runtime_error {
 
 void step(const Model& model, State& state);
 
-// checks the state for NaN, runaway speeds and escaped particles; throws SimulationError
-void check_health(const Model& model, const State& state);
+// Checks the state for NaN, runaway speeds, escaped particles and a jump of the
+// kinetic energy (more than 100 times the last check's plus the energy of every
+// particle falling 10 cm: no flow, pour or dig does that within 100 steps);
+// throws SimulationError. Records the kinetic energy for the next check.
+void check_health(const Model& model, State& state);
 
 }  // namespace dem

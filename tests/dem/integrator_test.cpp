@@ -97,6 +97,21 @@ TEST(Integrator, GlobalDampingOpposesMotion) {
   EXPECT_NEAR(s.particles.velocity_m_s[0].z(), -9.81 * 0.5 * (100 * m.dt_s), 9.81 * m.dt_s);
 }
 
+TEST(Health, AKineticEnergyJumpIsReported) {
+  Model m;
+  m.shapes = test::six_prototypes();
+  State s;
+  for (int i = 0; i < 100; ++i) add_particle(m, s, i % 6, 0.014, Pose{Vec3(0.02 * i, 0, 0), Quat::Identity()});
+  for (auto& v : s.particles.velocity_m_s) v = Vec3(0, 0, -0.1);
+  EXPECT_NO_THROW(check_health(m, s));
+  for (auto& v : s.particles.velocity_m_s) v = Vec3(0, 0, -1.0);  // x100 in energy, within the fall allowance
+  EXPECT_NO_THROW(check_health(m, s));
+  for (auto& v : s.particles.velocity_m_s) v = Vec3(0, 0, -0.1);
+  EXPECT_NO_THROW(check_health(m, s));
+  for (auto& v : s.particles.velocity_m_s) v = Vec3(5.0, 0, 0);  // x2500, far beyond any fall
+  EXPECT_THROW(check_health(m, s), SimulationError);
+}
+
 TEST(Health, NaNAndRunawayAndEscapeAreReported) {
   Model m;
   m.shapes = test::six_prototypes();
