@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libassimp-dev
-  libosmesa6-dev libegl-dev libgl-dev python3-glad
+  libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri python3-glad
   libpng-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libnlopt-cxx-dev

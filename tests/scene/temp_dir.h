@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace scene_test {
 
 class TempDir {
@@ -14,7 +16,8 @@ class TempDir {
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = std::filesystem::path(::testing::TempDir()) /
-            ("bucketdem_" + std::string(info->test_suite_name()) + "_" + info->name());
+            ("bucketdem_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+             std::to_string(::getpid()));  // two runs of the suite at once must not share folders
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -1,0 +1,38 @@
+# Base scene: the soil and contact values of Nezami, Hashash, Zhao & Ghaboussi (2007),
+# "Simulation of front end loader bucket-soil interaction using discrete element
+# method", IJNAMG 31:1147-1162, Table II. Experiment scenes extend this file and give
+# only what differs. Keys, types, defaults and units: docs/scene-format.md.
+# (Bin, pile and bucket sections are added as their readers land.)
+
+time_step_s: 1.216e-4        # s, Table II dt (85 % of the critical step for 10 mm particles)
+gravity_m_s2: [0, 0, -9.81]  # m/s^2, z up
+global_damping: 0            # alpha_d, dimensionless, Table II
+neighbour_skin_m: 0.002      # m, Verlet skin of the neighbour lists (not from the paper)
+
+soil:
+  density_kg_m3: 2400        # kg/m^3, Table II rho
+  prototypes: ../assets/prototypes.yaml   # the six shapes of the paper's Figure 7
+  # Grain size distribution by mass; size = side of the cube of equal volume (m).
+  # The paper gives D50 ~ 14 mm for the simulation (about 3x the real gravel) but not
+  # the curve's points: 10-20 mm log-linear through D50 = 14 mm is this project's reading.
+  gsd:
+    - {size_m: 0.010, percent_finer: 0}
+    - {size_m: 0.014, percent_finer: 50}
+    - {size_m: 0.020, percent_finer: 100}
+
+contact:
+  particle_particle:         # gravel on gravel, Table II
+    normal_stiffness_N_m: 1.30e5   # N/m, KN
+    shear_stiffness_N_m: 1.02e5    # N/m, KS
+    friction_deg: 35               # deg, phi between particles
+    damping_ratio: 0.02            # beta_d, fraction of critical
+  particle_plate:            # bin side/end plates, pile box, gate, floor (material 1), Table II
+    normal_stiffness_N_m: 1.30e5   # N/m
+    shear_stiffness_N_m: 1.02e5    # N/m
+    friction_deg: 35               # deg, Table II: friction particles-bin plates
+    damping_ratio: 0.02
+  particle_bucket:           # the bucket's plates (material 2)
+    normal_stiffness_N_m: 1.30e5   # N/m
+    shear_stiffness_N_m: 1.02e5    # N/m
+    friction_deg: 35               # deg, not in Table II: the particles' value until fitted
+    damping_ratio: 0.02
