@@ -19,7 +19,7 @@ namespace app {
 namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem bench [--particles N] [--threads T] [--steps S] [--json]
-                       [--seed K] [--cache DIR] [--assets DIR] [--dt S] [--png FILE]
+                       [--seed K] [--cache DIR] [--assets DIR] [--dt S] [--png FILE] [--verbose]
 
 Builds (or loads from the cache) a settled bed of N polyhedra of the paper's sizes
 (GSD 10-20 mm, D50 14 mm, the six prototypes in equal numbers) in a box, then times
@@ -35,6 +35,7 @@ split of time between the stages and the memory per particle.
   --assets DIR    folder holding prototypes.yaml (default: the source tree's assets/)
   --dt S          time step of the timed steps (default: the bed's, 75 % of the critical step)
   --png FILE      render the bed after the timed steps (1280 x 720, three-quarter view)
+  --verbose       with --png: print the GL backend, renderer and version used
 )";
 
 }  // namespace
@@ -51,6 +52,7 @@ int bench_command(const Args& args) {
   const std::filesystem::path assets = o.text("--assets", default_asset_dir());
   const std::string dt_text = o.text("--dt", "");
   const std::string png = o.text("--png", "");
+  const bool verbose = o.flag("--verbose");
   if (!o.finish()) return kExitUsage;
 
   omp_set_num_threads(threads);
@@ -113,6 +115,7 @@ int bench_command(const Args& args) {
     render::render_png(frame_of_state(bed.model, s), settings, png);
     const double render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
     if (!json) std::printf("  rendered %s in %.2f s (including GL start-up)\n", png.c_str(), render_s);
+    if (verbose) std::printf("%s\n", render::describe_gl(render::shared_renderer()).c_str());
   }
   return kExitOk;
 }
