@@ -28,7 +28,8 @@ void check_health(const Model& model, State& state) {
   double kinetic_J = 0.0, fall_J = 0.0;
   for (size_t i = 0; i < p.size(); ++i) {
     kinetic_J += 0.5 * p.mass_kg[i] * p.velocity_m_s[i].squaredNorm();
-    fall_J += p.mass_kg[i] * model.gravity_m_s2.norm() * 0.1;
+    // allowance: falling 10 cm, or being set moving at 1 m/s (a tool, without gravity)
+    fall_J += p.mass_kg[i] * (model.gravity_m_s2.norm() * 0.1 + 0.5);
   }
   const double before_J = state.checked_kinetic_energy_J;
   state.checked_kinetic_energy_J = kinetic_J;

@@ -22,7 +22,7 @@ double body_displacement_m(const Model& model, const State& state, size_t b) {
 bool stale(const Model& model, const State& state) {
   const NeighbourLists& nl = state.neighbours;
   if (!nl.valid || nl.reference_position_m.size() != state.particles.size() ||
-      nl.reference_body_pose.size() != state.bodies.size())
+      nl.reference_body_pose.size() != state.bodies.size() || nl.reference_body_active.size() != state.bodies.size())
     return true;
   for (size_t b = 0; b < state.bodies.size(); ++b)
     if (static_cast<bool>(nl.reference_body_active[b]) != state.bodies[b].active) return true;

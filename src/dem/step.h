@@ -16,8 +16,9 @@ struct SimulationError : std::runtime_error {
 void step(const Model& model, State& state);
 
 // Checks the state for NaN, runaway speeds, escaped particles and a jump of the
-// kinetic energy (more than 100 times the last check's plus the energy of every
-// particle falling 10 cm: no flow, pour or dig does that within 100 steps);
+// kinetic energy (more than 100 times the last check's plus, for every particle,
+// the energy of falling 10 cm and of moving at 1 m/s: no flow, pour or dig does
+// that within 100 steps);
 // throws SimulationError. Records the kinetic energy for the next check.
 void check_health(const Model& model, State& state);
 

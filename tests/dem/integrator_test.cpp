@@ -110,6 +110,12 @@ TEST(Health, AKineticEnergyJumpIsReported) {
   EXPECT_NO_THROW(check_health(m, s));
   for (auto& v : s.particles.velocity_m_s) v = Vec3(5.0, 0, 0);  // x2500, far beyond any fall
   EXPECT_THROW(check_health(m, s), SimulationError);
+  // without gravity, particles set moving from rest by a tool are no blow-up
+  m.gravity_m_s2.setZero();
+  for (auto& v : s.particles.velocity_m_s) v.setZero();
+  EXPECT_NO_THROW(check_health(m, s));
+  for (auto& v : s.particles.velocity_m_s) v = Vec3(0.5, 0, 0);
+  EXPECT_NO_THROW(check_health(m, s));
 }
 
 TEST(Health, NaNAndRunawayAndEscapeAreReported) {
