@@ -5,6 +5,7 @@
 #include <array>
 
 #include "scene/input_error.h"
+#include "error_message.h"
 #include "temp_dir.h"
 
 namespace {
@@ -14,16 +15,7 @@ using scene::InputError;
 using scene::Range;
 using scene_test::TempDir;
 
-// The message of the InputError that f throws ("" if it throws none).
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using scene_test::error_of;
 
 TEST(Config, ReadsTypedValuesAndDefaults) {
   const Config cfg = Config::parse(

@@ -9,6 +9,7 @@
 #include "dem/time_step.h"
 #include "scene/config_range.h"
 #include "scene/input_error.h"
+#include "error_message.h"
 #include "temp_dir.h"
 
 namespace {
@@ -19,15 +20,7 @@ using scene::InputError;
 const std::filesystem::path kSource(BUCKETDEM_SOURCE_DIR);
 const std::filesystem::path kPrototypes = kSource / "assets" / "prototypes.yaml";
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using scene_test::error_of;
 
 void expect_table_ii(const dem::ContactParameters& p) {
   EXPECT_EQ(p.normal_stiffness_N_m, 1.30e5);
