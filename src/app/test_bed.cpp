@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 
 #include "dem/grain_size_distribution.h"
 #include "dem/particles.h"
@@ -58,9 +60,13 @@ TestBed make_settled_bed(const std::filesystem::path& asset_dir, int particles, 
                          const std::filesystem::path& cache_dir, bool verbose) {
   const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(particles) / kLayers)));
   TestBed bed{bed_model(asset_dir, columns), {}};
-  // the cache key covers everything the bed is made from
-  const std::uint64_t key = dem::random_bits(seed, static_cast<std::uint64_t>(particles),
-                                             std::hash<std::string>{}(std::to_string(bed.model.dt_s) + "v1"));
+  // the cache key covers the inputs of the bed: count, seed, dt, the prototype file;
+  // bump the tag when the bed recipe or the contact law changes
+  std::ifstream prototypes(asset_dir / "prototypes.yaml");
+  const std::string recipe = std::string(std::istreambuf_iterator<char>(prototypes), {}) +
+                             std::to_string(bed.model.dt_s) + "bed-v2";
+  const std::uint64_t key =
+      dem::random_bits(seed, static_cast<std::uint64_t>(particles), std::hash<std::string>{}(recipe));
   const std::filesystem::path file = cache_dir / ("bed-" + std::to_string(particles) + "-" + std::to_string(seed) + ".ckpt");
   if (std::filesystem::exists(file)) {
     try {
