@@ -2,7 +2,7 @@
 # "Simulation of front end loader bucket-soil interaction using discrete element
 # method", IJNAMG 31:1147-1162, Table II. Experiment scenes extend this file and give
 # only what differs. Keys, types, defaults and units: docs/scene-format.md.
-# (Bin, pile and bucket sections are added as their readers land.)
+# (Pile and bucket sections are added as their readers land.)
 
 time_step_s: 1.216e-4        # s, Table II dt (85 % of the critical step for 10 mm particles)
 gravity_m_s2: [0, 0, -9.81]  # m/s^2, z up
@@ -36,3 +36,14 @@ contact:
     shear_stiffness_N_m: 1.02e5    # N/m
     friction_deg: 35               # deg, not in Table II: the particles' value until fitted
     damping_ratio: 0.02
+
+# The soil bin (src/scene/bin_settings.h): x along the bin (the bucket digs towards +x),
+# y across, z up, floor top at z = 0, bin centred on x = 0 and y = 0.
+bin:
+  width_m: 0.60              # m, between the frictional side plates (paper)
+  length_m: 2.0              # m, between the end walls (not from the paper)
+  wall_height_m: 0.70        # m, plates above the floor (paper)
+  plate_thickness_m: 0.02    # m, every slab (not from the paper)
+pile_box:
+  length_m: 0.40             # m, between the box's two plates: the paper's 0.4 m x 0.6 m box
+  start_x_m: 0.40            # m, back plate's inner face; the gate (removed) is at 0, facing the bucket

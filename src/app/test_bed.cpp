@@ -11,6 +11,7 @@
 #include "dem/random.h"
 #include "dem/step.h"
 #include "dem/time_step.h"
+#include "scene/bin_settings.h"
 #include "scene/checkpoint.h"
 #include "scene/input_error.h"
 #include "scene/prototype_library.h"
@@ -21,12 +22,9 @@ namespace {
 constexpr int kLayers = 10;
 constexpr double kPitch_m = 0.05;  // lattice pitch: twice the largest bounding radius (20 mm tetrahedron)
 
+// an axis-aligned slab given by its centre and half extents (m)
 dem::ConvexPolyhedron slab(const dem::Vec3& centre_m, const dem::Vec3& half_m) {
-  std::vector<dem::Vec3> p;
-  for (int i = 0; i < 8; ++i)
-    p.push_back(centre_m + dem::Vec3(i & 1 ? half_m.x() : -half_m.x(), i & 2 ? half_m.y() : -half_m.y(),
-                                     i & 4 ? half_m.z() : -half_m.z()));
-  return dem::ConvexPolyhedron::hull(p);
+  return scene::box_slab(centre_m - half_m, centre_m + half_m);
 }
 
 dem::Model bed_model(const std::filesystem::path& asset_dir, int columns) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dem/time_step.h"
+#include "scene/bin_settings.h"
 #include "scene/config_range.h"
 #include "scene/input_error.h"
 #include "error_message.h"
@@ -62,7 +63,8 @@ TEST(ModelSettings, ShippedBaseSceneLoads) {
     expect_table_ii(e.model.parameters(dem::kParticleMaterial, b));
   EXPECT_EQ(e.gsd.points().size(), 3u);
   EXPECT_NEAR(e.gsd.size_at_percent_m(50), 0.014, 1e-12);
-  // every key written in base.yaml is one the reader asked for
+  // every key written in base.yaml is one a reader asked for (its bin keys: read_bin's)
+  scene::read_bin(cfg);
   EXPECT_NO_THROW(cfg.reject_unused());
 }
 
@@ -86,6 +88,7 @@ TEST(ModelSettings, SetOverridesChangeTheModel) {
   const scene::EngineSettings e = scene::read_engine_settings(cfg, kPrototypes);
   EXPECT_EQ(e.gsd.min_size_m(), 0.005);
   EXPECT_EQ(e.gsd.max_size_m(), 0.011);
+  scene::read_bin(cfg);  // base.yaml's bin keys
   EXPECT_NO_THROW(cfg.reject_unused());
 }
 
