@@ -69,7 +69,6 @@ ContactForce contact_force(const ContactParameters& p, double friction_coefficie
   const double t_norm = tangential.norm();
   if (t_norm > limit) {
     // Coulomb slip: the elastic part is cut back so that the total sits on the limit
-    out.sliding = true;
     tangential = t_norm > 0.0 ? Vec3(tangential * (limit / t_norm)) : Vec3::Zero();
     shear = tangential;
   }

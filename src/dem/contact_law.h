@@ -32,7 +32,6 @@ struct ContactForce {
   Vec3 force_on_b_N = Vec3::Zero();  // force on B; A gets the opposite
   Vec3 torque_on_b_N_m = Vec3::Zero();  // couple on B besides the force's moment; A gets the opposite
   double normal_force_N = 0.0;
-  bool sliding = false;
 };
 
 // normal elastic force (N) and its stiffness d F / d depth (N/m)
