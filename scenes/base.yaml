@@ -2,7 +2,6 @@
 # "Simulation of front end loader bucket-soil interaction using discrete element
 # method", IJNAMG 31:1147-1162, Table II. Experiment scenes extend this file and give
 # only what differs. Keys, types, defaults and units: docs/scene-format.md.
-# (Pile and bucket sections are added as their readers land.)
 
 time_step_s: 1.216e-4        # s, Table II dt (85 % of the critical step for 10 mm particles)
 gravity_m_s2: [0, 0, -9.81]  # m/s^2, z up
@@ -47,3 +46,34 @@ bin:
 pile_box:
   length_m: 0.40             # m, between the box's two plates: the paper's 0.4 m x 0.6 m box
   start_x_m: 0.40            # m, back plate's inner face; the gate (removed) is at 0, facing the bucket
+
+# The pile protocol (src/scene/pile_protocol.h): drop into the box to fill_margin x H,
+# remove the gate, let it flow and settle, trim every particle above H.
+seed: 1                      # pile seed: sizes, shapes, orientations
+pile:
+  height_m: 0.23             # m, H (paper: 0.23 or 0.31)
+  fill_margin: 1.10          # filled to 1.1 H before the gate goes
+
+bucket:
+  mesh: ../assets/bucket.obj # the five plates of Figure 9 (docs/bucket.md)
+
+# The operator's joystick procedure (docs/trajectory.md); x_m absent: the bucket starts
+# clearance_m in front of the pile's toe, so no simulated time is spent approaching.
+trajectory:
+  kind: operator
+  start:
+    z_m: 0.04                # m, h: cutting edge above the floor (Table I)
+    pitch_deg: 0
+  operator:
+    push_speed_m_s: 0.05     # m/s
+    force_limit_N: 200       # N, the rig's capacity
+    rotate_rate_deg_s: 10    # deg/s
+    lift_speed_m_s: 0.03     # m/s
+
+dig:
+  duration_s: 25             # s, the experiments last 20-24 s
+  hold_s: 1.0                # s in the final hold before the run ends
+output:
+  sample_interval_s: 0.01    # s, 100 Hz load cells
+  snapshot_interval_s: 1.0   # s between VTK snapshots
+  checkpoint_interval_s: 60  # s of wall time between checkpoints

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <set>
+#include <stdexcept>
 #include <string>
 
 #include "app/commands.h"

@@ -17,6 +17,12 @@ struct Fnv {
 
 }  // namespace
 
+std::uint64_t text_hash(std::string_view text) {
+  Fnv f;
+  f.bytes(text.data(), text.size());
+  return f.h;
+}
+
 std::uint64_t state_hash(const State& state) {
   Fnv f;
   f.bytes(&state.time_s, sizeof state.time_s);

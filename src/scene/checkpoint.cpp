@@ -6,50 +6,17 @@
 #include <type_traits>
 
 #include "scene/atomic_file.h"
+#include "scene/binary_io.h"
 #include "scene/input_error.h"
 
 namespace scene {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'K', 'D', 'M', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the caller's extra bytes at the end
 
-// raw bytes of plain-data values (the file is read back on
-// the same kind of machine; the version field guards format changes)
-struct Writer {
-  std::string out;
-  template <class T>
-  void pod(const T& v) {
-    static_assert(std::is_standard_layout_v<T>);  // plain data (Eigen fixed-size types included)
-    out.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    pod(static_cast<std::uint64_t>(v.size()));
-    for (const T& x : v) pod(x);
-  }
-};
-
-struct Reader {
-  const std::string& in;
-  size_t at = 0;
-  std::string file;
-  template <class T>
-  void pod(T& v) {
-    static_assert(std::is_standard_layout_v<T>);  // plain data (Eigen fixed-size types included)
-    if (at + sizeof v > in.size()) throw InputError(file + ": checkpoint is truncated");
-    std::memcpy(static_cast<void*>(&v), in.data() + at, sizeof v);
-    at += sizeof v;
-  }
-  template <class T>
-  void vec(std::vector<T>& v) {
-    std::uint64_t n = 0;
-    pod(n);
-    if (n > (in.size() - at) / sizeof(T)) throw InputError(file + ": checkpoint is truncated");
-    v.resize(n);
-    for (T& x : v) pod(x);
-  }
-};
+using Writer = BinaryWriter;
+using Reader = BinaryReader;
 
 template <class IO, class S>
 void fields(IO& io, S& s) {
@@ -112,7 +79,8 @@ Reader open_checked(const std::string& bytes, const std::filesystem::path& file,
 
 }  // namespace
 
-void save_checkpoint(const std::filesystem::path& file, const dem::State& state, std::uint64_t model_hash) {
+void save_checkpoint(const std::filesystem::path& file, const dem::State& state, std::uint64_t model_hash,
+                     const std::string& extra) {
   Writer w;
   for (char c : kMagic) w.pod(c);
   w.pod(kVersion);
@@ -120,10 +88,11 @@ void save_checkpoint(const std::filesystem::path& file, const dem::State& state,
   fields(w, state);
   w.pod(static_cast<std::uint64_t>(state.bodies.size()));
   for (const dem::BodyState& b : state.bodies) body_fields(w, b);
+  w.text(extra);
   write_file_atomically(file, w.out);
 }
 
-dem::State load_checkpoint(const std::filesystem::path& file, std::uint64_t expected_model_hash) {
+dem::State load_checkpoint(const std::filesystem::path& file, std::uint64_t expected_model_hash, std::string* extra) {
   const std::string bytes = read_all(file);
   std::uint64_t hash = 0;
   Reader r = open_checked(bytes, file, hash);
@@ -136,6 +105,9 @@ dem::State load_checkpoint(const std::filesystem::path& file, std::uint64_t expe
   if (bodies > 1000) throw InputError(file.string() + ": checkpoint is corrupt");
   s.bodies.resize(bodies);
   for (dem::BodyState& b : s.bodies) body_fields(r, b);
+  std::string stored;
+  r.text(stored);
+  if (extra) *extra = std::move(stored);
   if (r.at != bytes.size()) throw InputError(file.string() + ": checkpoint has trailing bytes");
   return s;
 }

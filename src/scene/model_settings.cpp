@@ -46,6 +46,10 @@ dem::GrainSizeDistribution read_gsd(const Config& soil) {
                         item.require<double>("percent_finer", Range{0.0, 100.0}, "%",
                                              "percent finer by mass at this size")});
   }
+  // a factor on every size: the paper's cause of its vertical-force error (particle_size, docs/analysis.md)
+  const double scale = soil.get<double>("size_scale", 1.0, Range{0.1, 10.0}, "",
+                                        "factor on every size of the gsd (1: the sizes as given)");
+  for (dem::GsdPoint& q : points) q.size_m *= scale;
   try {
     return dem::GrainSizeDistribution(std::move(points));
   } catch (const std::invalid_argument& e) {
@@ -103,6 +107,10 @@ EngineSettings read_engine_settings(const Config& cfg, const std::filesystem::pa
     for (int b = 0; b < kSceneMaterialCount; ++b) model.set_parameters(a, b, pp);
   model.set_parameters(dem::kParticleMaterial, kPlateMaterial, plate);
   model.set_parameters(dem::kParticleMaterial, kBucketMaterial, bucket);
+  // the half-domain's mirror: no friction, so that it only pushes back like the other half
+  dem::ContactParameters mirror = plate;
+  mirror.friction_deg = 0.0;
+  model.set_parameters(dem::kParticleMaterial, kSymmetryMaterial, mirror);
 
   // an unstable step blows the run up after minutes of work: refuse it at start-up
   const double limit_s = dem::critical_time_step_s(model, gsd.min_size_m());

@@ -19,7 +19,8 @@ namespace scene {
 // Materials of the model a scene builds. dem::kParticleMaterial (0) is the gravel's.
 inline constexpr int kPlateMaterial = 1;   // bin side and end plates, pile box, gate, floor
 inline constexpr int kBucketMaterial = 2;  // the bucket's parts
-inline constexpr int kSceneMaterialCount = 3;
+inline constexpr int kSymmetryMaterial = 3; // the frictionless mirror plate of a half-domain run
+inline constexpr int kSceneMaterialCount = 4;
 
 struct EngineSettings {
   dem::Model model;  // shapes and contact parameters set; no bodies yet

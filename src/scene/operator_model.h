@@ -60,6 +60,24 @@ class OperatorModel {
   const std::vector<PhaseSwitch>& switches() const { return switches_; }
   const OperatorSettings& settings() const { return settings_; }
 
+  // everything that changes while it runs, for checkpoints (plain data; switches apart)
+  struct Progress {
+    PlanarPose pose;
+    double time_s = 0.0;
+    OperatorPhase phase = OperatorPhase::Push;
+    double lift_start_z_m = 0.0;
+    double quiet_since_s = 0.0;
+  };
+  Progress progress() const { return {pose_, time_s_, phase_, lift_start_z_m_, quiet_since_s_}; }
+  void restore(const Progress& p, std::vector<PhaseSwitch> switches) {
+    pose_ = p.pose;
+    time_s_ = p.time_s;
+    phase_ = p.phase;
+    lift_start_z_m_ = p.lift_start_z_m;
+    quiet_since_s_ = p.quiet_since_s;
+    switches_ = std::move(switches);
+  }
+
  private:
   void switch_to(OperatorPhase next, std::string reason);
   PlanarVelocity velocity_of_phase() const;

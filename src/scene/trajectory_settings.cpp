@@ -15,7 +15,11 @@ TrajectorySettings read_trajectory_settings(const Config& t) {
     return out;
   }
   const Config start = t.section("start");
-  out.start.x_m = start.get<double>("x_m", -0.30, {}, "m", "cutting edge position along the bin at t = 0");
+  out.start_x_auto = !start.has("x_m");
+  out.start.x_m = start.get<double>("x_m", 0.0, {}, "m",
+                                    "cutting edge position along the bin at t = 0; absent: just in front of the pile");
+  out.start_clearance_m = start.get<double>("clearance_m", 0.01, Range::at_least(0.0), "m",
+                                            "without x_m: gap between the bucket's front and the pile's toe at t = 0");
   out.start.z_m = start.require<double>("z_m", Range::at_least(0.0), "m",
                                         "cutting edge height above the floor at t = 0 (the paper's h)");
   out.start.pitch_rad = kRad * start.get<double>("pitch_deg", 0.0, Range{-90, 90}, "deg", "initial pitch");

@@ -16,6 +16,8 @@ struct TrajectorySettings {
   std::string kind = "operator";            // "operator" | "csv"
   std::optional<std::filesystem::path> csv_file;  // kind csv
   PlanarPose start;                          // kind operator: the pose at t = 0
+  bool start_x_auto = true;                  // start.x_m absent: placed start_clearance_m in front of the pile
+  double start_clearance_m = 0.01;
   OperatorSettings operator_settings;
 };
 

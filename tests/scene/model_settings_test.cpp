@@ -41,7 +41,7 @@ TEST(ModelSettings, DefaultsAreTableII) {
   EXPECT_EQ(m.particle_density_kg_m3, 2400.0);
   EXPECT_EQ(m.shapes.size(), 6u);
   EXPECT_EQ(e.prototypes_file, kPrototypes);
-  ASSERT_EQ(m.material_count, 3);
+  ASSERT_EQ(m.material_count, scene::kSceneMaterialCount);
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) expect_table_ii(m.parameters(a, b));
   ASSERT_EQ(e.gsd.points().size(), 3u);

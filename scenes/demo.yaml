@@ -1,0 +1,13 @@
+# The demo: the paper's experiment #1 (H = 0.23 m, h = 0.04 m) with every particle
+# twice the paper's size (20-40 mm, about 2 000 particles) so that it runs in minutes on
+# two cores. README: scripts/demo.sh runs it. Not a reproduction of the paper's figures:
+# scenes/series/ holds those.
+extends: base.yaml
+
+time_step_s: 3.0e-4          # s, 74 % of the critical step of the 20 mm particles
+soil:
+  size_scale: 2              # 20-40 mm instead of 10-20 mm
+dig:
+  duration_s: 12             # s
+output:
+  snapshot_interval_s: 0.5   # s

@@ -1,0 +1,99 @@
+#include "app/pile_cache.h"
+
+#include <chrono>
+
+#include "dem/particles.h"
+#include "scene/binary_io.h"
+#include "scene/checkpoint.h"
+#include "scene/input_error.h"
+
+namespace app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string progress_bytes(const scene::PileProgress& p) {
+  scene::BinaryWriter w;
+  w.pod(p);
+  return w.out;
+}
+
+scene::PileProgress progress_of(const std::string& bytes, const std::filesystem::path& file) {
+  scene::BinaryReader r{bytes, 0, file.string()};
+  scene::PileProgress p;
+  r.pod(p);
+  return p;
+}
+
+}  // namespace
+
+Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, ProgressLine& progress) {
+  const dem::Model& model = scene.engine.model;
+  const std::filesystem::path dir = request.cache_dir / "piles";
+  const std::string name = "pile-" + scene::hex_key(scene.key);
+  Pile pile;
+  pile.cache_file = dir / (name + ".ckpt");
+  const std::filesystem::path partial = dir / (name + ".partial.ckpt");
+  std::string extra;
+  if (!request.regenerate && std::filesystem::exists(pile.cache_file)) {
+    try {
+      pile.state = scene::load_checkpoint(pile.cache_file, scene.key, &extra);
+      pile.protocol = progress_of(extra, pile.cache_file);
+      pile.figures = scene::measure_pile(model, pile.state, scene.bin, scene.pile.height_m,
+                                         scene.engine.gsd.max_size_m(), scene.pile.half_domain);
+      progress.note("pile: reusing " + pile.cache_file.string() + " (" + std::to_string(pile.figures.particles) +
+                    " particles)");
+      return pile;
+    } catch (const scene::InputError& e) {
+      progress.note(std::string("pile: cached pile not usable (") + e.what() + "); making it again");
+    }
+  }
+  scene::PileProgress start;
+  if (!request.regenerate && std::filesystem::exists(partial)) {
+    pile.state = scene::load_checkpoint(partial, scene.key, &extra);
+    start = progress_of(extra, partial);
+    progress.note("pile: resuming its generation from " + partial.string() + " at t = " +
+                  std::to_string(pile.state.time_s) + " s");
+  } else {
+    progress.note("pile: no pile in the cache for these inputs (key " + scene::hex_key(scene.key) +
+                  "); making it, which takes a while");
+    dem::init_bodies(model, pile.state);
+  }
+  std::filesystem::create_directories(dir);
+  scene::PileProtocol protocol(model, scene.bin, scene.engine.gsd, scene.pile, scene.seed, start);
+  const Clock::time_point t0 = Clock::now();
+  Clock::time_point last_checkpoint = t0;
+  double steps_since = 0.0;
+  Clock::time_point speed_clock = t0;
+  double speed = 0.0;
+  while (protocol.advance(pile.state)) {
+    pile.particle_steps += static_cast<double>(pile.state.particles.size());
+    steps_since += static_cast<double>(pile.state.particles.size());
+    const Clock::time_point now = Clock::now();
+    if (pile.state.step % 50 == 0) {
+      const double dt_wall = std::chrono::duration<double>(now - speed_clock).count();
+      if (dt_wall > 1.0) {
+        speed = steps_since / dt_wall;
+        steps_since = 0.0;
+        speed_clock = now;
+      }
+      progress.update("pile " + protocol.describe(), pile.state.time_s, -1.0, speed);
+    }
+    if (std::chrono::duration<double>(now - last_checkpoint).count() >= request.checkpoint_interval_wall_s) {
+      scene::save_checkpoint(partial, pile.state, scene.key, progress_bytes(protocol.progress()));
+      last_checkpoint = now;
+    }
+  }
+  pile.generation_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  pile.protocol = protocol.progress();
+  pile.generated = true;
+  scene::save_checkpoint(pile.cache_file, pile.state, scene.key, progress_bytes(pile.protocol));
+  std::filesystem::remove(partial);
+  pile.figures = scene::measure_pile(model, pile.state, scene.bin, scene.pile.height_m, scene.engine.gsd.max_size_m(),
+                                     scene.pile.half_domain);
+  progress.note("pile: made in " + std::to_string(static_cast<int>(pile.generation_wall_s)) + " s, " +
+                std::to_string(pile.figures.particles) + " particles, saved to " + pile.cache_file.string());
+  return pile;
+}
+
+}  // namespace app

@@ -1,0 +1,91 @@
+// bucketdem run: a scene from the pile to the load-cell record (app/run_scene.h).
+#include <cstdio>
+#include <string>
+
+#include "app/commands.h"
+#include "app/options.h"
+#include "app/run_scene.h"
+#include "dem/step.h"
+#include "scene/atomic_file.h"
+#include "scene/input_error.h"
+
+namespace app {
+namespace {
+
+constexpr const char* kHelp = R"(usage: bucketdem run SCENE [--out DIR] [--threads N] [--set key=value ...]
+       bucketdem run --resume DIR [--threads N]
+
+Runs a scene (docs/scene-format.md): makes the pile by the paper's protocol, or reuses
+the cached pile made from the same inputs, then drives the bucket along its trajectory
+and records the load cells at 100 Hz. Writes DIR/forces.csv, run.json, pile.json,
+snapshots/*.vtp (docs/run-output.md).
+
+  --out DIR          run directory (default: output/<scene file name without .yaml>)
+  --set key=value    override any scene value, e.g. --set contact.particle_bucket.friction_deg=25
+                     (repeatable; applied after the scene and the files it extends)
+  --threads N        OpenMP threads (default: all cores); results do not depend on it
+  --cache DIR        where piles are cached (default: output/cache)
+  --regenerate-pile  make the pile again even if one is cached
+  --resume DIR       continue a killed run from its last checkpoint; ends with the same
+                     files as an uninterrupted run
+  --quiet            no progress output
+
+Progress goes to stderr: a progress bar on a terminal, one line per stage otherwise.
+Exit codes: 0 done, 2 bad command line, 3 bad scene or asset, 4 the simulation blew up.
+)";
+
+}  // namespace
+
+int run_command(const Args& all) {
+  // positional SCENE and repeated --set are taken out before the strict option parser
+  Args rest;
+  RunOptions r;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (all[i] == "--set") {
+      if (i + 1 >= all.size()) return std::fprintf(stderr, "bucketdem run: --set needs key=value\n"), kExitUsage;
+      r.overrides.push_back(all[++i]);
+    } else if (!all[i].starts_with("-") && (rest.empty() || !rest.back().starts_with("--")) && r.scene.empty()) {
+      r.scene = all[i];
+    } else {
+      rest.push_back(all[i]);
+    }
+  }
+  Options o(rest, kHelp);
+  if (o.help()) return kExitOk;
+  r.out_dir = o.text("--out", "");
+  const std::string resume = o.text("--resume", "");
+  r.threads = static_cast<int>(o.integer("--threads", 0, 0, 1024));
+  r.cache_dir = o.text("--cache", "output/cache");
+  r.regenerate_pile = o.flag("--regenerate-pile");
+  r.progress = !o.flag("--quiet");
+  if (!o.finish()) return kExitUsage;
+  if (!resume.empty()) {
+    if (!r.scene.empty() || !r.overrides.empty())
+      return std::fprintf(stderr, "bucketdem run: --resume takes the scene and overrides from the run directory\n"),
+             kExitUsage;
+    r.resume = true;
+    r.out_dir = resume;
+  } else if (r.scene.empty()) {
+    return std::fprintf(stderr, "bucketdem run: no SCENE given (see --help)\n"), kExitUsage;
+  }
+  try {
+    const RunResult result = run_scene(r);
+    std::printf("run: %s in %.1f s wall, %.0f particle-steps/s in the dig\n", result.out_dir.string().c_str(),
+                result.wall_time_s, result.particle_steps_per_s);
+    return kExitOk;
+  } catch (const scene::InputError& e) {
+    std::fprintf(stderr, "bucketdem run: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const dem::SimulationError& e) {
+    std::fprintf(stderr, "bucketdem run: the simulation blew up: %s\n", e.what());
+    return kExitSimulation;
+  } catch (const scene::OutputError& e) {
+    std::fprintf(stderr, "bucketdem run: %s\n", e.what());
+    return kExitFailure;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "bucketdem run: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace app

@@ -1,0 +1,393 @@
+#include "app/run_scene.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <optional>
+
+#include "app/pile_cache.h"
+#include "app/progress_line.h"
+#include "app/test_bed.h"
+#include "dem/state_hash.h"
+#include "dem/step.h"
+#include "scene/atomic_file.h"
+#include "scene/binary_io.h"
+#include "scene/bucket_settings.h"
+#include "scene/checkpoint.h"
+#include "scene/config_range.h"
+#include "scene/csv_trajectory.h"
+#include "scene/input_error.h"
+#include "scene/json_value.h"
+#include "scene/load_cell_recorder.h"
+#include "scene/operator_model.h"
+#include "scene/pile_scene.h"
+#include "scene/trajectory_settings.h"
+#include "scene/vtk_particles.h"
+
+namespace app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr const char* kRequestFile = "run-request.txt";
+
+// the dig's own settings (docs/scene-format.md: dig, output)
+struct DigSettings {
+  double duration_s = 25.0;            // longest dig, from its start
+  double hold_s = 1.0;                 // the run ends after this long in the operator's hold
+  double sample_interval_s = 0.01;     // load cells at 100 Hz
+  double snapshot_interval_s = 1.0;    // VTK snapshots of the particles; 0: none
+  double checkpoint_interval_s = 60.0; // wall-clock seconds between checkpoints
+};
+
+DigSettings read_dig_settings(const scene::Config& cfg) {
+  using scene::Range;
+  const DigSettings d;
+  DigSettings s;
+  const scene::Config dig = cfg.section("dig");
+  s.duration_s = dig.get<double>("duration_s", d.duration_s, Range::positive(), "s",
+                                 "longest dig (simulated time from its start); the run ends there");
+  s.hold_s = dig.get<double>("hold_s", d.hold_s, Range::at_least(0.0), "s",
+                             "the run ends after the bucket has held its pose this long (or a CSV trajectory ended)");
+  const scene::Config out = cfg.section("output");
+  s.sample_interval_s = out.get<double>("sample_interval_s", d.sample_interval_s, Range::positive(), "s",
+                                        "load-cell sampling interval (0.01: 100 Hz like the rig)");
+  s.snapshot_interval_s = out.get<double>("snapshot_interval_s", d.snapshot_interval_s, Range::at_least(0.0), "s",
+                                          "simulated time between VTK snapshots of the particles (0: none)");
+  s.checkpoint_interval_s = out.get<double>("checkpoint_interval_s", d.checkpoint_interval_s, Range::positive(),
+                                            "s", "wall-clock time between checkpoints (for --resume)");
+  return s;
+}
+
+// what a dig checkpoint holds besides the State (plain data)
+struct DigProgress {
+  scene::OperatorModel::Progress op;
+  scene::LoadCellRecorder::Progress recorder;
+  scene::PlanarPose start;
+  double dig_start_s = 0.0;       // state time at the start of the dig
+  double hold_since_s = -1.0;     // dig time the hold (or the CSV's end) began; < 0: not yet
+  double particle_steps = 0.0;
+  double wall_s = 0.0;            // wall time of the dig before this checkpoint
+  std::int32_t snapshots = 0;
+};
+
+std::string dig_bytes(const DigProgress& p, const scene::OperatorModel* op, const scene::LoadCellRecorder& rec) {
+  scene::BinaryWriter w;
+  w.pod(p);
+  w.vec(rec.rows());
+  const std::vector<scene::PhaseSwitch> none;
+  const auto& switches = op ? op->switches() : none;
+  w.pod(static_cast<std::uint64_t>(switches.size()));
+  for (const scene::PhaseSwitch& s : switches) {
+    w.pod(s.time_s);
+    w.pod(s.from);
+    w.pod(s.to);
+    w.text(s.reason);
+  }
+  return w.out;
+}
+
+void read_dig_bytes(const std::string& bytes, const std::filesystem::path& file, DigProgress& p,
+                    std::vector<scene::LoadCellRow>& rows, std::vector<scene::PhaseSwitch>& switches) {
+  scene::BinaryReader r{bytes, 0, file.string()};
+  r.pod(p);
+  r.vec(rows);
+  std::uint64_t n = 0;
+  r.pod(n);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    scene::PhaseSwitch s{};
+    r.pod(s.time_s);
+    r.pod(s.from);
+    r.pod(s.to);
+    r.text(s.reason);
+    switches.push_back(s);
+  }
+}
+
+scene::RecordedPhase recorded(scene::OperatorPhase p) {
+  switch (p) {
+    case scene::OperatorPhase::Push: return scene::RecordedPhase::push;
+    case scene::OperatorPhase::RotateLift: return scene::RecordedPhase::rotate_lift;
+    case scene::OperatorPhase::Hold: return scene::RecordedPhase::hold;
+  }
+  return scene::RecordedPhase::hold;
+}
+
+// x of the cutting edge that puts the bucket's front clearance_m in front of the
+// particles at the heights it sweeps
+double start_x_in_front_of_pile(const scene::Bucket& bucket, const scene::PlanarPose& start, double clearance_m,
+                                const dem::State& state) {
+  scene::PlanarPose at0 = start;
+  at0.x_m = 0.0;
+  const dem::Pose pose = at0.to_pose();
+  double front_rel = -1e300, lo_z = 1e300, hi_z = -1e300, half_width = 0.0;
+  for (const dem::Vec3& v : bucket.hull.vertices()) {
+    const dem::Vec3 w = pose.to_world(v);
+    front_rel = std::max(front_rel, w.x());
+    lo_z = std::min(lo_z, w.z());
+    hi_z = std::max(hi_z, w.z());
+    half_width = std::max(half_width, std::abs(w.y()));
+  }
+  const dem::Particles& p = state.particles;
+  double front = 1e300;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const dem::Vec3& x = p.position_m[i];
+    const double r = p.size_m[i];  // generous: more than any prototype's bounding radius per unit size
+    if (x.z() + r < lo_z || x.z() - r > hi_z || std::abs(x.y()) - r > half_width) continue;
+    front = std::min(front, x.x() - r);
+  }
+  if (front > 1e299) throw scene::InputError("trajectory.start: no particle at the heights the bucket sweeps; give start.x_m");
+  return front - clearance_m - front_rel;
+}
+
+scene::JsonValue pile_json(const Pile& pile, const scene::PileScene& ps) {
+  const scene::PileFigures& f = pile.figures;
+  auto json = scene::JsonValue::object();
+  json.set("height_m", f.height_m)
+      .set("particles", f.particles)
+      .set("slope_deg", f.slope.angle_deg)
+      .set("slope_points", f.slope.points)
+      .set("slope_rms_residual_m", f.slope.rms_residual_m)
+      .set("bulk_unit_weight_kN_m3", f.bulk_unit_weight_kN_m3)
+      .set("solid_fraction", f.solid_fraction)
+      .set("drops", pile.protocol.batches)
+      .set("removed_by_trim", pile.protocol.removed_by_trim)
+      .set("unsettled_stages", pile.protocol.unsettled_stages)
+      .set("seed", ps.seed)
+      .set("key", scene::hex_key(ps.key))
+      .set("cache_file", pile.cache_file.string())
+      .set("generated", pile.generated)
+      .set("generation_wall_s", pile.generation_wall_s)
+      .set("simulated_time_s", pile.state.time_s);
+  return json;
+}
+
+std::vector<std::string> read_request(const std::filesystem::path& dir, std::filesystem::path& scene_file) {
+  std::ifstream in(dir / kRequestFile);
+  if (!in) throw scene::InputError((dir / kRequestFile).string() + ": not a run directory (nothing to resume)");
+  std::string line;
+  std::getline(in, line);
+  scene_file = line;
+  std::vector<std::string> overrides;
+  while (std::getline(in, line))
+    if (!line.empty()) overrides.push_back(line);
+  return overrides;
+}
+
+}  // namespace
+
+RunResult run_scene(const RunOptions& options) {
+  const Clock::time_point t_start = Clock::now();
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  std::filesystem::path scene_file = options.scene;
+  std::vector<std::string> overrides = options.overrides;
+  std::filesystem::path out = options.out_dir;
+  if (options.resume) {
+    if (out.empty()) throw scene::InputError("--resume needs the run directory");
+    overrides = read_request(out, scene_file);
+  } else if (out.empty()) {
+    out = std::filesystem::path("output") / scene_file.stem();
+  }
+
+  // read everything before any work: a bad scene stops here
+  const scene::Config cfg = scene::Config::load(scene_file, overrides);
+  const std::filesystem::path assets = default_asset_dir();
+  const scene::PileScene ps = scene::read_pile_scene(cfg, assets / "prototypes.yaml");
+  const scene::Bucket bucket = scene::read_bucket(cfg, assets / "bucket.obj");
+  const scene::TrajectorySettings trajectory = scene::read_trajectory_settings(cfg.section("trajectory"));
+  const DigSettings dig = read_dig_settings(cfg);
+  cfg.reject_unused();
+  std::optional<scene::CsvTrajectory> csv;
+  if (trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*trajectory.csv_file);
+  const std::uint64_t scene_hash = dem::text_hash(cfg.canonical_text());
+
+  std::filesystem::create_directories(out);
+  if (!options.resume) {
+    std::string request = std::filesystem::absolute(scene_file).string() + "\n";
+    for (const std::string& o : overrides) request += o + "\n";
+    scene::write_file_atomically(out / kRequestFile, request);
+  }
+  ProgressLine progress(options.progress);
+
+  // the pile
+  PileRequest pile_request{options.cache_dir, dig.checkpoint_interval_s, options.regenerate_pile};
+  const Pile pile = obtain_pile(ps, pile_request, progress);
+  scene::write_file_atomically(out / "pile.json", pile_json(pile, ps).dump() + "\n");
+
+  // the dig model: the pile's plus the bucket
+  dem::Model model = ps.engine.model;
+  const int bucket_body = static_cast<int>(model.bodies.size());
+  model.bodies.push_back(bucket.body);
+  const double force_scale = ps.pile.half_domain ? 2.0 : 1.0;
+
+  dem::State state;
+  DigProgress dp;
+  std::vector<scene::LoadCellRow> rows;
+  std::vector<scene::PhaseSwitch> switches;
+  const std::filesystem::path checkpoint = out / "checkpoint.bin";
+  if (options.resume && std::filesystem::exists(checkpoint)) {
+    std::string extra;
+    try {
+      state = scene::load_checkpoint(checkpoint, scene_hash, &extra);
+    } catch (const scene::InputError& e) {
+      throw scene::InputError(std::string(e.what()) + " (was the scene edited since the run started?)");
+    }
+    read_dig_bytes(extra, checkpoint, dp, rows, switches);
+    progress.note("dig: resuming from " + checkpoint.string() + " at dig time " +
+                  std::to_string(state.time_s - dp.dig_start_s) + " s");
+  } else {
+    state = pile.state;
+    dem::BodyState b;
+    b.part_force_N.assign(bucket.body.parts.size(), dem::Vec3::Zero());
+    b.part_torque_N_m.assign(bucket.body.parts.size(), dem::Vec3::Zero());
+    state.bodies.push_back(b);
+    state.neighbours.valid = false;
+    for (auto& v : state.particles.velocity_m_s) v.setZero();
+    for (auto& l : state.particles.angular_momentum_kg_m2_s) l.setZero();
+    dp.dig_start_s = state.time_s;
+    if (csv) {
+      dp.start = csv->pose_at(0.0);
+    } else {
+      dp.start = trajectory.start;
+      if (trajectory.start_x_auto)
+        dp.start.x_m = start_x_in_front_of_pile(bucket, trajectory.start, trajectory.start_clearance_m, state);
+    }
+    dp.op = scene::OperatorModel(trajectory.operator_settings, dp.start).progress();
+    dp.recorder = scene::LoadCellRecorder(dp.dig_start_s, dig.sample_interval_s, force_scale).progress();
+  }
+  std::optional<scene::OperatorModel> op;
+  if (!csv) {
+    op.emplace(trajectory.operator_settings, dp.start);
+    op->restore(dp.op, switches);
+  }
+  scene::LoadCellRecorder recorder(dp.recorder, rows);
+  dem::BodyState& body = state.bodies[static_cast<size_t>(bucket_body)];
+  scene::PlanarPose pose = op ? op->pose() : csv->pose_at(state.time_s - dp.dig_start_s);
+  body.pose = pose.to_pose();
+
+  const auto save_outputs = [&](bool complete, double wall_s) {
+    recorder.save_csv(out / "forces.csv");
+    auto json = scene::JsonValue::object();
+    auto list = scene::JsonValue::array();
+    for (const std::string& o : overrides) list.push(o);
+    auto sw = scene::JsonValue::array();
+    if (op)
+      for (const scene::PhaseSwitch& s : op->switches())
+        sw.push(scene::JsonValue::object()
+                    .set("time_s", s.time_s - std::max(0.0, recorder.first_contact_s()))
+                    .set("absolute_time_s", s.time_s)
+                    .set("from", scene::phase_name(s.from))
+                    .set("to", scene::phase_name(s.to))
+                    .set("reason", s.reason));
+    const double dig_s = state.time_s - dp.dig_start_s;
+    json.set("scene", std::filesystem::absolute(scene_file).string())
+        .set("scene_hash", scene::hex_key(scene_hash))
+        .set("overrides", list)
+        .set("complete", complete)
+        .set("seed", ps.seed)
+        .set("version", BUCKETDEM_VERSION)
+        .set("threads", omp_get_max_threads())
+        .set("dt_s", model.dt_s)
+        .set("steps", state.step)
+        .set("particles", static_cast<int>(state.particles.size()))
+        .set("dig_time_s", dig_s)
+        .set("wall_time_s", wall_s)
+        .set("dig_wall_time_s", dp.wall_s)
+        .set("particle_steps_per_s", dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0)
+        .set("wall_s_per_simulated_s", dig_s > 0 ? dp.wall_s / dig_s : 0.0)
+        .set("first_contact_time_s", recorder.first_contact_s())
+        .set("half_domain", ps.pile.half_domain)
+        .set("trajectory", trajectory.kind)
+        .set("start_pose", scene::JsonValue::object()
+                               .set("x_m", dp.start.x_m)
+                               .set("z_m", dp.start.z_m)
+                               .set("pitch_deg", dp.start.pitch_rad * 180.0 / 3.141592653589793))
+        .set("operator_switches", sw)
+        .set("pile", pile_json(pile, ps))
+        .set("measured_metadata", scene::JsonValue::object()
+                                      .set("pile_height_m", ps.pile.height_m)
+                                      .set("initial_elevation_m", dp.start.z_m)
+                                      .set("slope_angle_deg", pile.figures.slope.angle_deg)
+                                      .set("bulk_unit_weight_kN_m3", pile.figures.bulk_unit_weight_kN_m3));
+    scene::write_file_atomically(out / "run.json", json.dump() + "\n");
+  };
+
+  const std::vector<dem::ConvexPolyhedron> prototypes = [&] {
+    std::vector<dem::ConvexPolyhedron> v;
+    for (const dem::ParticleShape& s : model.shapes) v.push_back(s.shape);
+    return v;
+  }();
+  const auto snapshot = [&] {
+    const dem::Particles& p = state.particles;
+    char name[32];
+    std::snprintf(name, sizeof name, "dig-%04d.vtp", dp.snapshots);
+    std::filesystem::create_directories(out / "snapshots");
+    scene::write_particles_vtp(out / "snapshots" / name,
+                               {state.time_s - dp.dig_start_s, p.position_m, p.orientation, p.size_m, p.shape,
+                                p.velocity_m_s, prototypes});
+    ++dp.snapshots;
+  };
+
+  const Clock::time_point dig_clock = Clock::now();
+  const double wall_before = dp.wall_s;
+  Clock::time_point last_checkpoint = dig_clock, speed_clock = dig_clock;
+  double speed = 0.0, steps_since = 0.0;
+  const double end_s = csv ? std::min(dig.duration_s, csv->end_time_s() + dig.hold_s) : dig.duration_s;
+  while (true) {
+    const double t = state.time_s - dp.dig_start_s;
+    if (dig.snapshot_interval_s > 0 && t + 1e-9 >= dp.snapshots * dig.snapshot_interval_s) snapshot();
+    if (t + 1e-9 >= end_s) break;
+    if (op && dp.hold_since_s >= 0.0 && t - dp.hold_since_s + 1e-9 >= dig.hold_s) break;
+    scene::PlanarVelocity velocity;
+    scene::RecordedPhase phase = scene::RecordedPhase::prescribed;
+    if (op) {
+      const scene::OperatorCommand c = op->step(model.dt_s, recorder.last_horizontal_force_N());
+      velocity = c.velocity;
+      pose = c.pose;
+      phase = recorded(c.phase);
+      if (c.phase == scene::OperatorPhase::Hold && dp.hold_since_s < 0.0) dp.hold_since_s = t;
+    } else {
+      velocity = csv->velocity_at(t);
+      pose = csv->pose_at(t + model.dt_s);
+    }
+    body.velocity_m_s = velocity.linear_m_s();
+    body.angular_velocity_rad_s = velocity.angular_rad_s();
+    dem::step(model, state);
+    body.pose = pose.to_pose();  // the trajectory's pose, not the integrated one: no drift
+    recorder.after_step(state, bucket_body, bucket, pose, phase);
+    dp.particle_steps += static_cast<double>(state.particles.size());
+    steps_since += static_cast<double>(state.particles.size());
+
+    const Clock::time_point now = Clock::now();
+    if (state.step % 20 == 0) {
+      const double wall = std::chrono::duration<double>(now - speed_clock).count();
+      if (wall > 1.0) {
+        speed = steps_since / wall;
+        steps_since = 0.0;
+        speed_clock = now;
+      }
+      const std::string stage = op ? std::string("dig ") + scene::phase_name(op->phase()) : "dig csv";
+      progress.update(stage, t, t / end_s, speed);
+    }
+    if (std::chrono::duration<double>(now - last_checkpoint).count() >= dig.checkpoint_interval_s) {
+      dp.wall_s = wall_before + std::chrono::duration<double>(now - dig_clock).count();
+      if (op) dp.op = op->progress();
+      dp.recorder = recorder.progress();
+      scene::save_checkpoint(checkpoint, state, scene_hash, dig_bytes(dp, op ? &*op : nullptr, recorder));
+      save_outputs(false, std::chrono::duration<double>(now - t_start).count());
+      last_checkpoint = now;
+    }
+  }
+  dp.wall_s = wall_before + std::chrono::duration<double>(Clock::now() - dig_clock).count();
+  progress.finish();
+  RunResult result{out, std::chrono::duration<double>(Clock::now() - t_start).count(),
+                   dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0};
+  save_outputs(true, result.wall_time_s);
+  std::filesystem::remove(checkpoint);
+  progress.note("run: done, " + (out / "forces.csv").string() + " (" + std::to_string(recorder.rows().size()) +
+                " rows), " + (out / "run.json").string());
+  return result;
+}
+
+}  // namespace app

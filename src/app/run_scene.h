@@ -1,0 +1,34 @@
+// `bucketdem run`: a scene from start to finish — the pile (cached or made), the
+// bucket on its trajectory, the load-cell record, snapshots, checkpoints, run.json
+// (docs/run-output.md). A run killed at any moment resumes from its last checkpoint
+// and ends with the same files as an uninterrupted one.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct RunOptions {
+  std::filesystem::path scene;          // ignored when resuming (the run directory knows it)
+  std::vector<std::string> overrides;   // "key.path=value"
+  std::filesystem::path out_dir;        // empty: output/<scene file stem>
+  std::filesystem::path cache_dir = "output/cache";
+  int threads = 0;                      // 0: OpenMP's default
+  bool resume = false;                  // continue the run in out_dir
+  bool progress = true;                 // progress line on stderr
+  bool regenerate_pile = false;
+};
+
+struct RunResult {
+  std::filesystem::path out_dir;
+  double wall_time_s = 0.0;
+  double particle_steps_per_s = 0.0;
+};
+
+// Throws scene::InputError (bad scene), dem::SimulationError (blow-up),
+// scene::OutputError (cannot write).
+RunResult run_scene(const RunOptions& options);
+
+}  // namespace app

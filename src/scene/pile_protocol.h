@@ -1,0 +1,66 @@
+// The paper's pile protocol as a state machine that advances one step at a time:
+//   fill:  drop batches of particles (GSD sizes, prototypes in proportion, random
+//          orientations; scene::fill_region) into the pile box from above the
+//          particles already there, each allowed to settle, until the settled
+//          surface stands at fill_margin x H;
+//   flow:  the gate goes (BodyState::active = false) and the pile flows until it settles;
+//   trim:  every particle whose centroid is above H is removed, the rest settles;
+//   done.
+// Its progress is plain data, saved with checkpoints, so a killed run resumes
+// exactly where it was.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "dem/grain_size_distribution.h"
+#include "dem/model.h"
+#include "dem/state.h"
+#include "scene/bin_settings.h"
+#include "scene/pile_settings.h"
+#include "scene/settling.h"
+
+namespace scene {
+
+enum class PileStage : std::int32_t { fill = 0, flow = 1, trim = 2, done = 3 };
+const char* pile_stage_name(PileStage stage);
+
+struct PileProgress {
+  PileStage stage = PileStage::fill;
+  std::int32_t batches = 0;        // drops so far
+  std::int32_t batch_settling = 0; // 1 while the last drop has not settled
+  std::int32_t unsettled_stages = 0;  // stages that ended at settle.max_s
+  std::int32_t removed_by_trim = 0;
+  double surface_m = 0.0;          // settled surface in the box after the last drop
+  SettleWatch watch;
+};
+
+class PileProtocol {
+ public:
+  // model: the bin (bodies of `bin`, the gate at bin.gate_body) and soil; the State
+  // holds the bodies. seed draws every particle.
+  PileProtocol(const dem::Model& model, const BinBodies& bin, const dem::GrainSizeDistribution& gsd,
+               const PileSettings& settings, std::uint64_t seed, PileProgress progress = {});
+
+  // One step of the protocol (a drop or a trim happens between steps). Returns false
+  // once done. Throws std::runtime_error when the box cannot hold enough particles.
+  bool advance(dem::State& state);
+
+  const PileProgress& progress() const { return progress_; }
+  // "fill, drop 3 settling (surface 0.21 m of 0.25 m)", for progress lines
+  std::string describe() const;
+
+ private:
+  void drop_batch(dem::State& state);
+  double box_surface_m(const dem::State& state) const;
+
+  const dem::Model& model_;
+  dem::Model fill_model_;  // the model with fill_global_damping
+  BinBodies bin_;
+  dem::GrainSizeDistribution gsd_;
+  PileSettings settings_;
+  std::uint64_t seed_;
+  PileProgress progress_;
+};
+
+}  // namespace scene

@@ -1,0 +1,21 @@
+# The run pipeline on a reduced scene: a pile is made once (fixture), the dig and the
+# kill-and-resume test use it from the cache in the build tree.
+add_executable(run_tests run_pipeline_test.cpp)
+target_link_libraries(run_tests PRIVATE bucketdem_app GTest::gtest_main bucketdem_warnings)
+target_compile_definitions(run_tests PRIVATE BUCKETDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BUCKETDEM_RUN_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
+add_dependencies(run_tests bucketdem)
+
+set(RUN_TEST_ENV OMP_WAIT_POLICY=PASSIVE)
+add_test(NAME run.reduced_pile COMMAND run_tests --gtest_filter=RunPipeline.ReducedPile*)
+set_tests_properties(run.reduced_pile PROPERTIES FIXTURES_SETUP reduced_pile LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 1200)
+add_test(NAME run.reduced_dig COMMAND run_tests --gtest_filter=RunPipeline.ReducedDig*)
+set_tests_properties(run.reduced_dig PROPERTIES FIXTURES_REQUIRED reduced_pile FIXTURES_SETUP reduced_dig
+  LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 1200)
+add_test(NAME run.kill_and_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume.sh $<TARGET_FILE:bucketdem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/reduced_dig.yaml ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(run.kill_and_resume PROPERTIES FIXTURES_REQUIRED "reduced_pile;reduced_dig"
+  LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 1200)
+add_test(NAME run.bad_scenes COMMAND run_tests --gtest_filter=RunCommand.*)
+set_tests_properties(run.bad_scenes PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 120)

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Kills a run with SIGKILL once it has written a checkpoint, resumes it, and requires
+# the resumed run's forces.csv to be byte-identical to the uninterrupted run's
+# (made by run.reduced_dig in WORK/dig). Usage: kill_and_resume.sh BUCKETDEM SCENE WORK
+set -euo pipefail
+bin=$1 scene=$2 work=$3
+dir=$work/killed
+rm -rf "$dir"
+"$bin" run "$scene" --out "$dir" --cache "$work/cache" --threads 2 --quiet \
+  --set output.checkpoint_interval_s=3 &
+pid=$!
+# wait for a checkpoint taken after the dig is well under way
+for _ in $(seq 1 600); do
+  if [ -f "$dir/checkpoint.bin" ] && [ -f "$dir/forces.csv" ] && [ "$(wc -l < "$dir/forces.csv")" -gt 150 ]; then break; fi
+  if ! kill -0 $pid 2>/dev/null; then echo "the run ended before it could be killed"; exit 1; fi
+  sleep 0.5
+done
+kill -9 $pid
+wait $pid 2>/dev/null || true
+rows_at_kill=$(wc -l < "$dir/forces.csv")
+echo "killed with $rows_at_kill lines in forces.csv"
+"$bin" run --resume "$dir" --cache "$work/cache" --threads 1 --quiet
+cmp "$dir/forces.csv" "$work/dig/forces.csv"
+echo "resumed run: forces.csv identical to the uninterrupted run's ($(wc -l < "$dir/forces.csv") lines)"
