@@ -6,6 +6,7 @@ layout(location = 3) in vec4 instance_orientation;
 layout(location = 4) in float instance_scale;
 
 uniform mat4 light_view_projection;
+uniform vec4 clip_plane;  // the cutaway of solid.vert: what is cut away casts no shadow
 
 vec3 rotate(vec4 q, vec3 v) {
   vec3 t = 2.0 * cross(q.xyz, v);
@@ -14,5 +15,6 @@ vec3 rotate(vec4 q, vec3 v) {
 
 void main() {
   vec3 world = instance_position + rotate(instance_orientation, instance_scale * body_position);
+  gl_ClipDistance[0] = dot(clip_plane, vec4(world, 1.0));
   gl_Position = light_view_projection * vec4(world, 1.0);
 }

@@ -10,6 +10,7 @@ layout(location = 5) in vec3 instance_colour;
 
 uniform mat4 view_projection;
 uniform mat4 light_view_projection;
+uniform vec4 clip_plane;  // cutaway: drawn where dot(clip_plane, world) >= 0; (0, 0, 0, 1) keeps all
 
 flat out vec3 world_normal;
 flat out vec3 colour;
@@ -25,5 +26,6 @@ void main() {
   world_normal = rotate(instance_orientation, body_normal);
   colour = instance_colour;
   light_space_position = light_view_projection * vec4(world, 1.0);
+  gl_ClipDistance[0] = dot(clip_plane, vec4(world, 1.0));
   gl_Position = view_projection * vec4(world, 1.0);
 }

@@ -1,5 +1,6 @@
 #include "analysis/measured_csv.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -79,6 +80,9 @@ std::vector<std::optional<Quantity>> parse_header(const std::string& line, Measu
     const std::string name = underscore == std::string::npos ? header : header.substr(0, underscore);
     const std::optional<Quantity> q = quantity_from_name(name);
     if (!q) {
+      if (std::find(options.known_extra_columns.begin(), options.known_extra_columns.end(), header) !=
+          options.known_extra_columns.end())
+        continue;
       issues.warning(1, column, header, "unknown column, ignored (known: time, fx, fz, fy, x, z, pitch)");
       continue;
     }

@@ -47,6 +47,9 @@ struct CsvReadOptions {
   // the bucket trajectory (x, z, pitch) must be present: true for measured data;
   // a force-only record (e.g. a simulation's forces) may leave it out
   bool require_trajectory = true;
+  // extra columns this reader knows and skips without a warning (by full header,
+  // e.g. "payload_kg": a simulation's forces.csv carries these, docs/run-output.md)
+  std::vector<std::string> known_extra_columns;
 };
 
 // Parses the CSV text: header, units, every cell. Throws ValidationError listing

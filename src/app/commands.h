@@ -17,6 +17,10 @@ inline constexpr int kExitBadInput = 3;    // invalid scene, asset or data file
 inline constexpr int kExitSimulation = 4;  // the simulation blew up
 
 int bench_command(const Args& args);
+int run_command(const Args& args);     // run_command.cpp
 int imgdiff_command(const Args& args);  // imgdiff_command.cpp
+int compare_command(const Args& args);     // compare_command.cpp
+int synthesize_command(const Args& args);  // synthesize_command.cpp
+int diagnose_command(const Args& args);    // diagnose_command.cpp
 
 }  // namespace app

@@ -15,8 +15,12 @@ struct Command {
 };
 
 const Command kCommands[] = {
+    {"run", "run a scene: pile, dig, load-cell record (docs/run-output.md)", app::run_command},
     {"bench", "time the engine on a settled bed of N particles", app::bench_command},
     {"imgdiff", "compare two rendered PNGs (jitter-tolerant); exit 1 if they differ", app::imgdiff_command},
+    {"compare", "a measured record against simulation runs: metrics, scatter band, report", app::compare_command},
+    {"synthesize", "measured-format data from a run with hidden instrumental effects", app::synthesize_command},
+    {"diagnose", "name the cause of a disagreement from the effect catalogue", app::diagnose_command},
 };
 
 void print_help() {

@@ -16,8 +16,8 @@
 #include "scene/binary_io.h"
 #include "scene/bucket_settings.h"
 #include "scene/checkpoint.h"
-#include "scene/config_range.h"
 #include "scene/csv_trajectory.h"
+#include "scene/dig_settings.h"
 #include "scene/input_error.h"
 #include "scene/json_value.h"
 #include "scene/load_cell_recorder.h"
@@ -31,34 +31,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr const char* kRequestFile = "run-request.txt";
-
-// the dig's own settings (docs/scene-format.md: dig, output)
-struct DigSettings {
-  double duration_s = 25.0;            // longest dig, from its start
-  double hold_s = 1.0;                 // the run ends after this long in the operator's hold
-  double sample_interval_s = 0.01;     // load cells at 100 Hz
-  double snapshot_interval_s = 1.0;    // VTK snapshots of the particles; 0: none
-  double checkpoint_interval_s = 60.0; // wall-clock seconds between checkpoints
-};
-
-DigSettings read_dig_settings(const scene::Config& cfg) {
-  using scene::Range;
-  const DigSettings d;
-  DigSettings s;
-  const scene::Config dig = cfg.section("dig");
-  s.duration_s = dig.get<double>("duration_s", d.duration_s, Range::positive(), "s",
-                                 "longest dig (simulated time from its start); the run ends there");
-  s.hold_s = dig.get<double>("hold_s", d.hold_s, Range::at_least(0.0), "s",
-                             "the run ends after the bucket has held its pose this long (or a CSV trajectory ended)");
-  const scene::Config out = cfg.section("output");
-  s.sample_interval_s = out.get<double>("sample_interval_s", d.sample_interval_s, Range::positive(), "s",
-                                        "load-cell sampling interval (0.01: 100 Hz like the rig)");
-  s.snapshot_interval_s = out.get<double>("snapshot_interval_s", d.snapshot_interval_s, Range::at_least(0.0), "s",
-                                          "simulated time between VTK snapshots of the particles (0: none)");
-  s.checkpoint_interval_s = out.get<double>("checkpoint_interval_s", d.checkpoint_interval_s, Range::positive(),
-                                            "s", "wall-clock time between checkpoints (for --resume)");
-  return s;
-}
 
 // what a dig checkpoint holds besides the State (plain data)
 struct DigProgress {
@@ -196,7 +168,7 @@ RunResult run_scene(const RunOptions& options) {
   const scene::PileScene ps = scene::read_pile_scene(cfg, assets / "prototypes.yaml");
   const scene::Bucket bucket = scene::read_bucket(cfg, assets / "bucket.obj");
   const scene::TrajectorySettings trajectory = scene::read_trajectory_settings(cfg.section("trajectory"));
-  const DigSettings dig = read_dig_settings(cfg);
+  const scene::DigSettings dig = scene::read_dig_settings(cfg);
   cfg.reject_unused();
   std::optional<scene::CsvTrajectory> csv;
   if (trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*trajectory.csv_file);

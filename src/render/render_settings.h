@@ -48,7 +48,16 @@ struct RenderSettings {
   ColourBy colour_by = ColourBy::shape;
   std::optional<std::array<double, 2>> colour_range;  // m or m/s; from the data if absent
   PlateStyle plates = PlateStyle::transparent;
+  // cutaway: only what lies at y >= section_y_m is drawn (behind the plane as the side
+  // presets see it from -y): particles whose centroid lies there (whole polyhedra), tool
+  // meshes and plates clipped at the plane. With 0 (the bucket's centre line) the side view
+  // shows the pile's and the bucket's section, the load inside the bucket included.
+  // Absent: everything is drawn.
+  std::optional<double> section_y_m;
 
+  // skip particles an orthographic view surely cannot see (render/occlusion_cull.h): the same
+  // pixels, a fraction of the triangles; off only to check that claim
+  bool occlusion_culling = true;
   int msaa_samples = 4;                   // antialiasing: stable images under sub-pixel changes
   bool shadows = true;
   int shadow_map_px = 2048;

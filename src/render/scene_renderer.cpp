@@ -1,6 +1,9 @@
 #include "render/scene_renderer.h"
 
+#include "render/occlusion_cull.h"
+
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <functional>
 
@@ -165,14 +168,43 @@ void SceneRenderer::draw_solids(const FrameScene& scene) {
 void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings, const ParticleColouring& colouring,
                          const ViewMatrices& view, const Bounds& bounds) {
   upload_prototypes(scene);
-  instances_by_prototype_.assign(prototypes_.size(), {});
+  const Mat4f light = light_view_projection(kTowardsLight, bounds);
+  const Mat4f view_projection = view.projection * view.view;
+  // the particles drawn at all; each pass then draws those its view can see (occlusion_cull.h),
+  // nearest first, since llvmpipe tests depth before shading
+  std::vector<std::size_t> drawn;
+  drawn.reserve(scene.particles.size());
   for (std::size_t i = 0; i < scene.particles.size(); ++i) {
     const ParticleInstance& p = scene.particles[i];
     if (p.prototype < 0 || std::size_t(p.prototype) >= prototypes_.size()) continue;
-    instances_by_prototype_[std::size_t(p.prototype)].push_back(
-        instance(p.position_m, p.orientation, p.size_m, colouring.colours[i]));
+    // cutaway: whole particles on the far side of the section plane, so the cut shows grains, not slices
+    if (settings.section_y_m && p.position_m.y() < *settings.section_y_m) continue;
+    drawn.push_back(i);
   }
-  const Mat4f light = light_view_projection(kTowardsLight, bounds);
+  std::vector<const ParticleInstance*> drawn_particles;
+  drawn_particles.reserve(drawn.size());
+  for (std::size_t i : drawn) drawn_particles.push_back(&scene.particles[i]);
+  // the instances a view can see, nearest first
+  auto visible_instances = [&](const Mat4f& clip_from_world, int grid_w, int grid_h,
+                               std::vector<std::vector<InstanceData>>& out) {
+    const std::vector<char> hidden = settings.occlusion_culling
+                                         ? hidden_particles(scene.prototypes, drawn_particles, clip_from_world, grid_w, grid_h)
+                                         : std::vector<char>(drawn.size(), 0);
+    std::vector<std::pair<float, std::size_t>> order;  // (clip depth, particle)
+    order.reserve(drawn.size());
+    const Eigen::RowVector4f depth_row = clip_from_world.row(2), w_row = clip_from_world.row(3);
+    for (std::size_t k = 0; k < drawn.size(); ++k) {
+      if (hidden[k]) continue;
+      const Eigen::Vector4f x = scene.particles[drawn[k]].position_m.cast<float>().homogeneous();
+      order.emplace_back(depth_row.dot(x) / w_row.dot(x), drawn[k]);
+    }
+    std::sort(order.begin(), order.end());  // ties by index: deterministic
+    out.assign(prototypes_.size(), {});
+    for (const auto& [depth, i] : order) {
+      const ParticleInstance& p = scene.particles[i];
+      out[std::size_t(p.prototype)].push_back(instance(p.position_m, p.orientation, p.size_m, colouring.colours[i]));
+    }
+  };
 
   GLint target_fbo = 0, viewport[4];
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target_fbo);
@@ -180,6 +212,11 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
+  // the cutaway plane y >= section for meshes and plates (every vertex shader writes gl_ClipDistance[0])
+  const std::array<float, 4> keep_all = {0.0f, 0.0f, 0.0f, 1.0f};
+  const std::array<float, 4> clip_plane =
+      settings.section_y_m ? std::array<float, 4>{0.0f, 1.0f, 0.0f, -float(*settings.section_y_m)} : keep_all;
+  glEnable(GL_CLIP_DISTANCE0);
 
   if (settings.shadows) {
     ensure_shadow_map(settings.shadow_map_px);
@@ -190,16 +227,19 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
     glPolygonOffset(1.5f, 2.0f);
     shadow_.use();
     glUniformMatrix4fv(shadow_.uniform("light_view_projection"), 1, GL_FALSE, light.data());
+    glUniform4fv(shadow_.uniform("clip_plane"), 1, clip_plane.data());
+    visible_instances(light, shadow_size_px_, shadow_size_px_, instances_by_prototype_);
     draw_solids(scene);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target_fbo));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   }
 
-  const Mat4f view_projection = view.projection * view.view;
+  visible_instances(view_projection, viewport[2], viewport[3], instances_by_prototype_);
   solid_.use();
   glUniformMatrix4fv(solid_.uniform("view_projection"), 1, GL_FALSE, view_projection.data());
   glUniformMatrix4fv(solid_.uniform("light_view_projection"), 1, GL_FALSE, light.data());
+  glUniform4fv(solid_.uniform("clip_plane"), 1, clip_plane.data());
   const Eigen::Vector3f l = kTowardsLight.cast<float>();
   glUniform3f(solid_.uniform("towards_light"), l.x(), l.y(), l.z());
   glUniform1i(solid_.uniform("use_shadows"), settings.shadows ? 1 : 0);
@@ -211,8 +251,9 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
   glActiveTexture(GL_TEXTURE0);
   draw_solids(scene);
 
-  // floor: a thin slab under the scene, twice its footprint
+  // floor: a thin slab under the scene, twice its footprint; never cut away (it carries the shadows)
   {
+    glUniform4fv(solid_.uniform("clip_plane"), 1, keep_all.data());
     const dem::Vec3 size = bounds.size(), c = bounds.centre();
     const double thickness = 0.01;
     const dem::Vec3 half(std::max(0.5, size.x()), std::max(0.5, size.y()), 0.5 * thickness);
@@ -221,6 +262,8 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
     slab.draw({instance({c.x(), c.y(), scene.floor_height_m - 0.5 * thickness}, dem::Quat::Identity(), 1.0,
                         kFloorColour)});
   }
+
+  glUniform4fv(solid_.uniform("clip_plane"), 1, clip_plane.data());
 
   // bin plates last: see-through, no depth writes, so the pile behind shows
   if (settings.plates != PlateStyle::hidden && !scene.bin_plates.empty()) {
@@ -247,6 +290,7 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
     glDisable(GL_BLEND);
     lines_.use();
     glUniformMatrix4fv(lines_.uniform("view_projection"), 1, GL_FALSE, view_projection.data());
+    glUniform4fv(lines_.uniform("clip_plane"), 1, clip_plane.data());
     glUniform4f(lines_.uniform("line_colour"), 0.25f, 0.35f, 0.45f, 1.0f);
     glBindVertexArray(line_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
@@ -254,6 +298,7 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
     glDrawArrays(GL_LINES, 0, GLsizei(edge_points.size() / 3));
     glBindVertexArray(0);
   }
+  glDisable(GL_CLIP_DISTANCE0);  // the overlay's shader writes no clip distance
 }
 
 }  // namespace render

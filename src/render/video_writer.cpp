@@ -73,6 +73,9 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   if (v.settings.width_px < 2 || v.settings.height_px < 2 || settings.fps < 1)
     throw VideoError("video size and frame rate must be positive");
 
+  // x264 prints a dozen lines of statistics per video at the default level (info): keep
+  // warnings and errors only, unless the program chose a level itself
+  if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_WARNING);
   const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
   if (!h264) throw VideoError("FFmpeg has no libx264 encoder (Debian: libavcodec59 with x264)");
   int rc = avformat_alloc_output_context2(&v.format, nullptr, "mp4", v.temp_path.c_str());

@@ -12,7 +12,10 @@ namespace scene {
 // that has not settled after max_s ends anyway and is reported as not settled.
 struct SettleCriteria {
   double max_speed_m_s = 0.05;
-  double kinetic_energy_J_kg = 1e-4;  // mean 0.5 v^2: an rms speed of 1.4 cm/s
+  // mean 0.5 v^2: an rms speed of 2.4 cm/s. Measured: at beta_d = 0.02 the elastic
+  // vibration of a packed pile keeps about 1e-4 J/kg long after every grain has stopped
+  // moving (max speed < 5 cm/s), so a tighter limit would never be met
+  double kinetic_energy_J_kg = 3e-4;
   double hold_s = 0.05;
   double min_s = 0.1;
   double max_s = 5.0;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 
 #include "render/montage.h"
 #include "render/png_io.h"
@@ -18,9 +19,28 @@ TEST(FrameTime, DISABLED_Pile17000At1280x720WithPlot) {
   s.plot = render::PlotPlacement::bottom;
   s.colour_by = render::ColourBy::palette;
   render_test::renderer().render(scene, s);  // warm-up: buffers, shaders, glyph atlases
-  for (const auto& [shadows, msaa] : {std::pair{true, 4}, std::pair{false, 4}, std::pair{true, 1}, std::pair{false, 1}}) {
-    s.shadows = shadows;
-    s.msaa_samples = msaa;
+  struct Variant {
+    const char* name;
+    bool shadows;
+    int shadow_map_px, msaa;
+    std::optional<double> section_y_m;
+    bool culling = true;
+  };
+  const Variant variants[] = {{"shadows 2048, MSAA 4, no occlusion culling", true, 2048, 4, {}, false},
+                              {"no shadows,   MSAA 4, no occlusion culling", false, 2048, 4, {}, false},
+                              {"shadows 2048, MSAA 4", true, 2048, 4, {}},
+                              {"shadows 1024, MSAA 4", true, 1024, 4, {}},
+                              {"no shadows,   MSAA 4", false, 2048, 4, {}},
+                              {"shadows 2048, MSAA 1", true, 2048, 1, {}},
+                              {"shadows 2048, MSAA 4, section y = 0", true, 2048, 4, 0.0},
+                              {"shadows 1024, MSAA 4, section y = 0", true, 1024, 4, 0.0}};
+  for (const Variant& v : variants) {
+    s.shadows = v.shadows;
+    s.shadow_map_px = v.shadow_map_px;
+    s.msaa_samples = v.msaa;
+    s.section_y_m = v.section_y_m;
+    s.occlusion_culling = v.culling;
+    render_test::renderer().render(scene, s);  // warm-up of this variant (framebuffer sizes)
     const int frames = 5;
     const auto start = std::chrono::steady_clock::now();
     for (int i = 0; i < frames; ++i) {
@@ -28,12 +48,13 @@ TEST(FrameTime, DISABLED_Pile17000At1280x720WithPlot) {
       render_test::renderer().render(scene, s);
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
-    std::printf("%zu particles, 1280 x 720, plot, shadows %s, MSAA %d: %.1f ms/frame\n", scene.particles.size(),
-                shadows ? "on" : "off", s.msaa_samples, ms);
+    std::printf("%zu particles, 1280 x 720, plot, %s: %.1f ms/frame\n", scene.particles.size(), v.name, ms);
   }
+  s = render::RenderSettings{};
+  s.plot = render::PlotPlacement::bottom;
+  s.colour_by = render::ColourBy::palette;
+  s.section_y_m = 0.0;  // what runs draw: the cutaway at the bucket's centre line
   if (const char* dir = std::getenv("BUCKETDEM_RENDER_SAMPLES_DIR")) {
-    s.shadows = true;
-    s.msaa_samples = 4;
     render::write_png(render_test::renderer().render(scene, s), std::string(dir) + "/render_snapshot.png");
     std::vector<render::Image> panels;
     render::RenderSettings panel = s;

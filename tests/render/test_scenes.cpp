@@ -124,7 +124,10 @@ render::FrameScene large_pile_scene(int particle_count) {
         if (z > surface) continue;
         render::ParticleInstance p;
         p.prototype = index % 6;
-        p.position_m = {x, -0.3 + (j + 0.5) * d, z};
+        // staggered like a random packing: on a plain lattice each grain would sit exactly behind
+        // the one in front of it along the side view's line of sight, which no real pile does
+        const double jx = 0.3 * d * std::sin(12.9898 * index + 1.0), jz = 0.3 * d * std::sin(78.233 * index + 2.0);
+        p.position_m = {x + jx, -0.3 + (j + 0.5) * d, z + jz};
         p.orientation = orientation_of(index);
         p.size_m = 0.9 * d;
         scene.particles.push_back(p);

@@ -8,6 +8,10 @@
 
 #include "dem/time_step.h"
 #include "scene/bin_settings.h"
+#include "scene/bucket_settings.h"
+#include "scene/dig_settings.h"
+#include "scene/pile_scene.h"
+#include "scene/trajectory_settings.h"
 #include "scene/config_range.h"
 #include "scene/input_error.h"
 #include "error_message.h"
@@ -17,6 +21,15 @@ namespace {
 
 using scene::Config;
 using scene::InputError;
+
+// the readers of bucketdem run, scene by scene section (app::run_scene calls the same)
+void read_every_run_section(const Config& cfg) {
+  const std::filesystem::path source(BUCKETDEM_SOURCE_DIR);
+  scene::read_pile_scene(cfg, source / "assets/prototypes.yaml");
+  scene::read_bucket(cfg, source / "assets/bucket.obj");
+  scene::read_trajectory_settings(cfg.section("trajectory"));
+  scene::read_dig_settings(cfg);
+}
 
 const std::filesystem::path kSource(BUCKETDEM_SOURCE_DIR);
 const std::filesystem::path kPrototypes = kSource / "assets" / "prototypes.yaml";
@@ -63,8 +76,8 @@ TEST(ModelSettings, ShippedBaseSceneLoads) {
     expect_table_ii(e.model.parameters(dem::kParticleMaterial, b));
   EXPECT_EQ(e.gsd.points().size(), 3u);
   EXPECT_NEAR(e.gsd.size_at_percent_m(50), 0.014, 1e-12);
-  // every key written in base.yaml is one a reader asked for (its bin keys: read_bin's)
-  scene::read_bin(cfg);
+  // every key written in base.yaml is one a reader asked for
+  read_every_run_section(cfg);
   EXPECT_NO_THROW(cfg.reject_unused());
 }
 
@@ -88,7 +101,7 @@ TEST(ModelSettings, SetOverridesChangeTheModel) {
   const scene::EngineSettings e = scene::read_engine_settings(cfg, kPrototypes);
   EXPECT_EQ(e.gsd.min_size_m(), 0.005);
   EXPECT_EQ(e.gsd.max_size_m(), 0.011);
-  scene::read_bin(cfg);  // base.yaml's bin keys
+  read_every_run_section(cfg);
   EXPECT_NO_THROW(cfg.reject_unused());
 }
 

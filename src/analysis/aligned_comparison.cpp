@@ -1,0 +1,98 @@
+#include "analysis/aligned_comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/resampling.h"
+
+namespace analysis {
+
+PhaseSegmentation phases_on_times(const PhaseSegmentation& source, std::span<const double> source_times_s,
+                                  std::span<const double> target_times_s) {
+  PhaseSegmentation out;
+  for (double t : target_times_s) {
+    const auto it = std::upper_bound(source_times_s.begin(), source_times_s.end(), t + 1e-9);
+    const std::size_t i = it == source_times_s.begin() ? 0 : static_cast<std::size_t>(it - source_times_s.begin()) - 1;
+    out.labels.push_back(source.labels[i]);
+  }
+  for (std::size_t i = 0; i < out.labels.size();) {
+    std::size_t j = i;
+    while (j < out.labels.size() && out.labels[j] == out.labels[i]) ++j;
+    out.intervals.push_back({out.labels[i], i, j, target_times_s[i], target_times_s[j - 1]});
+    i = j;
+  }
+  return out;
+}
+
+Record realign_simulation(const Record& simulated, const FirstContactOptions& options, std::string* note) {
+  try {
+    const FirstContact contact = find_first_contact(simulated, options);
+    Record out = simulated;
+    for (double& t : out.time_s) t -= contact.time_s;
+    if (note) {
+      std::ostringstream text;
+      text << "re-zeroed by the force-based contact detector: shifted by " << -contact.time_s << " s";
+      *note = text.str();
+    }
+    return out;
+  } catch (const std::invalid_argument& e) {
+    if (note) *note = std::string("kept the run's own time 0 (") + e.what() + ")";
+    return simulated;
+  }
+}
+
+std::vector<double> common_grid(std::span<const Record* const> records, double step_s) {
+  double lo = -1e300, hi = 1e300;
+  for (const Record* r : records) {
+    lo = std::max(lo, r->time_s.front());
+    hi = std::min(hi, r->time_s.back());
+  }
+  std::vector<double> grid;
+  // tiny tolerance: a grid point a rounding error outside a record would be dropped
+  for (double k = std::ceil(lo / step_s - 1e-9); k * step_s <= hi + 1e-9 * step_s; k += 1.0)
+    grid.push_back(std::clamp(k * step_s, lo, hi));
+  return grid;
+}
+
+AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<const Record> simulations,
+                                       const AlignmentOptions& options) {
+  if (simulations.empty()) throw std::invalid_argument("comparison: no simulation runs");
+  AlignedComparison out;
+  PreprocessResult pre = preprocess(measured.record, options.preprocess);
+  out.log = pre.log;
+  out.noise_sigma_N = pre.noise_sigma_N;
+  if (!pre.log.steps.empty() && pre.log.steps.front().name == "spike removal")
+    out.spikes_removed = pre.log.steps.front().samples_affected;
+  out.raw_samples = measured.record.size() * measured.record.components().size();
+  const PhaseSegmentation full_phases = find_phases(pre.record, options.phases);
+
+  std::vector<Record> sims;
+  for (std::size_t k = 0; k < simulations.size(); ++k) {
+    std::string note;
+    sims.push_back(options.realign_simulations ? realign_simulation(simulations[k], options.preprocess.contact, &note)
+                                               : simulations[k]);
+    if (options.realign_simulations) out.notes.push_back("run " + std::to_string(k + 1) + ": " + note);
+  }
+  std::vector<const Record*> all{&pre.record};
+  for (const Record& s : sims) all.push_back(&s);
+  const double step_s = median_time_step_s(sims.front());
+  const std::vector<double> grid = common_grid(all, step_s);
+  if (grid.size() < 20)
+    throw std::invalid_argument("comparison: the measurement and the runs share only " + std::to_string(grid.size()) +
+                                " samples of time");
+  out.measured = resample_linear(pre.record, grid);
+  for (const Record& s : sims) out.replicates.push_back(resample_linear(s, grid));
+  out.band = out.replicates.size() >= 2 ? band_from_replicates(out.replicates, BandKind::mean_std, options.band_sigmas)
+                                        : band_from_single(out.replicates.front());
+  out.phases = phases_on_times(full_phases, pre.record.time_s, grid);
+  std::ostringstream text;
+  text << "common grid: " << grid.size() << " samples every " << step_s << " s from " << grid.front() << " to "
+       << grid.back() << " s; band from " << out.replicates.size() << " replicate run(s)"
+       << (out.replicates.size() >= 2 ? " (mean +- 2 std)" : " (zero width: give replicate runs)");
+  out.notes.push_back(text.str());
+  return out;
+}
+
+}  // namespace analysis

@@ -1,0 +1,62 @@
+// A measurement and replicate simulations brought onto one time grid, ready for
+// metrics, significance and diagnosis:
+//   1. the measurement is preprocessed (spikes removed, time 0 at first contact
+//      from its forces, noise level estimated) and its phases found on the whole
+//      record (the phase baseline needs the leading second in the air);
+//   2. each simulation's clock is re-zeroed by the same force-based contact
+//      detector when its record has the leading second to run it on, so both
+//      sides define "time 0" alike (a run's own time 0 is the first touch of a
+//      particle, which a load cell cannot see);
+//   3. all are resampled onto a grid at the simulations' step, covering only the
+//      times every record has (nothing is extrapolated);
+//   4. the replicates form the scatter band (mean +- 2 std; one run: zero width).
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/comparison.h"
+#include "analysis/measured_data.h"
+#include "analysis/phases.h"
+#include "analysis/preprocessing.h"
+#include "analysis/simulation_run.h"
+
+namespace analysis {
+
+struct AlignmentOptions {
+  PreprocessOptions preprocess;
+  PhaseOptions phases;
+  bool realign_simulations = true;
+  double band_sigmas = 2.0;
+};
+
+struct AlignedComparison {
+  Record measured;                 // preprocessed, on the grid
+  std::vector<Record> replicates;  // on the grid
+  ScatterBand band;
+  PhaseSegmentation phases;        // on the grid
+  PerComponent noise_sigma_N{};
+  PreprocessLog log;
+  std::vector<std::string> notes;  // what the alignment did, for the report
+  std::size_t spikes_removed = 0;  // samples the Hampel filter replaced
+  std::size_t raw_samples = 0;     // samples x components the filter looked at
+};
+
+// A record of phases on other times: each target takes the label of the source
+// sample at or just before it.
+PhaseSegmentation phases_on_times(const PhaseSegmentation& source, std::span<const double> source_times_s,
+                                  std::span<const double> target_times_s);
+
+// A simulated record re-zeroed by the measurement's contact detector (unchanged
+// when it lacks the leading window or never rises above the detector's level).
+Record realign_simulation(const Record& simulated, const FirstContactOptions& options, std::string* note = nullptr);
+
+// The grid: multiples of step_s within every record's time range.
+std::vector<double> common_grid(std::span<const Record* const> records, double step_s);
+
+// Throws std::invalid_argument when the records share too little time.
+AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<const Record> simulations,
+                                       const AlignmentOptions& options = {});
+
+}  // namespace analysis

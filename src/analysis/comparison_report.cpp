@@ -1,0 +1,212 @@
+#include "analysis/comparison_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "analysis/report_figure.h"
+#include "scene/atomic_file.h"
+
+namespace analysis {
+
+std::string format_number(double value, int significant) {
+  if (std::isnan(value)) return "n/a";
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.*g", significant, value);
+  return buffer;
+}
+
+namespace {
+
+std::string phase_label(std::optional<Phase> p) { return p ? std::string(phase_name(*p)) : "whole record"; }
+
+scene::JsonValue number(double v) { return std::isfinite(v) ? scene::JsonValue(v) : scene::JsonValue(); }
+
+scene::JsonValue component_metrics_json(const ComponentMetrics& m) {
+  scene::JsonValue j = scene::JsonValue::object();
+  j.set("component", std::string(component_name(m.component)))
+      .set("samples", static_cast<std::int64_t>(m.samples))
+      .set("rmse_N", number(m.rmse_N))
+      .set("bias_N", number(m.bias_N))
+      .set("peak_measured_N", number(m.peak_measured_N))
+      .set("peak_simulated_N", number(m.peak_simulated_N))
+      .set("peak_ratio", number(m.peak_ratio))
+      .set("peak_time_measured_s", number(m.peak_time_measured_s))
+      .set("peak_time_simulated_s", number(m.peak_time_simulated_s))
+      .set("peak_shift_s", number(m.peak_shift_s));
+  return j;
+}
+
+scene::JsonValue phase_metrics_json(const PhaseMetrics& pm) {
+  scene::JsonValue j = scene::JsonValue::object();
+  j.set("phase", phase_label(pm.phase));
+  scene::JsonValue components = scene::JsonValue::array();
+  for (const ComponentMetrics& m : pm.components) components.push(component_metrics_json(m));
+  j.set("components", components);
+  return j;
+}
+
+}  // namespace
+
+scene::JsonValue metrics_json(const MetricsTable& table) {
+  scene::JsonValue phases = scene::JsonValue::array();
+  phases.push(phase_metrics_json(table.whole));
+  for (const PhaseMetrics& pm : table.phases) phases.push(phase_metrics_json(pm));
+  scene::JsonValue payload = scene::JsonValue::object();
+  payload.set("window_s", table.payload.window_s)
+      .set("measured_N", number(table.payload.measured_N))
+      .set("simulated_N", number(table.payload.simulated_N))
+      .set("difference_N", number(table.payload.difference_N));
+  scene::JsonValue j = scene::JsonValue::object();
+  j.set("phases", phases).set("payload", payload);
+  return j;
+}
+
+scene::JsonValue comparison_json(const ComparisonReportInput& in) {
+  const AlignedComparison& a = *in.aligned;
+  const Comparison& c = *in.comparison;
+  scene::JsonValue runs = scene::JsonValue::array();
+  for (const std::string& r : in.run_dirs) runs.push(r);
+  scene::JsonValue log = scene::JsonValue::array();
+  for (const PreprocessStep& s : a.log.steps) log.push(s.name + ": " + s.description);
+  for (const std::string& n : a.notes) log.push(n);
+  scene::JsonValue noise = scene::JsonValue::object();
+  for (Component k : a.measured.components()) noise.set(std::string(component_column(k)), a.noise_sigma_N[static_cast<std::size_t>(k)]);
+  scene::JsonValue phases = scene::JsonValue::array();
+  for (const PhaseInterval& p : a.phases.intervals)
+    phases.push(scene::JsonValue::object().set("phase", std::string(phase_name(p.phase))).set("begin_s", p.begin_s).set("end_s", p.end_s));
+  scene::JsonValue significance = scene::JsonValue::array();
+  for (const ComponentComparison& cc : c.components)
+    significance.push(scene::JsonValue::object()
+                          .set("phase", phase_label(cc.phase))
+                          .set("component", std::string(component_name(cc.component)))
+                          .set("samples", static_cast<std::int64_t>(cc.samples))
+                          .set("mean_residual_N", cc.mean_residual_N)
+                          .set("mean_tolerance_N", cc.mean_tolerance_N)
+                          .set("outside_fraction", cc.outside_fraction)
+                          .set("significant", cc.significant)
+                          .set("reason", cc.reason));
+  scene::JsonValue j = scene::JsonValue::object();
+  j.set("measured", in.measured_file)
+      .set("runs", runs)
+      .set("replicates", static_cast<std::int64_t>(a.band.replicates))
+      .set("samples", static_cast<std::int64_t>(a.measured.size()))
+      .set("noise_sigma_N", noise)
+      .set("preprocessing", log)
+      .set("phases", phases)
+      .set("metrics", metrics_json(c.metrics))
+      .set("significance", significance)
+      .set("any_significant", c.any_significant);
+  return j;
+}
+
+std::string comparison_markdown(const ComparisonReportInput& in, const std::vector<std::string>& plot_files) {
+  const AlignedComparison& a = *in.aligned;
+  const Comparison& c = *in.comparison;
+  std::ostringstream md;
+  md << "# Comparison: " << in.measured_file << "\n\n";
+  md << "Simulation runs (" << in.run_dirs.size() << "):";
+  for (const std::string& r : in.run_dirs) md << " `" << r << "`";
+  md << "\n\n**Verdict:** "
+     << (c.any_significant ? "the simulation differs from the measurement beyond its scatter and the noise"
+                           : "no significant discrepancy: the measurement lies within the simulation's scatter and "
+                             "the noise")
+     << ".\n\n## Preprocessing\n\n";
+  for (const PreprocessStep& s : a.log.steps) md << "- " << s.name << ": " << s.description << "\n";
+  for (const std::string& n : a.notes) md << "- " << n << "\n";
+  md << "- measurement noise (white, from first differences):";
+  for (Component k : a.measured.components())
+    md << " " << component_column(k) << " " << format_number(a.noise_sigma_N[static_cast<std::size_t>(k)], 3) << " N";
+  md << "\n\n## Phases\n\n| phase | from (s) | to (s) | samples |\n|---|---|---|---|\n";
+  for (const PhaseInterval& p : a.phases.intervals)
+    md << "| " << phase_name(p.phase) << " | " << format_number(p.begin_s) << " | " << format_number(p.end_s)
+       << " | " << p.end - p.begin << " |\n";
+  md << "\n## Metrics (simulated = the band's centre)\n\n"
+        "| phase | component | RMSE (N) | bias sim-meas (N) | peak meas (N) | peak sim (N) | peak ratio | peak shift (s) "
+        "| mean meas-sim (N) | tolerance (N) | outside | significant |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto rows = [&](const PhaseMetrics& pm) {
+    for (const ComponentMetrics& m : pm.components) {
+      const ComponentComparison* cc = c.find(pm.phase, m.component);
+      md << "| " << phase_label(pm.phase) << " | " << component_name(m.component) << " | " << format_number(m.rmse_N, 3)
+         << " | " << format_number(m.bias_N, 3) << " | " << format_number(m.peak_measured_N, 4) << " | "
+         << format_number(m.peak_simulated_N, 4) << " | " << format_number(m.peak_ratio, 3) << " | "
+         << format_number(m.peak_shift_s, 3) << " | " << (cc ? format_number(cc->mean_residual_N, 3) : "") << " | "
+         << (cc ? format_number(cc->mean_tolerance_N, 3) : "") << " | "
+         << (cc ? format_number(100.0 * cc->outside_fraction, 3) + " %" : "") << " | "
+         << (cc && cc->significant ? "**yes** (" + cc->reason + ")" : "no") << " |\n";
+    }
+  };
+  rows(c.metrics.whole);
+  for (const PhaseMetrics& pm : c.metrics.phases) rows(pm);
+  const PayloadMetrics& p = c.metrics.payload;
+  md << "\nFinal vertical force (payload, mean over the last " << format_number(p.window_s) << " s): measured "
+     << format_number(p.measured_N) << " N, simulated " << format_number(p.simulated_N) << " N, difference "
+     << format_number(p.difference_N) << " N.\n\n";
+  md << "A difference is significant when the phase-mean residual exceeds the mean tolerance tau = sqrt(h^2 + ("
+     << format_number(in.significance.noise_sigmas) << " sigma_n)^2) (offset), or more than "
+     << format_number(100.0 * in.significance.max_outside_fraction) << " % of the samples lie outside tau (shape); h "
+        "is the band's half-width, sigma_n the measurement noise (docs/measured-data.md).\n\n## Plots\n\n";
+  for (const std::string& f : plot_files) md << "![" << f << "](" << f << ")\n\n";
+  return md.str();
+}
+
+std::vector<std::string> write_comparison_plots(const ComparisonReportInput& in, const std::filesystem::path& dir) {
+  const AlignedComparison& a = *in.aligned;
+  std::vector<std::string> files;
+  const std::vector<plot::PhaseShade> shades = plot::phase_shades(a.phases, a.measured.time_s);
+  for (Component k : a.measured.components()) {
+    const auto ki = static_cast<std::size_t>(k);
+    if (a.band.centre_N[ki].empty()) continue;
+    const std::vector<double>& t = a.measured.time_s;
+    const std::vector<double>& centre = a.band.centre_N[ki];
+    const std::vector<double>& half = a.band.half_width_N[ki];
+    std::vector<double> lo(t.size()), hi(t.size()), residual(t.size()), tau_lo(t.size()), tau_hi(t.size());
+    const double noise_width = in.significance.noise_sigmas * a.noise_sigma_N[ki];
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      lo[i] = centre[i] - half[i];
+      hi[i] = centre[i] + half[i];
+      residual[i] = a.measured.force(k)[i] - centre[i];
+      const double tau = std::sqrt(half[i] * half[i] + noise_width * noise_width);
+      tau_lo[i] = -tau;
+      tau_hi[i] = tau;
+    }
+    plot::Figure f;
+    f.title = std::string(component_name(k)) + " force: measured vs simulated (" + std::to_string(a.band.replicates) +
+              " run" + (a.band.replicates == 1 ? "" : "s") + ")";
+    f.phases = shades;
+    plot::Panel top;
+    top.y_title = std::string(component_name(k)) + " force (N)";
+    top.height_weight = 2.0;
+    top.zero_line = true;
+    top.bands.push_back({a.band.replicates >= 2 ? "simulated scatter (mean +- 2 std)" : "", t, lo, hi,
+                         plot::kSimulatedColour, 0.25});
+    top.lines.push_back({"measured (preprocessed)", t, a.measured.force(k), plot::kMeasuredColour, 1.2, 0.0});
+    top.lines.push_back({"simulated (mean)", t, centre, plot::kSimulatedColour, 2.0, 0.0});
+    plot::Panel bottom;
+    bottom.y_title = "measured - simulated (N)";
+    bottom.zero_line = true;
+    bottom.bands.push_back({"tolerance tau", t, tau_lo, tau_hi, {0.5, 0.5, 0.5}, 0.25});
+    bottom.lines.push_back({"residual", t, residual, plot::kResidualColour, 1.2, 0.0});
+    f.panels = {top, bottom};
+    const std::string name = "force_" + std::string(component_column(k)) + ".png";
+    plot::draw_figure(f, (dir / name).string());
+    files.push_back(name);
+  }
+  return files;
+}
+
+std::vector<std::filesystem::path> write_comparison_report(const ComparisonReportInput& in,
+                                                           const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::filesystem::path> written;
+  const std::vector<std::string> plots = write_comparison_plots(in, dir);
+  for (const std::string& p : plots) written.push_back(dir / p);
+  scene::write_file_atomically(dir / "report.md", comparison_markdown(in, plots));
+  scene::write_file_atomically(dir / "report.json", comparison_json(in).dump(2) + "\n");
+  written.push_back(dir / "report.md");
+  written.push_back(dir / "report.json");
+  return written;
+}
+
+}  // namespace analysis

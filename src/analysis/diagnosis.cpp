@@ -1,0 +1,452 @@
+#include "analysis/diagnosis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "analysis/resampling.h"
+
+namespace analysis {
+
+double ErrorCell::gain_percent() const {
+  return baseline_rmse_N > 0.0 ? 100.0 * (baseline_rmse_N - extended_rmse_N) / baseline_rmse_N : 0.0;
+}
+
+std::string separating_measurement(const std::string& effect) {
+  static const std::map<std::string, std::string> table = {
+      {"particle_size", "a sieve analysis of the gravel (its D50)"},
+      {"interface_friction", "a sliding test of the gravel on the bucket's steel (friction angle)"},
+      {"rolling_resistance", "the pile's angle of repose (metadata slope_angle_deg)"},
+      {"density", "the pile's bulk unit weight (metadata bulk_unit_weight_kN_m3)"},
+      {"bucket_geometry", "the bucket's drawings"},
+      {"bin_width", "the bin's width between the side plates"},
+      {"sensor_offset", "the load cells' reading with the bucket in the air (their zero)"},
+      {"sensor_gain", "a calibration of the load cells with a known weight"},
+      {"time_lag", "a synchronisation mark recorded by both the force and the trajectory channels"},
+      {"spikes", "the raw record"},
+  };
+  const auto it = table.find(effect);
+  return it == table.end() ? "" : it->second;
+}
+
+namespace {
+
+// BIC gain of `candidate` over the nested `current`, both scored on the
+// candidate's effective sample count (its residuals are the whiter ones; one
+// n_eff for both keeps the two scores on one scale)
+double delta_bic(const ModelFit& current, const ModelFit& candidate) {
+  const double n = candidate.effective_samples;
+  return n * std::log(std::max(current.rss, 1e-300) / std::max(candidate.rss, 1e-300)) -
+         (candidate.k - current.k) * std::log(n);
+}
+
+std::string fmt(double v, int digits = 3) {
+  std::ostringstream out;
+  out.precision(digits);
+  out << v;
+  return out.str();
+}
+
+// the effect's new parameters (the ones it brought into the model)
+double new_parameter_significance(const ModelFit& fit, const std::string& effect) {
+  double best = 0.0;
+  for (const ParameterEstimate& p : fit.parameters)
+    if (p.name == effect || p.name.rfind(effect + ".", 0) == 0) best = std::max(best, p.significance());
+  return best;
+}
+
+const ParameterEstimate* parameter(const ModelFit& fit, const std::string& name) {
+  for (const ParameterEstimate& p : fit.parameters)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+std::vector<ErrorCell> error_cells(const Record& measured, const Record& baseline, const Record& extended,
+                                   const PhaseSegmentation& phases) {
+  const MetricsTable b = compute_metrics(measured, baseline, phases);
+  const MetricsTable e = compute_metrics(measured, extended, phases);
+  std::vector<ErrorCell> cells;
+  auto add = [&](const PhaseMetrics& pb, const PhaseMetrics& pe) {
+    for (const ComponentMetrics& m : pb.components)
+      if (const ComponentMetrics* n = pe.find(m.component))
+        cells.push_back({pb.phase, m.component, m.rmse_N, n->rmse_N});
+  };
+  add(b.whole, e.whole);
+  for (std::size_t k = 0; k < b.phases.size(); ++k) add(b.phases[k], e.phases[k]);
+  return cells;
+}
+
+// where the step from `before` to `after` closes most of the gap, among the phases
+Evidence evidence_of(const Record& measured, const Record& before, const Record& after,
+                     const PhaseSegmentation& phases) {
+  Evidence best;
+  double best_gain = -1e300;
+  for (const ErrorCell& cell : error_cells(measured, before, after, phases)) {
+    if (!cell.phase) continue;
+    const double gain = cell.baseline_rmse_N - cell.extended_rmse_N;
+    if (gain <= best_gain) continue;
+    best_gain = gain;
+    best.phase = cell.phase;
+    best.component = cell.component;
+    best.rmse_baseline_N = cell.baseline_rmse_N;
+    best.rmse_extended_N = cell.extended_rmse_N;
+    const PhaseInterval* interval = phases.find(*cell.phase);
+    double sum = 0.0;
+    for (std::size_t i = interval->begin; i < interval->end; ++i)
+      sum += measured.force(cell.component)[i] - before.force(cell.component)[i];
+    best.mean_residual_N = sum / static_cast<double>(interval->end - interval->begin);
+  }
+  return best;
+}
+
+// n_eff/n of the residuals a correct model leaves: the measurement's chaos less
+// the replicate mean, plus white noise. The chaos's variance and lag-1
+// covariance per sample come from the replicates' deviations from their mean.
+double effective_fraction(const AlignedComparison& a, const std::vector<std::size_t>& samples) {
+  const std::size_t replicates = a.replicates.size();
+  if (replicates < 2) return 0.0;
+  const double scale = (1.0 + 1.0 / static_cast<double>(replicates)) / static_cast<double>(replicates - 1);
+  double c0 = 0.0, c1 = 0.0;
+  for (Component c : a.measured.components()) {
+    const auto ci = static_cast<std::size_t>(c);
+    if (a.band.centre_N[ci].empty()) continue;
+    const double noise = a.noise_sigma_N[ci] * a.noise_sigma_N[ci];
+    for (std::size_t j = 0; j < samples.size(); ++j) {
+      const std::size_t i = samples[j];
+      double v = 0.0, cov = 0.0;
+      for (const Record& r : a.replicates) {
+        const double d = r.force(c)[i] - a.band.centre_N[ci][i];
+        v += d * d;
+        if (j > 0) cov += d * (r.force(c)[samples[j - 1]] - a.band.centre_N[ci][samples[j - 1]]);
+      }
+      c0 += scale * v + noise;
+      c1 += scale * cov;
+    }
+  }
+  const double rho = c0 > 0.0 ? std::clamp(c1 / c0, 0.0, 0.999) : 0.0;
+  return (1.0 - rho) / (1.0 + rho);
+}
+
+// The shift s (s) that best maps the reference trajectory onto the record's,
+// x_record(t) ~ x_reference(t - s), over the samples up to until_s (the approach
+// and the start of the push: there the motion is prescribed, not force-driven).
+std::optional<double> trajectory_shift_s(const Record& record, const Record& reference, double until_s,
+                                         double max_shift_s) {
+  std::vector<std::size_t> use;
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < record.size(); ++i)
+    if (record.time_s[i] <= until_s && record.time_s[i] - max_shift_s >= reference.time_s.front()) {
+      use.push_back(i);
+      lo = std::min(lo, reference.x_m[i]), hi = std::max(hi, reference.x_m[i]);
+    }
+  if (use.size() < 20 || hi - lo < 1e-3) return std::nullopt;  // the bucket does not move: no clock in it
+  auto sse = [&](double shift) {
+    double sum = 0.0;
+    for (std::size_t i : use) {
+      const double t = record.time_s[i] - shift;
+      const double dx = record.x_m[i] - interpolate_linear(reference.time_s, reference.x_m, t);
+      const double dz = record.z_m[i] - interpolate_linear(reference.time_s, reference.z_m, t);
+      sum += dx * dx + dz * dz;
+    }
+    return sum;
+  };
+  const double step = 0.001;
+  double best = 0.0, best_sse = sse(0.0);
+  for (double shift = -max_shift_s; shift <= max_shift_s + 1e-12; shift += step)
+    if (const double v = sse(shift); v < best_sse) best = shift, best_sse = v;
+  const double a = sse(best - step), c = sse(best + step), curvature = a - 2.0 * best_sse + c;
+  if (curvature > 0.0) best += 0.5 * (a - c) / curvature * step;
+  return best;
+}
+
+}  // namespace
+
+Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options) {
+  const AlignedComparison& a = *input.aligned;
+  Diagnosis d;
+  const Record centre = a.band.centre_record();
+  d.baseline_comparison = compare(a.measured, a.band, a.phases, a.noise_sigma_N, options.significance);
+
+  // spikes: more replaced samples than the filter touches in Gaussian noise
+  const double expected_false = 5e-4 * static_cast<double>(a.raw_samples);
+  const double spike_threshold = expected_false + 4.0 * std::sqrt(expected_false) + 1.0;
+  std::optional<NamedEffect> spikes;
+  std::optional<NamedEffect> time_lag;
+  if (static_cast<double>(a.spikes_removed) > spike_threshold) {
+    NamedEffect s;
+    s.effect = "spikes";
+    s.parameters.push_back({"spikes", static_cast<double>(a.spikes_removed), std::sqrt(expected_false), 0.0, "", false});
+    s.decided_by = "the Hampel filter replaced " + std::to_string(a.spikes_removed) + " samples, where noise alone would "
+                   "touch about " + fmt(expected_false, 2);
+    spikes = s;
+  }
+
+  // time_lag: both records are zeroed at their force contact, so a lag between the
+  // force and trajectory channels shows as a shifted trajectory. The replicates'
+  // own shifts (different piles touch at different times) are its scatter.
+  if (a.measured.has_trajectory() && a.replicates.size() >= 1 && a.replicates.front().has_trajectory()) {
+    const Record& reference = a.replicates.front();
+    const std::optional<double> measured_shift = trajectory_shift_s(a.measured, reference, 1.0, options.max_lag_s);
+    std::vector<double> shifts;
+    for (const Record& r : a.replicates)
+      if (const std::optional<double> s = trajectory_shift_s(r, reference, 1.0, options.max_lag_s)) shifts.push_back(*s);
+    if (measured_shift && !shifts.empty()) {
+      double mean = 0.0, var = 0.0;
+      for (double s : shifts) mean += s / static_cast<double>(shifts.size());
+      for (double s : shifts) var += (s - mean) * (s - mean);
+      var = shifts.size() > 1 ? var / static_cast<double>(shifts.size() - 1) : 0.0;
+      const double resolution = 0.1 * median_time_step_s(a.measured);  // the contact detector's ~1/10 sample
+      const double sigma = std::sqrt(var * (1.0 + 1.0 / static_cast<double>(shifts.size())) + resolution * resolution);
+      // forces delayed by L against the trajectory: after zeroing on the forces the
+      // trajectory runs L early, x_meas(t) = x_sim(t + L), a shift of -L
+      const ParameterEstimate lag{"time_lag", -(*measured_shift - mean), sigma, 0.0, "s", false};
+      CandidateResult r;
+      r.effect = "time_lag";
+      r.status = "fitted from the trajectory (forces and trajectory zeroed at the force contact)";
+      d.screening.push_back(r);
+      if (lag.significance() > options.min_significance && std::abs(lag.value) > 2.0 * resolution) {
+        NamedEffect n;
+        n.effect = "time_lag";
+        n.parameters.push_back(lag);
+        n.decided_by = "the measured trajectory runs " + fmt(lag.value, 3) + " s against the forces, the replicates' "
+                       "scatter is " + fmt(std::sqrt(var), 2) + " s";
+        time_lag = n;
+      }
+      d.messages.push_back("time_lag from the trajectory: " + fmt(lag.value, 3) + " +- " + fmt(sigma, 2) + " s");
+    }
+  }
+  if (time_lag) d.effects.push_back(*time_lag);
+
+  ModelContext context{&a.measured, &centre, {}, options.max_lag_s, 41};
+  context.effective_fraction = effective_fraction(a, scored_samples(context));
+  d.baseline_fit = fit_effect_model(context, {});
+  d.extended = centre;
+  auto finish = [&](const Record& extended) {
+    d.extended = extended;
+    d.errors = error_cells(a.measured, centre, extended, a.phases);
+    ScatterBand band = a.band;
+    band.centre_N = extended.force_N;
+    for (Component c : kAllComponents)
+      if (!band.half_width_N[static_cast<std::size_t>(c)].empty() && extended.force(c).empty())
+        band.centre_N[static_cast<std::size_t>(c)] = a.band.centre_N[static_cast<std::size_t>(c)];
+    d.extended_comparison = compare(a.measured, band, a.phases, a.noise_sigma_N, options.significance);
+  };
+  if (spikes) d.effects.push_back(*spikes);
+
+  if (!d.baseline_comparison.any_significant) {
+    d.verdict = spikes || time_lag ? "cause found" : "no significant discrepancy";
+    d.messages.push_back("the measurement lies within the baseline's scatter and the noise: no candidate is fitted");
+    finish(centre);
+    return d;
+  }
+
+  // --- screening: every candidate alone -----------------------------------------------------
+  std::vector<std::string> names = input.candidates;
+  if (names.empty())
+    for (const EffectInfo& e : effect_catalogue()) names.push_back(e.name);
+  std::map<std::string, PhysicalResponse> responses;
+  std::optional<Record> reference;  // the baseline re-simulated with the reference seed
+  auto simulate = [&](const std::vector<std::string>& overrides) {
+    ++d.runs_spent;
+    return on_grid(realign_simulation(input.simulator(overrides), input.contact), a.measured.time_s);
+  };
+  auto scene_value = [&](const EffectInfo& e) {
+    for (const auto& [name, value] : input.scene_values)
+      if (name == e.name) return value;
+    return e.baseline;
+  };
+  for (const std::string& name : names) {
+    const EffectInfo* info = find_effect(name);
+    if (!info) throw std::invalid_argument(unknown_effect_message(name));
+    if (name == "spikes" || name == "time_lag") continue;  // from preprocessing and the trajectory, above
+    CandidateResult result;
+    result.effect = name;
+    result.kind = info->kind;
+    if (info->kind == EffectKind::physical) {
+      if (!input.simulator) {
+        result.status = "skipped: needs re-simulation (give --scene so that diagnose can run the scene)";
+      } else if (options.skip_unimplemented && !info->implemented) {
+        result.status = "skipped: bucketdem run does not read the scene key " + info->scene_key + " yet";
+      } else {
+        const int runs_before = d.runs_spent;
+        try {
+          if (!reference) reference = simulate({});
+          PhysicalResponse response;
+          response.effect = name;
+          response.baseline = scene_value(*info);
+          Record zero = force_difference(*reference, *reference);
+          response.add(response.baseline, zero);
+          for (double probe : info->probe_values)
+            response.add(probe, force_difference(simulate({scene_override(*info, probe)}), *reference));
+          responses[name] = std::move(response);
+          context.responses[name] = &responses[name];
+        } catch (const std::exception& e) {
+          result.status = std::string("skipped: the simulation failed: ") + e.what();
+        }
+        result.runs = d.runs_spent - runs_before;
+      }
+      if (!result.status.empty()) {
+        d.messages.push_back(name + " " + result.status);
+        d.screening.push_back(result);
+        continue;
+      }
+    }
+    result.fit = fit_effect_model(context, {name});
+    result.delta_bic = delta_bic(*d.baseline_fit, *result.fit);
+    result.status = "fitted";
+    d.screening.push_back(std::move(result));
+  }
+
+  // --- forward selection ----------------------------------------------------------------------
+  std::vector<std::string> selected;
+  ModelFit current = *d.baseline_fit;
+  const std::optional<double> gamma_measured = input.metadata.bulk_unit_weight_kN_m3;
+  const std::optional<double> gamma_simulated = input.simulated_bulk_unit_weight_kN_m3;
+  // side evidence: is the candidate consistent with the measured bulk unit weight?
+  auto unit_weight_check = [&](const std::string& effect, const ModelFit& fit, std::string* why) -> std::optional<bool> {
+    if (!gamma_measured || !gamma_simulated) return std::nullopt;
+    double predicted = *gamma_simulated;
+    if (effect == "density")
+      if (const ParameterEstimate* p = parameter(fit, "density")) predicted *= p->value / p->baseline;
+    const double z = std::abs(predicted - *gamma_measured) / (options.unit_weight_relative_sigma * *gamma_measured);
+    if (why)
+      *why = effect + " predicts a bulk unit weight of " + fmt(predicted, 4) + " kN/m^3, measured " +
+             fmt(*gamma_measured, 4) + " kN/m^3 (" + fmt(z, 2) + " sigma at " +
+             fmt(100.0 * options.unit_weight_relative_sigma, 2) + " %)";
+    return z <= 2.0;
+  };
+  std::vector<Record> steps{centre};
+  for (std::size_t step = 0; step < options.max_effects; ++step) {
+    struct Trial {
+      std::string effect;
+      ModelFit fit;
+      double delta_bic;
+    };
+    std::vector<Trial> acceptable;
+    for (const CandidateResult& c : d.screening) {
+      if (!c.fit || std::find(selected.begin(), selected.end(), c.effect) != selected.end()) continue;
+      std::vector<std::string> model = selected;
+      model.push_back(c.effect);
+      ModelFit fit = step == 0 ? *c.fit : fit_effect_model(context, model);
+      const double delta = delta_bic(current, fit);
+      if (delta > options.selection_delta_bic && new_parameter_significance(fit, c.effect) > options.min_significance &&
+          fit.rms_N() < (1.0 - options.min_rms_reduction) * current.rms_N())
+        acceptable.push_back({c.effect, std::move(fit), delta});
+    }
+    // a candidate that contradicts a side measurement is out
+    std::vector<Trial> consistent;
+    for (Trial& t : acceptable) {
+      std::string why;
+      const std::optional<bool> ok = unit_weight_check(t.effect, t.fit, &why);
+      if (ok && !*ok) {
+        d.messages.push_back("rejected " + t.effect + ": " + why);
+        continue;
+      }
+      consistent.push_back(std::move(t));
+    }
+    if (consistent.empty()) break;
+    std::sort(consistent.begin(), consistent.end(), [](const Trial& x, const Trial& y) { return x.delta_bic > y.delta_bic; });
+    std::vector<const Trial*> ties;
+    for (const Trial& t : consistent)
+      if (t.delta_bic >= consistent.front().delta_bic - options.ambiguity_delta_bic ||
+          t.fit.rms_N() <= (1.0 + options.ambiguity_rms_fraction) * consistent.front().fit.rms_N())
+        ties.push_back(&t);
+    const bool decided_by_unit_weight = consistent.size() < acceptable.size();
+    if (ties.size() > 1) {
+      Ambiguity amb;
+      std::ostringstream msg;
+      for (const Trial* t : ties) {
+        amb.effects.push_back(t->effect);
+        amb.separating_measurements.push_back(separating_measurement(t->effect));
+        NamedEffect n;
+        n.effect = t->effect;
+        n.kind = find_effect(t->effect)->kind;
+        n.parameters = t->fit.parameters;
+        n.delta_bic = t->delta_bic;
+        n.evidence = evidence_of(a.measured, current.prediction, t->fit.prediction, a.phases);
+        n.decided_by = "ambiguous";
+        d.effects.push_back(n);
+      }
+      msg << "these candidates explain the data equally well (BIC within " << fmt(options.ambiguity_delta_bic)
+          << " or RMS within " << fmt(100.0 * options.ambiguity_rms_fraction) << " %):";
+      for (std::size_t k = 0; k < amb.effects.size(); ++k)
+        msg << (k ? ";" : "") << " " << amb.effects[k] << " (measure " << amb.separating_measurements[k] << ")";
+      msg << ". The diagnosis does not pick one.";
+      amb.message = msg.str();
+      d.ambiguity = amb;
+      break;
+    }
+    const Trial& best = consistent.front();
+    NamedEffect n;
+    n.effect = best.effect;
+    n.kind = find_effect(best.effect)->kind;
+    for (const ParameterEstimate& p : best.fit.parameters)
+      if (p.name == best.effect || p.name.rfind(best.effect + ".", 0) == 0) n.parameters.push_back(p);
+    n.delta_bic = best.delta_bic;
+    n.evidence = evidence_of(a.measured, current.prediction, best.fit.prediction, a.phases);
+    if (decided_by_unit_weight) {
+      std::string why;
+      unit_weight_check(best.effect, best.fit, &why);
+      n.decided_by = "the measured bulk unit weight (" + why + ")";
+    }
+    d.effects.push_back(n);
+    selected.push_back(best.effect);
+    current = best.fit;
+  }
+  d.selected_fit = current;
+  // later joins refit earlier parameters: report the final model's values
+  for (NamedEffect& n : d.effects) {
+    if (n.effect == "spikes" || n.effect == "time_lag" || n.decided_by == "ambiguous") continue;
+    n.parameters.clear();
+    for (const ParameterEstimate& p : current.parameters)
+      if (p.name == n.effect || p.name.rfind(n.effect + ".", 0) == 0) n.parameters.push_back(p);
+  }
+
+  // --- extension and confirmation -------------------------------------------------------------
+  Record extended = current.prediction;
+  std::vector<std::string> physical;
+  for (const std::string& s : selected)
+    if (find_effect(s)->kind == EffectKind::physical) physical.push_back(s);
+  if (!physical.empty()) {
+    for (const std::string& s : physical) d.extended_overrides.push_back(scene_override(*find_effect(s), parameter(current, s)->value));
+    if (options.confirm && input.simulator) {
+      const Record run = simulate(d.extended_overrides);
+      Record reference_run = centre;
+      const Record delta = force_difference(run, *reference);
+      for (Component c : centre.components())
+        if (delta.has(c))
+          for (std::size_t i = 0; i < centre.size(); ++i) reference_run.force(c)[i] += delta.force(c)[i];
+      // the selected instrumental terms, refitted on the confirmed forces
+      std::vector<std::string> instrumental;
+      for (const std::string& s : selected)
+        if (find_effect(s)->kind == EffectKind::instrumental) instrumental.push_back(s);
+      ModelContext confirmed{&a.measured, &reference_run, {}, options.max_lag_s, 41};
+      const ModelFit refit = fit_effect_model(confirmed, instrumental);
+      extended = refit.prediction;
+      std::ostringstream note;
+      note << "confirmed by a full run at " << d.extended_overrides.front()
+           << (d.extended_overrides.size() > 1 ? " (and the others)" : "") << ": RMS " << fmt(refit.rms_N())
+           << " N, the interpolated model predicted " << fmt(current.rms_N()) << " N";
+      d.messages.push_back(note.str());
+    }
+  }
+  finish(extended);
+  const bool named = std::any_of(d.effects.begin(), d.effects.end(),
+                                 [](const NamedEffect& n) { return n.effect != "spikes" && n.effect != "time_lag"; });
+  if (named || spikes || time_lag)
+    d.verdict = "cause found";
+  else
+    d.verdict = "unexplained residual";
+  const std::size_t unexamined = static_cast<std::size_t>(std::count_if(
+      d.screening.begin(), d.screening.end(),
+      [](const CandidateResult& r) { return r.kind == EffectKind::physical && !r.fit; }));
+  if (unexamined > 0 && (named || d.verdict == "unexplained residual"))
+    d.messages.insert(d.messages.begin(), std::to_string(unexamined) + " physical candidate(s) were not examined (see "
+                                          "below): the named cause is only the best of those that were");
+  if (named && d.extended_comparison && d.extended_comparison->any_significant)
+    d.messages.push_back("after the extension some phase/component differences still stand out of the scatter");
+  return d;
+}
+
+}  // namespace analysis

@@ -1,0 +1,140 @@
+// Naming the cause of a disagreement (issue 4, `bucketdem diagnose`):
+//
+//   1. significance: the measurement against the baseline band (comparison.h).
+//      Within the scatter and the noise -> "no significant discrepancy".
+//   2. spikes: named when the Hampel filter replaced more samples than Gaussian
+//      noise explains (expected 5e-4 per sample; named above expected + 4 sqrt + 1).
+//      time_lag: measurement and runs are zeroed at their force contact, so a lag
+//      between the force and trajectory channels shows as a shifted trajectory
+//      (approach and start of the push, where the motion is prescribed); the
+//      replicates' own shifts are its scatter; named beyond min_significance sigma.
+//   3. screening: each candidate alone. Instrumental ones are fitted to the
+//      baseline centre directly; a physical one is simulated at its probe values
+//      with the reference seed (physical_response.h), its response interpolated
+//      and its parameter fitted. Score: BIC on effective samples (effect_model_fit.h).
+//   4. forward selection, up to max_effects: the candidate that lowers the BIC
+//      most joins when it lowers it by more than selection_delta_bic (10: "very
+//      strong" on Kass & Raftery's scale), its parameter lies more than
+//      min_significance sigma from the baseline value and it lowers the RMS by
+//      min_rms_reduction. n_eff comes from the replicates' chaos plus the noise. Candidates within
+//      ambiguity_delta_bic (2) of the best are a tie: a side measurement decides
+//      it when one exists (density changes the pile's bulk unit weight by
+//      rho/rho0, the instrumental effects leave it alone), otherwise the
+//      diagnosis says which candidates tie and what measurement would separate
+//      them, and names none.
+//   5. confirmation: the selected physical values are simulated once more (a
+//      full run at the fitted values) and the extended model's forces come from
+//      that run; its error per phase and component is compared with the baseline's.
+//   Nothing explains what stands out -> "unexplained residual".
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/aligned_comparison.h"
+#include "analysis/comparison.h"
+#include "analysis/effect_catalogue.h"
+#include "analysis/effect_model_fit.h"
+#include "analysis/measured_metadata.h"
+#include "analysis/metrics.h"
+#include "analysis/physical_response.h"
+
+namespace analysis {
+
+struct DiagnosisOptions {
+  double selection_delta_bic = 10.0;
+  double ambiguity_delta_bic = 2.0;
+  // or fitted RMS within 2 %: a physical response is learnt from single chaotic
+  // runs, whose own scatter moves the fitted RMS by a fraction of a per cent
+  // (measured on the surrogate: density vs gain 3.707 vs 3.695 N), so closer than
+  // that is a tie (distinct candidates differed by >= 3 % in the tests)
+  double ambiguity_rms_fraction = 0.02;
+  // a candidate joins only if it also lowers the fitted RMS by this fraction: an
+  // effect that improves the fit by less is not worth a model change, and residual
+  // structure of that size comes from contact-time alignment and chaos
+  double min_rms_reduction = 0.10;
+  double min_significance = 3.0;  // sigma
+  std::size_t max_effects = 2;
+  double max_lag_s = 0.3;
+  // relative standard uncertainty of a lab's bulk unit weight (a few %, from the
+  // mass and volume of a filled box)
+  double unit_weight_relative_sigma = 0.03;
+  bool skip_unimplemented = true;  // physical keys `bucketdem run` does not read yet
+  bool confirm = true;             // full re-run at the fitted physical values
+  SignificanceOptions significance;
+};
+
+struct DiagnosisInput {
+  const AlignedComparison* aligned = nullptr;
+  MeasuredMetadata metadata;                     // the measured pile's slope and unit weight
+  std::optional<double> simulated_bulk_unit_weight_kN_m3;  // the baseline runs' pile
+  Simulator simulator;                           // empty: physical candidates are skipped
+  std::vector<std::string> candidates;           // empty: the whole catalogue
+  // the physical parameters' values in the baseline scene (default: catalogue baseline)
+  std::vector<std::pair<std::string, double>> scene_values;
+  FirstContactOptions contact;                   // to re-zero simulated records like the baseline's
+};
+
+struct CandidateResult {
+  std::string effect;
+  EffectKind kind = EffectKind::instrumental;
+  std::string status;  // "fitted", "skipped: ..."
+  std::optional<ModelFit> fit;
+  double delta_bic = 0.0;  // baseline BIC - this model's (positive: better)
+  int runs = 0;            // simulations spent on it
+};
+
+struct Evidence {
+  std::optional<Phase> phase;  // where the effect closes most of the gap
+  Component component = Component::vertical;
+  double mean_residual_N = 0.0;  // meas - baseline there (its sign: the simulation is too low when > 0)
+  double rmse_baseline_N = 0.0;
+  double rmse_extended_N = 0.0;
+};
+
+struct NamedEffect {
+  std::string effect;
+  EffectKind kind = EffectKind::instrumental;
+  std::vector<ParameterEstimate> parameters;
+  double delta_bic = 0.0;  // gained when it joined the model
+  Evidence evidence;
+  std::string decided_by;  // a side measurement that broke a tie, if any
+};
+
+struct Ambiguity {
+  std::vector<std::string> effects;
+  std::vector<std::string> separating_measurements;  // one per effect
+  std::string message;
+};
+
+struct ErrorCell {
+  std::optional<Phase> phase;
+  Component component;
+  double baseline_rmse_N = 0.0;
+  double extended_rmse_N = 0.0;
+  double gain_percent() const;
+};
+
+struct Diagnosis {
+  std::string verdict;  // "cause found", "no significant discrepancy", "unexplained residual"
+  std::vector<NamedEffect> effects;
+  std::optional<Ambiguity> ambiguity;
+  std::vector<CandidateResult> screening;  // every candidate alone
+  std::optional<ModelFit> baseline_fit;
+  std::optional<ModelFit> selected_fit;  // the model the selection ended with
+  Record extended;                       // forces of the extended model, on the grid
+  std::vector<std::string> extended_overrides;  // `--set` for the physical effects found
+  std::vector<ErrorCell> errors;         // baseline vs extended, whole record then phases
+  Comparison baseline_comparison;
+  std::optional<Comparison> extended_comparison;
+  int runs_spent = 0;
+  std::vector<std::string> messages;     // skipped candidates, notes
+};
+
+// What measures an effect directly (for ambiguity messages).
+std::string separating_measurement(const std::string& effect);
+
+Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options = {});
+
+}  // namespace analysis

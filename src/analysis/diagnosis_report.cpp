@@ -1,0 +1,238 @@
+#include "analysis/diagnosis_report.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "analysis/comparison_report.h"
+#include "analysis/report_figure.h"
+
+#include <yaml-cpp/yaml.h>
+
+namespace analysis {
+
+namespace {
+
+std::string phase_label(std::optional<Phase> p) { return p ? std::string(phase_name(*p)) : "whole record"; }
+scene::JsonValue number(double v) { return std::isfinite(v) ? scene::JsonValue(v) : scene::JsonValue(); }
+
+scene::JsonValue parameter_json(const ParameterEstimate& p) {
+  return scene::JsonValue::object()
+      .set("name", p.name)
+      .set("value", number(p.value))
+      .set("sigma", number(p.sigma))
+      .set("baseline", number(p.baseline))
+      .set("unit", p.unit)
+      .set("extrapolated", p.extrapolated);
+}
+
+std::string sign_text(double mean_residual_N) {
+  return mean_residual_N > 0 ? "the simulation is too low (measured larger)" : "the simulation is too high (measured smaller)";
+}
+
+std::string parameter_text(const ParameterEstimate& p) {
+  return p.name + " = " + format_number(p.value, 4) + " +- " + format_number(p.sigma, 2) +
+         (p.unit.empty() ? "" : " " + p.unit) + " (model: " + format_number(p.baseline, 4) + ")" +
+         (p.extrapolated ? ", extrapolated beyond the probe runs" : "");
+}
+
+}  // namespace
+
+std::string diagnosis_summary(const Diagnosis& d) {
+  std::ostringstream out;
+  out << "verdict: " << d.verdict;
+  for (const NamedEffect& n : d.effects) {
+    out << "\n  " << n.effect;
+    for (const ParameterEstimate& p : n.parameters) out << "; " << parameter_text(p);
+    if (!n.decided_by.empty()) out << " [" << n.decided_by << "]";
+  }
+  if (d.ambiguity) out << "\n  " << d.ambiguity->message;
+  if (!d.messages.empty() && d.messages.front().find("not examined") != std::string::npos)
+    out << "\n  note: " << d.messages.front();
+  out << "\n  simulation runs spent: " << d.runs_spent;
+  return out.str();
+}
+
+scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
+  const Diagnosis& d = *in.diagnosis;
+  scene::JsonValue effects = scene::JsonValue::array();
+  for (const NamedEffect& n : d.effects) {
+    scene::JsonValue params = scene::JsonValue::array();
+    for (const ParameterEstimate& p : n.parameters) params.push(parameter_json(p));
+    effects.push(scene::JsonValue::object()
+                     .set("effect", n.effect)
+                     .set("kind", n.kind == EffectKind::physical ? "physical" : "instrumental")
+                     .set("parameters", params)
+                     .set("delta_bic", number(n.delta_bic))
+                     .set("ambiguous", n.decided_by == "ambiguous")
+                     .set("decided_by", n.decided_by)
+                     .set("evidence", scene::JsonValue::object()
+                                          .set("phase", phase_label(n.evidence.phase))
+                                          .set("component", std::string(component_name(n.evidence.component)))
+                                          .set("mean_residual_N", n.evidence.mean_residual_N)
+                                          .set("sign", n.evidence.mean_residual_N > 0 ? "simulation too low" : "simulation too high")
+                                          .set("rmse_before_N", n.evidence.rmse_baseline_N)
+                                          .set("rmse_after_N", n.evidence.rmse_extended_N)));
+  }
+  scene::JsonValue screening = scene::JsonValue::array();
+  for (const CandidateResult& c : d.screening) {
+    scene::JsonValue j = scene::JsonValue::object();
+    j.set("effect", c.effect).set("status", c.status).set("runs", c.runs);
+    if (c.fit) {
+      scene::JsonValue params = scene::JsonValue::array();
+      for (const ParameterEstimate& p : c.fit->parameters) params.push(parameter_json(p));
+      j.set("delta_bic", number(c.delta_bic)).set("rms_N", c.fit->rms_N()).set("parameters", params);
+    }
+    screening.push(j);
+  }
+  scene::JsonValue errors = scene::JsonValue::array();
+  for (const ErrorCell& e : d.errors)
+    errors.push(scene::JsonValue::object()
+                    .set("phase", phase_label(e.phase))
+                    .set("component", std::string(component_name(e.component)))
+                    .set("baseline_rmse_N", e.baseline_rmse_N)
+                    .set("extended_rmse_N", e.extended_rmse_N)
+                    .set("gain_percent", e.gain_percent()));
+  scene::JsonValue overrides = scene::JsonValue::array();
+  for (const std::string& o : d.extended_overrides) overrides.push(o);
+  scene::JsonValue messages = scene::JsonValue::array();
+  for (const std::string& m : d.messages) messages.push(m);
+  scene::JsonValue runs = scene::JsonValue::array();
+  for (const std::string& r : in.run_dirs) runs.push(r);
+  scene::JsonValue j = scene::JsonValue::object();
+  j.set("measured", in.measured_file)
+      .set("baseline_runs", runs)
+      .set("verdict", d.verdict)
+      .set("effects", effects)
+      .set("ambiguity", d.ambiguity ? scene::JsonValue(d.ambiguity->message) : scene::JsonValue())
+      .set("screening", screening)
+      .set("errors", errors)
+      .set("extended_overrides", overrides)
+      .set("baseline_significant", d.baseline_comparison.any_significant)
+      .set("extended_significant", d.extended_comparison ? scene::JsonValue(d.extended_comparison->any_significant)
+                                                         : scene::JsonValue())
+      .set("simulation_runs", d.runs_spent)
+      .set("messages", messages);
+  return j;
+}
+
+std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector<std::string>& plot_files) {
+  const Diagnosis& d = *in.diagnosis;
+  std::ostringstream md;
+  md << "# Diagnosis: " << in.measured_file << "\n\n**Verdict: " << d.verdict << "** (simulation runs spent: "
+     << d.runs_spent << ")\n\n";
+  for (const NamedEffect& n : d.effects) {
+    md << "- **" << n.effect << "**";
+    for (const ParameterEstimate& p : n.parameters) md << ": " << parameter_text(p);
+    if (n.effect != "spikes")
+      md << "; strongest in the " << component_name(n.evidence.component) << " force during "
+         << phase_label(n.evidence.phase) << ", where " << sign_text(n.evidence.mean_residual_N) << " by "
+         << format_number(std::abs(n.evidence.mean_residual_N), 3) << " N on average; RMSE there "
+         << format_number(n.evidence.rmse_baseline_N, 3) << " -> " << format_number(n.evidence.rmse_extended_N, 3)
+         << " N; BIC lower by " << format_number(n.delta_bic, 3);
+    if (!n.decided_by.empty()) md << " (" << n.decided_by << ")";
+    md << "\n";
+  }
+  if (d.ambiguity) md << "\n" << d.ambiguity->message << "\n";
+  md << "\n## Candidates (each alone against the baseline)\n\n| effect | status | runs | BIC gain | RMS (N) | fitted |\n"
+        "|---|---|---|---|---|---|\n";
+  for (const CandidateResult& c : d.screening) {
+    md << "| " << c.effect << " | " << c.status << " | " << c.runs << " | "
+       << (c.fit ? format_number(c.delta_bic, 4) : "") << " | " << (c.fit ? format_number(c.fit->rms_N(), 3) : "")
+       << " | ";
+    if (c.fit)
+      for (const ParameterEstimate& p : c.fit->parameters) md << parameter_text(p) << "<br>";
+    md << " |\n";
+  }
+  md << "\n## Error per phase and component: baseline vs extended model\n\n| phase | component | baseline RMSE (N) | "
+        "extended RMSE (N) | gain |\n|---|---|---|---|---|\n";
+  for (const ErrorCell& e : d.errors)
+    md << "| " << phase_label(e.phase) << " | " << component_name(e.component) << " | "
+       << format_number(e.baseline_rmse_N, 3) << " | " << format_number(e.extended_rmse_N, 3) << " | "
+       << format_number(e.gain_percent(), 3) << " % |\n";
+  if (!d.extended_overrides.empty()) {
+    md << "\nThe extended model: `bucketdem run SCENE";
+    for (const std::string& o : d.extended_overrides) md << " --set " << o;
+    md << "` (written as `extended.yaml` when --scene is given).\n";
+  }
+  if (!d.messages.empty()) {
+    md << "\n## Notes\n\n";
+    for (const std::string& m : d.messages) md << "- " << m << "\n";
+  }
+  md << "\n## Plots\n\n";
+  for (const std::string& f : plot_files) md << "![" << f << "](" << f << ")\n\n";
+  return md.str();
+}
+
+std::vector<std::string> write_diagnosis_plots(const DiagnosisReportInput& in, const std::filesystem::path& dir) {
+  const AlignedComparison& a = *in.aligned;
+  const Diagnosis& d = *in.diagnosis;
+  std::vector<std::string> files;
+  for (Component k : a.measured.components()) {
+    const auto ki = static_cast<std::size_t>(k);
+    if (a.band.centre_N[ki].empty() || d.extended.force(k).empty()) continue;
+    const std::vector<double>& t = a.measured.time_s;
+    std::vector<double> lo(t.size()), hi(t.size()), rb(t.size()), re(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      lo[i] = a.band.centre_N[ki][i] - a.band.half_width_N[ki][i];
+      hi[i] = a.band.centre_N[ki][i] + a.band.half_width_N[ki][i];
+      rb[i] = a.measured.force(k)[i] - a.band.centre_N[ki][i];
+      re[i] = a.measured.force(k)[i] - d.extended.force(k)[i];
+    }
+    plot::Figure f;
+    f.title = std::string(component_name(k)) + " force: measured, baseline and extended model (" + d.verdict + ")";
+    f.phases = plot::phase_shades(a.phases, t);
+    plot::Panel top;
+    top.y_title = std::string(component_name(k)) + " force (N)";
+    top.height_weight = 2.0;
+    top.zero_line = true;
+    top.bands.push_back({"baseline scatter", t, lo, hi, plot::kSimulatedColour, 0.25});
+    top.lines.push_back({"measured", t, a.measured.force(k), plot::kMeasuredColour, 1.2, 0.0});
+    top.lines.push_back({"baseline", t, a.band.centre_N[ki], plot::kSimulatedColour, 2.0, 0.0});
+    top.lines.push_back({"extended", t, d.extended.force(k), plot::kExtendedColour, 2.0, 8.0});
+    plot::Panel bottom;
+    bottom.y_title = "measured - model (N)";
+    bottom.zero_line = true;
+    bottom.lines.push_back({"baseline", t, rb, plot::kSimulatedColour, 1.2, 0.0});
+    bottom.lines.push_back({"extended", t, re, plot::kExtendedColour, 1.2, 0.0});
+    f.panels = {top, bottom};
+    const std::string name = "diagnosis_" + std::string(component_column(k)) + ".png";
+    plot::draw_figure(f, (dir / name).string());
+    files.push_back(name);
+  }
+  return files;
+}
+
+std::string extended_scene_text(const std::filesystem::path& base_scene, const std::filesystem::path& written_to,
+                                const std::vector<std::string>& overrides) {
+  std::ostringstream out;
+  std::filesystem::path base = std::filesystem::absolute(base_scene);
+  const std::filesystem::path relative = base.lexically_relative(std::filesystem::absolute(written_to).parent_path());
+  out << "# Written by bucketdem diagnose: the baseline scene extended with the effects found.\n";
+  out << "extends: " << (relative.empty() ? base : relative).generic_string() << "\n";
+  // a tree, so that two keys under one section share it (YAML forbids a repeated key)
+  YAML::Node tree(YAML::NodeType::Map);
+  for (const std::string& o : overrides) {
+    const std::size_t eq = o.find('=');
+    const std::string key = o.substr(0, eq);
+    std::vector<YAML::Node> path{tree};
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (dot == std::string::npos) {
+        path.back()[part] = YAML::Load(o.substr(eq + 1));
+        break;
+      }
+      path.push_back(path.back()[part]);
+      start = dot + 1;
+    }
+  }
+  if (tree.size() > 0) {
+    YAML::Emitter emitter;
+    emitter << tree;
+    out << emitter.c_str() << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace analysis

@@ -1,0 +1,122 @@
+#include "analysis/effect_catalogue.h"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "scene/closest_name.h"
+
+namespace analysis {
+
+std::string EffectInfo::scene_value(double value) const {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+const std::vector<EffectInfo>& effect_catalogue() {
+  // Probe values: two either side of the baseline, far enough apart for the response
+  // to stand out of the replicate scatter, inside the range so no probe run fails.
+  static const std::vector<EffectInfo> catalogue = {
+      {"particle_size", EffectKind::physical,
+       "the simulated gravel is coarser or finer than the real one (the paper's cause: particles 3x the "
+       "real size make the vertical force too negative during penetration)",
+       "factor on every size of the grain size distribution (D50 scale)", "", 1.0, 0.3, 1.5, {0.7, 1.3},
+       "soil.size_scale", false,
+       "multiplies each size_m of soil.gsd; fewer, larger particles for a factor > 1"},
+      {"interface_friction", EffectKind::physical,
+       "bucket-soil friction differs from the particles' 35 deg the paper assumed", "bucket-soil friction angle",
+       "deg", 35.0, 5.0, 50.0, {25.0, 45.0}, "contact.particle_bucket.friction_deg", true,
+       "Coulomb limit of the particle-bucket contacts (material 2)"},
+      {"rolling_resistance", EffectKind::physical,
+       "a proxy for angularity: rounder simulated particles roll where real ones interlock",
+       "rolling resistance coefficient", "", 0.0, 0.0, 0.3, {0.05, 0.15},
+       "contact.particle_particle.rolling_resistance", false,
+       "a resisting torque mu_r * |F_n| * r on rolling particle-particle contacts"},
+      {"density", EffectKind::physical, "the solid density of the gravel differs from the model's",
+       "solid density of the particles", "kg/m^3", 2400.0, 1500.0, 3200.0, {2000.0, 2800.0},
+       "soil.density_kg_m3", true,
+       "mass of every particle; scales gravity loads (and the pile's bulk unit weight) by rho/rho0"},
+      {"bucket_geometry", EffectKind::physical,
+       "the real bucket is curved and has teeth; the model's is five flat plates",
+       "bucket mesh (0: assets/bucket.obj, 1: assets/bucket-curved-teeth.obj)", "", 0.0, 0.0, 1.0, {1.0},
+       "bucket.mesh", false, "the bucket's surface mesh, a second asset file"},
+      {"bin_width", EffectKind::physical, "the bin's side walls confine the pile more or less than in the model",
+       "width between the bin's side plates", "m", 0.60, 0.30, 1.25, {0.45, 0.80}, "bin.width_m", true,
+       "the frictional side plates' spacing; the pile fills the width"},
+      {"sensor_offset", EffectKind::instrumental, "a load cell's zero is off (not tared, drift)",
+       "offset per force component (sensor_offset.fx=, .fz=, .fy=; plain sensor_offset= for all)", "N", 0.0,
+       -50.0, 50.0, {}, "", true, "measured = true + offset"},
+      {"sensor_gain", EffectKind::instrumental, "the load cells' calibration factor is off",
+       "one factor on all force components", "", 1.0, 0.5, 1.5, {}, "", true, "measured = gain x true"},
+      {"time_lag", EffectKind::instrumental,
+       "the force record and the trajectory record are not synchronised", "delay of the forces", "s", 0.0, -0.5,
+       0.5, {}, "", true, "measured(t) = true(t - lag); trajectory unchanged"},
+      {"spikes", EffectKind::instrumental, "sharp spikes from the rig's hydraulic vibration",
+       "number of spikes", "", 0.0, 0.0, 1000.0, {}, "", true,
+       "added samples far from their neighbours; removed by the Hampel filter in preprocessing"},
+  };
+  return catalogue;
+}
+
+const EffectInfo* find_effect(std::string_view name) {
+  for (const EffectInfo& e : effect_catalogue())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::string unknown_effect_message(std::string_view name) {
+  std::vector<std::string> names;
+  std::string list;
+  for (const EffectInfo& e : effect_catalogue()) {
+    names.push_back(e.name);
+    list += (list.empty() ? "" : ", ") + e.name;
+  }
+  std::string message = "unknown effect '" + std::string(name) + "'";
+  if (const std::string near = scene::closest_name(name, names); !near.empty())
+    message += " (did you mean " + near + "?)";
+  return message + "; known: " + list;
+}
+
+EffectAssignment parse_effect_assignment(std::string_view text) {
+  EffectAssignment a;
+  a.text = std::string(text);
+  const std::size_t equals = text.find('=');
+  if (equals == std::string_view::npos)
+    throw std::invalid_argument("--effect " + a.text + ": expected NAME=VALUE, e.g. sensor_gain=1.1");
+  std::string_view name = text.substr(0, equals);
+  const std::string_view value = text.substr(equals + 1);
+  if (const std::size_t dot = name.find('.'); dot != std::string_view::npos) {
+    a.component = std::string(name.substr(dot + 1));
+    name = name.substr(0, dot);
+  }
+  a.name = std::string(name);
+  const EffectInfo* effect = find_effect(a.name);
+  if (!effect) throw std::invalid_argument("--effect " + a.text + ": " + unknown_effect_message(a.name));
+  if (!a.component.empty() && (a.name != "sensor_offset" || (a.component != "fx" && a.component != "fz" &&
+                                                               a.component != "fy")))
+    throw std::invalid_argument("--effect " + a.text + ": a component (.fx, .fz, .fy) is only given for sensor_offset");
+  const char* end = value.data() + value.size();
+  const auto [ptr, ec] = std::from_chars(value.data(), end, a.value);
+  if (value.empty() || ec != std::errc() || ptr != end || !std::isfinite(a.value))
+    throw std::invalid_argument("--effect " + a.text + ": '" + std::string(value) + "' is not a number");
+  if (a.value < effect->min || a.value > effect->max) {
+    std::ostringstream out;
+    out << "--effect " << a.text << ": " << effect->name << " must lie in [" << effect->min << ", " << effect->max
+        << "]" << (effect->unit.empty() ? "" : " " + effect->unit);
+    throw std::invalid_argument(out.str());
+  }
+  return a;
+}
+
+std::string scene_override(const EffectInfo& effect, double value) {
+  if (effect.kind != EffectKind::physical) throw std::invalid_argument(effect.name + " is not a scene parameter");
+  if (effect.name == "bucket_geometry")
+    return effect.scene_key + "=" + (value >= 0.5 ? "assets/bucket-curved-teeth.obj" : "assets/bucket.obj");
+  return effect.scene_key + "=" + effect.scene_value(value);
+}
+
+}  // namespace analysis

@@ -1,0 +1,55 @@
+// The catalogue of candidate causes of a disagreement between a simulation and a
+// load-cell record (issue 4). Names are fixed: users and scripts refer to them.
+//
+// Physical effects change the simulated physics and need re-simulation; each
+// enters the model through one scene key given to `bucketdem run --set`.
+// Instrumental effects act on the recorded forces (instrumental_effects.h) and
+// are fitted without re-simulation. docs/analysis.md has the table.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace analysis {
+
+enum class EffectKind { physical, instrumental };
+
+struct EffectInfo {
+  std::string name;         // catalogue name, e.g. "interface_friction"
+  EffectKind kind;
+  std::string meaning;      // physical meaning, one sentence
+  std::string parameter;    // what the value is, e.g. "bucket-soil friction angle"
+  std::string unit;         // "deg", "N", "" for a factor
+  double baseline = 0.0;    // the value of the unmodified model (the scene's own for physical
+                            // effects is read from the scene; this is the shipped default)
+  double min = 0.0, max = 0.0;  // range a fit may take
+  std::vector<double> probe_values;  // where a screening simulates (physical)
+  std::string scene_key;    // physical: the `--set` key; instrumental: empty
+  bool implemented = true;  // physical: does `bucketdem run` read scene_key yet?
+  std::string enters;       // how it enters the model
+  std::string scene_value(double value) const;  // the --set value, e.g. "0.5" (bucket_geometry: a file)
+};
+
+const std::vector<EffectInfo>& effect_catalogue();
+// nullptr when unknown
+const EffectInfo* find_effect(std::string_view name);
+// "unknown effect 'x' (known: ...)" with the closest name suggested
+std::string unknown_effect_message(std::string_view name);
+
+// NAME=VALUE or NAME.COMPONENT=VALUE (sensor_offset.fx=3); COMPONENT is fx, fz or fy.
+struct EffectAssignment {
+  std::string name;
+  std::string component;  // empty: all components (sensor_offset only)
+  double value = 0.0;
+  std::string text;       // as given, for messages and metadata
+};
+// Throws std::invalid_argument with a message naming the assignment.
+EffectAssignment parse_effect_assignment(std::string_view text);
+
+// the `--set` override for a physical effect at a value: "contact.particle_bucket.friction_deg=25"
+std::string scene_override(const EffectInfo& effect, double value);
+
+}  // namespace analysis

@@ -1,0 +1,209 @@
+#include "analysis/effect_model_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "analysis/effect_catalogue.h"
+#include "analysis/resampling.h"
+
+namespace analysis {
+
+double ParameterEstimate::significance() const {
+  if (!(sigma > 0.0)) return value == baseline ? 0.0 : std::numeric_limits<double>::infinity();
+  return std::abs(value - baseline) / sigma;
+}
+
+double ModelFit::rms_N() const { return samples ? std::sqrt(rss / static_cast<double>(samples)) : 0.0; }
+
+std::vector<std::size_t> scored_samples(const ModelContext& context) {
+  const std::vector<double>& t = context.measured->time_s;
+  const double step_s = median_time_step_s(*context.measured);
+  const double margin = context.max_lag_s + step_s;
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] - margin >= t.front() && t[i] + margin <= t.back()) out.push_back(i);
+  return out;
+}
+
+namespace {
+
+struct Evaluation {
+  Record prediction;
+  double rss = 0.0;
+  double rho = 0.0;
+  std::size_t samples = 0;
+  InstrumentalFit instrumental;
+};
+
+struct Setup {
+  const ModelContext& context;
+  std::vector<std::size_t> samples;
+  std::vector<Component> components;
+  std::vector<std::string> physical;  // names
+  bool offset = false, gain = false, lag = false;
+};
+
+Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
+  Record reference = *s.context.centre;
+  for (std::size_t j = 0; j < s.physical.size(); ++j) {
+    const Record d = s.context.responses.at(s.physical[j])->delta_at(thetas[j]);
+    for (Component c : s.components)
+      if (d.has(c))
+        for (std::size_t i = 0; i < reference.size(); ++i) reference.force(c)[i] += d.force(c)[i];
+  }
+  Evaluation e;
+  e.prediction.time_s = reference.time_s;
+  double gain = 1.0, lag_s = 0.0;
+  PerComponent offset{};
+  if (s.offset || s.gain || s.lag) {
+    InstrumentalFitOptions o;
+    o.fit_offset = s.offset;
+    o.fit_gain = s.gain;
+    o.fit_lag = s.lag;
+    o.max_lag_s = s.context.max_lag_s;
+    e.instrumental = fit_instrumental(reference, *s.context.measured, o);
+    gain = e.instrumental.gain.value;
+    lag_s = e.instrumental.lag_s.value;
+    for (Component c : s.components) offset[static_cast<std::size_t>(c)] = e.instrumental.offset_N[static_cast<std::size_t>(c)].value;
+  }
+  double numerator = 0.0;
+  for (Component c : s.components) {
+    const auto ci = static_cast<std::size_t>(c);
+    std::vector<double>& p = e.prediction.force(c);
+    p.resize(reference.size());
+    for (std::size_t i = 0; i < reference.size(); ++i)
+      p[i] = gain * (lag_s == 0.0 ? reference.force(c)[i]
+                                  : interpolate_linear(reference.time_s, reference.force(c), reference.time_s[i] - lag_s)) +
+             offset[ci];
+    double previous = 0.0;
+    bool first = true;
+    for (std::size_t i : s.samples) {
+      const double r = s.context.measured->force(c)[i] - p[i];
+      e.rss += r * r;
+      if (!first) numerator += r * previous;
+      previous = r;
+      first = false;
+    }
+  }
+  e.samples = s.samples.size() * s.components.size();
+  e.rho = e.rss > 0.0 ? std::clamp(numerator / e.rss, 0.0, 0.999) : 0.0;
+  return e;
+}
+
+// golden-section minimum of f on [lo, hi]
+template <typename F>
+double golden_minimum(F f, double lo, double hi, int iterations = 30) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = lo, b = hi, c = b - g * (b - a), d = a + g * (b - a);
+  double fc = f(c), fd = f(d);
+  for (int i = 0; i < iterations; ++i) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
+    } else {
+      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
+    }
+  }
+  return fc < fd ? c : d;
+}
+
+}  // namespace
+
+ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::string>& effects) {
+  Setup s{context, scored_samples(context), {}, {}};
+  for (Component c : context.measured->components())
+    if (context.centre->has(c)) s.components.push_back(c);
+  for (const std::string& name : effects) {
+    const EffectInfo* e = find_effect(name);
+    if (!e) throw std::invalid_argument(unknown_effect_message(name));
+    if (e->kind == EffectKind::physical) {
+      if (!context.responses.contains(name)) throw std::invalid_argument(name + ": no simulated response");
+      s.physical.push_back(name);
+    } else if (name == "sensor_offset") {
+      s.offset = true;
+    } else if (name == "sensor_gain") {
+      s.gain = true;
+    } else if (name == "time_lag") {
+      s.lag = true;
+    } else {
+      throw std::invalid_argument(name + " is not fitted as a model term (spikes are removed in preprocessing)");
+    }
+  }
+  if (s.samples.size() < 20) throw std::invalid_argument("model fit: too few samples");
+
+  // physical thetas: grid over the catalogue range, then golden sections around the best
+  // grid point; two thetas by coordinate descent (three sweeps)
+  std::vector<double> thetas;
+  std::vector<const EffectInfo*> infos;
+  for (const std::string& name : s.physical) {
+    infos.push_back(find_effect(name));
+    thetas.push_back(context.responses.at(name)->baseline);
+  }
+  for (int sweep = 0; sweep < (s.physical.size() > 1 ? 3 : 1); ++sweep)
+    for (std::size_t j = 0; j < s.physical.size(); ++j) {
+      auto rss_at = [&](double theta) {
+        std::vector<double> t = thetas;
+        t[j] = theta;
+        return evaluate(s, t).rss;
+      };
+      const double lo = infos[j]->min, hi = infos[j]->max;
+      const double step = (hi - lo) / (context.grid_points - 1);
+      double best = thetas[j], best_rss = rss_at(best);
+      for (int g = 0; g < context.grid_points; ++g) {
+        const double theta = lo + g * step;
+        const double r = rss_at(theta);
+        if (r < best_rss) best = theta, best_rss = r;
+      }
+      const double refined = golden_minimum(rss_at, std::max(lo, best - step), std::min(hi, best + step));
+      thetas[j] = rss_at(refined) < best_rss ? refined : best;
+    }
+
+  Evaluation e = evaluate(s, thetas);
+  ModelFit fit;
+  fit.effects = effects;
+  fit.prediction = std::move(e.prediction);
+  fit.samples = e.samples;
+  fit.rss = e.rss;
+  fit.rho = e.rho;
+  const auto n = static_cast<double>(fit.samples);
+  fit.effective_samples = context.effective_fraction > 0.0 ? std::max(2.0, n * context.effective_fraction)
+                                                           : std::max(2.0, n * (1.0 - fit.rho) / (1.0 + fit.rho));
+  const double inflation = n / fit.effective_samples;
+  fit.k = static_cast<int>(s.physical.size()) + (s.gain ? 1 : 0) + (s.lag ? 1 : 0) +
+          (s.offset ? static_cast<int>(s.components.size()) : 0);
+  fit.bic = fit.effective_samples * std::log(std::max(fit.rss, 1e-300) / n) +
+            fit.k * std::log(fit.effective_samples);
+  const double sigma2 = fit.rss / std::max(1.0, n - fit.k);
+
+  for (std::size_t j = 0; j < s.physical.size(); ++j) {
+    const PhysicalResponse& response = *context.responses.at(s.physical[j]);
+    // curvature of the profiled RSS, over 2 % of the range each side
+    const double h = 0.02 * (infos[j]->max - infos[j]->min);
+    auto rss_at = [&](double theta) {
+      std::vector<double> t = thetas;
+      t[j] = theta;
+      return evaluate(s, t).rss;
+    };
+    const double curvature = (rss_at(thetas[j] - h) - 2.0 * fit.rss + rss_at(thetas[j] + h)) / (h * h);
+    ParameterEstimate p;
+    p.name = s.physical[j];
+    p.value = thetas[j];
+    p.sigma = curvature > 0.0 ? std::sqrt(2.0 * sigma2 / curvature * inflation) : std::numeric_limits<double>::infinity();
+    p.baseline = response.baseline;
+    p.unit = infos[j]->unit;
+    p.extrapolated = thetas[j] < response.probe_min() - 1e-12 || thetas[j] > response.probe_max() + 1e-12;
+    fit.parameters.push_back(p);
+  }
+  // the instrumental uncertainties are fit_instrumental's (at the fitted thetas)
+  if (s.gain) fit.parameters.push_back({"sensor_gain", e.instrumental.gain.value, e.instrumental.gain.sigma, 1.0, "", false});
+  if (s.lag) fit.parameters.push_back({"time_lag", e.instrumental.lag_s.value, e.instrumental.lag_s.sigma, 0.0, "s", false});
+  if (s.offset)
+    for (Component c : s.components) {
+      const FittedValue& v = e.instrumental.offset_N[static_cast<std::size_t>(c)];
+      fit.parameters.push_back({"sensor_offset." + std::string(component_column(c)), v.value, v.sigma, 0.0, "N", false});
+    }
+  return fit;
+}
+
+}  // namespace analysis

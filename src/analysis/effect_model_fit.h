@@ -1,0 +1,73 @@
+// Fitting a model of catalogue effects to a measurement:
+//   prediction(t) = gain * [centre + sum_j delta_j(theta_j)](t - lag) + offset
+// with the instrumental parameters present only when their effect is in the
+// model, delta_j the physical responses (physical_response.h) and centre the
+// baseline band's centre. Physical thetas are found by a grid search refined by
+// golden sections (coordinate descent for two); gain, offsets and lag by
+// fit_instrumental at each theta.
+//
+// Score: BIC on the effective sample count. The residuals of a DEM comparison
+// are correlated in time (the measurement is one chaotic realisation), so with
+// rho their lag-1 autocorrelation, n_eff = n (1 - rho)/(1 + rho) (rho of what a
+// correct model leaves: the chaos of replicate runs plus the measurement noise,
+// when given; otherwise of the model's own residuals) and
+//   BIC = n_eff ln(RSS/n) + k ln(n_eff),
+// k the number of fitted parameters. Two models are compared on one n_eff (the
+// diagnosis takes the larger model's: diagnosis.cpp). RSS is taken over the same samples for
+// every model (the grid less max_lag_s at each end), so scores compare.
+// Uncertainty of a physical theta: 2 sigma^2 / RSS''(theta) x n/n_eff, as for
+// the lag in instrumental_fit.h.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/instrumental_fit.h"
+#include "analysis/physical_response.h"
+#include "analysis/record.h"
+
+namespace analysis {
+
+struct ParameterEstimate {
+  std::string name;  // "interface_friction", "sensor_offset.fx", ...
+  double value = 0.0;
+  double sigma = 0.0;
+  double baseline = 0.0;  // the unmodified model's value
+  std::string unit;
+  bool extrapolated = false;  // physical: outside the simulated probe values
+  // |value - baseline| / sigma
+  double significance() const;
+};
+
+struct ModelFit {
+  std::vector<std::string> effects;  // catalogue names, in the order added
+  std::vector<ParameterEstimate> parameters;
+  Record prediction;  // on the grid, forces only
+  std::size_t samples = 0;  // residuals in the score (samples x components)
+  double rss = 0.0;
+  double rho = 0.0;
+  double effective_samples = 0.0;
+  int k = 0;
+  double bic = 0.0;
+  double rms_N() const;
+};
+
+struct ModelContext {
+  const Record* measured = nullptr;  // on the grid
+  const Record* centre = nullptr;    // baseline band centre, same grid
+  std::map<std::string, const PhysicalResponse*> responses;  // physical effects available
+  double max_lag_s = 0.3;
+  int grid_points = 41;
+  // n_eff / n for every model, e.g. from the replicates' own scatter (a correct
+  // model leaves chaos and noise); 0: from each model's residuals
+  double effective_fraction = 0.0;  // physical search grid over the catalogue range
+};
+
+// Throws std::invalid_argument for an unknown or unavailable effect.
+ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::string>& effects);
+
+// the samples scored (indices into the grid)
+std::vector<std::size_t> scored_samples(const ModelContext& context);
+
+}  // namespace analysis

@@ -1,0 +1,81 @@
+#include "analysis/physical_response.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/resampling.h"
+
+namespace analysis {
+
+Record on_grid(const Record& record, std::span<const double> grid_s) {
+  Record out;
+  out.time_s.assign(grid_s.begin(), grid_s.end());
+  auto map = [&](const std::vector<double>& series) {
+    std::vector<double> v;
+    v.reserve(grid_s.size());
+    for (double t : grid_s) v.push_back(interpolate_linear(record.time_s, series, t));
+    return v;
+  };
+  for (Component c : record.components()) out.force(c) = map(record.force(c));
+  if (record.has_trajectory()) {
+    out.x_m = map(record.x_m);
+    out.z_m = map(record.z_m);
+    out.pitch_deg = map(record.pitch_deg);
+  }
+  return out;
+}
+
+Record force_difference(const Record& run, const Record& reference) {
+  if (run.size() != reference.size()) throw std::invalid_argument("force difference: records on different grids");
+  Record out;
+  out.time_s = reference.time_s;
+  for (Component c : reference.components())
+    if (run.has(c)) {
+      out.force(c).resize(run.size());
+      for (std::size_t i = 0; i < run.size(); ++i) out.force(c)[i] = run.force(c)[i] - reference.force(c)[i];
+    }
+  return out;
+}
+
+void PhysicalResponse::add(double theta, Record delta) {
+  const auto it = std::lower_bound(values.begin(), values.end(), theta);
+  const auto k = it - values.begin();
+  if (it != values.end() && std::abs(*it - theta) < 1e-12) {
+    deltas[static_cast<std::size_t>(k)] = std::move(delta);
+    return;
+  }
+  values.insert(it, theta);
+  deltas.insert(deltas.begin() + k, std::move(delta));
+}
+
+Record PhysicalResponse::delta_at(double theta) const {
+  if (values.empty()) throw std::logic_error("physical response without points");
+  Record out;
+  out.time_s = deltas.front().time_s;
+  if (values.size() == 1) {
+    out.force_N = deltas.front().force_N;
+    return out;
+  }
+  // the three known values nearest theta (two if only two are known)
+  std::vector<std::size_t> order(values.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return std::abs(values[a] - theta) < std::abs(values[b] - theta); });
+  order.resize(std::min<std::size_t>(3, order.size()));
+  std::vector<double> weight(order.size(), 1.0);  // Lagrange basis at theta
+  for (std::size_t a = 0; a < order.size(); ++a)
+    for (std::size_t b = 0; b < order.size(); ++b)
+      if (a != b) weight[a] *= (theta - values[order[b]]) / (values[order[a]] - values[order[b]]);
+  for (Component c : deltas.front().components()) {
+    std::vector<double>& f = out.force(c);
+    f.assign(out.time_s.size(), 0.0);
+    for (std::size_t a = 0; a < order.size(); ++a) {
+      const std::vector<double>& d = deltas[order[a]].force(c);
+      for (std::size_t i = 0; i < f.size(); ++i) f[i] += weight[a] * d[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace analysis

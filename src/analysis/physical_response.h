@@ -1,0 +1,43 @@
+// How the simulated forces respond to one physical parameter, learnt from a few
+// runs: the force difference delta(theta) = run(theta) - run(theta0) is known at
+// the probe values (and is 0 at theta0) and interpolated between them, per sample,
+// by the quadratic through the three nearest known values (exact for a linear or
+// quadratic response; beyond the probes it extrapolates, and says so).
+//
+// Probe runs use the same pile seed as the reference run (common random numbers):
+// the difference then shows the parameter, with much of the chaos cancelled.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/record.h"
+
+namespace analysis {
+
+// Runs the scene with these `--set` overrides and returns its forces.csv record.
+using Simulator = std::function<Record(const std::vector<std::string>& overrides)>;
+
+struct PhysicalResponse {
+  std::string effect;
+  double baseline = 0.0;
+  std::vector<double> values;              // sorted, baseline included
+  std::vector<Record> deltas;              // per value: forces (and times) on the grid; 0 at baseline
+  double probe_min() const { return values.front(); }
+  double probe_max() const { return values.back(); }
+  // delta forces at theta, per component, on the grid
+  Record delta_at(double theta) const;
+  // adds a simulated point (e.g. a confirmation run), keeping values sorted
+  void add(double theta, Record delta);
+};
+
+// On the grid times: each series of the record by linear interpolation, the end
+// values held beyond its range (a probe run may end a little earlier).
+Record on_grid(const Record& record, std::span<const double> grid_s);
+
+// delta = run - reference, forces only (same grid)
+Record force_difference(const Record& run, const Record& reference);
+
+}  // namespace analysis

@@ -1,0 +1,104 @@
+// bucketdem compare: a measured record against replicate simulation runs, with
+// the runs' scatter as a band; writes DIR/report.md, DIR/report.json and plots.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "analysis/aligned_comparison.h"
+#include "analysis/comparison_report.h"
+#include "analysis/measured_data.h"
+#include "app/analysis_command_support.h"
+#include "app/commands.h"
+#include "app/options.h"
+#include "render/font.h"
+#include "render/png_io.h"
+#include "scene/atomic_file.h"
+
+namespace app {
+namespace {
+
+constexpr const char* kHelp = R"(usage: bucketdem compare --measured M.csv RUN_DIR [RUN_DIR ...] [--out DIR] [--json]
+
+Compares a measured load-cell record with simulation runs of the same dig. The
+measurement is validated (docs/measured-data.md) and preprocessed (spikes removed,
+time 0 at first contact, resampled onto the runs' 100 Hz times); replicate runs
+with different pile seeds give the simulation's scatter band (mean +- 2 std; use 5
+or more: with 2 or 3 the band's own uncertainty is large). Per phase (approach,
+penetration, rotate and lift, separated) and force component: RMSE, bias, peak
+ratio, peak timing, the final vertical force (payload), and whether the difference
+stands out of the band and the measurement noise.
+
+  --measured M.csv  the measured record; its metadata M.meta.yaml beside it
+  RUN_DIR           one or more `bucketdem run` output directories (forces.csv, run.json)
+  --out DIR         where report.md, report.json and force_fx.png, force_fz.png, ...
+                    go (default output/compare/<name of M>)
+  --json            print report.json on stdout instead of the summary
+
+Exit codes: 0 report written (a discrepancy is a result, see its verdict), 2 bad
+command line, 3 bad input file (the message names the file, row and column).
+)";
+
+}  // namespace
+
+int compare_command(const Args& raw) {
+  Args args = raw;
+  const std::vector<std::string> runs = take_positionals(args, {"--measured", "--out"});
+  Options o(args, kHelp);
+  if (o.help()) return kExitOk;
+  const std::string measured_path = o.text("--measured", "");
+  const std::string out_text = o.text("--out", "");
+  const bool json = o.flag("--json");
+  if (!o.finish()) return kExitUsage;
+  if (measured_path.empty()) return std::fprintf(stderr, "bucketdem: compare needs --measured M.csv\n"), kExitUsage;
+  if (runs.empty()) return std::fprintf(stderr, "bucketdem: compare needs at least one RUN_DIR\n"), kExitUsage;
+  const std::filesystem::path out_dir =
+      out_text.empty() ? std::filesystem::path("output/compare") / std::filesystem::path(measured_path).stem()
+                       : std::filesystem::path(out_text);
+  try {
+    const analysis::MeasuredData measured = analysis::load_measured(measured_path);
+    std::vector<analysis::Record> records;
+    for (const std::string& r : runs) records.push_back(analysis::load_run(r).record);
+    const analysis::AlignedComparison aligned = analysis::align_for_comparison(measured, records);
+    analysis::ComparisonReportInput input;
+    input.measured_file = measured_path;
+    input.run_dirs = runs;
+    input.aligned = &aligned;
+    const analysis::Comparison comparison =
+        analysis::compare(aligned.measured, aligned.band, aligned.phases, aligned.noise_sigma_N, input.significance);
+    input.comparison = &comparison;
+    analysis::write_comparison_report(input, out_dir);
+    if (json) {
+      std::printf("%s\n", analysis::comparison_json(input).dump(2).c_str());
+    } else {
+      std::printf("compare: %s against %zu run(s): %s\n", measured_path.c_str(), runs.size(),
+                  comparison.any_significant ? "differences beyond the scatter and the noise"
+                                             : "no significant discrepancy");
+      for (const analysis::ComponentComparison& c : comparison.components)
+        if (c.significant)
+          std::printf("  %s, %s: mean measured - simulated %.3g N against a tolerance of %.3g N, %.0f%% of samples "
+                      "outside (%s)\n",
+                      c.phase ? std::string(analysis::phase_name(*c.phase)).c_str() : "whole record",
+                      std::string(analysis::component_name(c.component)).c_str(), c.mean_residual_N,
+                      c.mean_tolerance_N, 100.0 * c.outside_fraction, c.reason.c_str());
+      std::printf("  report: %s\n", (out_dir / "report.md").string().c_str());
+    }
+    return kExitOk;
+  } catch (const analysis::ValidationError& e) {
+    std::fprintf(stderr, "bucketdem: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "bucketdem: cannot compare: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const render::FontError& e) {
+    std::fprintf(stderr, "bucketdem: %s\n", e.what());
+    return kExitFailure;
+  } catch (const render::ImageFileError& e) {
+    std::fprintf(stderr, "bucketdem: %s\n", e.what());
+    return kExitFailure;
+  } catch (const scene::OutputError& e) {
+    std::fprintf(stderr, "bucketdem: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace app

@@ -1,0 +1,148 @@
+// bucketdem diagnose: names the cause of a disagreement between a measured
+// record and the baseline runs, from the effect catalogue (docs/analysis.md).
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "analysis/aligned_comparison.h"
+#include "analysis/diagnosis.h"
+#include "analysis/diagnosis_report.h"
+#include "analysis/measured_data.h"
+#include "app/analysis_command_support.h"
+#include "app/commands.h"
+#include "app/options.h"
+#include "render/font.h"
+#include "render/png_io.h"
+#include "scene/atomic_file.h"
+
+namespace app {
+namespace {
+
+constexpr const char* kHelp = R"(usage: bucketdem diagnose --measured M.csv --runs RUN_DIR [RUN_DIR ...] [--scene S]
+                          [--candidates A,B,...] [--max-effects N] [--out DIR] [--json FILE]
+
+Names the cause of a disagreement between a measurement and the simulation, from the
+catalogue of effects (docs/analysis.md). The baseline runs (replicates with different
+pile seeds) give the scatter band; if the measurement lies within it and the noise,
+the verdict is "no significant discrepancy". Otherwise each candidate is fitted:
+instrumental ones (sensor_offset, sensor_gain, time_lag) directly on the baseline,
+physical ones (particle_size, interface_friction, rolling_resistance, density,
+bucket_geometry, bin_width) by re-simulating the scene at two probe values each.
+Candidates are ranked by BIC on the effective sample count, two effects are found by
+forward selection, ties (e.g. sensor_gain vs density) are reported with the
+measurement that would separate them, and spikes are named when the Hampel filter
+removed more samples than noise explains.
+
+  --measured M.csv   the measured record (M.meta.yaml beside it)
+  --runs DIR ...     the baseline runs (`bucketdem run` output directories)
+  --scene S          the scene the runs were made from: needed for physical candidates
+                     (re-simulation) and for the extended scene file
+  --candidates LIST  comma-separated catalogue names (default: all)
+  --max-effects N    forward selection stops after N effects (default 2)
+  --out DIR          report.md, diagnosis.json, diagnosis_fx.png, ..., extended.yaml
+                     (default output/diagnose/<name of M>)
+  --json FILE        also write the diagnosis JSON to FILE ("-": stdout)
+
+Without a simulator in this build (`bucketdem run` is not linked into diagnose yet),
+physical candidates are listed as skipped with that reason.
+
+Exit codes: 0 diagnosis written (see its verdict), 2 bad command line, 3 bad input
+file (the message names the file, row and column).
+)";
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int diagnose_command(const Args& raw) {
+  Args args = raw;
+  const std::vector<std::string> runs = take_list(args, "--runs");
+  Options o(args, kHelp);
+  if (o.help()) return kExitOk;
+  const std::string measured_path = o.text("--measured", "");
+  const std::string scene = o.text("--scene", "");
+  const std::string candidates_text = o.text("--candidates", "");
+  const long long max_effects = o.integer("--max-effects", 2, 1, 5);
+  const std::string out_text = o.text("--out", "");
+  const std::string json_path = o.text("--json", "");
+  if (!o.finish()) return kExitUsage;
+  if (measured_path.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --measured M.csv\n"), kExitUsage;
+  if (runs.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --runs RUN_DIR [...]\n"), kExitUsage;
+  const std::vector<std::string> candidates = split_list(candidates_text);
+  for (const std::string& c : candidates)
+    if (!analysis::find_effect(c))
+      return std::fprintf(stderr, "bucketdem: --candidates: %s\n", analysis::unknown_effect_message(c).c_str()), kExitUsage;
+  if (!scene.empty() && !std::filesystem::exists(scene))
+    return std::fprintf(stderr, "bucketdem: --scene %s: no such file\n", scene.c_str()), kExitBadInput;
+  const std::filesystem::path out_dir =
+      out_text.empty() ? std::filesystem::path("output/diagnose") / std::filesystem::path(measured_path).stem()
+                       : std::filesystem::path(out_text);
+  try {
+    const analysis::MeasuredData measured = analysis::load_measured(measured_path);
+    std::vector<analysis::Record> records;
+    double unit_weight = 0.0;
+    int unit_weights = 0;
+    for (const std::string& r : runs) {
+      analysis::SimulationRun run = analysis::load_run(r);
+      if (run.metadata.pile.bulk_unit_weight_kN_m3) unit_weight += *run.metadata.pile.bulk_unit_weight_kN_m3, ++unit_weights;
+      records.push_back(std::move(run.record));
+    }
+    const analysis::AlignedComparison aligned = analysis::align_for_comparison(measured, records);
+    analysis::DiagnosisInput input;
+    input.aligned = &aligned;
+    input.metadata = measured.metadata;
+    if (unit_weights > 0) input.simulated_bulk_unit_weight_kN_m3 = unit_weight / unit_weights;
+    input.candidates = candidates;
+    // The physical path plugs in here: a Simulator that runs `scene` with the overrides and
+    // the first baseline run's seed (app::run_scene) and returns load_run(dir).record.
+    // Until `bucketdem run` is linked into this command, input.simulator stays empty and
+    // the physical candidates are skipped with that reason.
+    analysis::DiagnosisOptions options;
+    options.max_effects = static_cast<std::size_t>(max_effects);
+    analysis::Diagnosis d = analysis::diagnose(input, options);
+    if (!scene.empty())
+      d.messages.push_back("--scene given, but this build cannot run scenes from diagnose yet (needs app::run_scene)");
+
+    std::filesystem::create_directories(out_dir);
+    analysis::DiagnosisReportInput report{measured_path, runs, &aligned, &d};
+    const std::vector<std::string> plots = analysis::write_diagnosis_plots(report, out_dir);
+    scene::write_file_atomically(out_dir / "report.md", analysis::diagnosis_markdown(report, plots));
+    const std::string json = analysis::diagnosis_json(report).dump(2) + "\n";
+    scene::write_file_atomically(out_dir / "diagnosis.json", json);
+    if (!scene.empty() && !d.extended_overrides.empty())
+      scene::write_file_atomically(out_dir / "extended.yaml",
+                                   analysis::extended_scene_text(scene, out_dir / "extended.yaml", d.extended_overrides));
+    if (json_path == "-")
+      std::fputs(json.c_str(), stdout);
+    else {
+      if (!json_path.empty()) scene::write_file_atomically(json_path, json);
+      std::printf("diagnose: %s\n  report: %s\n", analysis::diagnosis_summary(d).c_str(),
+                  (out_dir / "report.md").string().c_str());
+    }
+    return kExitOk;
+  } catch (const analysis::ValidationError& e) {
+    std::fprintf(stderr, "bucketdem: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "bucketdem: cannot diagnose: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const render::FontError& e) {
+    std::fprintf(stderr, "bucketdem: %s\n", e.what());
+    return kExitFailure;
+  } catch (const render::ImageFileError& e) {
+    std::fprintf(stderr, "bucketdem: %s\n", e.what());
+    return kExitFailure;
+  } catch (const scene::OutputError& e) {
+    std::fprintf(stderr, "bucketdem: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace app

@@ -1,0 +1,326 @@
+// The diagnosis must find an effect hidden in synthetic measured data and
+// nothing when nothing is hidden. Physical effects use the analytic surrogate
+// of surrogate_dig.h as the simulator (the oracle: it is what "re-simulation"
+// returns here, not DEM). Each hidden value is drawn from a seeded generator
+// the diagnosis never sees; the measurement comes from an independent pile
+// seed (its own chaos), with 0.5 N of sensor noise.
+//
+// Tolerances: a fitted value must lie within 4 of its own stated sigma of the
+// hidden one (the sigma includes the n/n_eff inflation for correlated
+// residuals; 4 sigma fails by chance with probability 6e-5), and the sigma must
+// be small enough to be informative (bounds per effect below). The extended
+// model's whole-record RMSE must be at most 60 % of the baseline's: the hidden
+// effects are drawn at least 2x the chaos (4 N) in size, so a correct model removes most of the
+// systematic part and leaves chaos and noise.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "analysis/aligned_comparison.h"
+#include "analysis/diagnosis.h"
+#include "analysis/diagnosis_report.h"
+#include "analysis/measured_csv.h"
+#include "analysis/measured_data.h"
+#include "analysis/synthesis.h"
+#include "surrogate_dig.h"
+
+namespace analysis {
+namespace {
+
+using testing::SurrogateParameters;
+
+constexpr std::uint64_t kTruthSeed = 4242;  // the "real" pile: not among the replicate seeds
+constexpr int kReplicates = 5;
+
+struct Case {
+  SurrogateParameters truth;
+  std::vector<std::string> truth_overrides;
+  std::vector<EffectAssignment> instrumental;
+  bool keep_unit_weight = true;
+  std::size_t spikes = 0;
+};
+
+struct Outcome {
+  Diagnosis diagnosis;
+  AlignedComparison aligned;
+};
+
+const ErrorCell* whole_record(const Diagnosis& d, Component c) {
+  for (const ErrorCell& e : d.errors)
+    if (!e.phase && e.component == c) return &e;
+  return nullptr;
+}
+
+const NamedEffect* named(const Diagnosis& d, const std::string& effect) {
+  for (const NamedEffect& n : d.effects)
+    if (n.effect == effect) return &n;
+  return nullptr;
+}
+
+const ParameterEstimate* estimate(const NamedEffect& n, const std::string& name) {
+  for (const ParameterEstimate& p : n.parameters)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+// synthesize -> write CSV + metadata -> load (validation) -> align -> diagnose
+Outcome run_case(const Case& c, DiagnosisOptions options = {}) {
+  options.skip_unimplemented = false;  // the surrogate reads every catalogue key
+  SimulationRun truth = testing::surrogate_simulation_run(c.truth, kTruthSeed, c.truth_overrides);
+  truth.directory = "truth-run";
+  SynthesisOptions so;
+  so.effects = c.instrumental;
+  for (std::size_t k = 0; k < c.truth_overrides.size(); ++k) {
+    const std::string& o = c.truth_overrides[k];
+    for (const EffectInfo& e : effect_catalogue())
+      if (!e.scene_key.empty() && o.rfind(e.scene_key + "=", 0) == 0)
+        so.effects.push_back(parse_effect_assignment(e.name + "=" + o.substr(e.scene_key.size() + 1)));
+  }
+  so.noise_sigma_N = {0.5, 0.5, 0.5};
+  so.spikes = c.spikes;
+  so.seed = 99;
+  SyntheticMeasurement m = synthesize(truth, so);
+  if (!c.keep_unit_weight) m.metadata.bulk_unit_weight_kN_m3.reset();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bucketdem-diag-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_measured_csv(dir / "m.csv", m.record);
+  write_measured_metadata(dir / "m.meta.yaml", m.metadata);
+  const MeasuredData data = load_measured(dir / "m.csv");
+  std::filesystem::remove_all(dir);
+
+  std::vector<Record> replicates;
+  double unit_weight = 0.0;
+  for (int k = 1; k <= kReplicates; ++k) {
+    replicates.push_back(testing::surrogate_run({}, static_cast<std::uint64_t>(k)));
+    unit_weight += testing::surrogate_unit_weight_kN_m3({}, static_cast<std::uint64_t>(k)) / kReplicates;
+  }
+  Outcome out;
+  out.aligned = align_for_comparison(data, replicates);
+  DiagnosisInput in;
+  in.aligned = &out.aligned;
+  in.metadata = data.metadata;
+  in.simulated_bulk_unit_weight_kN_m3 = unit_weight;
+  in.simulator = [](const std::vector<std::string>& overrides) {
+    return testing::surrogate_run(testing::parameters_from_overrides(overrides), 1);  // the reference seed
+  };
+  out.diagnosis = diagnose(in, options);
+  if (std::getenv("BUCKETDEM_DEBUG_DIAGNOSIS")) {
+    DiagnosisReportInput report{"m.csv", {}, &out.aligned, &out.diagnosis};
+    std::fprintf(stderr, "%s\n", diagnosis_json(report).dump(1).c_str());
+  }
+  return out;
+}
+
+void expect_gain(const Diagnosis& d) {
+  for (Component c : {Component::horizontal, Component::vertical}) {
+    const ErrorCell* e = whole_record(d, c);
+    ASSERT_NE(e, nullptr);
+    if (e->baseline_rmse_N > 6.0) {  // a component the effect changed (chaos is 2.5-4 N)
+      EXPECT_LT(e->extended_rmse_N, 0.6 * e->baseline_rmse_N) << component_name(c);
+    }
+  }
+}
+
+double away_from(SeededRandom& draw, double centre, double min_step, double max_step) {
+  return centre + draw.sign() * draw.uniform(min_step, max_step);
+}
+
+TEST(Diagnosis, NullCaseFindsNoSignificantDiscrepancy) {
+  const Outcome o = run_case({});
+  EXPECT_EQ(o.diagnosis.verdict, "no significant discrepancy") << diagnosis_summary(o.diagnosis);
+  EXPECT_TRUE(o.diagnosis.effects.empty());
+  EXPECT_EQ(o.diagnosis.runs_spent, 0) << "nothing to explain, nothing simulated";
+}
+
+TEST(Diagnosis, FindsAHiddenInstrumentalEffect) {
+  SeededRandom draw(2024);
+  const char* effects[] = {"sensor_gain", "time_lag", "sensor_offset"};
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::string effect = effects[trial];
+    // magnitudes well above the chaos: gain 8-15 %, lag 0.12-0.25 s (the contact
+    // detector scatters by ~0.03 s across piles, so 3 sigma is ~0.1 s), offset 8-15 N
+    double value = effect == "sensor_gain" ? away_from(draw, 1.0, 0.08, 0.15)
+                   : effect == "time_lag"  ? away_from(draw, 0.0, 0.12, 0.25)
+                                           : away_from(draw, 0.0, 8.0, 15.0);
+    Case c;
+    const std::string text = effect == "sensor_offset" ? "sensor_offset.fz=" : effect + "=";
+    c.instrumental.push_back(parse_effect_assignment(text + std::to_string(value)));
+    const Outcome o = run_case(c);
+    const Diagnosis& d = o.diagnosis;
+    SCOPED_TRACE(effect + " = " + std::to_string(value) + "\n" + diagnosis_summary(d));
+    EXPECT_EQ(d.verdict, "cause found");
+    ASSERT_FALSE(d.effects.empty());
+    EXPECT_EQ(d.effects.front().effect, effect);
+    EXPECT_FALSE(d.ambiguity.has_value());
+    const ParameterEstimate* p = estimate(d.effects.front(), effect == "sensor_offset" ? "sensor_offset.fz" : effect);
+    ASSERT_NE(p, nullptr);
+    EXPECT_NEAR(p->value, value, 4.0 * p->sigma);
+    EXPECT_LT(p->sigma, effect == "sensor_gain" ? 0.02 : effect == "time_lag" ? 0.05 : 2.0);
+    expect_gain(d);
+  }
+}
+
+TEST(Diagnosis, FindsAHiddenPhysicalEffectByResimulation) {
+  SeededRandom draw(77);
+  const double friction = away_from(draw, 35.0, 6.0, 10.0);
+  Case c;
+  c.truth.friction_deg = friction;
+  c.truth_overrides = {"contact.particle_bucket.friction_deg=" + std::to_string(friction)};
+  const Outcome o = run_case(c);
+  const Diagnosis& d = o.diagnosis;
+  SCOPED_TRACE("friction " + std::to_string(friction) + "\n" + diagnosis_summary(d));
+  EXPECT_EQ(d.verdict, "cause found");
+  ASSERT_FALSE(d.effects.empty());
+  EXPECT_EQ(d.effects.front().effect, "interface_friction");
+  const ParameterEstimate* p = estimate(d.effects.front(), "interface_friction");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->value, friction, 4.0 * p->sigma);
+  EXPECT_LT(p->sigma, 1.5) << "deg";
+  EXPECT_EQ(d.effects.front().evidence.component, Component::horizontal);
+  EXPECT_GT(d.runs_spent, 0);
+  expect_gain(d);
+}
+
+// The paper's case: the model's particles are larger than the real ones; the
+// cause shows in the vertical force during penetration.
+TEST(Diagnosis, PapersCaseSmallerRealParticlesShowInPenetrationVerticalForce) {
+  SeededRandom draw(3);
+  const double scale = draw.uniform(0.4, 0.65);  // real D50 over the model's
+  Case c;
+  c.truth.size_scale = scale;
+  c.truth_overrides = {"soil.size_scale=" + std::to_string(scale)};
+  const Outcome o = run_case(c);
+  const Diagnosis& d = o.diagnosis;
+  SCOPED_TRACE("size scale " + std::to_string(scale) + "\n" + diagnosis_summary(d));
+  ASSERT_FALSE(d.effects.empty());
+  const NamedEffect& n = d.effects.front();
+  EXPECT_EQ(n.effect, "particle_size");
+  EXPECT_EQ(n.evidence.phase, Phase::penetration);
+  EXPECT_EQ(n.evidence.component, Component::vertical);
+  EXPECT_GT(n.evidence.mean_residual_N, 0.0)
+      << "the model's larger particles push up too hard: measured - simulated is positive (less negative)";
+  const ParameterEstimate* p = estimate(n, "particle_size");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->value, scale, 4.0 * p->sigma);
+  EXPECT_LT(p->sigma, 0.1);
+  for (const ErrorCell& e : d.errors)
+    if (e.phase == Phase::penetration && e.component == Component::vertical) {
+      EXPECT_GT(e.gain_percent(), 40.0);
+    }
+}
+
+TEST(Diagnosis, FindsTwoEffectsAtOnce) {
+  SeededRandom draw(11);
+  const double friction = away_from(draw, 35.0, 6.0, 10.0);
+  const double offset = away_from(draw, 0.0, 8.0, 15.0);
+  Case c;
+  c.truth.friction_deg = friction;
+  c.truth_overrides = {"contact.particle_bucket.friction_deg=" + std::to_string(friction)};
+  c.instrumental.push_back(parse_effect_assignment("sensor_offset.fz=" + std::to_string(offset)));
+  const Outcome o = run_case(c);
+  const Diagnosis& d = o.diagnosis;
+  SCOPED_TRACE(diagnosis_summary(d));
+  const NamedEffect* f = named(d, "interface_friction");
+  const NamedEffect* s = named(d, "sensor_offset");
+  ASSERT_NE(f, nullptr);
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(d.effects.size(), 2u);
+  EXPECT_NEAR(estimate(*f, "interface_friction")->value, friction, 4.0 * estimate(*f, "interface_friction")->sigma);
+  EXPECT_NEAR(estimate(*s, "sensor_offset.fz")->value, offset, 4.0 * estimate(*s, "sensor_offset.fz")->sigma);
+  expect_gain(d);
+}
+
+// A load-cell gain and a denser soil both scale every force. Without the pile's
+// measured unit weight the diagnosis must say so and pick neither; with it, the
+// unit weight decides.
+TEST(Diagnosis, GainAndDensityAreAmbiguousUntilTheUnitWeightIsKnown) {
+  Case c;
+  c.truth.density_kg_m3 = 2760.0;  // +15 %
+  c.truth_overrides = {"soil.density_kg_m3=2760"};
+  c.keep_unit_weight = false;
+  const Outcome blind = run_case(c);
+  SCOPED_TRACE(diagnosis_summary(blind.diagnosis));
+  ASSERT_TRUE(blind.diagnosis.ambiguity.has_value());
+  const std::vector<std::string>& tied = blind.diagnosis.ambiguity->effects;
+  EXPECT_NE(std::find(tied.begin(), tied.end(), "density"), tied.end());
+  EXPECT_NE(std::find(tied.begin(), tied.end(), "sensor_gain"), tied.end());
+  EXPECT_NE(blind.diagnosis.ambiguity->message.find("bulk unit weight"), std::string::npos);
+
+  c.keep_unit_weight = true;
+  const Outcome informed = run_case(c);
+  SCOPED_TRACE(diagnosis_summary(informed.diagnosis));
+  EXPECT_FALSE(informed.diagnosis.ambiguity.has_value());
+  ASSERT_FALSE(informed.diagnosis.effects.empty());
+  EXPECT_EQ(informed.diagnosis.effects.front().effect, "density");
+  const ParameterEstimate* p = estimate(informed.diagnosis.effects.front(), "density");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->value, 2760.0, 4.0 * p->sigma);
+  EXPECT_NE(informed.diagnosis.effects.front().decided_by.find("unit weight"), std::string::npos);
+
+  // and a true gain with the unit weight known is a gain, not density
+  Case g;
+  g.instrumental.push_back(parse_effect_assignment("sensor_gain=1.15"));
+  const Outcome gain = run_case(g);
+  SCOPED_TRACE(diagnosis_summary(gain.diagnosis));
+  ASSERT_FALSE(gain.diagnosis.effects.empty());
+  EXPECT_EQ(gain.diagnosis.effects.front().effect, "sensor_gain");
+}
+
+TEST(Diagnosis, SpikesAreNamedAndRemoved) {
+  Case c;
+  c.spikes = 25;
+  const Outcome o = run_case(c);
+  SCOPED_TRACE(diagnosis_summary(o.diagnosis));
+  EXPECT_EQ(o.diagnosis.verdict, "cause found");
+  ASSERT_NE(named(o.diagnosis, "spikes"), nullptr);
+  EXPECT_GE(named(o.diagnosis, "spikes")->parameters.front().value, 20.0);
+  EXPECT_EQ(o.diagnosis.effects.size(), 1u) << "after removal the forces agree: nothing else is named";
+}
+
+TEST(Diagnosis, SkipsCandidatesWhoseSceneKeyIsNotImplemented) {
+  Case c;
+  c.truth.friction_deg = 45.0;
+  c.truth_overrides = {"contact.particle_bucket.friction_deg=45"};
+  DiagnosisOptions options;
+  // run_case turns skipping off; here it stays on, so call the pieces directly
+  const Outcome reference = run_case(c);
+  int probe_runs = 0;
+  for (const CandidateResult& r : reference.diagnosis.screening) probe_runs += r.runs;
+  DiagnosisInput in;
+  in.aligned = &reference.aligned;
+  in.simulator = [](const std::vector<std::string>& overrides) {
+    return testing::surrogate_run(testing::parameters_from_overrides(overrides), 1);
+  };
+  const Diagnosis d = diagnose(in, options);
+  bool skipped = false;
+  for (const CandidateResult& r : d.screening)
+    if (r.effect == "particle_size") {
+      skipped = r.status.find("does not read the scene key soil.size_scale") != std::string::npos;
+      EXPECT_EQ(r.runs, 0);
+    }
+  EXPECT_TRUE(skipped);
+  EXPECT_LT(d.runs_spent, reference.diagnosis.runs_spent) << "no runs on a key the simulator cannot set";
+  ASSERT_FALSE(d.effects.empty());
+  EXPECT_EQ(d.effects.front().effect, "interface_friction");
+}
+
+TEST(Diagnosis, WithoutASimulatorPhysicalCandidatesAreSkippedWithAMessage) {
+  Case c;
+  c.truth.friction_deg = 45.0;
+  c.truth_overrides = {"contact.particle_bucket.friction_deg=45"};
+  const Outcome reference = run_case(c);
+  DiagnosisInput in;
+  in.aligned = &reference.aligned;
+  const Diagnosis d = diagnose(in);
+  EXPECT_EQ(d.runs_spent, 0);
+  for (const CandidateResult& r : d.screening)
+    if (r.kind == EffectKind::physical) {
+      EXPECT_NE(r.status.find("needs re-simulation"), std::string::npos) << r.effect;
+    }
+  EXPECT_NE(d.verdict, "no significant discrepancy");
+}
+
+}  // namespace
+}  // namespace analysis

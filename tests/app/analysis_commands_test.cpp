@@ -1,0 +1,121 @@
+// The analysis commands end to end through the bucketdem binary: synthesize a
+// measurement with a hidden load-cell gain from a truth run, compare it with
+// replicate runs, diagnose it. Run directories are written by the analytic
+// surrogate of tests/analysis/surrogate_dig.h in the documented format
+// (docs/run-output.md): `bucketdem run` is not needed for the instrumental path.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../analysis/surrogate_dig.h"
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& arguments) {
+  Result r;
+  const std::string command = std::string(BUCKETDEM_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class AnalysisCommands : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("bucketdem-cli-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    for (int k = 1; k <= 5; ++k) {
+      const auto d = dir_ / ("run" + std::to_string(k));
+      analysis::testing::write_run_dir(d, analysis::testing::surrogate_simulation_run({}, static_cast<std::uint64_t>(k)));
+      runs_ += " " + d.string();
+    }
+    analysis::testing::write_run_dir(dir_ / "truth", analysis::testing::surrogate_simulation_run({}, 4242));
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  std::filesystem::path dir_;
+  std::string runs_;
+};
+
+TEST_F(AnalysisCommands, SynthesizeCompareDiagnoseFindTheHiddenGain) {
+  const Result s = run("synthesize --from " + path("truth") + " --effect sensor_gain=1.12 --seed 5 --out " + path("m.csv"));
+  ASSERT_EQ(s.code, 0) << s.output;
+  EXPECT_TRUE(std::filesystem::exists(path("m.meta.yaml")));
+  EXPECT_TRUE(std::filesystem::exists(path("m.truth.json")));
+
+  const Result c = run("compare --measured " + path("m.csv") + runs_ + " --out " + path("report"));
+  ASSERT_EQ(c.code, 0) << c.output;
+  EXPECT_NE(c.output.find("differences beyond the scatter"), std::string::npos) << c.output;
+  for (const char* f : {"report.md", "report.json", "force_fx.png", "force_fz.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "report" / f)) << f;
+
+  const Result d = run("diagnose --measured " + path("m.csv") + " --runs" + runs_ + " --out " + path("diag") + " --json -");
+  ASSERT_EQ(d.code, 0) << d.output;
+  EXPECT_NE(d.output.find("\"verdict\": \"cause found\""), std::string::npos) << d.output;
+  EXPECT_NE(d.output.find("\"effect\": \"sensor_gain\""), std::string::npos) << d.output;
+  EXPECT_NE(d.output.find("needs re-simulation"), std::string::npos) << "physical candidates skipped, with the reason";
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "diag" / "report.md"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "diag" / "diagnosis_fz.png"));
+}
+
+TEST_F(AnalysisCommands, NullMeasurementHasNoSignificantDiscrepancy) {
+  ASSERT_EQ(run("synthesize --from " + path("truth") + " --seed 6 --out " + path("m.csv")).code, 0);
+  const Result d = run("diagnose --measured " + path("m.csv") + " --runs" + runs_ + " --out " + path("diag"));
+  EXPECT_EQ(d.code, 0) << d.output;
+  EXPECT_NE(d.output.find("verdict: no significant discrepancy"), std::string::npos) << d.output;
+}
+
+TEST_F(AnalysisCommands, BadInputIsExit3NamingRowAndColumn) {
+  ASSERT_EQ(run("synthesize --from " + path("truth") + " --out " + path("m.csv")).code, 0);
+  std::ifstream in(path("m.csv"));
+  std::string header, first, second, rest;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::getline(in, second);
+  rest.assign(std::istreambuf_iterator<char>(in), {});
+  in.close();
+  second.replace(second.find(',') + 1, second.find(',', second.find(',') + 1) - second.find(',') - 1, "NaN");
+  std::ofstream(path("m.csv")) << header << "\n" << first << "\n" << second << "\n" << rest;
+  const Result c = run("compare --measured " + path("m.csv") + runs_);
+  EXPECT_EQ(c.code, 3) << c.output;
+  EXPECT_NE(c.output.find("row 3, column 2 (fx_N): NaN cell"), std::string::npos) << c.output;
+  const Result d = run("diagnose --measured " + path("m.csv") + " --runs" + runs_);
+  EXPECT_EQ(d.code, 3) << d.output;
+  const Result missing = run("compare --measured " + path("m.csv") + " " + path("nowhere"));
+  EXPECT_EQ(missing.code, 3) << missing.output;
+}
+
+TEST_F(AnalysisCommands, BadCommandLinesAreExit2) {
+  EXPECT_EQ(run("synthesize --from " + path("truth") + " --effect sensor_gian=1.1 --out " + path("m.csv")).code, 2);
+  EXPECT_EQ(run("synthesize --from " + path("truth")).code, 2) << "no --out";
+  EXPECT_EQ(run("compare --measured m.csv").code, 2) << "no run";
+  EXPECT_EQ(run("compare --measured m.csv r1 --bogus").code, 2);
+  EXPECT_EQ(run("diagnose --measured m.csv --runs r1 --candidates sensor_gian").code, 2);
+  EXPECT_EQ(run("diagnose --measured m.csv").code, 2) << "no --runs";
+}
+
+TEST_F(AnalysisCommands, EveryCommandHasHelp) {
+  for (const char* command : {"compare", "synthesize", "diagnose"}) {
+    const Result h = run(std::string(command) + " --help");
+    EXPECT_EQ(h.code, 0) << command;
+    EXPECT_NE(h.output.find("usage: bucketdem " + std::string(command)), std::string::npos) << h.output;
+  }
+  const Result s = run("synthesize --help");
+  for (const char* option : {"--from", "--out", "--effect", "--noise-N", "--spikes", "--spike-amplitude-N", "--seed"})
+    EXPECT_NE(s.output.find(option), std::string::npos) << option;
+}
+
+}  // namespace
