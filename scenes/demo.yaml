@@ -11,3 +11,6 @@ dig:
   duration_s: 12             # s
 output:
   snapshot_interval_s: 0.5   # s
+render:
+  snapshot_times_s: [0, 2, 4, 6, 8, 10]   # s since first contact: the demo's Figure 10
+  video_fps: 20

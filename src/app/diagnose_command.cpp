@@ -11,6 +11,11 @@
 #include "analysis/measured_data.h"
 #include "app/analysis_command_support.h"
 #include "app/commands.h"
+#include "app/run_scene.h"
+#include "dem/state_hash.h"
+#include "scene/pile_scene.h"
+#include "scene/input_error.h"
+#include "dem/step.h"
 #include "app/options.h"
 #include "render/font.h"
 #include "render/png_io.h"
@@ -44,8 +49,9 @@ removed more samples than noise explains.
                      (default output/diagnose/<name of M>)
   --json FILE        also write the diagnosis JSON to FILE ("-": stdout)
 
-Without a simulator in this build (`bucketdem run` is not linked into diagnose yet),
-physical candidates are listed as skipped with that reason.
+Without --scene, physical candidates are listed as skipped (they need re-simulation).
+With it, each re-simulation is a `bucketdem run` of the scene with the first baseline
+run's overrides and seed plus the candidate's, in DIR/runs/run-HASH/ (reused if complete).
 
 Exit codes: 0 diagnosis written (see its verdict), 2 bad command line, 3 bad input
 file (the message names the file, row and column).
@@ -89,8 +95,13 @@ int diagnose_command(const Args& raw) {
     std::vector<analysis::Record> records;
     double unit_weight = 0.0;
     int unit_weights = 0;
+    std::vector<std::string> baseline_overrides;  // the first run's, its seed included
     for (const std::string& r : runs) {
       analysis::SimulationRun run = analysis::load_run(r);
+      if (records.empty()) {
+        baseline_overrides = run.metadata.overrides;
+        if (run.metadata.seed) baseline_overrides.push_back("seed=" + std::to_string(*run.metadata.seed));
+      }
       if (run.metadata.pile.bulk_unit_weight_kN_m3) unit_weight += *run.metadata.pile.bulk_unit_weight_kN_m3, ++unit_weights;
       records.push_back(std::move(run.record));
     }
@@ -100,15 +111,25 @@ int diagnose_command(const Args& raw) {
     input.metadata = measured.metadata;
     if (unit_weights > 0) input.simulated_bulk_unit_weight_kN_m3 = unit_weight / unit_weights;
     input.candidates = candidates;
-    // The physical path plugs in here: a Simulator that runs `scene` with the overrides and
-    // the first baseline run's seed (app::run_scene) and returns load_run(dir).record.
-    // Until `bucketdem run` is linked into this command, input.simulator stays empty and
-    // the physical candidates are skipped with that reason.
+    // physical candidates: the scene re-run with the first baseline run's overrides and
+    // seed plus the candidate's; each run in its own folder, reused when complete
+    if (!scene.empty())
+      input.simulator = [&](const std::vector<std::string>& overrides) {
+        RunOptions r;
+        r.scene = scene;
+        r.overrides = baseline_overrides;
+        r.overrides.insert(r.overrides.end(), overrides.begin(), overrides.end());
+        std::string joined;
+        for (const std::string& o : r.overrides) joined += o + "\n";
+        r.out_dir = out_dir / "runs" / ("run-" + scene::hex_key(dem::text_hash(scene + "\n" + joined)));
+        if (!std::filesystem::exists(r.out_dir / "forces.csv") || std::filesystem::exists(r.out_dir / "checkpoint.bin") ||
+            !std::filesystem::exists(r.out_dir / "run.json"))
+          run_scene(r);
+        return analysis::load_run(r.out_dir).record;
+      };
     analysis::DiagnosisOptions options;
     options.max_effects = static_cast<std::size_t>(max_effects);
     analysis::Diagnosis d = analysis::diagnose(input, options);
-    if (!scene.empty())
-      d.messages.push_back("--scene given, but this build cannot run scenes from diagnose yet (needs app::run_scene)");
 
     std::filesystem::create_directories(out_dir);
     analysis::DiagnosisReportInput report{measured_path, runs, &aligned, &d};
@@ -133,6 +154,12 @@ int diagnose_command(const Args& raw) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "bucketdem: cannot diagnose: %s\n", e.what());
     return kExitBadInput;
+  } catch (const scene::InputError& e) {
+    std::fprintf(stderr, "bucketdem: diagnose: re-simulation: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const dem::SimulationError& e) {
+    std::fprintf(stderr, "bucketdem: diagnose: a re-simulation blew up: %s\n", e.what());
+    return kExitSimulation;
   } catch (const render::FontError& e) {
     std::fprintf(stderr, "bucketdem: %s\n", e.what());
     return kExitFailure;

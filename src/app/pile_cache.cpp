@@ -27,7 +27,8 @@ scene::PileProgress progress_of(const std::string& bytes, const std::filesystem:
 
 }  // namespace
 
-Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, ProgressLine& progress) {
+Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, ProgressLine& progress,
+                 const std::function<void(const dem::State&)>& on_step, bool watch_steps) {
   const dem::Model& model = scene.engine.model;
   const std::filesystem::path dir = request.cache_dir / "piles";
   const std::string name = "pile-" + scene::hex_key(scene.key);
@@ -67,6 +68,7 @@ Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, Prog
   Clock::time_point speed_clock = t0;
   double speed = 0.0;
   while (protocol.advance(pile.state)) {
+    if (watch_steps) on_step(pile.state);
     pile.particle_steps += static_cast<double>(pile.state.particles.size());
     steps_since += static_cast<double>(pile.state.particles.size());
     const Clock::time_point now = Clock::now();

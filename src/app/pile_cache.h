@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 
 #include "app/progress_line.h"
 #include "dem/state.h"
@@ -30,6 +31,8 @@ struct PileRequest {
   bool regenerate = false;               // ignore a cached pile
 };
 
-Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, ProgressLine& progress);
+// on_step (when watch_steps): called after every step while the pile is made (a pile video)
+Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, ProgressLine& progress,
+                 const std::function<void(const dem::State&)>& on_step = {}, bool watch_steps = false);
 
 }  // namespace app

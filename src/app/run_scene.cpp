@@ -9,6 +9,7 @@
 
 #include "app/pile_cache.h"
 #include "app/progress_line.h"
+#include "app/run_renderer.h"
 #include "app/test_bed.h"
 #include "dem/state_hash.h"
 #include "dem/step.h"
@@ -169,6 +170,7 @@ RunResult run_scene(const RunOptions& options) {
   const scene::Bucket bucket = scene::read_bucket(cfg, assets / "bucket.obj");
   const scene::TrajectorySettings trajectory = scene::read_trajectory_settings(cfg.section("trajectory"));
   const scene::DigSettings dig = scene::read_dig_settings(cfg);
+  const RenderOutputSettings render_settings = read_render_output_settings(cfg.section("render"));
   cfg.reject_unused();
   std::optional<scene::CsvTrajectory> csv;
   if (trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*trajectory.csv_file);
@@ -184,7 +186,18 @@ RunResult run_scene(const RunOptions& options) {
 
   // the pile
   PileRequest pile_request{options.cache_dir, dig.checkpoint_interval_s, options.regenerate_pile};
-  const Pile pile = obtain_pile(ps, pile_request, progress);
+  double render_wall_s = 0.0;
+  std::optional<RunRenderer> pile_renderer;
+  if (render_settings.enabled && render_settings.pile_video)
+    pile_renderer.emplace(render_settings, out, "pile", std::filesystem::path{}, -1);
+  const Pile pile = obtain_pile(ps, pile_request, progress, [&](const dem::State& s) {
+    pile_renderer->after_step(ps.engine.model, s, s.time_s, s.time_s, {});
+  }, pile_renderer.has_value());
+  if (pile_renderer) {
+    if (!pile.generated) progress.note("render: the pile came from the cache, so there is no pile video");
+    pile_renderer->finish();
+    render_wall_s += pile_renderer->wall_seconds();
+  }
   scene::write_file_atomically(out / "pile.json", pile_json(pile, ps).dump() + "\n");
 
   // the dig model: the pile's plus the bucket
@@ -269,6 +282,7 @@ RunResult run_scene(const RunOptions& options) {
         .set("particle_steps_per_s", dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0)
         .set("wall_s_per_simulated_s", dig_s > 0 ? dp.wall_s / dig_s : 0.0)
         .set("first_contact_time_s", recorder.first_contact_s())
+        .set("render_wall_time_s", render_wall_s)
         .set("half_domain", ps.pile.half_domain)
         .set("trajectory", trajectory.kind)
         .set("start_pose", scene::JsonValue::object()
@@ -301,6 +315,18 @@ RunResult run_scene(const RunOptions& options) {
     ++dp.snapshots;
   };
 
+  std::optional<RunRenderer> renderer;
+  if (render_settings.enabled) renderer.emplace(render_settings, out, "dig", bucket.mesh_file, bucket_body);
+  std::vector<render::ForceSample> plot_forces;
+  const auto refresh_plot = [&] {
+    plot_forces.clear();
+    const double zero_s = std::max(0.0, recorder.first_contact_s());
+    for (const scene::LoadCellRow& r : recorder.rows())
+      plot_forces.push_back({r.absolute_time_s - zero_s, r.fx_N, r.fz_N});
+  };
+  refresh_plot();
+  bool contact_known = recorder.first_contact_s() >= 0.0;
+
   const Clock::time_point dig_clock = Clock::now();
   const double wall_before = dp.wall_s;
   Clock::time_point last_checkpoint = dig_clock, speed_clock = dig_clock;
@@ -327,7 +353,19 @@ RunResult run_scene(const RunOptions& options) {
     body.angular_velocity_rad_s = velocity.angular_rad_s();
     dem::step(model, state);
     body.pose = pose.to_pose();  // the trajectory's pose, not the integrated one: no drift
-    recorder.after_step(state, bucket_body, bucket, pose, phase);
+    if (recorder.after_step(state, bucket_body, bucket, pose, phase)) {
+      if (!contact_known && recorder.first_contact_s() >= 0.0) {
+        contact_known = true;
+        refresh_plot();  // every earlier sample moves to negative time
+      } else {
+        const scene::LoadCellRow& r = recorder.rows().back();
+        plot_forces.push_back({r.absolute_time_s - std::max(0.0, recorder.first_contact_s()), r.fx_N, r.fz_N});
+      }
+    }
+    if (renderer) {
+      const double since_contact_s = contact_known ? state.time_s - dp.dig_start_s - recorder.first_contact_s() : -1e-6;
+      renderer->after_step(model, state, state.time_s - dp.dig_start_s, since_contact_s, plot_forces);
+    }
     dp.particle_steps += static_cast<double>(state.particles.size());
     steps_since += static_cast<double>(state.particles.size());
 
@@ -350,6 +388,10 @@ RunResult run_scene(const RunOptions& options) {
       save_outputs(false, std::chrono::duration<double>(now - t_start).count());
       last_checkpoint = now;
     }
+  }
+  if (renderer) {
+    renderer->finish();
+    render_wall_s += renderer->wall_seconds();
   }
   dp.wall_s = wall_before + std::chrono::duration<double>(Clock::now() - dig_clock).count();
   progress.finish();

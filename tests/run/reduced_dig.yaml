@@ -13,3 +13,5 @@ dig:
   hold_s: 0.5
 output:
   snapshot_interval_s: 2.0
+render:
+  enabled: false             # the renderer has its own tests; these time the physics

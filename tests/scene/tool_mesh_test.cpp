@@ -149,3 +149,22 @@ TEST(ToolMesh, MissingOrUnreadableFile) {
 }
 
 }  // namespace
+
+// the bucket_geometry alternative (scripts/make_curved_bucket.py): every part convex,
+// the same width and cutting edge as the flat bucket, the teeth reaching ahead of it
+TEST(ToolMesh, CurvedBucketWithTeethLoadsAsConvexParts) {
+  const auto parts = scene::load_tool_mesh(std::filesystem::path(BUCKETDEM_SOURCE_DIR) / "assets" /
+                                           "bucket_curved_teeth.obj");
+  ASSERT_EQ(parts.size(), 14u);  // floor, six back segments, lip, two sides, four teeth
+  Box all = bounds(parts.front().shape);
+  for (const auto& p : parts) {
+    const Box b = bounds(p.shape);
+    all.lo = all.lo.cwiseMin(b.lo);
+    all.hi = all.hi.cwiseMax(b.hi);
+    EXPECT_GT(p.shape.mass_properties().volume_m3, 0.0) << p.name;
+  }
+  EXPECT_NEAR(all.size().y(), 0.31, kTol_m);
+  EXPECT_NEAR(bounds(part_named(parts, "tooth_1").shape).hi.x(), 0.03, kTol_m);
+  EXPECT_NEAR(bounds(part_named(parts, "bottom").shape).hi.z(), 0.0, kTol_m);
+  EXPECT_NEAR(all.hi.z(), 0.146, kTol_m);  // the top lip, 0.14 m above the floor plus the plate
+}

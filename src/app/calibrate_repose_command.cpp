@@ -1,0 +1,138 @@
+// bucketdem calibrate-repose: the paper's trial and error on the friction angle,
+// automated (app/repose_calibration.h). Every trial is a pile of the pile cache, so a
+// repeated calibration costs nothing and a series run reuses the pile found.
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/commands.h"
+#include "app/options.h"
+#include "app/pile_cache.h"
+#include "app/repose_calibration.h"
+#include "app/test_bed.h"
+#include "dem/step.h"
+#include "scene/atomic_file.h"
+#include "scene/config_range.h"
+#include "scene/input_error.h"
+#include "scene/json_value.h"
+#include "scene/pile_scene.h"
+
+namespace app {
+namespace {
+
+constexpr const char* kHelp = R"(usage: bucketdem calibrate-repose SCENE [--target-deg A] [--tolerance-deg T]
+                                  [--key KEY] [--max-trials N] [--step-deg S]
+                                  [--set key=value ...] [--cache DIR] [--json FILE] [--threads N]
+
+Makes the scene's pile (pile protocol, docs/scene-format.md) with different friction
+angles until its slope lies within the tolerance of the target, as the paper did by
+hand (31 deg reached with phi = 35 deg). Prints every trial and the angle found.
+
+  --target-deg A     slope to reach (default 31)
+  --tolerance-deg T  accepted miss (default 1)
+  --key KEY          the friction that is varied (default contact.particle_particle.friction_deg;
+                     e.g. contact.particle_plate.friction_deg)
+  --max-trials N     piles to make at most (default 8)
+  --step-deg S       first step from the scene's value (default 5)
+  --set key=value    scene overrides (repeatable), applied before the trials' friction
+  --cache DIR        pile cache (default output/cache): trials already made are reused
+  --json FILE        write the trials and the result as JSON
+  --threads N        OpenMP threads (default: all cores)
+
+Exit codes: 0 converged, 1 not converged (the closest trial is reported), 2 bad
+command line, 3 bad scene, 4 a pile blew up.
+)";
+
+}  // namespace
+
+int calibrate_repose_command(const Args& all) {
+  Args rest;
+  std::string scene_file;
+  std::vector<std::string> overrides;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (all[i] == "--set" && i + 1 < all.size()) overrides.push_back(all[++i]);
+    else if (!all[i].starts_with("-") && scene_file.empty() && (rest.empty() || !rest.back().starts_with("--")))
+      scene_file = all[i];
+    else rest.push_back(all[i]);
+  }
+  Options o(rest, kHelp);
+  if (o.help()) return kExitOk;
+  ReposeSearch search;
+  const std::string target = o.text("--target-deg", "31"), tolerance = o.text("--tolerance-deg", "1"),
+                    step = o.text("--step-deg", "5");
+  const std::string key = o.text("--key", "contact.particle_particle.friction_deg");
+  search.max_trials = static_cast<int>(o.integer("--max-trials", 8, 1, 100));
+  const std::filesystem::path cache = o.text("--cache", "output/cache");
+  const std::string json_file = o.text("--json", "");
+  const int threads = static_cast<int>(o.integer("--threads", 0, 0, 1024));
+  if (!o.finish()) return kExitUsage;
+  if (scene_file.empty()) return std::fprintf(stderr, "bucketdem calibrate-repose: no SCENE (see --help)\n"), kExitUsage;
+  try {
+    search.target_deg = std::stod(target);
+    search.tolerance_deg = std::stod(tolerance);
+    search.step_deg = std::stod(step);
+  } catch (const std::exception&) {
+    return std::fprintf(stderr, "bucketdem calibrate-repose: --target-deg, --tolerance-deg and --step-deg take numbers\n"),
+           kExitUsage;
+  }
+  if (!(search.target_deg > 0 && search.target_deg < 90 && search.tolerance_deg > 0 && search.step_deg > 0))
+    return std::fprintf(stderr, "bucketdem calibrate-repose: need 0 < target < 90, tolerance > 0, step > 0\n"), kExitUsage;
+  if (threads > 0) omp_set_num_threads(threads);
+  try {
+    const auto pile_scene = [&](double phi_deg) {
+      std::vector<std::string> sets = overrides;
+      if (!std::isnan(phi_deg)) sets.push_back(key + "=" + scene::format_number(phi_deg));
+      const scene::Config cfg = scene::Config::load(scene_file, sets);
+      scene::PileScene ps = scene::read_pile_scene(cfg, default_asset_dir() / "prototypes.yaml");
+      return std::pair{cfg, ps};
+    };
+    // the scene's own value is the start (and the scene must be valid before any work)
+    const auto [cfg0, ps0] = pile_scene(std::nan(""));
+    search.start_deg = cfg0.get<double>(key, 35.0);
+    ProgressLine progress(true);
+    const ReposeCalibration c = calibrate_repose(search, [&](double phi_deg) {
+      const auto [cfg, ps] = pile_scene(phi_deg);
+      const Pile pile = obtain_pile(ps, {cache, 60.0, false}, progress);
+      progress.note("trial: " + key + " = " + scene::format_number(phi_deg) + " deg -> slope " +
+                    std::to_string(pile.figures.slope.angle_deg) + " deg (" + std::to_string(pile.figures.particles) +
+                    " particles)");
+      return pile.figures.slope.angle_deg;
+    });
+    std::printf("calibrate-repose: %s\n  trial  %-12s slope_deg\n", c.message.c_str(), "phi_deg");
+    for (size_t k = 0; k < c.trials.size(); ++k)
+      std::printf("  %5zu  %-12.4g %.2f\n", k + 1, c.trials[k].friction_deg, c.trials[k].slope_deg);
+    std::printf("  %s: %s = %.4g deg gives a slope of %.2f deg (target %.2f +- %.2f)\n",
+                c.converged ? "found" : "closest", key.c_str(), c.friction_deg, c.slope_deg, search.target_deg,
+                search.tolerance_deg);
+    if (!json_file.empty()) {
+      auto trials = scene::JsonValue::array();
+      for (const ReposeTrial& t : c.trials)
+        trials.push(scene::JsonValue::object().set("friction_deg", t.friction_deg).set("slope_deg", t.slope_deg));
+      scene::write_file_atomically(json_file, scene::JsonValue::object()
+                                                  .set("scene", scene_file)
+                                                  .set("key", key)
+                                                  .set("target_deg", search.target_deg)
+                                                  .set("tolerance_deg", search.tolerance_deg)
+                                                  .set("converged", c.converged)
+                                                  .set("friction_deg", c.friction_deg)
+                                                  .set("slope_deg", c.slope_deg)
+                                                  .set("message", c.message)
+                                                  .set("trials", trials)
+                                                  .dump() + "\n");
+    }
+    return c.converged ? kExitOk : kExitFailure;
+  } catch (const scene::InputError& e) {
+    std::fprintf(stderr, "bucketdem calibrate-repose: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const dem::SimulationError& e) {
+    std::fprintf(stderr, "bucketdem calibrate-repose: a pile blew up: %s\n", e.what());
+    return kExitSimulation;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "bucketdem calibrate-repose: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace app
