@@ -11,6 +11,9 @@
 namespace analysis {
 
 std::string EffectInfo::scene_value(double value) const {
+  // a choice between two files, not a number
+  if (scene_key == "bucket.mesh")
+    return std::string(BUCKETDEM_ASSET_DIR) + (value < 0.5 ? "/bucket.obj" : "/bucket_curved_teeth.obj");
   std::ostringstream out;
   out.precision(10);
   out << value;
@@ -25,7 +28,7 @@ const std::vector<EffectInfo>& effect_catalogue() {
        "the simulated gravel is coarser or finer than the real one (the paper's cause: particles 3x the "
        "real size make the vertical force too negative during penetration)",
        "factor on every size of the grain size distribution (D50 scale)", "", 1.0, 0.3, 1.5, {0.7, 1.3},
-       "soil.size_scale", false,
+       "soil.size_scale", true,
        "multiplies each size_m of soil.gsd; fewer, larger particles for a factor > 1"},
       {"interface_friction", EffectKind::physical,
        "bucket-soil friction differs from the particles' 35 deg the paper assumed", "bucket-soil friction angle",
@@ -42,8 +45,8 @@ const std::vector<EffectInfo>& effect_catalogue() {
        "mass of every particle; scales gravity loads (and the pile's bulk unit weight) by rho/rho0"},
       {"bucket_geometry", EffectKind::physical,
        "the real bucket is curved and has teeth; the model's is five flat plates",
-       "bucket mesh (0: assets/bucket.obj, 1: assets/bucket-curved-teeth.obj)", "", 0.0, 0.0, 1.0, {1.0},
-       "bucket.mesh", false, "the bucket's surface mesh, a second asset file"},
+       "bucket mesh (0: assets/bucket.obj, 1: assets/bucket_curved_teeth.obj)", "", 0.0, 0.0, 1.0, {1.0},
+       "bucket.mesh", true, "the bucket's surface mesh, a second asset file (scripts/make_curved_bucket.py)"},
       {"bin_width", EffectKind::physical, "the bin's side walls confine the pile more or less than in the model",
        "width between the bin's side plates", "m", 0.60, 0.30, 1.25, {0.45, 0.80}, "bin.width_m", true,
        "the frictional side plates' spacing; the pile fills the width"},

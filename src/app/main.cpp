@@ -16,7 +16,9 @@ struct Command {
 
 const Command kCommands[] = {
     {"run", "run a scene: pile, dig, load-cell record (docs/run-output.md)", app::run_command},
+    {"calibrate-repose", "find the friction angle that gives the pile a target slope", app::calibrate_repose_command},
     {"bench", "time the engine on a settled bed of N particles", app::bench_command},
+    {"render", "draw a run again from its saved snapshots: PNGs, montage, video (no simulation)", app::render_command},
     {"imgdiff", "compare two rendered PNGs (jitter-tolerant); exit 1 if they differ", app::imgdiff_command},
     {"compare", "a measured record against simulation runs: metrics, scatter band, report", app::compare_command},
     {"synthesize", "measured-format data from a run with hidden instrumental effects", app::synthesize_command},
@@ -26,7 +28,7 @@ const Command kCommands[] = {
 void print_help() {
   std::printf("bucketdem %s - DEM simulation of a loader bucket digging a gravel pile\n\n", BUCKETDEM_VERSION);
   std::printf("usage: bucketdem COMMAND [options]   (bucketdem COMMAND --help for details)\n\ncommands:\n");
-  for (const Command& c : kCommands) std::printf("  %-12s %s\n", c.name, c.summary);
+  for (const Command& c : kCommands) std::printf("  %-18s %s\n", c.name, c.summary);
   std::printf("\nexit codes: 0 ok, 1 failure found, 2 bad command line, 3 bad input file, 4 simulation blew up\n");
 }
 

@@ -88,7 +88,9 @@ scene::RecordedPhase recorded(scene::OperatorPhase p) {
 }
 
 // x of the cutting edge that puts the bucket's front clearance_m in front of the
-// particles at the heights it sweeps
+// particles that stand above its lowest point at the heights and width it sweeps. A
+// particle's height there is its centroid +- half its size: grains that rolled out
+// onto the floor below the bucket's floor plate do not push the start back.
 double start_x_in_front_of_pile(const scene::Bucket& bucket, const scene::PlanarPose& start, double clearance_m,
                                 const dem::State& state) {
   scene::PlanarPose at0 = start;
@@ -106,11 +108,12 @@ double start_x_in_front_of_pile(const scene::Bucket& bucket, const scene::Planar
   double front = 1e300;
   for (size_t i = 0; i < p.size(); ++i) {
     const dem::Vec3& x = p.position_m[i];
-    const double r = p.size_m[i];  // generous: more than any prototype's bounding radius per unit size
-    if (x.z() + r < lo_z || x.z() - r > hi_z || std::abs(x.y()) - r > half_width) continue;
-    front = std::min(front, x.x() - r);
+    const double half = 0.5 * p.size_m[i];
+    if (x.z() + half < lo_z || x.z() - half > hi_z || std::abs(x.y()) - half > half_width) continue;
+    front = std::min(front, x.x() - p.size_m[i]);  // a whole size: every prototype's reach along x
   }
-  if (front > 1e299) throw scene::InputError("trajectory.start: no particle at the heights the bucket sweeps; give start.x_m");
+  if (front > 1e299)
+    throw scene::InputError("trajectory.start: no particle at the heights the bucket sweeps; give start.x_m");
   return front - clearance_m - front_rel;
 }
 

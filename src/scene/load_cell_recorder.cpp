@@ -42,9 +42,10 @@ bool LoadCellRecorder::after_step(const dem::State& state, int bucket_body, cons
   const dem::Vec3 mean_N = p_.force_scale * p_.force_sum_N / p_.steps_in_sample;
   LoadCellRow r;
   r.absolute_time_s = p_.next_sample_s;
-  r.fx_N = -mean_N.x();
-  r.fz_N = -mean_N.z();
-  r.fy_N = p_.force_scale == 1.0 ? mean_N.y() : 0.0;  // a half-domain's lateral forces cancel by symmetry
+  // + 0.0 turns a negated zero into +0 (a "-0" in the CSV would only puzzle)
+  r.fx_N = -mean_N.x() + 0.0;
+  r.fz_N = -mean_N.z() + 0.0;
+  r.fy_N = p_.force_scale == 1.0 ? mean_N.y() + 0.0 : 0.0;  // a half-domain's lateral forces cancel by symmetry
   r.x_m = pose.x_m;
   r.z_m = pose.z_m;
   r.pitch_deg = pose.pitch_rad * 180.0 / std::numbers::pi;

@@ -74,8 +74,10 @@ PileFigures measure_pile(const dem::Model& model, const dem::State& state, const
   f.height_m = height_m;
   const double clear = 2.0 * largest_size_m;
   const double y0 = half_domain ? 0.0 : bin.inner_min_y_m + clear, y1 = bin.inner_max_y_m - clear;
+  // the slope's face reaches back into the box (the crest recedes as the box empties), so the
+  // profile runs from the end wall to the box's back plate and the height band picks the face
   const std::vector<SurfacePoint> profile =
-      surface_profile(state, bin.bin_min_x_m, bin.box_min_x_m, 1.5 * largest_size_m, y0, y1);
+      surface_profile(state, bin.bin_min_x_m, bin.box_max_x_m - clear, 1.5 * largest_size_m, y0, y1);
   f.slope = fit_slope(profile, height_m);
   // the back half of the box: away from the slope's crest at the gate, the walls, the floor and the top
   f.unit_weight_region_lo_m = dem::Vec3(0.5 * (bin.box_min_x_m + bin.box_max_x_m), y0, bin.floor_z_m + clear);

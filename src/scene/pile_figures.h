@@ -21,8 +21,9 @@ std::vector<SurfacePoint> surface_profile(const dem::State& state, double min_x_
                                           double min_y_m, double max_y_m);
 
 // Slope of the heap that flowed out of the gate (towards -x): a least-squares line
-// through the surface points outside the box whose height lies between 20 % and 80 %
-// of H (the crest and the toe are curved and left out). NaN with fewer than 3 points.
+// through the surface points whose height lies between 20 % and 80 % of H (the crest
+// and the toe are curved and left out); the face may reach back into the box.
+// NaN with fewer than 3 points.
 struct SlopeFit {
   double angle_deg = 0.0;
   double intercept_m = 0.0;  // z of the line at x = 0

@@ -296,8 +296,9 @@ TEST(Diagnosis, SkipsCandidatesWhoseSceneKeyIsNotImplemented) {
   const Diagnosis d = diagnose(in, options);
   bool skipped = false;
   for (const CandidateResult& r : d.screening)
-    if (r.effect == "particle_size") {
-      skipped = r.status.find("does not read the scene key soil.size_scale") != std::string::npos;
+    if (r.effect == "rolling_resistance") {
+      skipped = r.status.find("does not read the scene key contact.particle_particle.rolling_resistance") !=
+                std::string::npos;
       EXPECT_EQ(r.runs, 0);
     }
   EXPECT_TRUE(skipped);
