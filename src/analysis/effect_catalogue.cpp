@@ -37,8 +37,9 @@ const std::vector<EffectInfo>& effect_catalogue() {
       {"rolling_resistance", EffectKind::physical,
        "a proxy for angularity: rounder simulated particles roll where real ones interlock",
        "rolling resistance coefficient", "", 0.0, 0.0, 0.3, {0.05, 0.15},
-       "contact.particle_particle.rolling_resistance", false,
-       "a resisting torque mu_r * |F_n| * r on rolling particle-particle contacts"},
+       "contact.particle_particle.rolling_resistance", true,
+       "an elastic-plastic rolling torque, at most mu_r * F_n * d/2, on particle-particle contacts "
+       "(docs/contact-law.md)"},
       {"density", EffectKind::physical, "the solid density of the gravel differs from the model's",
        "solid density of the particles", "kg/m^3", 2400.0, 1500.0, 3200.0, {2000.0, 2800.0},
        "soil.density_kg_m3", true,
@@ -117,8 +118,6 @@ EffectAssignment parse_effect_assignment(std::string_view text) {
 
 std::string scene_override(const EffectInfo& effect, double value) {
   if (effect.kind != EffectKind::physical) throw std::invalid_argument(effect.name + " is not a scene parameter");
-  if (effect.name == "bucket_geometry")
-    return effect.scene_key + "=" + (value >= 0.5 ? "assets/bucket-curved-teeth.obj" : "assets/bucket.obj");
   return effect.scene_key + "=" + effect.scene_value(value);
 }
 

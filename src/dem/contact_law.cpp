@@ -19,7 +19,7 @@ NormalSpring normal_spring(const ContactParameters& p, const ContactGeometry& g,
 
 Vec3 patch_couple(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
                   double normal_force_N, const Vec3& normal, const Vec3& relative_angular_velocity_rad_s,
-                  double inertia_kg_m2, double dt_s, ContactHistory& history) {
+                  double inertia_kg_m2, double rolling_radius_m, double dt_s, ContactHistory& history) {
   const double area = spring.patch_area_m2;
   const double spin_rad_s = relative_angular_velocity_rad_s.dot(normal);
   const Vec3 rocking_rad_s = relative_angular_velocity_rad_s - spin_rad_s * normal;
@@ -36,7 +36,18 @@ Vec3 patch_couple(const ContactParameters& p, double friction_coefficient, const
     twist = twist_total;
   }
   history.twist_torque_N_m = twist;
-  return rocking_damping + twist_total * normal;
+
+  Vec3 rolling = Vec3::Zero();
+  if (p.rolling_resistance > 0.0) {
+    rolling = history.rolling_torque_N_m;
+    rolling -= rolling.dot(normal) * normal;  // stays in the plane as the plane turns
+    rolling -= k_rock * dt_s * rocking_rad_s;
+    const double rolling_limit = p.rolling_resistance * normal_force_N * rolling_radius_m;
+    const double magnitude = rolling.norm();
+    if (magnitude > rolling_limit) rolling *= magnitude > 0.0 ? rolling_limit / magnitude : 0.0;
+    history.rolling_torque_N_m = rolling;
+  }
+  return rocking_damping + twist_total * normal + rolling;
 }
 
 ContactForce contact_force(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,

@@ -17,6 +17,9 @@ struct ContactParameters {
   double shear_stiffness_N_m = 1.02e5;   // KS
   double friction_deg = 35.0;            // phi: Coulomb limit tan(phi)
   double damping_ratio = 0.02;           // beta_d: fraction of critical, normal and shear
+  // mu_r: an elastic-plastic rolling torque limited to mu_r F_n R, R = half the reference
+  // size (0: none, as in the paper; the `rolling_resistance` effect of docs/analysis.md)
+  double rolling_resistance = 0.0;
 
   double friction_coefficient() const { return std::tan(friction_deg * std::numbers::pi / 180.0); }
 };
@@ -26,6 +29,7 @@ struct ContactHistory {
   Vec3 shear_force_N = Vec3::Zero();  // elastic shear force on B, in the common plane
   Vec3 last_normal = Vec3::Zero();    // the plane's normal when shear_force_N was last updated
   double twist_torque_N_m = 0.0;      // elastic torsion of the patch about the normal (on B)
+  Vec3 rolling_torque_N_m = Vec3::Zero();  // elastic rolling resistance, in the plane (on B)
 };
 
 struct ContactForce {
@@ -53,10 +57,14 @@ NormalSpring normal_spring(const ContactParameters& p, const ContactGeometry& g,
 // - torsion about the normal: the shear springs spread over the patch give a
 //   torsional spring KS A / (2 pi) with history, damped at beta_d, limited by
 //   Coulomb at tan(phi) F_n r, r = (2/3) sqrt(A / pi) (uniform pressure on a disc).
+// - rolling resistance (only when p.rolling_resistance > 0): an elastic spring of the
+//   rocking stiffness on the relative rolling rotation, with history, limited to
+//   mu_r F_n rolling_radius (Iwashita & Oda's kind of model, without its own dashpot:
+//   the rocking damping above acts on the same motion).
 // inertia_kg_m2: the smaller principal moment of the pair (reduced for two particles).
 Vec3 patch_couple(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
                   double normal_force_N, const Vec3& normal, const Vec3& relative_angular_velocity_rad_s,
-                  double inertia_kg_m2, double dt_s, ContactHistory& history);
+                  double inertia_kg_m2, double rolling_radius_m, double dt_s, ContactHistory& history);
 
 // Force on B at one contact for this step.
 //   spring: the elastic normal force and its stiffness; normal: unit, from A to B

@@ -39,7 +39,7 @@ ContactForce pair_force(const ContactParameters& params, double mu, const Contac
                                  dt_s, history);
   f.torque_on_b_N_m = patch_couple(params, mu, spring, f.normal_force_N, g.normal,
                                    m.angular_velocity_b_rad_s - m.angular_velocity_a_rad_s, m.rotational_inertia_kg_m2,
-                                   dt_s, history);
+                                   0.5 * m.size_ref_m, dt_s, history);
   return f;
 }
 

@@ -13,7 +13,7 @@ namespace scene {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'K', 'D', 'M', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 2;  // 2: the caller's extra bytes at the end
+constexpr std::uint32_t kVersion = 3;  // 2: the caller's extra bytes at the end; 3: rolling torque history
 
 using Writer = BinaryWriter;
 using Reader = BinaryReader;

@@ -31,6 +31,8 @@ dem::ContactParameters read_contact(const Config& c, const std::string& what) {
                                  std::string("phi, Coulomb friction angle, ") + what);
   p.damping_ratio = c.get<double>("damping_ratio", d.damping_ratio, Range{0.0, 1.0, true, false}, "",
                                   std::string("beta_d, contact damping as a fraction of critical, ") + what);
+  p.rolling_resistance = c.get<double>("rolling_resistance", d.rolling_resistance, Range{0.0, 1.0}, "",
+                                       std::string("mu_r, rolling torque limit mu_r F_n d/2 (0: none), ") + what);
   return p;
 }
 

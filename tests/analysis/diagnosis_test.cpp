@@ -279,34 +279,6 @@ TEST(Diagnosis, SpikesAreNamedAndRemoved) {
   EXPECT_EQ(o.diagnosis.effects.size(), 1u) << "after removal the forces agree: nothing else is named";
 }
 
-TEST(Diagnosis, SkipsCandidatesWhoseSceneKeyIsNotImplemented) {
-  Case c;
-  c.truth.friction_deg = 45.0;
-  c.truth_overrides = {"contact.particle_bucket.friction_deg=45"};
-  DiagnosisOptions options;
-  // run_case turns skipping off; here it stays on, so call the pieces directly
-  const Outcome reference = run_case(c);
-  int probe_runs = 0;
-  for (const CandidateResult& r : reference.diagnosis.screening) probe_runs += r.runs;
-  DiagnosisInput in;
-  in.aligned = &reference.aligned;
-  in.simulator = [](const std::vector<std::string>& overrides) {
-    return testing::surrogate_run(testing::parameters_from_overrides(overrides), 1);
-  };
-  const Diagnosis d = diagnose(in, options);
-  bool skipped = false;
-  for (const CandidateResult& r : d.screening)
-    if (r.effect == "rolling_resistance") {
-      skipped = r.status.find("does not read the scene key contact.particle_particle.rolling_resistance") !=
-                std::string::npos;
-      EXPECT_EQ(r.runs, 0);
-    }
-  EXPECT_TRUE(skipped);
-  EXPECT_LT(d.runs_spent, reference.diagnosis.runs_spent) << "no runs on a key the simulator cannot set";
-  ASSERT_FALSE(d.effects.empty());
-  EXPECT_EQ(d.effects.front().effect, "interface_friction");
-}
-
 TEST(Diagnosis, WithoutASimulatorPhysicalCandidatesAreSkippedWithAMessage) {
   Case c;
   c.truth.friction_deg = 45.0;

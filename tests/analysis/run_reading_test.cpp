@@ -2,6 +2,11 @@
 // the physical response's interpolation, the extended scene and the report plots.
 #include <gtest/gtest.h>
 
+#include "scene/bucket_settings.h"
+#include "scene/dig_settings.h"
+#include "scene/pile_scene.h"
+#include "scene/trajectory_settings.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -73,7 +78,25 @@ TEST(EffectCatalogue, HasTheIssueNamesAndParsesAssignments) {
                            "bin_width", "sensor_offset", "sensor_gain", "time_lag", "spikes"})
     EXPECT_NE(find_effect(name), nullptr) << name;
   EXPECT_EQ(scene_override(*find_effect("interface_friction"), 25), "contact.particle_bucket.friction_deg=25");
-  EXPECT_FALSE(find_effect("rolling_resistance")->implemented) << "bucketdem run does not read it yet";
+  // every physical effect marked implemented is a key the scene readers of `bucketdem run`
+  // accept, at each probe value (a misspelt or unread key would fail reject_unused)
+  const std::filesystem::path source(BUCKETDEM_SOURCE_DIR);
+  for (const EffectInfo& e : effect_catalogue()) {
+    if (e.kind != EffectKind::physical || !e.implemented) continue;
+    for (double probe : e.probe_values) {
+      const std::string set = scene_override(e, probe);
+      // a step small enough for the finest probe's particles
+      const std::vector<std::string> sets{set, "time_step_s=5e-5"};
+      const scene::Config cfg = scene::Config::load(source / "scenes/base.yaml", sets);
+      EXPECT_NO_THROW({
+        scene::read_pile_scene(cfg, source / "assets/prototypes.yaml");
+        scene::read_bucket(cfg, source / "assets/bucket.obj");
+        scene::read_trajectory_settings(cfg.section("trajectory"));
+        scene::read_dig_settings(cfg);
+        cfg.reject_unused();
+      }) << set;
+    }
+  }
   const EffectAssignment a = parse_effect_assignment("sensor_offset.fz=-3.5");
   EXPECT_EQ(a.name, "sensor_offset");
   EXPECT_EQ(a.component, "fz");

@@ -206,3 +206,33 @@ TEST(ContactPhysics, DroppedParticlesOfEveryShapeNeverGainEnergy) {
 
 }  // namespace
 }  // namespace dem
+
+// Rolling resistance (mu_r > 0): the rolling torque grows at the rocking stiffness
+// k A / (4 pi) times the rolled angle, against the rolling, and stops at mu_r F_n R.
+TEST(RollingResistance, GrowsElasticallyThenHoldsAtMuRTimesFnTimesR) {
+  dem::ContactParameters p;
+  p.damping_ratio = 0.0;  // no rocking dashpot: the spring alone
+  p.rolling_resistance = 0.1;
+  dem::NormalSpring spring;
+  spring.force_N = 10.0;
+  spring.stiffness_N_m = 1e5;
+  spring.patch_area_m2 = 1e-4;
+  const dem::Vec3 normal(0, 0, 1), rolling(1.0, 0, 0);  // rad/s about an in-plane axis
+  const double dt = 1e-4, radius = 0.005, mu = p.friction_coefficient();
+  const double k_rock = spring.stiffness_N_m * spring.patch_area_m2 / (4.0 * std::numbers::pi);
+  const double limit = 0.1 * 10.0 * radius;
+  dem::ContactHistory h;
+  dem::Vec3 torque = dem::Vec3::Zero();
+  for (int n = 1; n <= 10; ++n) torque = dem::patch_couple(p, mu, spring, 10.0, normal, rolling, 1e-6, radius, dt, h);
+  EXPECT_NEAR(torque.x(), -10 * k_rock * dt, 1e-15);  // elastic, against the rolling
+  EXPECT_EQ(torque.y(), 0.0);
+  for (int n = 11; n <= 200; ++n) torque = dem::patch_couple(p, mu, spring, 10.0, normal, rolling, 1e-6, radius, dt, h);
+  EXPECT_NEAR(torque.x(), -limit, 1e-15);  // capped
+  // rolling back unloads elastically from the cap
+  torque = dem::patch_couple(p, mu, spring, 10.0, normal, -rolling, 1e-6, radius, dt, h);
+  EXPECT_NEAR(torque.x(), -limit + k_rock * dt, 1e-15);
+
+  p.rolling_resistance = 0.0;  // the paper's model: no such torque
+  dem::ContactHistory none;
+  EXPECT_EQ(dem::patch_couple(p, mu, spring, 10.0, normal, rolling, 1e-6, radius, dt, none).norm(), 0.0);
+}

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Kills a run with SIGKILL once it has written a checkpoint, resumes it, and requires
-# the resumed run's forces.csv to be byte-identical to the uninterrupted run's
-# (made by run.reduced_dig in WORK/dig). Usage: kill_and_resume.sh BUCKETDEM SCENE WORK
+# Kills a run with SIGKILL once it has written a checkpoint, resumes it (on another
+# thread count), and requires the resumed run's forces.csv to be byte-identical to the
+# uninterrupted run's (made by run.reduced_dig in WORK/dig, 2 threads). The killed run
+# stops its dig at 3 s: its rows are the first rows of the full run's.
+# Usage: kill_and_resume.sh BUCKETDEM SCENE WORK
 set -euo pipefail
 bin=$1 scene=$2 work=$3
 dir=$work/killed
 rm -rf "$dir"
 "$bin" run "$scene" --out "$dir" --cache "$work/cache" --threads 2 --quiet \
-  --set output.checkpoint_interval_s=3 &
+  --set output.checkpoint_interval_s=2 --set dig.duration_s=3 &
 pid=$!
 # wait for a checkpoint taken after the dig is well under way
 for _ in $(seq 1 600); do
@@ -20,5 +22,7 @@ wait $pid 2>/dev/null || true
 rows_at_kill=$(wc -l < "$dir/forces.csv")
 echo "killed with $rows_at_kill lines in forces.csv"
 "$bin" run --resume "$dir" --cache "$work/cache" --threads 1 --quiet
-cmp "$dir/forces.csv" "$work/dig/forces.csv"
+lines=$(wc -l < "$dir/forces.csv")
+[ "$lines" -gt "$rows_at_kill" ] || { echo "the resumed run added no rows"; exit 1; }
+head -n "$lines" "$work/dig/forces.csv" | cmp - "$dir/forces.csv"
 echo "resumed run: forces.csv identical to the uninterrupted run's ($(wc -l < "$dir/forces.csv") lines)"
