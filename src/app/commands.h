@@ -18,7 +18,9 @@ inline constexpr int kExitSimulation = 4;  // the simulation blew up
 
 int bench_command(const Args& args);
 int run_command(const Args& args);     // run_command.cpp
+int calibrate_repose_command(const Args& args);  // calibrate_repose_command.cpp
 int imgdiff_command(const Args& args);  // imgdiff_command.cpp
+int render_command(const Args& args);   // render_command.cpp
 int compare_command(const Args& args);     // compare_command.cpp
 int synthesize_command(const Args& args);  // synthesize_command.cpp
 int diagnose_command(const Args& args);    // diagnose_command.cpp

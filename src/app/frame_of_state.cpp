@@ -1,6 +1,8 @@
 #include "app/frame_of_state.h"
 
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 namespace app {
 
@@ -28,8 +30,12 @@ render::FrameScene frame_of_state(const dem::Model& model, const dem::State& sta
   for (size_t i = 0; i < p.size(); ++i)
     frame.particles.push_back({p.shape[i], p.position_m[i], p.orientation[i], p.size_m[i], p.velocity_m_s[i].norm()});
   const int bucket = bucket_body_index(model, options);
-  double floor_z = 0.0;
-  bool have_floor = false;
+  // every other part as a box; the floor is decided over all of them first, because a
+  // part can only be known not to be the floor once the lowest wide part has been seen
+  struct Box {
+    dem::Vec3 lo, hi;
+  };
+  std::vector<Box> boxes;
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     if (!state.bodies[b].active) continue;
     if (int(b) == bucket) {
@@ -40,23 +46,27 @@ render::FrameScene frame_of_state(const dem::Model& model, const dem::State& sta
       continue;
     }
     for (const dem::KinematicPart& part : model.bodies[b].parts) {
-      dem::Vec3 lo = dem::Vec3::Constant(1e300), hi = dem::Vec3::Constant(-1e300);
+      Box box{dem::Vec3::Constant(1e300), dem::Vec3::Constant(-1e300)};
       for (const dem::Vec3& v : part.shape.vertices()) {
         const dem::Vec3 w = state.bodies[b].pose.to_world(v);
-        lo = lo.cwiseMin(w);
-        hi = hi.cwiseMax(w);
+        box.lo = box.lo.cwiseMin(w);
+        box.hi = box.hi.cwiseMax(w);
       }
-      // the lowest-topped wide part is the floor; the renderer draws its own floor there
-      const bool wide = (hi - lo).x() > 4 * (hi - lo).z() && (hi - lo).y() > 4 * (hi - lo).z();
-      if (wide && (!have_floor || hi.z() < floor_z)) {
-        floor_z = hi.z();
-        have_floor = true;
-        continue;
-      }
-      frame.bin_plates.push_back({0.5 * (lo + hi), 0.5 * (hi - lo), dem::Quat::Identity()});
+      boxes.push_back(box);
     }
   }
-  frame.floor_height_m = floor_z;
+  // the lowest-topped wide part is the floor; the renderer draws its own floor there
+  std::optional<std::size_t> floor_part;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const dem::Vec3 e = boxes[i].hi - boxes[i].lo;
+    const bool wide = e.x() > 4 * e.z() && e.y() > 4 * e.z();
+    if (wide && (!floor_part || boxes[i].hi.z() < boxes[*floor_part].hi.z())) floor_part = i;
+  }
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (i != floor_part)
+      frame.bin_plates.push_back(
+          {0.5 * (boxes[i].lo + boxes[i].hi), 0.5 * (boxes[i].hi - boxes[i].lo), dem::Quat::Identity()});
+  frame.floor_height_m = floor_part ? boxes[*floor_part].hi.z() : 0.0;
   frame.time_s = state.time_s;
   return frame;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/force_axis.h"
 #include "render/montage.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -125,7 +126,36 @@ RenderOutputSettings read_render_output_settings(const scene::Config& cfg) {
     if (!(s.snapshot_times_s[i - 1] < s.snapshot_times_s[i])) cfg.fail("snapshot_times_s", "times must increase");
   s.snapshot_plot = cfg.get<bool>("snapshot_plot", d.snapshot_plot, {}, {}, "snapshots with the force plot");
   s.montage_columns = cfg.get<int>("montage_columns", d.montage_columns, Range::closed(1, 12), {}, "panels per montage row");
+  s.plot_force_range_N = optional_range(cfg, "plot_force_range_N", "N",
+                                        "force axis of the plot at the start (grown by doubling when exceeded); "
+                                        "absent: from the operator's force limit and a full bucket's weight");
+  if (s.plot_force_range_N && !((*s.plot_force_range_N)[0] <= 0.0 && (*s.plot_force_range_N)[1] > 0.0))
+    cfg.fail("plot_force_range_N", "expected [low, high] with low <= 0 < high");
   return s;
+}
+
+double expected_payload_weight_N(const dem::Model& model, int bucket_body) {
+  if (bucket_body < 0 || std::size_t(bucket_body) >= model.bodies.size()) return 0.0;
+  std::vector<dem::Vec3> points;
+  for (const dem::KinematicPart& part : model.bodies[std::size_t(bucket_body)].parts)
+    points.insert(points.end(), part.shape.vertices().begin(), part.shape.vertices().end());
+  if (points.size() < 4) return 0.0;
+  // a gravel pile's solid fraction is 0.55-0.62; the bucket is rarely fuller than level
+  constexpr double kSolidFraction = 0.6;
+  try {
+    return dem::ConvexPolyhedron::hull(points).mass_properties().volume_m3 * kSolidFraction *
+           model.particle_density_kg_m3 * model.gravity_m_s2.norm();
+  } catch (const dem::GeometryError&) {
+    return 0.0;  // a flat tool holds no payload
+  }
+}
+
+std::array<double, 2> starting_plot_force_range_N(const RenderOutputSettings& settings, const dem::Model& model,
+                                                  int bucket_body) {
+  if (settings.plot_force_range_N) return *settings.plot_force_range_N;
+  // the push ends at the force limit (overshooting it by a step's rise); 20 % headroom
+  const double peak_N = std::max(settings.operator_force_limit_N, expected_payload_weight_N(model, bucket_body));
+  return render::starting_force_range_N(1.2 * peak_N);
 }
 
 RunRenderer::RunRenderer(const RenderOutputSettings& settings, const std::filesystem::path& out_dir, std::string stage,
@@ -133,6 +163,7 @@ RunRenderer::RunRenderer(const RenderOutputSettings& settings, const std::filesy
     : settings_(settings), out_dir_(out_dir), stage_(std::move(stage)) {
   if (stage_ != "pile" && stage_ != "dig") throw std::invalid_argument("RunRenderer: stage must be pile or dig, got " + stage_);
   if (!bucket_mesh.empty() && bucket_body >= 0) frame_options_ = {bucket_mesh, bucket_body};
+  bucket_body_ = bucket_body;
   video_wanted_ = settings_.enabled && (stage_ == "dig" ? settings_.dig_video : settings_.pile_video);
   if (settings_.enabled && stage_ == "dig") {
     snapshot_times_s_ = settings_.snapshot_times_s;
@@ -173,6 +204,12 @@ render::Image RunRenderer::render_frame(const dem::Model& model, const dem::Stat
       if (!series->empty()) t0 = std::min(t0, series->front().time_s), t1 = std::max(t1, series->back().time_s);
     t1 = std::max(t1, plot_time_s);
     if (t1 > t0) frame.plot_time_range_s = std::array<double, 2>{t0, t1};
+    // the force axis: fixed, grown by doubling only when a sample leaves it (the whole
+    // measured record counts from the first frame: it is known from the start)
+    if (!force_range_N_) force_range_N_ = starting_plot_force_range_N(settings_, model, bucket_body_);
+    force_range_N_ = render::grow_force_range_N(*force_range_N_, frame.measured_forces);
+    force_range_N_ = render::grow_force_range_N(*force_range_N_, frame.simulated_forces);
+    frame.plot_force_range_N = force_range_N_;
   }
   return render::shared_renderer(v.backend).render(frame, v);
 }

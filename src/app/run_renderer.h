@@ -9,6 +9,7 @@
 //   renderer.finish();  // closes dig.mp4, writes images/montage.png
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -41,11 +42,26 @@ struct RenderOutputSettings {
   std::vector<double> snapshot_times_s = {0, 4.4, 8.8, 13.2, 17.6, 22.0};
   bool snapshot_plot = false;  // snapshots without the force plot, as in the paper's figure
   int montage_columns = 2;
+  // the plot's force axis (docs/rendering.md, "Force axis"): starts at plot_force_range_N
+  // if given, else from the larger of the operator's force limit and a full bucket's
+  // weight; grows only by doubling a side the data leave, so a video does not rescale
+  std::optional<std::array<double, 2>> plot_force_range_N;
+  // trajectory.operator.force_limit_N (not in the render section: the caller copies it in)
+  double operator_force_limit_N = 200.0;
 };
 
 // Reads the scene's `render:` section (keys in docs/rendering.md); throws scene::InputError.
 // Unknown keys are left to the caller's reject_unused().
 RenderOutputSettings read_render_output_settings(const scene::Config& render_section);
+
+// the weight of a full bucket (N): its hull's volume of grains at a solid fraction of 0.6,
+// the particles' density, |g|; 0 without a bucket body (bucket_body < 0)
+double expected_payload_weight_N(const dem::Model& model, int bucket_body);
+
+// where the force axis starts: settings.plot_force_range_N, else
+// render::starting_force_range_N(1.2 x max(force limit, expected payload weight))
+std::array<double, 2> starting_plot_force_range_N(const RenderOutputSettings& settings, const dem::Model& model,
+                                                  int bucket_body);
 
 class RunRenderer {
  public:
@@ -74,6 +90,8 @@ class RunRenderer {
   int video_frames() const;                                     // frames written so far
   std::filesystem::path video_path() const { return video_path_; }  // empty until the first frame
   std::filesystem::path snapshot_path(double plot_time_s) const;    // DIR/images/dig-T08.8s.png
+  // the plot's force axis as last drawn (empty before the first frame with a plot)
+  std::optional<std::array<double, 2>> plot_force_range_N() const { return force_range_N_; }
 
  private:
   render::Image render_frame(const dem::Model& model, const dem::State& state, double plot_time_s,
@@ -85,6 +103,8 @@ class RunRenderer {
   FrameOptions frame_options_;
   bool video_wanted_ = false;
   std::vector<render::ForceSample> measured_;
+  int bucket_body_ = -1;
+  std::optional<std::array<double, 2>> force_range_N_;  // only grows (doubling), see the settings
 
   bool started_ = false;             // first after_step seen
   long long first_frame_ = 0;        // video frame k shows stage time k / fps

@@ -173,7 +173,8 @@ RunResult run_scene(const RunOptions& options) {
   const scene::Bucket bucket = scene::read_bucket(cfg, assets / "bucket.obj");
   const scene::TrajectorySettings trajectory = scene::read_trajectory_settings(cfg.section("trajectory"));
   const scene::DigSettings dig = scene::read_dig_settings(cfg);
-  const RenderOutputSettings render_settings = read_render_output_settings(cfg.section("render"));
+  RenderOutputSettings render_settings = read_render_output_settings(cfg.section("render"));
+  render_settings.operator_force_limit_N = trajectory.operator_settings.force_limit_N;  // the plot's first range
   cfg.reject_unused();
   std::optional<scene::CsvTrajectory> csv;
   if (trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*trajectory.csv_file);

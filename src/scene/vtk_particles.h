@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <span>
+#include <vector>
 
 #include "dem/convex_polyhedron.h"
 #include "dem/types.h"
@@ -26,5 +27,26 @@ struct ParticleSnapshot {
 // Throws std::invalid_argument for arrays of different lengths or a bad shape id,
 // OutputError when the file cannot be written.
 void write_particles_vtp(const std::filesystem::path& file, const ParticleSnapshot& snapshot);
+
+// What read_particles_vtp gives back: the writer's input, owned. Velocities are not in
+// the file, only their magnitudes.
+struct ParticleSnapshotData {
+  double time_s = 0.0;
+  std::vector<dem::Vec3> positions_m;
+  std::vector<dem::Quat> orientations;  // body -> world
+  std::vector<double> sizes_m;
+  std::vector<int> shape_ids;
+  std::vector<double> speeds_m_s;
+};
+
+// Reads a file written by write_particles_vtp (that format only: ascii, the same
+// arrays) back into poses. The file holds world vertices, so each particle's position
+// and orientation are recovered by fitting its prototype's vertices (scaled by size_m)
+// to them (a rigid least-squares fit); prototypes must be the library the run used.
+// Throws InputError naming the file for anything else: a missing array, counts that do
+// not add up, a shape id without a prototype, faces or vertices that do not match the
+// prototype (a different library).
+ParticleSnapshotData read_particles_vtp(const std::filesystem::path& file,
+                                        std::span<const dem::ConvexPolyhedron> prototypes);
 
 }  // namespace scene

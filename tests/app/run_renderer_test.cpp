@@ -222,3 +222,94 @@ TEST(RenderOutputSettings, ReadsKeysAndRejectsBadOnes) {
   EXPECT_NE(message("render:\n  free_camera: {eye_m: [0, 0, 1], target_m: [0, 0, 1]}\n").find("coincide"),
             std::string::npos);
 }
+
+// --- the plot's force axis (docs/rendering.md, "Force axis") ---------------------------
+
+namespace {
+
+// the plot's left strip (tick labels of the force axis, the axis title; left of any
+// curve point after the dig's first 0.1 s) of a snapshot with the plot
+std::vector<std::uint8_t> force_label_strip(const render::Image& image, double plot_fraction) {
+  std::vector<std::uint8_t> strip;
+  for (int y = int(image.height * (1.0 - plot_fraction)) + 1; y < image.height; ++y)
+    for (int x = 0; x < image.width / 5; ++x)
+      for (int c = 0; c < 3; ++c) strip.push_back(image.pixel(x, y)[c]);
+  return strip;
+}
+
+}  // namespace
+
+TEST(RunRenderer, TheForceAxisStaysFixedWhileTheVideoPlaysAndDoublesOnlyWhenExceeded) {
+  Scene s = small_scene();
+  app::RenderOutputSettings settings = small_settings();
+  settings.snapshot_plot = true;
+  const auto dir = fresh_dir("axis");
+  std::vector<std::array<double, 2>> ranges;  // after every rendered frame
+  {
+    app::RunRenderer renderer(settings, dir, "dig", kBucketMesh, s.bucket);
+    std::vector<render::ForceSample> forces;
+    for (int k = 1; k <= 100; ++k) {
+      const double t = 0.01 * k, plot_t = t - 0.2;
+      s.state.bodies[std::size_t(s.bucket)].pose.position_m.x() = -0.35 + 0.3 * t;
+      forces.push_back({plot_t, 100.0 * std::max(0.0, plot_t), 50.0 * std::max(0.0, plot_t)});  // up to 80 N
+      renderer.after_step(s.model, s.state, t, plot_t, forces);
+      if (renderer.plot_force_range_N() && (ranges.empty() || *renderer.plot_force_range_N() != ranges.back()))
+        ranges.push_back(*renderer.plot_force_range_N());
+    }
+    renderer.finish();
+  }
+  // one range for the whole video: 1.2 x the 200 N force limit, rounded up to 250 N
+  ASSERT_EQ(ranges.size(), 1u);
+  EXPECT_EQ(ranges[0], (std::array<double, 2>{-50.0, 250.0}));
+  // and the pictures agree: the force labels of the plot at 0.4 s and 0.8 s are the same
+  // pixels, although the data's maximum doubled in between
+  const render::Image t04 = render::read_png((dir / "images/dig-T00.4s.png").string());
+  const render::Image t08 = render::read_png((dir / "images/dig-T00.8s.png").string());
+  EXPECT_EQ(force_label_strip(t04, settings.view.plot_fraction), force_label_strip(t08, settings.view.plot_fraction));
+
+  // a force past the range: the top doubles (250 -> 500 -> 1000), once per exceedance, never shrinks
+  Scene s2 = small_scene();
+  app::RenderOutputSettings strong = small_settings();
+  strong.snapshot_times_s = {};
+  app::RunRenderer renderer(strong, fresh_dir("axis-grow"), "dig", kBucketMesh, s2.bucket);
+  std::vector<render::ForceSample> forces;
+  ranges.clear();
+  for (int k = 1; k <= 100; ++k) {
+    const double t = 0.01 * k;
+    forces.push_back({t, k == 50 ? 900.0 : 10.0, 5.0});  // one 900 N sample at 0.5 s
+    renderer.after_step(s2.model, s2.state, t, t, forces);
+    if (renderer.plot_force_range_N() && (ranges.empty() || *renderer.plot_force_range_N() != ranges.back()))
+      ranges.push_back(*renderer.plot_force_range_N());
+  }
+  renderer.finish();
+  ASSERT_EQ(ranges.size(), 2u);
+  EXPECT_EQ(ranges[0], (std::array<double, 2>{-50.0, 250.0}));
+  EXPECT_EQ(ranges[1], (std::array<double, 2>{-50.0, 1000.0}));
+}
+
+TEST(RunRenderer, TheForceAxisStartsFromTheForceLimitTheKeyOrTheBucketsPayload) {
+  const Scene s = small_scene();
+  app::RenderOutputSettings settings;
+  // the real bucket's hull (0.166 x 0.31 x 0.152 m, slanted front) full of gravel at 2400 kg/m3 x 0.6
+  const double payload_N = app::expected_payload_weight_N(s.model, s.bucket);
+  EXPECT_GT(payload_N, 60.0);
+  EXPECT_LT(payload_N, 120.0);  // 7.2 litres: 101 N
+  EXPECT_EQ(app::expected_payload_weight_N(s.model, -1), 0.0);
+  EXPECT_EQ(app::starting_plot_force_range_N(settings, s.model, s.bucket), (std::array<double, 2>{-50.0, 250.0}));
+  settings.operator_force_limit_N = 600.0;  // 720 N -> 1000
+  EXPECT_EQ(app::starting_plot_force_range_N(settings, s.model, s.bucket), (std::array<double, 2>{-200.0, 1000.0}));
+  settings.operator_force_limit_N = 10.0;  // the payload wins: 1.2 x 101 N -> 200
+  EXPECT_EQ(app::starting_plot_force_range_N(settings, s.model, s.bucket), (std::array<double, 2>{-40.0, 200.0}));
+
+  const scene::Config cfg = scene::Config::parse("render:\n  plot_force_range_N: [-100, 300]\n", "test.yaml");
+  settings = app::read_render_output_settings(cfg.section("render"));
+  EXPECT_EQ(app::starting_plot_force_range_N(settings, s.model, s.bucket), (std::array<double, 2>{-100.0, 300.0}));
+  const scene::Config bad = scene::Config::parse("render:\n  plot_force_range_N: [10, 300]\n", "bad.yaml");
+  try {
+    app::read_render_output_settings(bad.section("render"));
+    ADD_FAILURE() << "a range above zero was accepted";
+  } catch (const scene::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:2:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("render.plot_force_range_N"), std::string::npos) << e.what();
+  }
+}
