@@ -1,7 +1,8 @@
 // The experiments' joystick procedure as a pure state machine (PAPER.md):
 //   push:        move horizontally at push_speed until the soil's horizontal force
 //                reaches force_limit (the rig's capacity, about 200 N);
-//   rotate+lift: curl at rotate_rate and rise at lift_speed until separated — the
+//   rotate+lift: curl at rotate_rate about the hinge (pivot) while the hinge rises at
+//                lift_speed, until separated — the
 //                horizontal force stays below separation_force for separation_time
 //                (the payload still presses on the bucket, so the total contact force
 //                is no sign of separation) — or the lift limit is reached; the curl
@@ -29,6 +30,11 @@ struct OperatorSettings {
   double max_lift_m = 0.5;                 // rise above the height at the switch; then hold
   double separation_force_N = 2.0;         // |horizontal force| below this counts as no soil contact
   double separation_time_s = 0.5;          // ... for this long: separated
+  // The curl turns the bucket about its hinge, not about the cutting edge: turning
+  // about the edge would swing the back of the bucket down into the floor. Bucket
+  // frame (docs/bucket.md), m: the top of the back plate by default.
+  double pivot_x_m = -0.16;
+  double pivot_z_m = 0.14;
 };
 
 enum class OperatorPhase { Push, RotateLift, Hold };
@@ -81,13 +87,14 @@ class OperatorModel {
  private:
   void switch_to(OperatorPhase next, std::string reason);
   PlanarVelocity velocity_of_phase() const;
+  double pivot_z_m(const PlanarPose& pose) const;  // the hinge's height in the world
 
   OperatorSettings settings_;
   PlanarPose pose_;
   PlanarPose start_;
   double time_s_;
   OperatorPhase phase_ = OperatorPhase::Push;
-  double lift_start_z_m_ = 0.0;
+  double lift_start_z_m_ = 0.0;  // the pivot's height at the switch to rotate+lift
   double quiet_since_s_ = std::numeric_limits<double>::quiet_NaN();  // start of the current low-force spell
   std::vector<PhaseSwitch> switches_;
 };

@@ -45,6 +45,10 @@ TrajectorySettings read_trajectory_settings(const Config& t) {
                                         "|horizontal force| below this counts as clear of the pile");
   s.separation_time_s = op.get<double>("separation_time_s", d.separation_time_s, Range::positive(), "s",
                                        "clear for this long: separated, hold");
+  s.pivot_x_m = op.get<double>("pivot_x_m", d.pivot_x_m, Range{-1.0, 1.0}, "m",
+                               "x of the curl's hinge in the bucket frame (the bucket turns about it)");
+  s.pivot_z_m = op.get<double>("pivot_z_m", d.pivot_z_m, Range{-1.0, 1.0}, "m",
+                               "z of the curl's hinge in the bucket frame");
   return out;
 }
 

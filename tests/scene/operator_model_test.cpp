@@ -21,6 +21,15 @@ struct RampPile {
   }
 };
 
+// the curl's hinge in the world (the bucket turns about it; OperatorSettings::pivot_*)
+struct Point {
+  double x_m, z_m;
+};
+Point hinge(const scene::PlanarPose& p, const OperatorSettings& s) {
+  const double c = std::cos(p.pitch_rad), sn = std::sin(p.pitch_rad);
+  return {p.x_m + s.pivot_x_m * c - s.pivot_z_m * sn, p.z_m + s.pivot_x_m * sn + s.pivot_z_m * c};
+}
+
 TEST(OperatorModel, SwitchesAtTheForceLimitOnARamp) {
   OperatorSettings s;
   s.push_speed_m_s = 0.05;
@@ -56,24 +65,33 @@ TEST(OperatorModel, RotatesAndLiftsAtTheSetRatesThenHoldsAfterSeparation) {
   const double dt_s = 1e-3;
   while (op.phase() == OperatorPhase::Push) op.step(dt_s, pile.force_N(op.pose(), start.z_m));
   const scene::PlanarPose at_switch = op.pose();
+  const Point hinge_at_switch = hinge(at_switch, s);
   const double switch_time_s = op.time_s();
-  // one second of rotate+lift, still touching the pile (less than 0.10 m lifted)
+  // one second of rotate+lift, still touching the pile: the hinge rises straight up at
+  // the lift speed while the bucket turns about it at the rotate rate
   for (int i = 0; i < 1000; ++i) {
+    const scene::PlanarPose before = op.pose();
     const auto cmd = op.step(dt_s, pile.force_N(op.pose(), start.z_m));
     EXPECT_EQ(cmd.phase, OperatorPhase::RotateLift);
-    EXPECT_EQ(cmd.velocity.vx_m_s, 0.0);
-    EXPECT_EQ(cmd.velocity.vz_m_s, 0.03);
-    EXPECT_EQ(cmd.velocity.pitch_rate_rad_s, 0.2);
+    EXPECT_NEAR(cmd.velocity.pitch_rate_rad_s, 0.2, 1e-9);
+    EXPECT_NEAR(cmd.velocity.vx_m_s, (cmd.pose.x_m - before.x_m) / dt_s, 1e-9);  // the step's own motion
+    EXPECT_NEAR(cmd.velocity.vz_m_s, (cmd.pose.z_m - before.z_m) / dt_s, 1e-9);
   }
-  EXPECT_NEAR(op.pose().z_m - at_switch.z_m, 0.03, 1e-12);
+  EXPECT_NEAR(hinge(op.pose(), s).z_m - hinge_at_switch.z_m, 0.03, 1e-12);
+  EXPECT_NEAR(hinge(op.pose(), s).x_m, hinge_at_switch.x_m, 1e-12);
   EXPECT_NEAR(op.pose().pitch_rad - at_switch.pitch_rad, 0.2, 1e-12);
-  EXPECT_EQ(op.pose().x_m, at_switch.x_m);
-  // clear of the pile after 0.10 / 0.03 s of lifting; separated 0.5 s later
-  while (op.phase() == OperatorPhase::RotateLift && op.time_s() < 100.0)
-    op.step(dt_s, pile.force_N(op.pose(), start.z_m));
+  EXPECT_GT(op.pose().z_m - at_switch.z_m, 0.03);  // the cutting edge rises faster: it swings up
+  // separated 0.5 s after the bucket came clear of the ramp
+  double clear_since_s = -1.0;
+  while (op.phase() == OperatorPhase::RotateLift && op.time_s() < 100.0) {
+    const double f = pile.force_N(op.pose(), start.z_m);
+    if (f == 0.0 && clear_since_s < 0.0) clear_since_s = op.time_s();
+    op.step(dt_s, f);
+  }
+  ASSERT_GT(clear_since_s, switch_time_s);
   ASSERT_EQ(op.switches().size(), 2u);
   EXPECT_EQ(op.switches()[1].to, OperatorPhase::Hold);
-  EXPECT_NEAR(op.switches()[1].time_s, switch_time_s + 0.10 / 0.03 + 0.5, 3 * dt_s);
+  EXPECT_NEAR(op.switches()[1].time_s, clear_since_s + 0.5, 3 * dt_s);
   // holding: the pose stays whatever the force does now
   const scene::PlanarPose held = op.pose();
   for (int i = 0; i < 100; ++i) {
@@ -114,7 +132,8 @@ TEST(OperatorModel, PitchStopsAtItsLimitAndLiftLimitHolds) {
   for (int i = 0; i < 400 && op.phase() != OperatorPhase::Hold; ++i) op.step(0.01, 0.0);
   EXPECT_EQ(op.phase(), OperatorPhase::Hold);
   EXPECT_NEAR(op.pose().pitch_rad, 0.5, 1e-12);
-  EXPECT_NEAR(op.pose().z_m, 0.25, 1e-12);
+  EXPECT_NEAR(hinge(op.pose(), s).z_m, 0.05 + s.pivot_z_m + 0.2, 1e-12);  // the hinge rose by max_lift
+  EXPECT_NEAR(hinge(op.pose(), s).x_m, s.pivot_x_m, 1e-12);
   EXPECT_NEAR(op.switches().back().time_s, 2.01, 0.011);
 }
 
