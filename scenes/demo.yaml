@@ -1,8 +1,8 @@
 # The demo: the paper's experiment #2 (H = 0.23 m, h = 0.08 m) with every particle
 # twice the paper's size (20-40 mm, about 2 000 particles) so that it runs in minutes on
 # two cores. (At h = 0.04 m the bucket's floor would skim the 20-40 mm grains that rolled
-# out onto the bin's floor and squeeze them into it.) README: scripts/demo.sh runs it. Not a reproduction of the paper's figures:
-# scenes/series/ holds those.
+# out onto the bin's floor and squeeze them into it.) README: scripts/demo.sh runs it.
+# Not a reproduction of the paper's figures: scenes/series/ holds those.
 extends: base.yaml
 
 time_step_s: 3.0e-4          # s, 74 % of the critical step of the 20 mm particles
