@@ -11,6 +11,10 @@ soil:
 trajectory:
   start:
     z_m: 0.08                # m, h
+  operator:
+    # N: grains twice the paper's jam the bucket sooner; at 200 N it stops after 12 cm
+    # with nothing inside (measured), at 600 N it pushes 0.21 m and lifts 2 kg
+    force_limit_N: 600
 dig:
   duration_s: 12             # s
 output:

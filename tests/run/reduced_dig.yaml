@@ -5,6 +5,7 @@ extends: ../../scenes/demo.yaml
 trajectory:
   operator:
     push_speed_m_s: 0.10
+    force_limit_N: 600         # N: the demo's (at 200 N the bucket would hold nothing)
     rotate_rate_deg_s: 20
     lift_speed_m_s: 0.06
     separation_time_s: 0.3

@@ -15,6 +15,7 @@
 #include "scene/config.h"
 #include "scene/input_error.h"
 #include "scene/pile_scene.h"
+#include "scene/trajectory_settings.h"
 
 namespace {
 
@@ -94,8 +95,11 @@ TEST(RunPipeline, ReducedDigPushesToTheLimitAndWeighsItsPayload) {
       break;
     }
   ASSERT_LT(first_rotate, t.rows.size()) << "the operator never switched to rotate+lift";
-  EXPECT_GE(t.at(first_rotate - 1, "fx_N"), 200.0) << "switched before the force limit";
-  for (size_t r = 0; r + 1 < first_rotate; ++r) EXPECT_LT(t.at(r, "fx_N"), 200.0) << "row " << r << " passed the limit";
+  const double limit_N =
+      scene::read_trajectory_settings(scene::Config::load(kScene).section("trajectory")).operator_settings.force_limit_N;
+  EXPECT_GE(t.at(first_rotate - 1, "fx_N"), limit_N) << "switched before the force limit";
+  for (size_t r = 0; r + 1 < first_rotate; ++r)
+    EXPECT_LT(t.at(r, "fx_N"), limit_N) << "row " << r << " passed the limit";
   double early = 0, late = 0;
   const size_t contact = [&] {
     for (size_t r = 0; r < t.rows.size(); ++r)
