@@ -41,7 +41,27 @@ struct Plane {
   Vec3 link_mid_m = Vec3::Zero();
   // |x| of a boundary point x of B - A met on the way (infinite if none)
   double boundary_radius_m = INFINITY;
+  // the supports along normal, when already evaluated (saves the scans later)
+  bool have_eval = false;
+  GapEval eval{};
 };
+
+// a plane whose supports are known
+Plane plane_of(const Vec3& n, const GapEval& g) {
+  Plane p{n, g.gap_m};
+  p.have_eval = true;
+  p.eval = g;
+  return p;
+}
+
+// gap_along(a, b, p.normal), evaluated at most once per normal
+const GapEval& eval_of(const PlacedConvex& a, const PlacedConvex& b, Plane& p) {
+  if (!p.have_eval) {
+    p.eval = gap_along(a, b, p.normal);
+    p.have_eval = true;
+  }
+  return p.eval;
+}
 
 // Shortest link method from a start normal. While the gap along n is
 // negative, B is virtually moved along n by -gap + eps so that the bodies are
@@ -49,13 +69,13 @@ struct Plane {
 // lower the gap (gap'(m) = gap(m) + t n.m is maximised at the new m and
 // n.m <= 1), and at a fixed point the gap is stationary on the sphere: a local
 // maximum. Once the gap is positive, one plain GJK gives the exact distance.
-Plane shortest_link(const PlacedConvex& a, const PlacedConvex& b, Vec3 n, double gap_m, double length_m,
-                    GjkSimplex& simplex, int& iterations) {
+Plane shortest_link(const PlacedConvex& a, const PlacedConvex& b, const Vec3& n, const GapEval& start,
+                    double length_m, GjkSimplex& simplex, int& iterations) {
   const auto va = a.world_vertices, vb = b.world_vertices;
   // separation of the virtually moved pair: small enough for long steps, large
   // enough for a well-conditioned direction of the link
   const double eps_m = 1e-3 * length_m;
-  Plane p{n, gap_m};
+  Plane p = plane_of(n, start);
   for (int k = 0; k < kMaxOuterIterations; ++k) {
     ++iterations;
     if (p.gap_m > 0.0) {
@@ -65,6 +85,7 @@ Plane shortest_link(const PlacedConvex& a, const PlacedConvex& b, Vec3 n, double
         p.normal = r.closest_m / r.distance_m;
         p.gap_m = r.distance_m;
         p.exact_link = true;
+        p.have_eval = false;
         p.link_mid_m = 0.5 * (r.witness_a_m + r.witness_b_m);
       }
       return p;  // intersecting here can only be round-off at a gap ~ 0: keep p
@@ -76,10 +97,11 @@ Plane shortest_link(const PlacedConvex& a, const PlacedConvex& b, Vec3 n, double
     // the closest point of the moved pair, moved back, lies on the boundary of B - A
     p.boundary_radius_m = std::min(p.boundary_radius_m, (r.closest_m - t_m * p.normal).norm());
     const Vec3 m = r.closest_m / r.distance_m;
-    const double gm = gap_along(a, b, m).gap_m;
-    if (!(gm > p.gap_m + 1e-15 * length_m)) break;  // fixed point (to round-off)
+    const GapEval gm = gap_along(a, b, m);
+    if (!(gm.gap_m > p.gap_m + 1e-15 * length_m)) break;  // fixed point (to round-off)
     p.normal = m;
-    p.gap_m = gm;
+    p.gap_m = gm.gap_m;
+    p.eval = gm;
   }
   return p;
 }
@@ -101,7 +123,7 @@ Plane cold_search(const PlacedConvex& a, const PlacedConvex& b, double length_m,
   // overlapping: the gap has local maxima, search every face of B - A
   const AxisGap m = max_gap_over_minkowski_faces(a, b);
   simplex = GjkSimplex{};
-  return Plane{m.normal, gap_along(a, b, m.normal).gap_m};
+  return plane_of(m.normal, gap_along(a, b, m.normal));
 }
 
 // The climb stops at a local maximum of the gap, and the contact may have moved
@@ -110,7 +132,7 @@ Plane cold_search(const PlacedConvex& a, const PlacedConvex& b, double length_m,
 // overlap slab: search those. If one separates, the pair is disjoint after all.
 void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                       double length_m, Plane& p, GjkSimplex& simplex, int& iterations) {
-  const GapEval g = gap_along(a, b, p.normal);
+  const GapEval g = eval_of(a, b, p);
   const double r_m = p.boundary_radius_m;
   // a better face by round-off only: keep the climb's plane and its simplex
   const AxisGap m = max_gap_over_minkowski_faces(a, fa, b, fb, p.normal, g.bottom_b_m - r_m, g.top_a_m + r_m,
@@ -118,12 +140,12 @@ void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedC
   ++iterations;
   if (!(m.gap_m > p.gap_m + 1e-12 * length_m)) return;
   // the gap along the new normal, from the supports (the search's value assumes its features)
-  const double gm = gap_along(a, b, m.normal).gap_m;
-  if (!(gm > p.gap_m)) return;
-  if (gm > 0.0) {
+  const GapEval gm = gap_along(a, b, m.normal);
+  if (!(gm.gap_m > p.gap_m)) return;
+  if (gm.gap_m > 0.0) {
     p = shortest_link(a, b, m.normal, gm, length_m, simplex, iterations);
   } else {
-    p = Plane{m.normal, gm};
+    p = plane_of(m.normal, gm);
     simplex = GjkSimplex{};
   }
 }
@@ -178,7 +200,7 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
   if (cached_gap != nullptr) {
     const GapEval& g = *cached_gap;
     GjkSimplex simplex = cached_link(cache, a, b);
-    p = shortest_link(a, b, cache.normal, g.gap_m, length_m, simplex, out.iterations);
+    p = shortest_link(a, b, cache.normal, g, length_m, simplex, out.iterations);
     if (!p.exact_link) {
       faces();
       complete_locally(a, *fa, b, *fb, length_m, p, simplex, out.iterations);
@@ -194,7 +216,7 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
   out.touching = p.gap_m < 0.0;
   cache.normal = p.normal;
   cache.valid = true;
-  const GapEval g = gap_along(a, b, p.normal);
+  const GapEval g = eval_of(a, b, p);
   if (out.touching) {
     OverlapIntegrals overlap;
     faces();

@@ -158,6 +158,7 @@ void ConvexPolyhedron::build_derived() {
       if (a < b) edges_.push_back({a, b});
     }
   }
+  topology_ = make_shape_topology(faces_, static_cast<int>(vertices_.size()));
   bounding_radius_m_ = 0.0;
   for (const Vec3& v : vertices_) bounding_radius_m_ = std::max(bounding_radius_m_, v.norm());
 }

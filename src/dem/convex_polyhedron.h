@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/shape_topology.h"
 #include "dem/types.h"
 
 namespace dem {
@@ -48,6 +49,8 @@ class ConvexPolyhedron {
   // plane of face f: normal.dot(x) == offset (m)
   const std::vector<double>& face_offsets() const { return offsets_; }
   const std::vector<Edge>& edges() const { return edges_; }
+  // face/edge/vertex adjacency for the contact kernels
+  const ShapeTopology& topology() const { return topology_; }
   // radius of the smallest origin-centred sphere holding every vertex (m)
   double bounding_radius_m() const { return bounding_radius_m_; }
 
@@ -67,6 +70,7 @@ class ConvexPolyhedron {
   std::vector<Vec3> normals_;
   std::vector<double> offsets_;
   std::vector<Edge> edges_;
+  ShapeTopology topology_;
   double bounding_radius_m_ = 0.0;
 };
 

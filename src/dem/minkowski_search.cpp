@@ -18,78 +18,73 @@ struct Arc {
   Vec3 pole;    // n1 x n2, normal of the arc's great circle
   Vec3 dir_m;   // world edge vector
   int vertex;   // an end point
+  int f1, f2;   // the faces of n1 and n2, as positions in the body's list of reaching faces
 };
 
-// the faces with a vertex in reach
-int reaching_faces(const ConvexPolyhedron& s, const bool* reach, int* out) {
+// the faces with a vertex in reach (index order); position[f] = place in that list
+int reaching_faces(const ShapeTopology& t, std::uint64_t reach, int* out, int* position) {
   int count = 0;
-  const auto& faces = s.faces();
-  for (size_t f = 0; f < faces.size(); ++f) {
-    for (int i : faces[f]) {
-      if (reach[i]) {
-        out[count++] = static_cast<int>(f);
-        break;
-      }
-    }
+  for (size_t f = 0; f < t.face_vertex_mask.size(); ++f) {
+    if ((t.face_vertex_mask[f] & reach) == 0) continue;
+    position[f] = count;
+    out[count++] = static_cast<int>(f);
   }
   return count;
 }
 
-// arcs of the edges with an end point in reach. Both faces of such an edge
-// hold that end point, so the reaching faces list them all.
-int edge_arcs(const PlacedConvex& body, const WorldFaces& faces, bool reversed, const bool* reach,
-              const int* reaching, int nreaching, Arc* arcs) {
-  struct Slot {
-    int lo, hi;
-    int face[2];
-    int next;  // next slot with the same lo
-  };
-  Slot slots[kMaxEdges];
-  int first[32];  // first slot of each lo vertex
-  for (size_t i = 0; i < body.world_vertices.size(); ++i) first[i] = -1;
-  int ns = 0;
-  for (int r = 0; r < nreaching; ++r) {
-    const auto& face = body.shape->faces()[reaching[r]];
-    for (size_t k = 0; k < face.size(); ++k) {
-      const int i = face[k], j = face[k + 1 == face.size() ? 0 : k + 1];
-      if (!reach[i] && !reach[j]) continue;
-      const int lo = i < j ? i : j, hi = i < j ? j : i;
-      int at = first[lo];
-      while (at >= 0 && slots[at].hi != hi) at = slots[at].next;
-      if (at < 0) {
-        if (ns == kMaxEdges) throw std::length_error("minkowski search: more than 96 edges");
-        slots[ns] = {lo, hi, {-1, -1}, first[lo]};
-        first[lo] = at = ns++;
-      }
-      // an edge runs lo -> hi in one of its faces and hi -> lo in the other
-      slots[at].face[i < j ? 0 : 1] = reaching[r];
-    }
-  }
+// arcs of the edges with an end point in reach, in the shape's fixed edge order.
+// Both faces of such an edge hold that end point, so both are reaching faces.
+int edge_arcs(const PlacedConvex& body, const WorldFaces& faces, bool reversed, std::uint64_t reach,
+              const int* position, Arc* arcs) {
   const double sign = reversed ? -1.0 : 1.0;
   const auto v = body.world_vertices;
   int count = 0;
-  for (int k = 0; k < ns; ++k) {
-    if (slots[k].face[0] < 0 || slots[k].face[1] < 0) continue;  // not a closed surface: cannot happen
+  for (const ShapeTopology::Edge& e : body.shape->topology().edges) {
+    if ((((reach >> e.lo) | (reach >> e.hi)) & 1) == 0) continue;
+    if (e.face_lo_hi < 0 || e.face_hi_lo < 0) continue;  // not a closed surface: cannot happen
+    if (count == kMaxEdges) throw std::length_error("minkowski search: more than 96 edges");
     Arc& arc = arcs[count++];
-    arc.n1 = sign * faces.normal[slots[k].face[0]];
-    arc.n2 = sign * faces.normal[slots[k].face[1]];
+    arc.f1 = position[e.face_lo_hi];
+    arc.f2 = position[e.face_hi_lo];
+    arc.n1 = sign * faces.normal[e.face_lo_hi];  // the same bits as the lists of reaching normals
+    arc.n2 = sign * faces.normal[e.face_hi_lo];
     arc.pole = arc.n1.cross(arc.n2);
-    arc.vertex = slots[k].lo;
-    arc.dir_m = v[slots[k].hi] - v[slots[k].lo];
+    arc.vertex = e.lo;
+    arc.dir_m = v[e.hi] - v[e.lo];
   }
   return count;
 }
 
+// Which of the Gauss-map normals lie strictly (beyond kTol) on the positive and
+// on the negative side of a great circle, as bit sets over the list. Crossings at
+// or next to an end point are left out: there the direction is a face normal,
+// which is a candidate of its own, and round-off would decide the signs
+// (parallel faces and edges of aligned bodies).
+constexpr double kTol = 1e-12;
+struct Sides {
+  std::uint64_t pos, neg;
+};
+Sides sides_of(const Vec3* gauss, int count, const Vec3& pole) {
+  Sides s{0, 0};
+  for (int r = 0; r < count; ++r) {
+    const double d = gauss[r].dot(pole);
+    s.pos |= std::uint64_t{d > kTol} << r;
+    s.neg |= std::uint64_t{d < -kTol} << r;
+  }
+  return s;
+}
+
+// the end points of arc q lie on opposite sides of a great circle
+bool straddles(const Sides& s, const Arc& q) {
+  return (((s.pos >> q.f1) & (s.neg >> q.f2)) | ((s.neg >> q.f1) & (s.pos >> q.f2))) & 1;
+}
+
 // the point where arc p crosses arc q, if they cross (on the same side of the
-// sphere). Crossings at or next to an end point are left out: there the
-// direction is a face normal, which is a candidate of its own, and round-off
-// would decide the signs (parallel faces and edges of aligned bodies).
+// sphere), given that q straddles p's great circle (the same test as below)
 bool arcs_cross(const Arc& p, const Arc& q, Vec3& at) {
-  constexpr double kTol = 1e-12;
-  const double q1 = q.n1.dot(p.pole), q2 = q.n2.dot(p.pole);
-  if (!((q1 > kTol && q2 < -kTol) || (q1 < -kTol && q2 > kTol))) return false;
   const double p1 = p.n1.dot(q.pole), p2 = p.n2.dot(q.pole);
   if (!((p1 > kTol && p2 < -kTol) || (p1 < -kTol && p2 > kTol))) return false;
+  const double q1 = q.n1.dot(p.pole), q2 = q.n2.dot(p.pole);
   // the crossing of each arc with the other's great circle, as positive blends
   at = std::abs(p2) * p.n1 + std::abs(p1) * p.n2;
   const Vec3 other = std::abs(q2) * q.n1 + std::abs(q1) * q.n2;
@@ -107,25 +102,30 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
                                      const WorldFaces& fb, const Vec3& n_filter, double min_height_a_m,
                                      double max_height_b_m, double better_than_m) {
   const auto va = a.world_vertices, vb = b.world_vertices;
-  bool reach_a[32], reach_b[32];
+  std::uint64_t reach_a = 0, reach_b = 0;
   int near_a[32], near_b[32];  // the vertices in reach
   int nna = 0, nnb = 0;
   for (int i = 0; i < static_cast<int>(va.size()); ++i)
-    if ((reach_a[i] = va[i].dot(n_filter) >= min_height_a_m)) near_a[nna++] = i;
+    if (va[i].dot(n_filter) >= min_height_a_m) reach_a |= std::uint64_t{1} << i, near_a[nna++] = i;
   for (int i = 0; i < static_cast<int>(vb.size()); ++i)
-    if ((reach_b[i] = vb[i].dot(n_filter) <= max_height_b_m)) near_b[nnb++] = i;
+    if (vb[i].dot(n_filter) <= max_height_b_m) reach_b |= std::uint64_t{1} << i, near_b[nnb++] = i;
   AxisGap best;
   best.gap_m = better_than_m;
   bool found = false;
   double h = 0.0;
   int faces_a[WorldFaces::kMax], faces_b[WorldFaces::kMax];
-  const int nfa = reaching_faces(*a.shape, reach_a, faces_a);
-  const int nfb = reaching_faces(*b.shape, reach_b, faces_b);
+  int position_a[WorldFaces::kMax], position_b[WorldFaces::kMax];
+  const int nfa = reaching_faces(a.shape->topology(), reach_a, faces_a, position_a);
+  const int nfb = reaching_faces(b.shape->topology(), reach_b, faces_b, position_b);
+  // the reaching faces' normals on the Gauss maps of A and of -B
+  Vec3 gauss_a[WorldFaces::kMax], gauss_b[WorldFaces::kMax];
+  for (int r = 0; r < nfa; ++r) gauss_a[r] = fa.normal[faces_a[r]];
+  for (int r = 0; r < nfb; ++r) gauss_b[r] = -1.0 * fb.normal[faces_b[r]];  // the Gauss map of -B
   // face normals of A: A's top is that face, B's bottom its support. A face
   // that can beat the bar has its support among B's vertices in reach: the
   // lowest of those bounds the gap, the full support confirms it.
   for (int r = 0; r < nfa; ++r) {
-    const Vec3& n = fa.normal[faces_a[r]];
+    const Vec3& n = gauss_a[r];
     double low = INFINITY;
     for (int k = 0; k < nnb; ++k) low = std::min(low, vb[near_b[k]].dot(n));
     if (!(low - fa.offset_m[faces_a[r]] > best.gap_m)) continue;
@@ -134,7 +134,7 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
     if (gap > best.gap_m) best = {n, gap}, found = true;
   }
   for (int r = 0; r < nfb; ++r) {
-    const Vec3 n = -fb.normal[faces_b[r]];
+    const Vec3& n = gauss_b[r];
     double high = -INFINITY;
     for (int k = 0; k < nna; ++k) high = std::max(high, va[near_a[k]].dot(n));
     if (!(-fb.offset_m[faces_b[r]] - high > best.gap_m)) continue;
@@ -143,12 +143,16 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
     if (gap > best.gap_m) best = {n, gap}, found = true;
   }
   // edge pairs that make a face of B - A: edge of A and edge of B are then the
-  // supporting features along the cross product, so the gap needs no search
+  // supporting features along the cross product, so the gap needs no search.
+  // The first side test only uses B's face normals, so it is done once per arc
+  // of A against them, not once per pair.
   Arc arcs_a[kMaxEdges], arcs_b[kMaxEdges];
-  const int na = edge_arcs(a, fa, false, reach_a, faces_a, nfa, arcs_a);
-  const int nb = na > 0 ? edge_arcs(b, fb, true, reach_b, faces_b, nfb, arcs_b) : 0;
+  const int na = edge_arcs(a, fa, false, reach_a, position_a, arcs_a);
+  const int nb = na > 0 ? edge_arcs(b, fb, true, reach_b, position_b, arcs_b) : 0;
   for (int i = 0; i < na; ++i) {
+    const Sides b_about_a = sides_of(gauss_b, nfb, arcs_a[i].pole);
     for (int j = 0; j < nb; ++j) {
+      if (!straddles(b_about_a, arcs_b[j])) continue;
       Vec3 at;
       if (!arcs_cross(arcs_a[i], arcs_b[j], at)) continue;
       Vec3 n = arcs_a[i].dir_m.cross(arcs_b[j].dir_m);

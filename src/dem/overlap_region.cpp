@@ -1,5 +1,6 @@
 #include "dem/overlap_region.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -64,15 +65,12 @@ struct SlabFaces {
 
 SlabFaces slab_faces(const PlacedConvex& x, const Vec3& dir, double level_m) {
   const auto v = x.world_vertices;
-  bool in[32];
-  for (size_t i = 0; i < v.size(); ++i) in[i] = v[i].dot(dir) >= level_m;
+  std::uint64_t in = 0;
+  for (size_t i = 0; i < v.size(); ++i) in |= std::uint64_t{v[i].dot(dir) >= level_m} << i;
   SlabFaces out;
-  const auto& faces = x.shape->faces();
-  for (size_t f = 0; f < faces.size(); ++f) {
-    bool any = false;
-    for (int i : faces[f]) any = any || in[i];
-    if (any) out.index[out.count++] = static_cast<int>(f);
-  }
+  const auto& masks = x.shape->topology().face_vertex_mask;
+  for (size_t f = 0; f < masks.size(); ++f)
+    if ((masks[f] & in) != 0) out.index[out.count++] = static_cast<int>(f);
   return out;
 }
 
@@ -97,6 +95,7 @@ bool coincident(const WorldFaces& mine_planes, int f, const WorldFaces& other, c
 void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const WorldFaces* mine_planes,
                        const WorldFaces& other, const SlabFaces& theirs, double tol_m, Moments& mom) {
   const auto v = x.world_vertices;
+  const ShapeTopology& topo = x.shape->topology();
   // signed distances of the vertices to the other's planes, shared by the
   // faces, and for each vertex the set of planes it is outside of (bit k)
   double dist[32][WorldFaces::kMax];
@@ -106,9 +105,11 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
   double d[kMaxPolygon];
   for (int fi = 0; fi < mine.count; ++fi) {
     if (mine_planes != nullptr && coincident(*mine_planes, mine.index[fi], other, theirs, tol_m)) continue;
-    const auto& face = x.shape->faces()[mine.index[fi]];
+    const int* face = topo.face_vertex.data() + topo.face_begin[mine.index[fi]];
+    const int face_size = topo.face_begin[mine.index[fi] + 1] - topo.face_begin[mine.index[fi]];
     std::uint64_t any_out = 0, all_out = ~std::uint64_t{0};
-    for (int i : face) {
+    for (int q = 0; q < face_size; ++q) {
+      const int i = face[q];
       if (!known[i]) {
         known[i] = true;
         outside[i] = 0;
@@ -124,7 +125,7 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
     // a plane with every vertex outside empties the face; planes with every
     // vertex inside leave it alone
     if (all_out != 0) continue;
-    int n = static_cast<int>(face.size());
+    int n = face_size;
     for (int i = 0; i < n; ++i) buf[0][i] = v[face[i]];
     int cur = 0;
     bool first = true;
@@ -146,12 +147,38 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
   }
 }
 
+// The slab faces of the second body whose plane has all of the first body,
+// grown by the tolerance, strictly on its inner side: such a face cannot meet
+// A (its clipped polygon is empty) and its plane cuts no face of A (no vertex
+// of A is outside it), so dropping them changes no bit of the result. They are
+// the side faces of a plate under a particle, which otherwise get clipped
+// against every face of the particle. The grown body: with rho the smallest
+// distance of A's face planes from its centre c, A grown by tol lies within
+// (1 + tol / rho) A about c, inside the sphere of radius r (1 + tol / rho);
+// the extra 1e-6 r keeps round-off far away.
+SlabFaces faces_near(const SlabFaces& faces, const WorldFaces& planes, const PlacedConvex& other, double tol_m) {
+  const auto& offsets = other.shape->face_offsets();
+  double rho = INFINITY;
+  for (double o : offsets) rho = std::min(rho, other.scale * o);
+  if (!(rho > 0.0)) return faces;  // centre not inside: no bound
+  const double r = other.scale * other.shape->bounding_radius_m();
+  const double reach = r * (1.0 + tol_m / rho) + 1e-6 * r;
+  const Vec3& c = other.pose.position_m;
+  SlabFaces out;
+  for (int k = 0; k < faces.count; ++k) {
+    const int g = faces.index[k];
+    if (planes.normal[g].dot(c) - planes.offset_m[g] < -reach) continue;
+    out.index[out.count++] = g;
+  }
+  return out;
+}
+
 }  // namespace
 
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out) {
   const SlabFaces sa = slab_faces(a, n, bottom_b_m - tol_m);
-  const SlabFaces sb = slab_faces(b, -n, -top_a_m - tol_m);
+  const SlabFaces sb = faces_near(slab_faces(b, -n, -top_a_m - tol_m), pb, a, tol_m);
   Moments mom;
   mom.up = n;
   add_clipped_faces(a, sa, nullptr, pb, sb, tol_m, mom);

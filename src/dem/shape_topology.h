@@ -1,0 +1,32 @@
+// Precomputed adjacency of a polyhedron's faces, edges and vertices, for the
+// contact kernels: they ask "which faces touch these vertices" and "which two
+// faces meet at this edge" for every touching pair at every step, and answering
+// from the face lists each time (nested vectors, an edge table rebuilt by
+// search) cost more than the geometry itself.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace dem {
+
+struct ShapeTopology {
+  struct Edge {
+    int lo, hi;        // vertex indices, lo < hi
+    int face_lo_hi;    // the face whose winding runs lo -> hi
+    int face_hi_lo;    // the other face
+  };
+  // per face: bit i set if vertex i is on it (vertices 0..63; the contact
+  // kernels accept at most 32 vertices)
+  std::vector<std::uint64_t> face_vertex_mask;
+  // the faces' vertex lists, flat: face f is face_vertex[face_begin[f] .. face_begin[f + 1])
+  std::vector<int> face_begin, face_vertex;
+  // every edge once, in the order of first appearance when the faces are read in
+  // index order and each along its winding (the order the searches met them in
+  // before: ties between equal candidates go the same way)
+  std::vector<Edge> edges;
+};
+
+ShapeTopology make_shape_topology(const std::vector<std::vector<int>>& faces, int vertex_count);
+
+}  // namespace dem
