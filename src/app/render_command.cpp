@@ -21,6 +21,7 @@
 #include "analysis/preprocessing.h"
 #include "app/analysis_command_support.h"
 #include "app/commands.h"
+#include "app/run_settings.h"
 #include "app/frame_of_state.h"
 #include "app/options.h"
 #include "app/run_renderer.h"
@@ -72,22 +73,6 @@ file (the message names it).
 )";
 
 // --- the run's files ---------------------------------------------------------------------
-
-std::vector<std::string> read_request(const std::filesystem::path& run_dir, std::filesystem::path& scene_file) {
-  const std::filesystem::path file = run_dir / "run-request.txt";
-  std::ifstream in(file);
-  if (!in)
-    throw scene::InputError(file.string() + ": cannot open it (is " + run_dir.string() +
-                            " a `bucketdem run` directory?)");
-  std::string line;
-  if (!std::getline(in, line) || line.empty())
-    throw scene::InputError(file.string() + ":1: expected the scene file on the first line");
-  scene_file = line;
-  std::vector<std::string> overrides;
-  while (std::getline(in, line))
-    if (!line.empty()) overrides.push_back(line);
-  return overrides;
-}
 
 // the columns of forces.csv that re-rendering needs (docs/run-output.md)
 struct ForcesTable {
@@ -213,19 +198,16 @@ struct Request {
 int render_run(const Request& request) {
   const auto clock_start = std::chrono::steady_clock::now();
   std::filesystem::path scene_file;
-  std::vector<std::string> overrides = read_request(request.run_dir, scene_file);
+  std::vector<std::string> overrides = read_run_request(request.run_dir, scene_file);
   overrides.insert(overrides.end(), request.render_overrides.begin(), request.render_overrides.end());
 
   // the scene as the run read it (every section, so that a misspelt render key is caught)
   const scene::Config cfg = scene::Config::load(scene_file, overrides);
-  const std::filesystem::path assets = default_asset_dir();
-  const scene::PileScene ps = scene::read_pile_scene(cfg, assets / "prototypes.yaml");
-  const scene::Bucket bucket = scene::read_bucket(cfg, assets / "bucket.obj");
-  const scene::TrajectorySettings trajectory = scene::read_trajectory_settings(cfg.section("trajectory"));
-  const scene::DigSettings dig = scene::read_dig_settings(cfg);
-  RenderOutputSettings settings = read_render_output_settings(cfg.section("render"));
-  settings.operator_force_limit_N = trajectory.operator_settings.force_limit_N;
-  cfg.reject_unused();
+  const RunSettings run = read_run_settings(cfg);
+  const scene::PileScene& ps = run.pile;
+  const scene::Bucket& bucket = run.bucket;
+  const scene::DigSettings& dig = run.dig;
+  RenderOutputSettings settings = run.render;
 
   // the dig's model: the bin (gate removed) and the bucket, as run_scene builds it
   dem::Model model = ps.engine.model;

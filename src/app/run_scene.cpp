@@ -10,6 +10,7 @@
 #include "app/pile_cache.h"
 #include "app/progress_line.h"
 #include "app/run_renderer.h"
+#include "app/run_settings.h"
 #include "app/test_bed.h"
 #include "dem/state_hash.h"
 #include "dem/step.h"
@@ -31,7 +32,6 @@ namespace app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr const char* kRequestFile = "run-request.txt";
 
 // what a dig checkpoint holds besides the State (plain data)
 struct DigProgress {
@@ -139,18 +139,6 @@ scene::JsonValue pile_json(const Pile& pile, const scene::PileScene& ps) {
   return json;
 }
 
-std::vector<std::string> read_request(const std::filesystem::path& dir, std::filesystem::path& scene_file) {
-  std::ifstream in(dir / kRequestFile);
-  if (!in) throw scene::InputError((dir / kRequestFile).string() + ": not a run directory (nothing to resume)");
-  std::string line;
-  std::getline(in, line);
-  scene_file = line;
-  std::vector<std::string> overrides;
-  while (std::getline(in, line))
-    if (!line.empty()) overrides.push_back(line);
-  return overrides;
-}
-
 }  // namespace
 
 RunResult run_scene(const RunOptions& options) {
@@ -161,31 +149,25 @@ RunResult run_scene(const RunOptions& options) {
   std::filesystem::path out = options.out_dir;
   if (options.resume) {
     if (out.empty()) throw scene::InputError("--resume needs the run directory");
-    overrides = read_request(out, scene_file);
+    overrides = read_run_request(out, scene_file);
   } else if (out.empty()) {
     out = std::filesystem::path("output") / scene_file.stem();
   }
 
   // read everything before any work: a bad scene stops here
   const scene::Config cfg = scene::Config::load(scene_file, overrides);
-  const std::filesystem::path assets = default_asset_dir();
-  const scene::PileScene ps = scene::read_pile_scene(cfg, assets / "prototypes.yaml");
-  const scene::Bucket bucket = scene::read_bucket(cfg, assets / "bucket.obj");
-  const scene::TrajectorySettings trajectory = scene::read_trajectory_settings(cfg.section("trajectory"));
-  const scene::DigSettings dig = scene::read_dig_settings(cfg);
-  RenderOutputSettings render_settings = read_render_output_settings(cfg.section("render"));
-  render_settings.operator_force_limit_N = trajectory.operator_settings.force_limit_N;  // the plot's first range
-  cfg.reject_unused();
+  const RunSettings settings = read_run_settings(cfg);
+  const scene::PileScene& ps = settings.pile;
+  const scene::Bucket& bucket = settings.bucket;
+  const scene::TrajectorySettings& trajectory = settings.trajectory;
+  const scene::DigSettings& dig = settings.dig;
+  const RenderOutputSettings& render_settings = settings.render;
   std::optional<scene::CsvTrajectory> csv;
   if (trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*trajectory.csv_file);
   const std::uint64_t scene_hash = dem::text_hash(cfg.canonical_text());
 
   std::filesystem::create_directories(out);
-  if (!options.resume) {
-    std::string request = std::filesystem::absolute(scene_file).string() + "\n";
-    for (const std::string& o : overrides) request += o + "\n";
-    scene::write_file_atomically(out / kRequestFile, request);
-  }
+  if (!options.resume) write_run_request(out, scene_file, overrides);
   ProgressLine progress(options.progress);
 
   // the pile
