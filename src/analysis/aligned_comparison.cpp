@@ -26,9 +26,42 @@ PhaseSegmentation phases_on_times(const PhaseSegmentation& source, std::span<con
   return out;
 }
 
+namespace {
+
+// A run starts just before its first contact (the bucket is placed in front of the
+// pile), shorter than the detector's leading window. Before contact a simulated force
+// is exactly zero, so the record is extended backwards with zero-force samples at the
+// first pose: what the detector sees is then what it would have seen had the bucket
+// started further away.
+Record with_quiet_lead(const Record& simulated, const FirstContactOptions& options) {
+  if (simulated.size() < 2) return simulated;
+  const double dt = median_time_step_s(simulated);
+  const std::size_t extra =
+      static_cast<std::size_t>(std::ceil(options.leading_window_s / dt)) + options.min_leading_samples;
+  Record out;
+  for (std::size_t k = extra; k > 0; --k) out.time_s.push_back(simulated.time_s.front() - static_cast<double>(k) * dt);
+  out.time_s.insert(out.time_s.end(), simulated.time_s.begin(), simulated.time_s.end());
+  for (Component c : simulated.components()) {
+    out.force(c).assign(extra, 0.0);
+    out.force(c).insert(out.force(c).end(), simulated.force(c).begin(), simulated.force(c).end());
+  }
+  if (simulated.has_trajectory()) {
+    const auto prepend = [&](std::vector<double>& to, const std::vector<double>& from) {
+      to.assign(extra, from.front());
+      to.insert(to.end(), from.begin(), from.end());
+    };
+    prepend(out.x_m, simulated.x_m);
+    prepend(out.z_m, simulated.z_m);
+    prepend(out.pitch_deg, simulated.pitch_deg);
+  }
+  return out;
+}
+
+}  // namespace
+
 Record realign_simulation(const Record& simulated, const FirstContactOptions& options, std::string* note) {
   try {
-    const FirstContact contact = find_first_contact(simulated, options);
+    const FirstContact contact = find_first_contact(with_quiet_lead(simulated, options), options);
     Record out = simulated;
     for (double& t : out.time_s) t -= contact.time_s;
     if (note) {

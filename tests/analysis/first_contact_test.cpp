@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "analysis/aligned_comparison.h"
 #include "analysis/first_contact.h"
 #include "analysis/seeded_random.h"
 #include "synthetic_dig.h"
@@ -65,3 +66,21 @@ TEST(FirstContact, RecordWithoutContactIsRejected) {
 
 }  // namespace
 }  // namespace analysis
+
+// A run starts 0.1 s before its first contact (the bucket is placed just in front of
+// the pile), far shorter than the detector's 1 s leading window: re-zeroing it must
+// still put time 0 at the rise, not a second away (seen on a real run before the fix:
+// the simulation was shifted by -0.95 s and diagnose named a time lag).
+TEST(RealignSimulation, ARunThatStartsJustBeforeContactKeepsItsTimeZero) {
+  analysis::Record r;
+  for (int i = -10; i <= 300; ++i) {
+    const double t = 0.01 * i;
+    r.time_s.push_back(t);
+    r.force(analysis::Component::horizontal).push_back(t > 0 ? 100.0 * t : 0.0);
+    r.force(analysis::Component::vertical).push_back(t > 0 ? -50.0 * t : 0.0);
+  }
+  std::string note;
+  const analysis::Record out = analysis::realign_simulation(r, analysis::FirstContactOptions{}, &note);
+  const double shift_s = out.time_s.front() - r.time_s.front();
+  EXPECT_NEAR(shift_s, 0.0, 0.03) << note;
+}
