@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
 
 #include "app/commands.h"
@@ -48,14 +49,22 @@ command line, 3 bad scene, 4 a pile blew up.
 }  // namespace
 
 int calibrate_repose_command(const Args& all) {
+  static const std::set<std::string> kValued = {"--target-deg", "--tolerance-deg", "--key", "--max-trials",
+                                                "--step-deg", "--cache", "--json", "--threads"};
   Args rest;
   std::string scene_file;
   std::vector<std::string> overrides;
   for (size_t i = 0; i < all.size(); ++i) {
-    if (all[i] == "--set" && i + 1 < all.size()) overrides.push_back(all[++i]);
-    else if (!all[i].starts_with("-") && scene_file.empty() && (rest.empty() || !rest.back().starts_with("--")))
+    if (all[i] == "--set" && i + 1 < all.size()) {
+      overrides.push_back(all[++i]);
+    } else if (kValued.contains(all[i]) && i + 1 < all.size()) {
+      rest.push_back(all[i]);
+      rest.push_back(all[++i]);
+    } else if (!all[i].starts_with("-") && scene_file.empty()) {
       scene_file = all[i];
-    else rest.push_back(all[i]);
+    } else {
+      rest.push_back(all[i]);
+    }
   }
   Options o(rest, kHelp);
   if (o.help()) return kExitOk;

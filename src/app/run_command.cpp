@@ -1,5 +1,6 @@
 // bucketdem run: a scene from the pile to the load-cell record (app/run_scene.h).
 #include <cstdio>
+#include <set>
 #include <string>
 
 #include "app/commands.h"
@@ -38,13 +39,17 @@ Exit codes: 0 done, 2 bad command line, 3 bad scene or asset, 4 the simulation b
 
 int run_command(const Args& all) {
   // positional SCENE and repeated --set are taken out before the strict option parser
+  static const std::set<std::string> kValued = {"--out", "--threads", "--cache", "--resume"};
   Args rest;
   RunOptions r;
   for (size_t i = 0; i < all.size(); ++i) {
     if (all[i] == "--set") {
       if (i + 1 >= all.size()) return std::fprintf(stderr, "bucketdem run: --set needs key=value\n"), kExitUsage;
       r.overrides.push_back(all[++i]);
-    } else if (!all[i].starts_with("-") && (rest.empty() || !rest.back().starts_with("--")) && r.scene.empty()) {
+    } else if (kValued.contains(all[i]) && i + 1 < all.size()) {
+      rest.push_back(all[i]);
+      rest.push_back(all[++i]);
+    } else if (!all[i].starts_with("-") && r.scene.empty()) {
       r.scene = all[i];
     } else {
       rest.push_back(all[i]);
