@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "render/nice_ticks.h"
+
 namespace analysis::plot {
 
 std::vector<PhaseShade> phase_shades(const PhaseSegmentation& phases, const std::vector<double>& time_s) {
@@ -17,23 +19,12 @@ std::vector<PhaseShade> phase_shades(const PhaseSegmentation& phases, const std:
   return out;
 }
 
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-  if (!(hi > lo)) return {lo};
-  const double raw = (hi - lo) / std::max(1, target);
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = magnitude;
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * magnitude >= raw) {
-      step = m * magnitude;
-      break;
-    }
-  std::vector<double> ticks;
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step)
-    ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
-  return ticks;
-}
-
 namespace {
+
+// the live force plot's ticks (render::nice_ticks); a flat series gets one tick at its value
+std::vector<double> ticks_over(double lo, double hi, int target) {
+  return hi > lo ? render::nice_ticks(lo, hi, target) : std::vector<double>{lo};
+}
 
 std::string tick_label(double v) {
   char buffer[32];
@@ -110,13 +101,13 @@ void draw_figure(const Figure& figure, const std::string& png_path, const std::s
         canvas.text(std::string(phase_name(s.phase)), 0.5 * (x0 + x1), y_top + 15, 12, {0.35, 0.35, 0.35},
                     Canvas::Anchor::centre);
     }
-    for (double v : nice_ticks(values.lo, values.hi, 6)) {
+    for (double v : ticks_over(values.lo, values.hi, 6)) {
       const double y = to_y(v);
       canvas.polyline({{left, y}, {right, y}}, 1.0, grid);
       canvas.text(tick_label(v), left - 8, y + 5, 13, ink, Canvas::Anchor::right);
     }
     if (panel.zero_line) canvas.polyline({{left, to_y(0)}, {right, to_y(0)}}, 1.5, {0.5, 0.5, 0.5});
-    for (double t : nice_ticks(time.lo, time.hi, 10)) {
+    for (double t : ticks_over(time.lo, time.hi, 10)) {
       const double x = to_x(t);
       canvas.polyline({{x, y_top}, {x, y_bottom}}, 1.0, grid);
       if (k + 1 == figure.panels.size()) canvas.text(tick_label(t), x, y_bottom + 18, 13, ink, Canvas::Anchor::centre);

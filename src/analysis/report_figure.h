@@ -55,9 +55,6 @@ struct Figure {
 // the phase intervals of a segmentation, on the record's times
 std::vector<PhaseShade> phase_shades(const PhaseSegmentation& phases, const std::vector<double>& time_s);
 
-// "nice" tick values (1, 2, 5 x 10^k) covering [lo, hi], about `target` of them
-std::vector<double> nice_ticks(double lo, double hi, int target);
-
 // Throws render::FontError if the font is missing, render::ImageFileError if the
 // PNG cannot be written.
 void draw_figure(const Figure& figure, const std::string& png_path,

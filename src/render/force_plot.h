@@ -6,12 +6,11 @@
 #include <vector>
 
 #include "render/frame.h"
+#include "render/nice_ticks.h"
 #include "render/overlay_painter.h"
 
 namespace render {
 
-// "nice" tick values (1, 2, 5 x 10^k) covering [lo, hi], about `target` of them
-std::vector<double> nice_ticks(double lo, double hi, int target);
 
 // colours of the two components (shared with the legend and the tests)
 inline constexpr Rgb kHorizontalForceColour = {0.00f, 0.45f, 0.70f};
