@@ -252,6 +252,7 @@ ContactGeometry find_common_plane(const PlacedConvex& a, const PlacedConvex& b, 
   if (!(g.gap_m > margin_m)) return full_query(a, b, cache, &g);
   // the old plane still separates the pair by more than the margin
   ContactGeometry out;
+  out.separated_by_cached_plane = true;
   out.gap_m = g.gap_m;
   out.normal = cache.normal;
   out.plane_point_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);

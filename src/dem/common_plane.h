@@ -22,6 +22,10 @@ struct PlacedConvex {
   Pose pose;
   double scale = 1.0;
   std::span<const Vec3> world_vertices;
+  // its world face planes (world_faces.h), where the caller keeps them per step;
+  // empty: computed by each query that needs them
+  std::span<const Vec3> world_face_normals{};
+  std::span<const double> world_face_offsets_m{};
 };
 
 // What a pair remembers between steps: the last common-plane normal (A to B),
@@ -38,6 +42,8 @@ struct PlaneCache {
 
 struct ContactGeometry {
   bool touching = false;        // the bodies overlap (gap < 0)
+  // the quick test: the unchanged cached normal separates the pair by gap_m > margin
+  bool separated_by_cached_plane = false;
   double gap_m = 0.0;           // signed gap along normal (m); negative = overlap depth
   Vec3 normal = Vec3::UnitZ();  // unit, from A to B
   Vec3 point_m = Vec3::Zero();  // contact point (world, m): centre of the overlap region; valid if touching

@@ -2,8 +2,11 @@
 #include "dem/parallel.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "dem/neighbour_search.h"
+#include "dem/separation_bound.h"
+#include "dem/world_faces.h"
 
 namespace dem {
 namespace {
@@ -12,16 +15,23 @@ PlacedConvex placed_particle(const Model& model, const State& state, int i) {
   const Workspace& w = state.work;
   const size_t k = static_cast<size_t>(i);
   const ConvexPolyhedron& shape = model.shapes[static_cast<size_t>(state.particles.shape[k])].shape;
+  const size_t faces = shape.face_normals().size();
   return PlacedConvex{&shape,
                       Pose{state.particles.position_m[k], state.particles.orientation[k]},
                       state.particles.size_m[k],
-                      {w.world_vertices_m.data() + w.vertex_begin[k], shape.vertices().size()}};
+                      {w.world_vertices_m.data() + w.vertex_begin[k], shape.vertices().size()},
+                      {w.world_face_normals.data() + w.face_begin[k], faces},
+                      {w.world_face_offsets_m.data() + w.face_begin[k], faces}};
 }
 
 PlacedConvex placed_part(const Model& model, const State& state, int body, int part) {
-  const auto& verts = state.work.part_world_vertices_m[static_cast<size_t>(state.work.part_begin[static_cast<size_t>(body)] + part)];
+  const size_t q = static_cast<size_t>(state.work.part_begin[static_cast<size_t>(body)] + part);
+  const auto& verts = state.work.part_world_vertices_m[q];
+  const auto& normals = state.work.part_world_face_normals[q];
+  const auto& offsets = state.work.part_world_face_offsets_m[q];
   return PlacedConvex{&model.bodies[static_cast<size_t>(body)].parts[static_cast<size_t>(part)].shape,
-                      state.bodies[static_cast<size_t>(body)].pose, 1.0, {verts.data(), verts.size()}};
+                      state.bodies[static_cast<size_t>(body)].pose, 1.0, {verts.data(), verts.size()},
+                      {normals.data(), normals.size()}, {offsets.data(), offsets.size()}};
 }
 
 // the whole contact law at one touching pair: force at the contact point and the
@@ -53,7 +63,15 @@ void update_world_geometry(const Model& model, State& state) {
     w.vertex_begin.assign(p.size() + 1, 0);
     for (size_t i = 0; i < p.size(); ++i)
       w.vertex_begin[i + 1] = w.vertex_begin[i] + static_cast<int>(model.shapes[static_cast<size_t>(p.shape[i])].shape.vertices().size());
-    w.world_vertices_m.resize(static_cast<size_t>(w.vertex_begin.back()));
+    w.world_vertices_m.assign(static_cast<size_t>(w.vertex_begin.back()), Vec3::Zero());
+    w.face_begin.assign(p.size() + 1, 0);
+    for (size_t i = 0; i < p.size(); ++i)
+      w.face_begin[i + 1] = w.face_begin[i] + static_cast<int>(model.shapes[static_cast<size_t>(p.shape[i])].shape.face_normals().size());
+    w.world_face_normals.resize(static_cast<size_t>(w.face_begin.back()));
+    w.world_face_offsets_m.resize(static_cast<size_t>(w.face_begin.back()));
+    // no previous vertices to measure the motion from: no pair may be skipped
+    w.travel.assign(p.size(), 0);
+    w.pair_clear_until.clear();
   }
   w.angular_velocity_rad_s.resize(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
@@ -62,7 +80,20 @@ void update_world_geometry(const Model& model, State& state) {
     const Mat3 R = p.orientation[k].toRotationMatrix();
     const auto& verts = model.shapes[static_cast<size_t>(p.shape[k])].shape.vertices();
     Vec3* out = w.world_vertices_m.data() + w.vertex_begin[k];
-    for (size_t v = 0; v < verts.size(); ++v) out[v] = p.position_m[k] + R * (p.size_m[k] * verts[v]);
+    double moved2_m2 = 0.0;  // largest squared displacement of a vertex since the last step
+    for (size_t v = 0; v < verts.size(); ++v) {
+      const Vec3 x = p.position_m[k] + R * (p.size_m[k] * verts[v]);
+      moved2_m2 = std::max(moved2_m2, (x - out[v]).squaredNorm());
+      out[v] = x;
+    }
+    w.travel[k] += travel_units(std::sqrt(moved2_m2));
+    // the face planes every contact query of this particle needs
+    const ConvexPolyhedron& shape = model.shapes[static_cast<size_t>(p.shape[k])].shape;
+    for (size_t f = 0; f < shape.face_normals().size(); ++f) {
+      const size_t slot = static_cast<size_t>(w.face_begin[k]) + f;
+      place_face_plane(R, p.position_m[k], p.size_m[k], shape.face_normals()[f], shape.face_offsets()[f],
+                       w.world_face_normals[slot], w.world_face_offsets_m[slot]);
+    }
     // omega = R I^-1 R^T L
     const Vec3 body_l = R.transpose() * p.angular_momentum_kg_m2_s[k];
     w.angular_velocity_rad_s[k] = R * body_l.cwiseQuotient(p.inertia_kg_m2[k]);
@@ -71,32 +102,63 @@ void update_world_geometry(const Model& model, State& state) {
   for (size_t b = 0; b < model.bodies.size(); ++b)
     w.part_begin[b + 1] = w.part_begin[b] + static_cast<int>(model.bodies[b].parts.size());
   w.part_world_vertices_m.resize(static_cast<size_t>(w.part_begin.back()));
-  for (size_t b = 0; b < model.bodies.size(); ++b)
+  w.part_world_face_normals.resize(static_cast<size_t>(w.part_begin.back()));
+  w.part_world_face_offsets_m.resize(static_cast<size_t>(w.part_begin.back()));
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    const Mat3 R = state.bodies[b].pose.orientation.toRotationMatrix();
     for (size_t q = 0; q < model.bodies[b].parts.size(); ++q) {
-      auto& out = w.part_world_vertices_m[static_cast<size_t>(w.part_begin[b]) + q];
-      const auto& verts = model.bodies[b].parts[q].shape.vertices();
+      const size_t slot = static_cast<size_t>(w.part_begin[b]) + q;
+      auto& out = w.part_world_vertices_m[slot];
+      const ConvexPolyhedron& shape = model.bodies[b].parts[q].shape;
+      const auto& verts = shape.vertices();
       out.resize(verts.size());
       for (size_t v = 0; v < verts.size(); ++v) out[v] = state.bodies[b].pose.to_world(verts[v]);
+      auto& normals = w.part_world_face_normals[slot];
+      auto& offsets = w.part_world_face_offsets_m[slot];
+      normals.resize(shape.face_normals().size());
+      offsets.resize(shape.face_normals().size());
+      for (size_t f = 0; f < normals.size(); ++f)
+        place_face_plane(R, state.bodies[b].pose.position_m, 1.0, shape.face_normals()[f], shape.face_offsets()[f],
+                         normals[f], offsets[f]);
     }
+  }
 }
 
 void detect_contacts(const Model& model, State& state) {
   Workspace& w = state.work;
   auto& pairs = state.neighbours.particle_pairs;
   w.particle_contact.resize(pairs.size());
+  // thresholds of another list (rebuilt, or loaded from a checkpoint): test every pair
+  if (w.pair_clear_until.size() != pairs.size() || w.clearance_builds != state.neighbours.builds) {
+    w.pair_clear_until.assign(pairs.size(), kNoClearance);
+    w.clearance_builds = state.neighbours.builds;
+  }
   const int np = static_cast<int>(pairs.size());
 #pragma omp parallel for schedule(dynamic, 512) if (np >= kMinParallelItems)
   for (int k = 0; k < np; ++k) {
     ParticlePair& pair = pairs[static_cast<size_t>(k)];
+    const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
+    std::int64_t& clear_until = w.pair_clear_until[static_cast<size_t>(k)];
+    const std::int64_t travelled = w.travel[a] + w.travel[b];
+    // still apart by the last test's bound: the test would give the same answer
+    // and leave the cache alone, so the last result stands (separation_bound.h)
+    if (travelled < clear_until) continue;
     ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
-    const Vec3 d = state.particles.position_m[static_cast<size_t>(pair.b)] - state.particles.position_m[static_cast<size_t>(pair.a)];
-    const double reach = particle_radius_m(model, state, static_cast<size_t>(pair.a)) +
-                         particle_radius_m(model, state, static_cast<size_t>(pair.b));
+    const Vec3& xa = state.particles.position_m[a];
+    const Vec3& xb = state.particles.position_m[b];
+    const Vec3 d = xb - xa;
+    const double reach = particle_radius_m(model, state, a) + particle_radius_m(model, state, b);
+    const double scale_m = xa.norm() + xb.norm() + reach;
     if (d.squaredNorm() > reach * reach) {  // bounding spheres apart: nothing to search
       g = ContactGeometry{};
+      clear_until = travelled + clearance_units(std::sqrt(d.squaredNorm()) - reach, scale_m);
       continue;
     }
     g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane, 0.0);
+    // (the gap along n moves by at most |n| times the travel: |n| is 1 but for round-off)
+    clear_until = g.separated_by_cached_plane
+                      ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
+                      : kNoClearance;
   }
   auto& part_pairs = state.neighbours.part_pairs;
   w.part_contact.resize(part_pairs.size());

@@ -9,7 +9,10 @@ namespace dem {
 // world vertices of particles and active parts, particle angular velocities
 void update_world_geometry(const Model& model, State& state);
 
-// common planes of the listed pairs (per-pair results in state.work)
+// common planes of the listed pairs (per-pair results in state.work). A particle
+// pair that its last test found apart, and that has not moved enough since to
+// close that gap, is not tested again and keeps its last (non-touching) result:
+// exact, see separation_bound.h.
 void detect_contacts(const Model& model, State& state);
 
 // the contact law on touching pairs; updates the contact history

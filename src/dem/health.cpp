@@ -11,8 +11,11 @@ void check_health(const Model& model, State& state) {
   for (size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position_m[i];
     const Vec3& v = p.velocity_m_s[i];
+    const bool finite = x.allFinite() && v.allFinite() && p.angular_momentum_kg_m2_s[i].allFinite();
+    const bool inside = (x.array() >= model.domain_min_m.array()).all() && (x.array() <= model.domain_max_m.array()).all();
+    if (finite && inside && !(v.norm() > model.max_speed_m_s)) continue;  // healthy: no message to build
     std::ostringstream why;
-    if (!x.allFinite() || !v.allFinite() || !p.angular_momentum_kg_m2_s[i].allFinite()) {
+    if (!finite) {
       why << "particle " << i << " has a non-finite position or velocity";
     } else if (v.norm() > model.max_speed_m_s) {
       why << "particle " << i << " moves at " << v.norm() << " m/s, above the limit of " << model.max_speed_m_s

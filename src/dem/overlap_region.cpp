@@ -61,6 +61,7 @@ void add_fan(const Vec3* p, int n, Moments& mom) {
 struct SlabFaces {
   int count = 0;
   int index[WorldFaces::kMax];
+  std::uint64_t vertices = 0;  // the vertices in the slab (bit i: vertex i)
 };
 
 SlabFaces slab_faces(const PlacedConvex& x, const Vec3& dir, double level_m) {
@@ -68,6 +69,7 @@ SlabFaces slab_faces(const PlacedConvex& x, const Vec3& dir, double level_m) {
   std::uint64_t in = 0;
   for (size_t i = 0; i < v.size(); ++i) in |= std::uint64_t{v[i].dot(dir) >= level_m} << i;
   SlabFaces out;
+  out.vertices = in;
   const auto& masks = x.shape->topology().face_vertex_mask;
   for (size_t f = 0; f < masks.size(); ++f)
     if ((masks[f] & in) != 0) out.index[out.count++] = static_cast<int>(f);
@@ -165,6 +167,7 @@ SlabFaces faces_near(const SlabFaces& faces, const WorldFaces& planes, const Pla
   const double reach = r * (1.0 + tol_m / rho) + 1e-6 * r;
   const Vec3& c = other.pose.position_m;
   SlabFaces out;
+  out.vertices = faces.vertices;
   for (int k = 0; k < faces.count; ++k) {
     const int g = faces.index[k];
     if (planes.normal[g].dot(c) - planes.offset_m[g] < -reach) continue;
@@ -173,16 +176,128 @@ SlabFaces faces_near(const SlabFaces& faces, const WorldFaces& planes, const Pla
   return out;
 }
 
+// The common cases of a vertex, an edge or a face of one body pressed through a
+// face of the other, without clipping polygons against each other. Let S be
+// the vertices of body x in the slab. If every vertex of S is strictly inside
+// every slab plane of the other body y, and every neighbour of S (a vertex
+// outside S joined to it by an edge) is strictly outside one of those planes,
+// f, then S is exactly the set of x's vertices inside f (the vertices of a
+// convex body on one side of a plane are connected by its edges, and the
+// neighbours of S are all outside), so x cut by f is the cap spanned by S and
+// the points where the edges leaving S cross f. If those points are strictly
+// inside y's other slab planes too, the cap lies in y (y within the slab is the
+// slab cut by its slab planes), hence x ∩ y is the cap. Its boundary: x's faces
+// that hold a vertex of S, each cut by f alone, and the base in f through the
+// crossing points. These are the polygons the clipping would produce, fed to
+// the same cone sums; only the round-off differs, and the clipping tolerance,
+// which there lets points within tol_m outside a plane count as inside (a
+// change of the volume of order tol_m times the cap's surface).
+// Returns false, leaving mom alone, if the configuration is not that.
+bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, const SlabFaces& ys, double tol_m,
+             Moments& mom) {
+  const auto p = x.world_vertices;
+  const ShapeTopology& topo = x.shape->topology();
+  for (std::uint64_t bits = in_slab; bits != 0; bits &= bits - 1) {
+    const Vec3& q = p[std::countr_zero(bits)];
+    for (int k = 0; k < ys.count; ++k)
+      if (!(y.normal[ys.index[k]].dot(q) - y.offset_m[ys.index[k]] < -tol_m)) return false;
+  }
+  std::uint64_t neighbours = 0;
+  for (const ShapeTopology::Edge& e : topo.edges) {
+    const bool lo_in = (in_slab >> e.lo) & 1, hi_in = (in_slab >> e.hi) & 1;
+    if (lo_in != hi_in) neighbours |= std::uint64_t{1} << (lo_in ? e.hi : e.lo);
+  }
+  if (neighbours == 0) return false;
+  // the cutting plane: the only slab plane of y with every neighbour strictly outside
+  int cut = -1;
+  for (int k = 0; k < ys.count && cut != -2; ++k) {
+    const int g = ys.index[k];
+    bool all_out = true;
+    for (std::uint64_t bits = neighbours; bits != 0 && all_out; bits &= bits - 1)
+      all_out = y.normal[g].dot(p[std::countr_zero(bits)]) - y.offset_m[g] > tol_m;
+    if (all_out) cut = cut == -1 ? k : -2;
+  }
+  if (cut < 0) return false;
+  const int gc = ys.index[cut];
+  double d[32];  // signed distances to the cutting plane of S and its neighbours
+  for (std::uint64_t bits = in_slab | neighbours; bits != 0; bits &= bits - 1) {
+    const int i = std::countr_zero(bits);
+    d[i] = y.normal[gc].dot(p[i]) - y.offset_m[gc];
+  }
+  // where edge (s in S, w outside) crosses it; the same bits from either face
+  auto crossing = [&](int s, int w) { return Vec3(p[s] + (d[s] / (d[s] - d[w])) * (p[w] - p[s])); };
+  // x's faces at S, cut by f. Each enters S once and leaves once (or lies in S):
+  // the base edge of face F runs from its leaving crossing back to its entering
+  // one, so the base visits the entering crossings with F's successor the face
+  // that enters S over the edge F leaves by.
+  constexpr int kMaxCut = 32;
+  int enter_s[kMaxCut], enter_w[kMaxCut], leave_s[kMaxCut], leave_w[kMaxCut];
+  int crossed = 0;
+  Moments cap = mom;
+  Vec3 polygon[kMaxPolygon];
+  for (size_t f = 0; f < topo.face_vertex_mask.size(); ++f) {
+    if ((topo.face_vertex_mask[f] & in_slab) == 0) continue;
+    const int* face = topo.face_vertex.data() + topo.face_begin[f];
+    const int size = topo.face_begin[f + 1] - topo.face_begin[f];
+    int m = 0, enters = 0, leaves = 0;
+    for (int q = 0; q < size; ++q) {
+      const int i = face[q], j = face[q + 1 == size ? 0 : q + 1];
+      const bool i_in = (in_slab >> i) & 1, j_in = (in_slab >> j) & 1;
+      if (i_in) polygon[m++] = p[i];
+      if (i_in == j_in) continue;
+      const int s_vertex = i_in ? i : j, w_vertex = i_in ? j : i;
+      const Vec3 at = crossing(s_vertex, w_vertex);
+      for (int k = 0; k < ys.count; ++k)
+        if (k != cut && !(y.normal[ys.index[k]].dot(at) - y.offset_m[ys.index[k]] < -tol_m)) return false;
+      polygon[m++] = at;
+      if (crossed == kMaxCut) return false;
+      if (i_in) {
+        leave_s[crossed] = s_vertex, leave_w[crossed] = w_vertex, ++leaves;
+      } else {
+        enter_s[crossed] = s_vertex, enter_w[crossed] = w_vertex, ++enters;
+      }
+    }
+    if (enters != leaves || enters > 1) return false;  // not a convex face: cannot happen
+    if (enters == 1) ++crossed;
+    add_fan(polygon, m, cap);
+  }
+  if (crossed < 3) return false;
+  Vec3 base[kMaxCut];
+  for (int k = 0, n = 0; n < crossed; ++n) {
+    base[n] = crossing(enter_s[k], enter_w[k]);
+    int next = 0;
+    while (next < crossed && !(enter_s[next] == leave_s[k] && enter_w[next] == leave_w[k])) ++next;
+    // one ring through every cut face, back at the first one last: anything else cannot happen
+    if (next == crossed || (next == 0) != (n + 1 == crossed)) return false;
+    k = next;
+  }
+  add_fan(base, crossed, cap);
+  mom = cap;
+  return true;
+}
+
 }  // namespace
 
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out) {
+  return overlap_integrals(a, pa, b, pb, n, top_a_m, bottom_b_m, tol_m, true, out);
+}
+
+bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
+                       const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, bool allow_cap,
+                       OverlapIntegrals& out) {
   const SlabFaces sa = slab_faces(a, n, bottom_b_m - tol_m);
   const SlabFaces sb = faces_near(slab_faces(b, -n, -top_a_m - tol_m), pb, a, tol_m);
   Moments mom;
   mom.up = n;
-  add_clipped_faces(a, sa, nullptr, pb, sb, tol_m, mom);
-  add_clipped_faces(b, sb, &pb, pa, sa, tol_m, mom);
+  // one body's few vertices in the slab pressed through a face of the other:
+  // the cap needs no clipping (faces pressed flat on a plate give large S)
+  const bool cap = allow_cap &&
+                   (add_cap(a, sa.vertices, pb, sb, tol_m, mom) || add_cap(b, sb.vertices, pa, sa, tol_m, mom));
+  if (!cap) {
+    add_clipped_faces(a, sa, nullptr, pb, sb, tol_m, mom);
+    add_clipped_faces(b, sb, &pb, pa, sa, tol_m, mom);
+  }
   if (!(mom.volume6_m3 > 0.0)) return false;
   out.volume_m3 = mom.volume6_m3 / 6.0;
   // tetrahedron centroid = apex + (a0 + a1 + a2) / 4

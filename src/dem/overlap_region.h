@@ -27,4 +27,10 @@ struct OverlapIntegrals {
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out);
 
+// The same; allow_cap = false always clips polygons (the direct cap of a vertex,
+// an edge or a face pressed through one face is not tried): the tests' reference.
+bool overlap_integrals(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
+                       const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, bool allow_cap,
+                       OverlapIntegrals& out);
+
 }  // namespace dem

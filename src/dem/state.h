@@ -72,9 +72,14 @@ struct NeighbourLists {
 struct Workspace {
   std::vector<int> vertex_begin;           // particle i's world vertices start here
   std::vector<Vec3> world_vertices_m;
+  std::vector<int> face_begin;                 // particle i's world face planes start here
+  std::vector<Vec3> world_face_normals;        // unit outward normals
+  std::vector<double> world_face_offsets_m;    // normal.dot(x) <= offset inside
   std::vector<Vec3> angular_velocity_rad_s;  // per particle, world frame
   std::vector<int> part_begin;                         // global index of body b's first part
   std::vector<std::vector<Vec3>> part_world_vertices_m;  // [part_begin[body] + part]
+  std::vector<std::vector<Vec3>> part_world_face_normals;
+  std::vector<std::vector<double>> part_world_face_offsets_m;
   // per-pair results of contact detection and forces
   std::vector<ContactGeometry> particle_contact;
   std::vector<ContactForce> particle_force;
@@ -84,6 +89,10 @@ struct Workspace {
   // adjacency (pair index * 2 + side, side 0 = a, 1 = b) in increasing pair order
   std::vector<int> adjacency_begin, adjacency;
   std::vector<int> part_adjacency_begin, part_adjacency;
+  // the exact skip of separated particle pairs (separation_bound.h)
+  std::vector<std::int64_t> travel;            // per particle: odometer of its largest vertex displacement
+  std::vector<std::int64_t> pair_clear_until;  // per particle pair: not tested while travel[a] + travel[b] < this
+  std::int64_t clearance_builds = -1;          // the neighbour-list build those thresholds belong to
   // time per stage (s), accumulated
   double neighbour_s = 0, detection_s = 0, force_s = 0, integration_s = 0;
 };

@@ -1,0 +1,142 @@
+// The direct cap of a vertex, edge or face pressed through a face (overlap_region.cpp) against
+// the polygon clipping it replaces, on random touching pairs of the prototypes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "dem/common_plane.h"
+#include "dem/overlap_region.h"
+#include "dem/support.h"
+#include "test_shapes.h"
+
+namespace dem {
+namespace {
+
+struct Body {
+  const ConvexPolyhedron* shape;
+  Pose pose;
+  double scale;
+  std::vector<Vec3> world;
+  void place() {
+    world.clear();
+    for (const Vec3& v : shape->vertices()) world.push_back(pose.to_world(scale * v));
+  }
+  PlacedConvex placed() const { return {shape, pose, scale, world}; }
+};
+
+Quat random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  return Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
+}
+
+TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
+  const std::vector<ParticleShape> protos = test::six_prototypes();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int touching = 0, capped = 0;
+  double worst_volume = 0.0, worst_point = 0.0, worst_area = 0.0, worst_area_centre = 0.0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Body a{&protos[rng() % protos.size()].shape, {Vec3(0.1, -0.2, 0.3), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
+    Body b{&protos[rng() % protos.size()].shape, {Vec3::Zero(), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
+    a.place();
+    const Vec3 dir = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
+    // first contact along dir by bisection, then pushed in by 1e-5 to 1e-2 of the size
+    double lo = 0.0, hi = 0.1;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      b.pose.position_m = a.pose.position_m + mid * dir;
+      b.place();
+      PlaneCache cold;
+      (find_common_plane(a.placed(), b.placed(), cold, 0.0).touching ? lo : hi) = mid;
+    }
+    const double size = std::min(a.scale, b.scale);
+    b.pose.position_m = a.pose.position_m + (lo - size * std::pow(10.0, -5.0 + 3.0 * u(rng))) * dir;
+    b.place();
+    PlaneCache cache;
+    const ContactGeometry g = find_common_plane(a.placed(), b.placed(), cache, 0.0);
+    if (!g.touching) continue;
+    ++touching;
+    double top_a = 0.0, bottom_b = 0.0;
+    support_vertex(a.world, g.normal, top_a);
+    support_vertex(b.world, -g.normal, bottom_b);
+    bottom_b = -bottom_b;
+    const WorldFaces fa(a.placed()), fb(b.placed());
+    const double tol = 1e-9 * size;
+    OverlapIntegrals fast, clipped;
+    const bool has_fast = overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, true, fast);
+    const bool has_clipped =
+        overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, false, clipped);
+    ASSERT_EQ(has_fast, has_clipped) << "trial " << trial;
+    if (!has_fast) continue;
+    const bool differs = fast.volume_m3 != clipped.volume_m3 || fast.centroid_m != clipped.centroid_m;
+    if (!differs) continue;  // the clipping ran in both
+    ++capped;
+    // the clipping counts points within tol outside a plane as inside: a volume
+    // change of about tol times the overlap's surface, relative ~tol / depth
+    const double depth = -g.gap_m;
+    worst_volume = std::max(worst_volume, std::abs(fast.volume_m3 - clipped.volume_m3) / clipped.volume_m3 / (tol / depth));
+    worst_area = std::max(worst_area, std::abs(fast.contact_area_m2 - clipped.contact_area_m2) /
+                                          clipped.contact_area_m2 / (tol / depth));
+    // the points move by that much of the cap's width, more where a side face
+    // meets the cut at a grazing angle (the tolerance then widens the base more)
+    const double width = std::sqrt(clipped.contact_area_m2);
+    worst_point = std::max(worst_point, (fast.centroid_m - clipped.centroid_m).norm() / width / (tol / depth));
+    worst_area_centre =
+        std::max(worst_area_centre, (fast.area_centre_m - clipped.area_centre_m).norm() / width / (tol / depth));
+  }
+  std::printf("%d touching pairs, %d by the direct cap; worst: volume %.2g tol/depth, area %.2g tol/depth, "
+              "point %.2g, area centre %.2g width tol/depth\n",
+              touching, capped, worst_volume, worst_area, worst_point, worst_area_centre);
+  EXPECT_GT(touching, 2000);
+  EXPECT_GT(capped, 400);  // vertex-face and edge-face contacts are common
+  EXPECT_LT(worst_volume, 10.0);
+  EXPECT_LT(worst_area, 10.0);
+  EXPECT_LT(worst_point, 100.0);
+  EXPECT_LT(worst_area_centre, 100.0);
+}
+
+// A cube standing on a corner, its diagonal along z, pressed h into a plate (top
+// at z = 0): A ∩ B is the corner tetrahedron, volume (sqrt(3) h)^3 / 6, centroid
+// at z = -h / 4 above the corner, contact area the equilateral cut triangle of
+// side sqrt(6) h, centred over the corner.
+TEST(OverlapCap, CornerOfACubeInAPlateMatchesTheClosedForm) {
+  const ConvexPolyhedron cube = test::box(Vec3(1, 1, 1));
+  const ConvexPolyhedron plate = test::box(Vec3(0.3, 0.3, 0.01));
+  const double half = 0.006;
+  const Quat corner_down = Quat::FromTwoVectors(Vec3(-1, -1, -1).normalized(), -Vec3::UnitZ());
+  for (double h : {1e-7, 1e-5, 3e-4}) {
+    const double centre_z = std::sqrt(3.0) * half - h;
+    Body a{&cube, {Vec3(0.01, 0.02, centre_z), corner_down}, half, {}};
+    Body b{&plate, {Vec3(0, 0, -0.01), Quat::Identity()}, 1.0, {}};
+    a.place();
+    b.place();
+    const Vec3 n = -Vec3::UnitZ();  // from the cube (A) into the plate (B)
+    double top_a = 0.0, bottom_b = 0.0;
+    support_vertex(a.world, n, top_a);
+    support_vertex(b.world, -n, bottom_b);
+    bottom_b = -bottom_b;
+    const WorldFaces fa(a.placed()), fb(b.placed());
+    const double tol = 1e-9 * half;
+    OverlapIntegrals fast, clipped;
+    ASSERT_TRUE(overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol, true, fast));
+    ASSERT_TRUE(overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol, false, clipped));
+    const double volume = std::pow(std::sqrt(3.0) * h, 3) / 6.0;
+    const double area = std::sqrt(3.0) / 4.0 * 6.0 * h * h;
+    const Vec3 corner(0.01, 0.02, -h);
+    const Vec3 centroid = corner + Vec3(0, 0, 0.75 * h);
+    // exact but for round-off: the corner's depth itself is h only to ~1e-18 m of
+    // a 1e-2 m coordinate, 1e-11 of the smallest h
+    EXPECT_NEAR(fast.volume_m3, volume, 1e-9 * volume) << h;
+    EXPECT_NEAR(fast.contact_area_m2, area, 1e-9 * area) << h;
+    EXPECT_LT((fast.centroid_m - centroid).norm(), 1e-9 * h) << h;
+    EXPECT_LT((fast.area_centre_m.head<2>() - corner.head<2>()).norm(), 1e-9 * h) << h;
+    // the clipping is off by its tolerance: relative tol / h
+    EXPECT_NEAR(clipped.volume_m3, volume, 10 * tol / h * volume) << h;
+    EXPECT_NE(fast.volume_m3, clipped.volume_m3);  // the closed form did run
+  }
+}
+
+}  // namespace
+}  // namespace dem
