@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 
+#include "app/calibrate_command.h"
 #include "app/commands.h"
 
 namespace {
@@ -23,6 +24,7 @@ const Command kCommands[] = {
     {"compare", "a measured record against simulation runs: metrics, scatter band, report", app::compare_command},
     {"synthesize", "measured-format data from a run with hidden instrumental effects", app::synthesize_command},
     {"diagnose", "name the cause of a disagreement from the effect catalogue", app::diagnose_command},
+    {"calibrate", "fit physical parameters to measured records by re-simulation (NLopt)", app::calibrate_command},
 };
 
 void print_help() {

@@ -1,0 +1,32 @@
+#include "app/cached_scene_simulator.h"
+
+#include "analysis/simulation_run.h"
+#include "app/run_scene.h"
+#include "dem/state_hash.h"
+#include "scene/pile_scene.h"
+
+namespace app {
+
+analysis::Simulator cached_scene_simulator(const std::filesystem::path& scene, std::vector<std::string> base_overrides,
+                                           const std::filesystem::path& runs_dir,
+                                           const std::filesystem::path& cache_dir, int threads, bool progress) {
+  return [=](const std::vector<std::string>& overrides) {
+    RunOptions r;
+    r.scene = scene;
+    r.overrides = base_overrides;
+    r.overrides.insert(r.overrides.end(), overrides.begin(), overrides.end());
+    r.cache_dir = cache_dir;
+    r.threads = threads;
+    r.progress = progress;
+    std::string joined;
+    for (const std::string& o : r.overrides) joined += o + "\n";
+    r.out_dir = runs_dir / ("run-" + scene::hex_key(dem::text_hash(scene.string() + "\n" + joined)));
+    // complete: the record and run.json written, no checkpoint left of an interrupted run
+    if (!std::filesystem::exists(r.out_dir / "forces.csv") || std::filesystem::exists(r.out_dir / "checkpoint.bin") ||
+        !std::filesystem::exists(r.out_dir / "run.json"))
+      run_scene(r);
+    return analysis::load_run(r.out_dir).record;
+  };
+}
+
+}  // namespace app

@@ -1,0 +1,116 @@
+// `bucketdem calibrate` through the binary: command-line errors and their exit
+// codes (no simulation is started), and the shared cached scene simulator
+// reusing a complete run directory instead of running the scene again. Real
+// scene runs take minutes and are not part of these tests; the fit itself is
+// tested with the analytic surrogate in tests/analysis/calibration_test.cpp.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../analysis/surrogate_dig.h"
+#include "analysis/measured_csv.h"
+#include "analysis/measured_metadata.h"
+#include "analysis/synthesis.h"
+#include "app/cached_scene_simulator.h"
+#include "dem/state_hash.h"
+#include "run_binary.h"
+#include "scene/pile_scene.h"
+
+namespace {
+
+using app_test::Result;
+using app_test::run;
+
+class CalibrateCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("bucketdem-calibrate-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    const analysis::SyntheticMeasurement m =
+        analysis::synthesize(analysis::testing::surrogate_simulation_run({}, 4242), analysis::SynthesisOptions{});
+    analysis::write_measured_csv(dir_ / "m.csv", m.record);
+    analysis::write_measured_metadata(dir_ / "m.meta.yaml", m.metadata);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string scene() const { return std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig.yaml"; }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(CalibrateCommand, HelpDocumentsEveryOptionAndTheExitCodes) {
+  const Result r = run("calibrate --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* option : {"--measured", "--scene", "--param", "--max-runs", "--set", "--out", "--json", "--threads",
+                             "--cache", "Exit codes"})
+    EXPECT_NE(r.output.find(option), std::string::npos) << option;
+  EXPECT_NE(run("--help").output.find("  calibrate "), std::string::npos) << "listed in the command table";
+}
+
+TEST_F(CalibrateCommand, BadCommandLinesExitWithTwo) {
+  const std::string m = " --measured " + path("m.csv") + " --scene " + scene();
+  EXPECT_EQ(run("calibrate").code, 2);
+  EXPECT_EQ(run("calibrate --scene " + scene() + " --param interface_friction").code, 2) << "no --measured";
+  EXPECT_EQ(run("calibrate --measured " + path("m.csv") + " --param interface_friction").code, 2) << "no --scene";
+  EXPECT_EQ(run("calibrate" + m).code, 2) << "no --param";
+  EXPECT_EQ(run("calibrate" + m + " --param interface_friction --bogus").code, 2);
+  EXPECT_EQ(run("calibrate" + m + " --param interface_friction --max-runs 0").code, 2);
+  const Result typo = run("calibrate" + m + " --param interface_fricton");
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_NE(typo.output.find("did you mean interface_friction"), std::string::npos) << typo.output;
+  const Result instrumental = run("calibrate" + m + " --param sensor_gain");
+  EXPECT_EQ(instrumental.code, 2);
+  EXPECT_NE(instrumental.output.find("re-simulating cannot calibrate it"), std::string::npos) << instrumental.output;
+  const Result bounds = run("calibrate" + m + " --param interface_friction=1:60");
+  EXPECT_EQ(bounds.code, 2);
+  EXPECT_NE(bounds.output.find("catalogue range"), std::string::npos) << bounds.output;
+  EXPECT_EQ(run("calibrate" + m + " --param interface_friction --param interface_friction=10:20").code, 2)
+      << "a parameter twice";
+  EXPECT_EQ(run("calibrate --measured " + path("m.csv") + " --measured " + path("m.csv") + " --measured " +
+                path("m.csv") + " --scene " + scene() + " --scene " + scene() + " --param density")
+                .code,
+            2)
+      << "three records, two scenes";
+}
+
+TEST_F(CalibrateCommand, MissingOrBadFilesExitWithThree) {
+  const Result no_scene = run("calibrate --measured " + path("m.csv") + " --scene " + path("nowhere.yaml") +
+                              " --param interface_friction");
+  EXPECT_EQ(no_scene.code, 3);
+  EXPECT_NE(no_scene.output.find("nowhere.yaml"), std::string::npos) << no_scene.output;
+  const Result no_record = run("calibrate --measured " + path("nowhere.csv") + " --scene " + scene() +
+                               " --param interface_friction --out " + path("out"));
+  EXPECT_EQ(no_record.code, 3);
+  EXPECT_NE(no_record.output.find("nowhere.csv"), std::string::npos) << no_record.output;
+  // a scene the run cannot read: the first trial's run fails before any simulation
+  std::ofstream(path("bad.yaml")) << "no_such_section: {x: 1}\n";
+  const Result bad_scene = run("calibrate --measured " + path("m.csv") + " --scene " + path("bad.yaml") +
+                               " --param interface_friction --out " + path("out"));
+  EXPECT_EQ(bad_scene.code, 3) << bad_scene.output;
+  EXPECT_NE(bad_scene.output.find("calibrate"), std::string::npos) << bad_scene.output;
+}
+
+TEST_F(CalibrateCommand, TheSceneSimulatorReusesACompleteRunDirectory) {
+  // the directory a run of this scene with these overrides goes to (run-HASH)
+  const std::string scene_path = path("never-run.yaml");  // does not exist: running it would throw
+  const std::vector<std::string> base = {"seed=3"}, trial = {"contact.particle_bucket.friction_deg=30"};
+  const std::string key = scene_path + "\nseed=3\ncontact.particle_bucket.friction_deg=30\n";
+  const std::filesystem::path run_dir = dir_ / "runs" / ("run-" + scene::hex_key(dem::text_hash(key)));
+  const analysis::SimulationRun made = analysis::testing::surrogate_simulation_run({}, 3);
+  analysis::testing::write_run_dir(run_dir, made);
+  const analysis::Simulator simulate = app::cached_scene_simulator(scene_path, base, dir_ / "runs", path("cache"), 1, false);
+  const analysis::Record r = simulate(trial);
+  ASSERT_EQ(r.size(), made.record.size()) << "the run directory was read, not re-run";
+  EXPECT_NEAR(r.force(analysis::Component::horizontal)[r.size() / 2],
+              made.record.force(analysis::Component::horizontal)[r.size() / 2], 1e-9);
+  // an interrupted run (checkpoint left) is not reused: it is run (and fails here)
+  std::ofstream(run_dir / "checkpoint.bin") << "x";
+  EXPECT_ANY_THROW(simulate(trial));
+}
+
+}  // namespace
