@@ -251,11 +251,6 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     ++d.runs_spent;
     return on_grid(realign_simulation(input.simulator(overrides), input.contact), a.measured.time_s);
   };
-  auto scene_value = [&](const EffectInfo& e) {
-    for (const auto& [name, value] : input.scene_values)
-      if (name == e.name) return value;
-    return e.baseline;
-  };
   for (const std::string& name : names) {
     const EffectInfo* info = find_effect(name);
     if (!info) throw std::invalid_argument(unknown_effect_message(name));
@@ -274,11 +269,12 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
           if (!reference) reference = simulate({});
           PhysicalResponse response;
           response.effect = name;
-          response.baseline = scene_value(*info);
+          response.baseline = model_value(*info, input.scene_values);
           Record zero = force_difference(*reference, *reference);
           response.add(response.baseline, zero);
-          for (double probe : info->probe_values)
-            response.add(probe, force_difference(simulate({scene_override(*info, probe)}), *reference));
+          const double key_value = scene_key_value(*info, input.scene_values);
+          for (double probe : probe_values_for(*info, response.baseline))
+            response.add(probe, force_difference(simulate({scene_override(*info, probe, key_value)}), *reference));
           responses[name] = std::move(response);
           context.responses[name] = &responses[name];
         } catch (const std::exception& e) {
@@ -409,7 +405,10 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   for (const std::string& s : selected)
     if (find_effect(s)->kind == EffectKind::physical) physical.push_back(s);
   if (!physical.empty()) {
-    for (const std::string& s : physical) d.extended_overrides.push_back(scene_override(*find_effect(s), parameter(current, s)->value));
+    for (const std::string& s : physical) {
+      const EffectInfo& e = *find_effect(s);
+      d.extended_overrides.push_back(scene_override(e, parameter(current, s)->value, scene_key_value(e, input.scene_values)));
+    }
     if (options.confirm && input.simulator) {
       const Record run = simulate(d.extended_overrides);
       Record reference_run = centre;

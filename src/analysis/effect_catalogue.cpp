@@ -1,5 +1,6 @@
 #include "analysis/effect_catalogue.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -29,7 +30,9 @@ const std::vector<EffectInfo>& effect_catalogue() {
        "real size make the vertical force too negative during penetration)",
        "factor on every size of the grain size distribution (D50 scale)", "", 1.0, 0.3, 1.5, {0.7, 1.3},
        "soil.size_scale", true,
-       "multiplies each size_m of soil.gsd; fewer, larger particles for a factor > 1"},
+       "multiplies each size_m of soil.gsd (on top of the scene's own soil.size_scale); fewer, larger particles "
+       "for a factor > 1",
+       true},
       {"interface_friction", EffectKind::physical,
        "bucket-soil friction differs from the particles' 35 deg the paper assumed", "bucket-soil friction angle",
        "deg", 35.0, 5.0, 50.0, {25.0, 45.0}, "contact.particle_bucket.friction_deg", true,
@@ -116,9 +119,26 @@ EffectAssignment parse_effect_assignment(std::string_view text) {
   return a;
 }
 
-std::string scene_override(const EffectInfo& effect, double value) {
+std::string scene_override(const EffectInfo& effect, double value, double scene_value) {
   if (effect.kind != EffectKind::physical) throw std::invalid_argument(effect.name + " is not a scene parameter");
-  return effect.scene_key + "=" + effect.scene_value(value);
+  return effect.scene_key + "=" + effect.scene_value(effect.relative ? value * scene_value : value);
+}
+
+double scene_key_value(const EffectInfo& effect, std::span<const std::pair<std::string, double>> scene_values) {
+  for (const auto& [name, value] : scene_values)
+    if (name == effect.name) return value;
+  return effect.baseline;
+}
+
+double model_value(const EffectInfo& effect, std::span<const std::pair<std::string, double>> scene_values) {
+  return effect.relative ? 1.0 : scene_key_value(effect, scene_values);
+}
+
+std::vector<double> probe_values_for(const EffectInfo& effect, double model_value) {
+  std::vector<double> probes;
+  for (double p : effect.probe_values)
+    probes.push_back(std::clamp(effect.relative ? p : p + (model_value - effect.baseline), effect.min, effect.max));
+  return probes;
 }
 
 }  // namespace analysis

@@ -30,6 +30,9 @@ struct EffectInfo {
   std::string scene_key;    // physical: the `--set` key; instrumental: empty
   bool implemented = true;  // physical: does `bucketdem run` read scene_key yet?
   std::string enters;       // how it enters the model
+  // the parameter is a factor on the scene's own value of scene_key (particle_size: a
+  // scene of 20-40 mm grains probed at 0.7 means 14-28 mm), so its baseline is always 1
+  bool relative = false;
   std::string scene_value(double value) const;  // the --set value, e.g. "0.5" (bucket_geometry: a file)
 };
 
@@ -49,7 +52,19 @@ struct EffectAssignment {
 // Throws std::invalid_argument with a message naming the assignment.
 EffectAssignment parse_effect_assignment(std::string_view text);
 
-// the `--set` override for a physical effect at a value: "contact.particle_bucket.friction_deg=25"
-std::string scene_override(const EffectInfo& effect, double value);
+// the `--set` override for a physical effect at a value: "contact.particle_bucket.friction_deg=25";
+// a relative effect writes value x scene_value, the scene's own value of the key
+std::string scene_override(const EffectInfo& effect, double value, double scene_value = 1.0);
+
+// A physical parameter's value in the model a run was made from: for a relative
+// effect 1, otherwise the scene's value of the key (scene_values: effect name ->
+// the scene's value of its key; absent: the catalogue's baseline).
+double model_value(const EffectInfo& effect, std::span<const std::pair<std::string, double>> scene_values);
+// the scene's own value of the effect's key (1 for an absent relative key's default)
+double scene_key_value(const EffectInfo& effect, std::span<const std::pair<std::string, double>> scene_values);
+// The values a screening simulates: the catalogue's probes, taken as factors for a
+// relative effect and shifted by (model value - catalogue baseline) otherwise, kept
+// inside [min, max].
+std::vector<double> probe_values_for(const EffectInfo& effect, double model_value);
 
 }  // namespace analysis

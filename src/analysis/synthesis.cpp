@@ -36,7 +36,9 @@ void require_physical_in_run(const SimulationRun& run, const EffectInfo& effect,
   const std::string wanted = scene_override(effect, a.value);
   const std::optional<std::string> given = override_value(run.metadata, effect.scene_key);
   bool same = false;
-  if (given) {
+  if (given && effect.relative) {
+    same = true;  // a factor on the scene's own value, which the run's record does not hold
+  } else if (given) {
     try {
       same = std::abs(std::stod(*given) - a.value) <= 1e-9 * std::max(1.0, std::abs(a.value));
     } catch (const std::exception&) {

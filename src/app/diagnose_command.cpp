@@ -10,10 +10,9 @@
 #include "analysis/diagnosis_report.h"
 #include "analysis/measured_data.h"
 #include "app/analysis_command_support.h"
+#include "app/cached_scene_simulator.h"
 #include "app/commands.h"
-#include "app/run_scene.h"
-#include "dem/state_hash.h"
-#include "scene/pile_scene.h"
+#include "app/scene_effect_values.h"
 #include "scene/input_error.h"
 #include "dem/step.h"
 #include "app/options.h"
@@ -26,6 +25,7 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem diagnose --measured M.csv --runs RUN_DIR [RUN_DIR ...] [--scene S]
                           [--candidates A,B,...] [--max-effects N] [--out DIR] [--json FILE]
+                          [--runs-dir DIR] [--cache DIR] [--threads N]
 
 Names the cause of a disagreement between a measurement and the simulation, from the
 catalogue of effects (docs/analysis.md). The baseline runs (replicates with different
@@ -48,10 +48,14 @@ removed more samples than noise explains.
   --out DIR          report.md, diagnosis.json, diagnosis_fx.png, ..., extended.yaml
                      (default output/diagnose/<name of M>)
   --json FILE        also write the diagnosis JSON to FILE ("-": stdout)
+  --runs-dir DIR     where the re-simulations go (default OUT/runs); diagnoses sharing it
+                     reuse each other's runs
+  --cache DIR        the pile cache of the re-simulations (default output/cache)
+  --threads N        threads of each re-simulation (default: all)
 
 Without --scene, physical candidates are listed as skipped (they need re-simulation).
 With it, each re-simulation is a `bucketdem run` of the scene with the first baseline
-run's overrides and seed plus the candidate's, in DIR/runs/run-HASH/ (reused if complete).
+run's overrides and seed plus the candidate's, in RUNS_DIR/run-HASH/ (reused if complete).
 
 Exit codes: 0 diagnosis written (see its verdict), 2 bad command line, 3 bad input
 file (the message names the file, row and column).
@@ -78,6 +82,9 @@ int diagnose_command(const Args& raw) {
   const long long max_effects = o.integer("--max-effects", 2, 1, 5);
   const std::string out_text = o.text("--out", "");
   const std::string json_path = o.text("--json", "");
+  const std::string runs_dir_text = o.text("--runs-dir", "");
+  const std::string cache_dir = o.text("--cache", "output/cache");
+  const int threads = static_cast<int>(o.integer("--threads", 0, 0, 1024));
   if (!o.finish()) return kExitUsage;
   if (measured_path.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --measured M.csv\n"), kExitUsage;
   if (runs.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --runs RUN_DIR [...]\n"), kExitUsage;
@@ -113,20 +120,10 @@ int diagnose_command(const Args& raw) {
     input.candidates = candidates;
     // physical candidates: the scene re-run with the first baseline run's overrides and
     // seed plus the candidate's; each run in its own folder, reused when complete
+    if (!scene.empty()) input.scene_values = scene_effect_values(scene, baseline_overrides);
     if (!scene.empty())
-      input.simulator = [&](const std::vector<std::string>& overrides) {
-        RunOptions r;
-        r.scene = scene;
-        r.overrides = baseline_overrides;
-        r.overrides.insert(r.overrides.end(), overrides.begin(), overrides.end());
-        std::string joined;
-        for (const std::string& o : r.overrides) joined += o + "\n";
-        r.out_dir = out_dir / "runs" / ("run-" + scene::hex_key(dem::text_hash(scene + "\n" + joined)));
-        if (!std::filesystem::exists(r.out_dir / "forces.csv") || std::filesystem::exists(r.out_dir / "checkpoint.bin") ||
-            !std::filesystem::exists(r.out_dir / "run.json"))
-          run_scene(r);
-        return analysis::load_run(r.out_dir).record;
-      };
+      input.simulator = cached_scene_simulator(scene, baseline_overrides,
+                                               runs_dir_text.empty() ? out_dir / "runs" : std::filesystem::path(runs_dir_text), cache_dir, threads);
     analysis::DiagnosisOptions options;
     options.max_effects = static_cast<std::size_t>(max_effects);
     analysis::Diagnosis d = analysis::diagnose(input, options);

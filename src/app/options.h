@@ -58,6 +58,13 @@ class Options {
     }
   }
 
+  // whether the option was written on the command line at all
+  bool given(const std::string& name) const {
+    for (const std::string& a : args_)
+      if (a == name) return true;
+    return false;
+  }
+
   // reports unknown options; false if anything was wrong
   bool finish() {
     for (size_t i = 0; i < args_.size(); ++i) {

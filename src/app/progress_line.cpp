@@ -28,7 +28,13 @@ void ProgressLine::update(const std::string& stage, double sim_time_s, double fr
   const auto now = std::chrono::steady_clock::now();
   const bool new_stage = stage.substr(0, stage.find(':')) != last_stage_.substr(0, last_stage_.find(':'));
   if (!terminal_) {
-    if (new_stage) std::fprintf(stderr, "bucketdem: %s (t = %.2f s)\n", stage.c_str(), sim_time_s);
+    // a log gets each new stage and, on long stages, a line a minute to show it is alive
+    if (new_stage || now - last_draw_ >= std::chrono::seconds(60)) {
+      const double wall_s = std::chrono::duration<double>(now - start_).count();
+      std::fprintf(stderr, "bucketdem: %s (t = %.2f s, wall %s, %.0fk p-steps/s)\n", stage.c_str(), sim_time_s,
+                   clock_text(wall_s).c_str(), particle_steps_per_s / 1000.0);
+      last_draw_ = now;
+    }
     last_stage_ = stage;
     return;
   }

@@ -1,6 +1,6 @@
 // A one-line progress display on the terminal: stage, simulated time, wall time,
-// ETA and speed; redrawn at most a few times a second, silent when stderr is not a
-// terminal (logs get one line per stage change instead).
+// ETA and speed; redrawn at most a few times a second. When stderr is not a terminal
+// a log gets a line per stage change and one a minute during a long stage instead.
 #pragma once
 
 #include <chrono>

@@ -21,6 +21,7 @@
 #include "analysis/preprocessing.h"
 #include "app/analysis_command_support.h"
 #include "app/commands.h"
+#include "app/measured_plot_samples.h"
 #include "app/run_settings.h"
 #include "app/frame_of_state.h"
 #include "app/options.h"
@@ -175,18 +176,6 @@ std::vector<SnapshotFile> list_snapshots(const std::filesystem::path& run_dir) {
   return files;
 }
 
-// a measured record, despiked and with time 0 at its first contact, as plot samples
-std::vector<render::ForceSample> measured_samples(const std::filesystem::path& file) {
-  const analysis::MeasuredData measured = analysis::load_measured(file);
-  const analysis::PreprocessResult pre = analysis::preprocess(measured.record);
-  const analysis::Record& r = pre.record;
-  std::vector<render::ForceSample> samples;
-  for (std::size_t i = 0; i < r.size(); ++i)
-    samples.push_back({r.time_s[i], r.force(analysis::Component::horizontal)[i],
-                       r.force(analysis::Component::vertical)[i]});
-  return samples;
-}
-
 // --- the command -------------------------------------------------------------------------
 
 struct Request {
@@ -224,7 +213,7 @@ int render_run(const Request& request) {
   for (std::size_t i = 0; i < forces.time_s.size(); ++i)
     simulated.push_back({forces.time_s[i], forces.fx_N[i], forces.fz_N[i]});
   const std::vector<render::ForceSample> measured =
-      request.measured.empty() ? std::vector<render::ForceSample>{} : measured_samples(request.measured);
+      request.measured.empty() ? std::vector<render::ForceSample>{} : measured_plot_samples(request.measured);
   const std::vector<SnapshotFile> snapshots = list_snapshots(request.run_dir);
 
   // one frame per snapshot; snapshot intervals over 1 s repeat it to keep real time

@@ -7,14 +7,16 @@
 #include "app/options.h"
 #include "app/run_scene.h"
 #include "dem/step.h"
+#include "analysis/validation_error.h"
 #include "scene/atomic_file.h"
 #include "scene/input_error.h"
 
 namespace app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: bucketdem run SCENE [--out DIR] [--threads N] [--set key=value ...]
-       bucketdem run --resume DIR [--threads N]
+constexpr const char* kHelp = R"(usage: bucketdem run SCENE [--out DIR] [--threads N] [--set key=value ...] [--cache DIR]
+                     [--pile-only] [--measured M.csv] [--regenerate-pile] [--quiet]
+       bucketdem run --resume DIR [--threads N] [--measured M.csv]
 
 Runs a scene (docs/scene-format.md): makes the pile by the paper's protocol, or reuses
 the cached pile made from the same inputs, then drives the bucket along its trajectory
@@ -30,16 +32,21 @@ snapshots/*.vtp (docs/run-output.md).
   --resume DIR       continue a killed run from its last checkpoint; ends with the same
                      files as an uninterrupted run
   --quiet            no progress output
+  --pile-only        make the pile (or find it in the cache), write DIR/pile.json, stop
+  --measured M.csv   a measured record (M.meta.yaml beside it) drawn dashed in the video's
+                     live force plot, time 0 at its first contact like the run's
 
-Progress goes to stderr: a progress bar on a terminal, one line per stage otherwise.
-Exit codes: 0 done, 2 bad command line, 3 bad scene or asset, 4 the simulation blew up.
+Progress goes to stderr: a progress bar on a terminal, otherwise one line per stage
+and one a minute during a long stage.
+Exit codes: 0 done, 2 bad command line, 3 bad scene, asset or measured file, 4 the
+simulation blew up.
 )";
 
 }  // namespace
 
 int run_command(const Args& all) {
   // positional SCENE and repeated --set are taken out before the strict option parser
-  static const std::set<std::string> kValued = {"--out", "--threads", "--cache", "--resume"};
+  static const std::set<std::string> kValued = {"--out", "--threads", "--cache", "--resume", "--measured"};
   Args rest;
   RunOptions r;
   for (size_t i = 0; i < all.size(); ++i) {
@@ -63,6 +70,8 @@ int run_command(const Args& all) {
   r.cache_dir = o.text("--cache", "output/cache");
   r.regenerate_pile = o.flag("--regenerate-pile");
   r.progress = !o.flag("--quiet");
+  r.pile_only = o.flag("--pile-only");
+  r.measured = o.text("--measured", "");
   if (!o.finish()) return kExitUsage;
   if (!resume.empty()) {
     if (!r.scene.empty() || !r.overrides.empty())
@@ -80,6 +89,9 @@ int run_command(const Args& all) {
     return kExitOk;
   } catch (const scene::InputError& e) {
     std::fprintf(stderr, "bucketdem run: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const analysis::ValidationError& e) {
+    std::fprintf(stderr, "bucketdem run: --measured: %s\n", e.what());
     return kExitBadInput;
   } catch (const dem::SimulationError& e) {
     std::fprintf(stderr, "bucketdem run: the simulation blew up: %s\n", e.what());

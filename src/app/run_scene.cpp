@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <optional>
 
+#include "app/measured_plot_samples.h"
 #include "app/pile_cache.h"
 #include "app/progress_line.h"
 #include "app/run_renderer.h"
@@ -165,6 +167,8 @@ RunResult run_scene(const RunOptions& options) {
   std::optional<scene::CsvTrajectory> csv;
   if (trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*trajectory.csv_file);
   const std::uint64_t scene_hash = dem::text_hash(cfg.canonical_text());
+  std::vector<render::ForceSample> measured_forces;  // read now: bad data stops the run before any work
+  if (!options.measured.empty()) measured_forces = measured_plot_samples(options.measured);
 
   std::filesystem::create_directories(out);
   if (!options.resume) write_run_request(out, scene_file, overrides);
@@ -185,6 +189,10 @@ RunResult run_scene(const RunOptions& options) {
     render_wall_s += pile_renderer->wall_seconds();
   }
   scene::write_file_atomically(out / "pile.json", pile_json(pile, ps).dump() + "\n");
+  if (options.pile_only) {
+    progress.note("run: pile only, " + (out / "pile.json").string());
+    return {out, std::chrono::duration<double>(Clock::now() - t_start).count(), 0.0};
+  }
 
   // the dig model: the pile's plus the bucket
   dem::Model model = ps.engine.model;
@@ -303,6 +311,7 @@ RunResult run_scene(const RunOptions& options) {
 
   std::optional<RunRenderer> renderer;
   if (render_settings.enabled) renderer.emplace(render_settings, out, "dig", bucket.mesh_file, bucket_body);
+  if (renderer && !measured_forces.empty()) renderer->set_measured_forces(measured_forces);
   std::vector<render::ForceSample> plot_forces;
   const auto refresh_plot = [&] {
     plot_forces.clear();
@@ -388,6 +397,21 @@ RunResult run_scene(const RunOptions& options) {
   progress.note("run: done, " + (out / "forces.csv").string() + " (" + std::to_string(recorder.rows().size()) +
                 " rows), " + (out / "run.json").string());
   return result;
+}
+
+}  // namespace app
+
+namespace app {
+
+bool run_complete_for(const RunOptions& options) {
+  const std::filesystem::path& dir = options.out_dir;
+  if (!std::filesystem::exists(dir / kRunRequestFile) || !std::filesystem::exists(dir / "forces.csv")) return false;
+  std::ifstream json(dir / "run.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  if (text.find("\"complete\": true") == std::string::npos) return false;  // written last, by save_outputs(true)
+  std::filesystem::path scene_file;
+  const std::vector<std::string> overrides = read_run_request(dir, scene_file);
+  return scene_file == std::filesystem::absolute(options.scene) && overrides == options.overrides;
 }
 
 }  // namespace app

@@ -19,6 +19,8 @@ struct RunOptions {
   bool resume = false;                  // continue the run in out_dir
   bool progress = true;                 // progress line on stderr
   bool regenerate_pile = false;
+  bool pile_only = false;               // stop once the pile is made (or found) and pile.json written
+  std::filesystem::path measured;       // a measured record drawn in the live force plot (optional)
 };
 
 struct RunResult {
@@ -30,5 +32,9 @@ struct RunResult {
 // Throws scene::InputError (bad scene), dem::SimulationError (blow-up),
 // scene::OutputError (cannot write).
 RunResult run_scene(const RunOptions& options);
+
+// Whether options.out_dir holds a finished run of exactly this request (the same
+// scene file and overrides): such a run need not be made again.
+bool run_complete_for(const RunOptions& options);
 
 }  // namespace app

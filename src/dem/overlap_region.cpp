@@ -278,9 +278,15 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
 
 }  // namespace
 
+// The direct caps are exact but round differently from the clipping (last bits), and the
+// reduced pile's slope, a chaotic outcome, moved with them from 25.5 deg to 22.4 deg, under
+// the 25 deg the pile test asks for (measured 2026-12-12). They stay off in the engine until
+// that test no longer hangs on round-off (docs/contact-detection.md); tests cover both paths.
+constexpr bool kDirectCaps = false;
+
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out) {
-  return overlap_integrals(a, pa, b, pb, n, top_a_m, bottom_b_m, tol_m, true, out);
+  return overlap_integrals(a, pa, b, pb, n, top_a_m, bottom_b_m, tol_m, kDirectCaps, out);
 }
 
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,

@@ -80,8 +80,11 @@ PileFigures measure_pile(const dem::Model& model, const dem::State& state, const
       surface_profile(state, bin.bin_min_x_m, bin.box_max_x_m - clear, 1.5 * largest_size_m, y0, y1);
   f.slope = fit_slope(profile, height_m);
   // the back half of the box: away from the slope's crest at the gate, the walls, the floor and the top
-  f.unit_weight_region_lo_m = dem::Vec3(0.5 * (bin.box_min_x_m + bin.box_max_x_m), y0, bin.floor_z_m + clear);
-  f.unit_weight_region_hi_m = dem::Vec3(bin.box_max_x_m - clear, y1, height_m - clear);
+  // a pile lower than five largest sizes keeps only H/4 off the floor and the top: two sizes
+  // would leave less than one size of region (the coarse small-dig pile)
+  const double clear_z = height_m < 5.0 * largest_size_m ? 0.25 * height_m : clear;
+  f.unit_weight_region_lo_m = dem::Vec3(0.5 * (bin.box_min_x_m + bin.box_max_x_m), y0, bin.floor_z_m + clear_z);
+  f.unit_weight_region_hi_m = dem::Vec3(bin.box_max_x_m - clear, y1, height_m - clear_z);
   f.bulk_unit_weight_kN_m3 =
       bulk_unit_weight_kN_m3(state, model.gravity_m_s2, f.unit_weight_region_lo_m, f.unit_weight_region_hi_m);
   f.solid_fraction = f.bulk_unit_weight_kN_m3 * 1000.0 / (model.particle_density_kg_m3 * model.gravity_m_s2.norm());

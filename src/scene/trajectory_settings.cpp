@@ -10,18 +10,20 @@ TrajectorySettings read_trajectory_settings(const Config& t) {
   static const std::array<std::string, 2> kinds{"operator", "csv"};
   TrajectorySettings out;
   out.kind = t.get_choice("kind", "operator", kinds, "where the bucket's motion comes from");
-  if (out.kind == "csv") {
-    out.csv_file = t.require_file("file", "CSV of time_s,x_m,z_m,pitch_deg (docs/trajectory.md)");
-    return out;
-  }
+  const bool csv = out.kind == "csv";
+  // an operator run still checks a file it inherits (a csv scene switched by --set trajectory.kind=operator)
+  if (csv || t.has("file")) out.csv_file = t.require_file("file", "CSV of time_s,x_m,z_m,pitch_deg (docs/trajectory.md)");
+  // a csv run does not use start and operator, but still checks them: a scene that extends
+  // an operator scene (base.yaml) inherits both and cannot remove them
   const Config start = t.section("start");
   out.start_x_auto = !start.has("x_m");
   out.start.x_m = start.get<double>("x_m", 0.0, {}, "m",
                                     "cutting edge position along the bin at t = 0; absent: just in front of the pile");
   out.start_clearance_m = start.get<double>("clearance_m", 0.01, Range::at_least(0.0), "m",
                                             "without x_m: gap between the bucket's front and the pile's toe at t = 0");
-  out.start.z_m = start.require<double>("z_m", Range::at_least(0.0), "m",
-                                        "cutting edge height above the floor at t = 0 (the paper's h)");
+  const char* z_doc = "cutting edge height above the floor at t = 0 (the paper's h)";
+  out.start.z_m = csv ? start.get<double>("z_m", 0.0, Range::at_least(0.0), "m", z_doc)
+                      : start.require<double>("z_m", Range::at_least(0.0), "m", z_doc);
   out.start.pitch_rad = kRad * start.get<double>("pitch_deg", 0.0, Range{-90, 90}, "deg", "initial pitch");
 
   const Config op = t.section("operator");

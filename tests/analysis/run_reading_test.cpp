@@ -78,6 +78,19 @@ TEST(EffectCatalogue, HasTheIssueNamesAndParsesAssignments) {
                            "bin_width", "sensor_offset", "sensor_gain", "time_lag", "spikes"})
     EXPECT_NE(find_effect(name), nullptr) << name;
   EXPECT_EQ(scene_override(*find_effect("interface_friction"), 25), "contact.particle_bucket.friction_deg=25");
+  // particle_size is a factor on the scene's own size scale; the others are absolute
+  const EffectInfo& size = *find_effect("particle_size");
+  EXPECT_EQ(scene_override(size, 0.7, 2.0), "soil.size_scale=1.4");
+  EXPECT_EQ(scene_override(*find_effect("interface_friction"), 25, 30.0), "contact.particle_bucket.friction_deg=25");
+  const std::vector<std::pair<std::string, double>> scene{{"particle_size", 3.0}, {"interface_friction", 30.0}};
+  EXPECT_EQ(model_value(size, scene), 1.0);
+  EXPECT_EQ(scene_key_value(size, scene), 3.0);
+  EXPECT_EQ(model_value(*find_effect("interface_friction"), scene), 30.0);
+  EXPECT_EQ(model_value(*find_effect("density"), scene), 2400.0) << "absent: the catalogue's baseline";
+  // probes: factors for a relative effect, shifted with the scene's value otherwise, in range
+  EXPECT_EQ(probe_values_for(size, 1.0), (std::vector<double>{0.7, 1.3}));
+  EXPECT_EQ(probe_values_for(*find_effect("interface_friction"), 30.0), (std::vector<double>{20.0, 40.0}));
+  EXPECT_EQ(probe_values_for(*find_effect("interface_friction"), 10.0), (std::vector<double>{5.0, 20.0}));
   // every physical effect marked implemented is a key the scene readers of `bucketdem run`
   // accept, at each probe value (a misspelt or unread key would fail reject_unused)
   const std::filesystem::path source(BUCKETDEM_SOURCE_DIR);

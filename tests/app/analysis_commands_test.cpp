@@ -90,6 +90,13 @@ TEST_F(AnalysisCommands, BadInputIsExit3NamingRowAndColumn) {
 TEST_F(AnalysisCommands, BadCommandLinesAreExit2) {
   EXPECT_EQ(run("synthesize --from " + path("truth") + " --effect sensor_gian=1.1 --out " + path("m.csv")).code, 2);
   EXPECT_EQ(run("synthesize --from " + path("truth")).code, 2) << "no --out";
+  const std::string small_dig = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig.yaml";
+  EXPECT_EQ(run("synthesize --scene " + small_dig + " --out " + path("m.csv")).code, 2) << "--scene needs its pile seed";
+  EXPECT_EQ(run("synthesize --scene " + small_dig + " --from " + path("truth") + " --seed 3 --out " + path("m.csv")).code, 2)
+      << "one truth only";
+  EXPECT_EQ(run("synthesize --from " + path("truth") + " --set seed=2 --out " + path("m.csv")).code, 2)
+      << "--set belongs to --scene";
+  EXPECT_EQ(run("synthesize --scene /nowhere.yaml --seed 3 --out " + path("m.csv")).code, 3) << "missing scene";
   EXPECT_EQ(run("compare --measured m.csv").code, 2) << "no run";
   EXPECT_EQ(run("compare --measured m.csv r1 --bogus").code, 2);
   EXPECT_EQ(run("diagnose --measured m.csv --runs r1 --candidates sensor_gian").code, 2);

@@ -1,6 +1,11 @@
 // The command line of `bucketdem run` and `calibrate-repose`: the positional SCENE is
 // found wherever it stands, flags do not swallow it, and errors give the documented codes.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "run_binary.h"
 
@@ -22,6 +27,19 @@ TEST(RunCommandLine, UnknownOptionsAndMissingSceneAreUsageErrors) {
   EXPECT_EQ(run("run --resume").code, 2);  // needs the run directory
   EXPECT_EQ(run("run --help").code, 0);
   EXPECT_EQ(run("calibrate-repose --help").code, 0);
+}
+
+TEST(RunCommandLine, ABadMeasuredFileStopsTheRunBeforeAnyWork) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bucketdem-measured-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "m.csv") << "time_s,fx_N\n0,1\n"; }  // no fz_N column, no metadata
+  const auto r = run("run " BUCKETDEM_SOURCE_DIR "/scenes/small-dig.yaml --quiet --out " + (dir / "run").string() +
+                     " --cache " + (dir / "cache").string() + " --measured " + (dir / "m.csv").string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find(dir.string()), std::string::npos) << "the message names the file: " << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "cache")) << "a pile was started";
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -43,6 +43,28 @@ TEST(TrajectorySettings, CsvKindNeedsAnExistingFile) {
   }
 }
 
+TEST(TrajectorySettings, ACsvSceneMayInheritAnOperatorSceneAndBeSwitchedBack) {
+  // a csv scene extending an operator scene inherits start and operator, which it cannot
+  // remove: they are checked but unused; switched back to operator, the inherited file is too
+  scene_test::TempDir dir;
+  dir.write("dig.csv", "time_s,x_m,z_m,pitch_deg\n0,0,0,0\n");
+  dir.write("base.yaml", "trajectory:\n  start: {z_m: 0.04}\n  operator: {force_limit_N: 200}\n");
+  const auto csv = dir.write("csv.yaml", "extends: base.yaml\ntrajectory: {kind: csv, file: dig.csv}\n");
+  const scene::Config c = scene::Config::load(csv);
+  EXPECT_EQ(scene::read_trajectory_settings(c.section("trajectory")).kind, "csv");
+  EXPECT_NO_THROW(c.reject_unused());
+  const std::vector<std::string> back{"trajectory.kind=operator"};
+  const scene::Config o = scene::Config::load(csv, back);
+  EXPECT_EQ(scene::read_trajectory_settings(o.section("trajectory")).kind, "operator");
+  EXPECT_NO_THROW(o.reject_unused());
+  // a misspelt inherited key is still an error in a csv scene
+  dir.write("typo.yaml", "trajectory:\n  start: {z_m: 0.04}\n  operator: {force_limt_N: 200}\n");
+  const auto bad = dir.write("bad.yaml", "extends: typo.yaml\ntrajectory: {kind: csv, file: dig.csv}\n");
+  const scene::Config b = scene::Config::load(bad);
+  scene::read_trajectory_settings(b.section("trajectory"));
+  EXPECT_THROW(b.reject_unused(), scene::InputError);
+}
+
 TEST(TrajectorySettings, EveryKeyIsDocumented) {
   // docs/scene-format.md must list every key the reader asks for
   const auto cfg = scene::Config::parse("trajectory: {start: {z_m: 0.1}}\n", "s.yaml");

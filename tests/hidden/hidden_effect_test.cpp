@@ -1,0 +1,194 @@
+// Tests that hide an effect (issue 4), on real simulations of scenes/small-dig.yaml:
+// a seeded generator that the analysis never sees draws the effect's magnitude,
+// `bucketdem synthesize` makes the "measurement" from a truth run on its own pile
+// (seed 11, noise 0.5 N, two spikes), and `bucketdem diagnose` against three baseline
+// replicates (pile seeds 1-3) must name the hidden cause, fit its size and lower the
+// error. The diagnoses share one directory of re-simulations (the probes are the same
+// for every measurement, the path being prescribed), so the tests run one at a time.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../app/run_binary.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using app_test::run;
+
+const fs::path kWork(HIDDEN_WORK_DIR);
+const std::string kScene = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig.yaml";
+const int kTruthSeed = 11;
+// the catalogue screened in CI: every instrumental effect and the physical one whose
+// probes share the baseline pile (particle_size needs piles of its own: label long)
+const char* kCandidates = "interface_friction,sensor_gain,sensor_offset,time_lag,spikes";
+
+// The draws' ranges and the tolerances (justified in docs/analysis.md, "Tests that hide an
+// effect", from the replicates' scatter measured on this scene).
+constexpr double kGainRange[2] = {1.15, 1.35};
+constexpr double kGainTolerance = 0.05;
+constexpr double kFrictionRange[2] = {15.0, 22.0};  // deg
+constexpr double kFrictionTolerance_deg = 5.0;
+constexpr double kOffsetRange[2] = {15.0, 30.0};  // N
+constexpr double kOffsetTolerance_N = 8.0;
+constexpr double kMinGain = 0.10;  // the extended model's whole-record RMSE at least 10 % lower
+
+std::string path(const fs::path& p) { return p.string(); }
+std::string common() { return " --cache " + path(kWork / "cache") + " --threads 1"; }
+
+// The hidden magnitude: from the test's own seeded generator, uniform in [lo, hi].
+double secret_draw(std::uint64_t secret, double lo, double hi) {
+  std::mt19937_64 generator(secret);
+  return std::uniform_real_distribution<double>(lo, hi)(generator);
+}
+
+std::string baseline_runs() {
+  std::string runs;
+  for (int k = 1; k <= 3; ++k) runs.append(" ").append(path(kWork / "base-").append(std::to_string(k)));
+  return runs;
+}
+
+// synthesize (a truth run per distinct set of physical effects) then diagnose; returns diagnosis.json
+YAML::Node synthesize_and_diagnose(const std::string& name, const std::vector<std::string>& effects,
+                                   const std::string& truth_run, int spikes = 2,
+                                   const std::string& candidates = kCandidates) {
+  const fs::path measured = kWork / "measured" / (name + ".csv");
+  std::string effect_args;
+  for (const std::string& e : effects) effect_args += " --effect " + e;
+  const app_test::Result s = run("synthesize --scene " + kScene + " --seed " + std::to_string(kTruthSeed) + effect_args +
+                                 " --noise-N 0.5 --spikes " + std::to_string(spikes) + " --out " + path(measured) + " --truth-run " +
+                                 path(kWork / truth_run) + common());
+  EXPECT_EQ(s.code, 0) << s.output;
+  const fs::path out = kWork / "diagnose" / name;
+  const app_test::Result d = run("diagnose --measured " + path(measured) + " --runs" + baseline_runs() + " --scene " +
+                                 kScene + " --candidates " + candidates + " --out " + path(out) + " --runs-dir " +
+                                 path(kWork / "runs") + common());
+  EXPECT_EQ(d.code, 0) << d.output;
+  std::printf("%s: %s", name.c_str(), d.output.c_str());
+  return YAML::LoadFile(path(out / "diagnosis.json"));
+}
+
+// NAME=VALUE for --effect
+std::string assignment(const std::string& name, double value) {
+  std::string text = name;
+  text += '=';
+  text += std::to_string(value);
+  return text;
+}
+
+std::vector<std::string> named_effects(const YAML::Node& diagnosis) {
+  std::vector<std::string> names;
+  for (const YAML::Node& e : diagnosis["effects"]) names.push_back(e["effect"].as<std::string>());
+  return names;
+}
+
+// the fitted value of the named effect's parameter (the first, or the one called `parameter`)
+YAML::Node fitted(const YAML::Node& diagnosis, const std::string& effect, const std::string& parameter = "") {
+  for (const YAML::Node& e : diagnosis["effects"])
+    if (e["effect"].as<std::string>() == effect)
+      for (const YAML::Node& p : e["parameters"])
+        if (parameter.empty() || p["name"].as<std::string>() == parameter) return p;
+  ADD_FAILURE() << effect << " " << parameter << " not among the named effects";
+  return YAML::Node();
+}
+
+// the error of the whole record, per component: baseline and extended model
+struct WholeError {
+  double baseline_N = 0.0, extended_N = 0.0;
+};
+WholeError whole_error(const YAML::Node& diagnosis, const std::string& component) {
+  for (const YAML::Node& e : diagnosis["errors"])
+    if (e["phase"].as<std::string>() == "whole" && e["component"].as<std::string>() == component)
+      return {e["baseline_rmse_N"].as<double>(), e["extended_rmse_N"].as<double>()};
+  ADD_FAILURE() << "no whole-record error for " << component;
+  return {};
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+TEST(HiddenEffect, BaselineReplicates) {
+  for (int k = 1; k <= 3; ++k) {
+    const fs::path dir = path(kWork / "base-").append(std::to_string(k));
+    const app_test::Result r =
+        run("run " + kScene + " --set seed=" + std::to_string(k) + " --out " + path(dir) + " --quiet" + common());
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+}
+
+// No effect (noise only, no spikes): the truth differs from the baseline by its pile alone.
+TEST(HiddenEffect, null_NoEffectIsNoSignificantDiscrepancy) {
+  const YAML::Node d = synthesize_and_diagnose("null", {}, "truth-plain", 0);
+  EXPECT_EQ(d["verdict"].as<std::string>(), "no significant discrepancy");
+  EXPECT_TRUE(named_effects(d).empty());
+}
+
+// A load-cell gain, drawn in [1.15, 1.35] (a mis-set calibration factor), with two spikes.
+TEST(HiddenEffect, instrumental_SensorGainIsFoundAndFitted) {
+  const double gain = secret_draw(0x6a1e, kGainRange[0], kGainRange[1]);
+  const YAML::Node d = synthesize_and_diagnose("instrumental", {assignment("sensor_gain", gain)}, "truth-plain");
+  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+  const std::vector<std::string> names = named_effects(d);
+  EXPECT_TRUE(contains(names, "sensor_gain")) << "hidden: sensor_gain";
+  EXPECT_TRUE(contains(names, "spikes"));
+  EXPECT_NEAR(fitted(d, "sensor_gain")["value"].as<double>(), gain, kGainTolerance) << "hidden gain " << gain;
+  const WholeError fx = whole_error(d, "horizontal");
+  EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
+}
+
+// Bucket-soil friction below the particles' 35 deg, drawn in [15, 22] deg: a physical
+// effect, found by re-simulation and confirmed by a full run at the fitted value.
+TEST(HiddenEffect, physical_InterfaceFrictionIsFoundAndFitted) {
+  const double friction = secret_draw(0xf51c, kFrictionRange[0], kFrictionRange[1]);
+  const YAML::Node d = synthesize_and_diagnose("physical", {assignment("interface_friction", friction)},
+                                               "truth-friction");
+  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+  EXPECT_TRUE(contains(named_effects(d), "interface_friction")) << "hidden: interface_friction";
+  EXPECT_NEAR(fitted(d, "interface_friction")["value"].as<double>(), friction, kFrictionTolerance_deg)
+      << "hidden friction " << friction;
+  const WholeError fx = whole_error(d, "horizontal");
+  EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
+}
+
+// Two at once: the friction of the physical test and a vertical load-cell offset drawn
+// in [15, 30] N (not tared).
+TEST(HiddenEffect, pair_FrictionAndOffsetAreBothFound) {
+  const double friction = secret_draw(0xf51c, kFrictionRange[0], kFrictionRange[1]);
+  const double offset = secret_draw(0x0ff5, kOffsetRange[0], kOffsetRange[1]);
+  const YAML::Node d = synthesize_and_diagnose(
+      "pair", {assignment("interface_friction", friction), assignment("sensor_offset.fz", offset)},
+      "truth-friction");
+  const std::vector<std::string> names = named_effects(d);
+  EXPECT_TRUE(contains(names, "interface_friction"));
+  EXPECT_TRUE(contains(names, "sensor_offset"));
+  EXPECT_NEAR(fitted(d, "interface_friction")["value"].as<double>(), friction, kFrictionTolerance_deg);
+  EXPECT_NEAR(fitted(d, "sensor_offset", "sensor_offset.fz")["value"].as<double>(), offset, kOffsetTolerance_N);
+  const WholeError fz = whole_error(d, "vertical");
+  EXPECT_LT(fz.extended_N, (1.0 - kMinGain) * fz.baseline_N);
+}
+
+// The paper's case: the real gravel is finer than the model's (factor drawn in [0.6, 0.75]
+// of the model's sizes); the cause must be particle_size, the gain in the vertical force
+// while the bucket penetrates.
+TEST(HiddenEffect, paper_case_SmallerParticlesAreFoundInThePenetrationsVerticalForce) {
+  const double factor = secret_draw(0x5123, 0.6, 0.75);
+  const YAML::Node d = synthesize_and_diagnose("paper_case", {assignment("particle_size", factor)}, "truth-size",
+                                               2, std::string(kCandidates) + ",particle_size");
+  EXPECT_TRUE(contains(named_effects(d), "particle_size")) << "hidden: particle_size " << factor;
+  EXPECT_NEAR(fitted(d, "particle_size")["value"].as<double>(), factor, 0.15);
+  for (const YAML::Node& e : d["errors"]) {
+    if (e["phase"].as<std::string>() == "penetration" && e["component"].as<std::string>() == "vertical") {
+      EXPECT_GT(e["gain_percent"].as<double>(), 100.0 * kMinGain);
+    }
+  }
+}
+
+}  // namespace
