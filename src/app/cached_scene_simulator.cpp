@@ -21,10 +21,7 @@ analysis::Simulator cached_scene_simulator(const std::filesystem::path& scene, s
     std::string joined;
     for (const std::string& o : r.overrides) joined += o + "\n";
     r.out_dir = runs_dir / ("run-" + scene::hex_key(dem::text_hash(scene.string() + "\n" + joined)));
-    // complete: the record and run.json written, no checkpoint left of an interrupted run
-    if (!std::filesystem::exists(r.out_dir / "forces.csv") || std::filesystem::exists(r.out_dir / "checkpoint.bin") ||
-        !std::filesystem::exists(r.out_dir / "run.json"))
-      run_scene(r);
+    if (!run_complete_for(r)) run_scene(r);  // a finished run of this very request is reused
     return analysis::load_run(r.out_dir).record;
   };
 }

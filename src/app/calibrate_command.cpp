@@ -14,6 +14,7 @@
 #include "analysis/validation_error.h"
 #include "app/analysis_command_support.h"
 #include "app/cached_scene_simulator.h"
+#include "app/exit_codes.h"
 #include "app/options.h"
 #include "app/scene_effect_values.h"
 #include "dem/step.h"
@@ -112,7 +113,7 @@ int calibrate_command(const Args& raw) {
   const std::filesystem::path out_dir =
       out_text.empty() ? std::filesystem::path("output/calibrate") / std::filesystem::path(measured_paths.front()).stem()
                        : std::filesystem::path(out_text);
-  try {
+  return with_exit_codes("calibrate", [&] {
     std::vector<analysis::MeasuredData> measured;
     for (const std::string& m : measured_paths) measured.push_back(analysis::load_measured(m));
     // one simulator per distinct scene: records of one scene share its runs
@@ -165,22 +166,7 @@ int calibrate_command(const Args& raw) {
       for (const std::string& w : written) std::printf("  calibrated scene: %s\n", w.c_str());
     }
     return kExitOk;
-  } catch (const analysis::ValidationError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "bucketdem: cannot calibrate: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const scene::InputError& e) {
-    std::fprintf(stderr, "bucketdem: calibrate: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const dem::SimulationError& e) {
-    std::fprintf(stderr, "bucketdem: calibrate: a run blew up: %s\n", e.what());
-    return kExitSimulation;
-  } catch (const scene::OutputError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }
 
 }  // namespace app

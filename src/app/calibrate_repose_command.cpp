@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/options.h"
 #include "app/pile_cache.h"
 #include "app/repose_calibration.h"
@@ -89,7 +90,7 @@ int calibrate_repose_command(const Args& all) {
   if (!(search.target_deg > 0 && search.target_deg < 90 && search.tolerance_deg > 0 && search.step_deg > 0))
     return std::fprintf(stderr, "bucketdem calibrate-repose: need 0 < target < 90, tolerance > 0, step > 0\n"), kExitUsage;
   if (threads > 0) omp_set_num_threads(threads);
-  try {
+  return with_exit_codes("calibrate-repose", [&] {
     const auto pile_scene = [&](double phi_deg) {
       std::vector<std::string> sets = overrides;
       if (!std::isnan(phi_deg)) sets.push_back(key + "=" + scene::format_number(phi_deg));
@@ -132,16 +133,7 @@ int calibrate_repose_command(const Args& all) {
                                                   .dump() + "\n");
     }
     return c.converged ? kExitOk : kExitFailure;
-  } catch (const scene::InputError& e) {
-    std::fprintf(stderr, "bucketdem calibrate-repose: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const dem::SimulationError& e) {
-    std::fprintf(stderr, "bucketdem calibrate-repose: a pile blew up: %s\n", e.what());
-    return kExitSimulation;
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "bucketdem calibrate-repose: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }
 
 }  // namespace app

@@ -9,6 +9,7 @@
 #include "analysis/measured_data.h"
 #include "app/analysis_command_support.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/options.h"
 #include "render/font.h"
 #include "render/png_io.h"
@@ -54,7 +55,7 @@ int compare_command(const Args& raw) {
   const std::filesystem::path out_dir =
       out_text.empty() ? std::filesystem::path("output/compare") / std::filesystem::path(measured_path).stem()
                        : std::filesystem::path(out_text);
-  try {
+  return with_exit_codes("compare", [&] {
     const analysis::MeasuredData measured = analysis::load_measured(measured_path);
     std::vector<analysis::Record> records;
     for (const std::string& r : runs) records.push_back(analysis::load_run(r).record);
@@ -83,22 +84,7 @@ int compare_command(const Args& raw) {
       std::printf("  report: %s\n", (out_dir / "report.md").string().c_str());
     }
     return kExitOk;
-  } catch (const analysis::ValidationError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "bucketdem: cannot compare: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const render::FontError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitFailure;
-  } catch (const render::ImageFileError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitFailure;
-  } catch (const scene::OutputError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }
 
 }  // namespace app

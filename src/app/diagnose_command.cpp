@@ -12,6 +12,7 @@
 #include "app/analysis_command_support.h"
 #include "app/cached_scene_simulator.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/scene_effect_values.h"
 #include "scene/input_error.h"
 #include "dem/step.h"
@@ -97,7 +98,7 @@ int diagnose_command(const Args& raw) {
   const std::filesystem::path out_dir =
       out_text.empty() ? std::filesystem::path("output/diagnose") / std::filesystem::path(measured_path).stem()
                        : std::filesystem::path(out_text);
-  try {
+  return with_exit_codes("diagnose", [&] {
     const analysis::MeasuredData measured = analysis::load_measured(measured_path);
     std::vector<analysis::Record> records;
     double unit_weight = 0.0;
@@ -145,28 +146,7 @@ int diagnose_command(const Args& raw) {
                   (out_dir / "report.md").string().c_str());
     }
     return kExitOk;
-  } catch (const analysis::ValidationError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "bucketdem: cannot diagnose: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const scene::InputError& e) {
-    std::fprintf(stderr, "bucketdem: diagnose: re-simulation: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const dem::SimulationError& e) {
-    std::fprintf(stderr, "bucketdem: diagnose: a re-simulation blew up: %s\n", e.what());
-    return kExitSimulation;
-  } catch (const render::FontError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitFailure;
-  } catch (const render::ImageFileError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitFailure;
-  } catch (const scene::OutputError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }
 
 }  // namespace app

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/options.h"
 #include "app/run_scene.h"
 #include "dem/step.h"
@@ -82,27 +83,12 @@ int run_command(const Args& all) {
   } else if (r.scene.empty()) {
     return std::fprintf(stderr, "bucketdem run: no SCENE given (see --help)\n"), kExitUsage;
   }
-  try {
+  return with_exit_codes("run", [&] {
     const RunResult result = run_scene(r);
     std::printf("run: %s in %.1f s wall, %.0f particle-steps/s in the dig\n", result.out_dir.string().c_str(),
                 result.wall_time_s, result.particle_steps_per_s);
     return kExitOk;
-  } catch (const scene::InputError& e) {
-    std::fprintf(stderr, "bucketdem run: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const analysis::ValidationError& e) {
-    std::fprintf(stderr, "bucketdem run: --measured: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const dem::SimulationError& e) {
-    std::fprintf(stderr, "bucketdem run: the simulation blew up: %s\n", e.what());
-    return kExitSimulation;
-  } catch (const scene::OutputError& e) {
-    std::fprintf(stderr, "bucketdem run: %s\n", e.what());
-    return kExitFailure;
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "bucketdem run: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }
 
 }  // namespace app

@@ -11,6 +11,7 @@
 #include "analysis/synthesis.h"
 #include "app/analysis_command_support.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/options.h"
 #include "app/run_scene.h"
 #include "app/scene_effect_values.h"
@@ -124,7 +125,7 @@ int synthesize_command(const Args& raw) {
     std::fprintf(stderr, "bucketdem: %s\n", e.what());
     return kExitUsage;
   }
-  try {
+  return with_exit_codes("synthesize", [&] {
     std::filesystem::path truth_dir = from;
     if (!scene.empty()) {
       truth_options.scene = scene;
@@ -147,22 +148,7 @@ int synthesize_command(const Args& raw) {
                 m.metadata.sampling_rate_Hz, analysis::metadata_path_for(csv).string().c_str(),
                 analysis::truth_path_for(csv).string().c_str());
     return kExitOk;
-  } catch (const analysis::ValidationError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const scene::InputError& e) {
-    std::fprintf(stderr, "bucketdem: synthesize: truth scene: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const dem::SimulationError& e) {
-    std::fprintf(stderr, "bucketdem: synthesize: the truth simulation blew up: %s\n", e.what());
-    return kExitSimulation;
-  } catch (const scene::OutputError& e) {
-    std::fprintf(stderr, "bucketdem: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }
 
 }  // namespace app

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "../analysis/surrogate_dig.h"
@@ -16,6 +17,7 @@
 #include "analysis/measured_metadata.h"
 #include "analysis/synthesis.h"
 #include "app/cached_scene_simulator.h"
+#include "app/run_settings.h"
 #include "dem/state_hash.h"
 #include "run_binary.h"
 #include "scene/pile_scene.h"
@@ -103,13 +105,23 @@ TEST_F(CalibrateCommand, TheSceneSimulatorReusesACompleteRunDirectory) {
   const std::filesystem::path run_dir = dir_ / "runs" / ("run-" + scene::hex_key(dem::text_hash(key)));
   const analysis::SimulationRun made = analysis::testing::surrogate_simulation_run({}, 3);
   analysis::testing::write_run_dir(run_dir, made);
+  // what `bucketdem run` leaves in a finished run: its request and run.json saying complete
+  app::write_run_request(run_dir, scene_path, {"seed=3", "contact.particle_bucket.friction_deg=30"});
+  const auto mark_complete = [&](bool complete) {
+    std::ifstream in(run_dir / "run.json");
+    std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    json.insert(json.find('{') + 1, complete ? "\n  \"complete\": true," : "\n  \"complete\": false,");
+    std::ofstream(run_dir / "run.json") << json;
+  };
+  mark_complete(true);
   const analysis::Simulator simulate = app::cached_scene_simulator(scene_path, base, dir_ / "runs", path("cache"), 1, false);
   const analysis::Record r = simulate(trial);
   ASSERT_EQ(r.size(), made.record.size()) << "the run directory was read, not re-run";
   EXPECT_NEAR(r.force(analysis::Component::horizontal)[r.size() / 2],
               made.record.force(analysis::Component::horizontal)[r.size() / 2], 1e-9);
-  // an interrupted run (checkpoint left) is not reused: it is run (and fails here)
-  std::ofstream(run_dir / "checkpoint.bin") << "x";
+  // an interrupted run (run.json not complete) is not reused: it is run (and fails here)
+  analysis::testing::write_run_dir(run_dir, made);
+  mark_complete(false);
   EXPECT_ANY_THROW(simulate(trial));
 }
 
