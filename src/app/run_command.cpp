@@ -85,8 +85,11 @@ int run_command(const Args& all) {
   }
   return with_exit_codes("run", [&] {
     const RunResult result = run_scene(r);
-    std::printf("run: %s in %.1f s wall, %.0f particle-steps/s in the dig\n", result.out_dir.string().c_str(),
-                result.wall_time_s, result.particle_steps_per_s);
+    if (r.pile_only)
+      std::printf("run: %s: the pile in %.1f s wall (pile.json)\n", result.out_dir.string().c_str(), result.wall_time_s);
+    else
+      std::printf("run: %s in %.1f s wall, %.0f particle-steps/s in the dig\n", result.out_dir.string().c_str(),
+                  result.wall_time_s, result.particle_steps_per_s);
     return kExitOk;
   });
 }
