@@ -1,5 +1,6 @@
 // bucketdem diagnose: names the cause of a disagreement between a measured
 // record and the baseline runs, from the effect catalogue (docs/analysis.md).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -108,7 +109,10 @@ int diagnose_command(const Args& raw) {
       analysis::SimulationRun run = analysis::load_run(r);
       if (records.empty()) {
         baseline_overrides = run.metadata.overrides;
-        if (run.metadata.seed) baseline_overrides.push_back("seed=" + std::to_string(*run.metadata.seed));
+        // its seed, unless an override already sets it (it would be listed twice)
+        const bool seeded = std::any_of(baseline_overrides.begin(), baseline_overrides.end(),
+                                        [](const std::string& o) { return o.rfind("seed=", 0) == 0; });
+        if (run.metadata.seed && !seeded) baseline_overrides.push_back("seed=" + std::to_string(*run.metadata.seed));
       }
       if (run.metadata.pile.bulk_unit_weight_kN_m3) unit_weight += *run.metadata.pile.bulk_unit_weight_kN_m3, ++unit_weights;
       records.push_back(std::move(run.record));
