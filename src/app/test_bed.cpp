@@ -122,7 +122,9 @@ MemoryUse memory_use(const dem::State& s) {
   const dem::Workspace& w = s.work;
   m.workspace_bytes = bytes(w.vertex_begin) + bytes(w.world_vertices_m) + bytes(w.angular_velocity_rad_s) +
                       bytes(w.particle_contact) + bytes(w.particle_force) + bytes(w.part_contact) + bytes(w.part_force) +
-                      bytes(w.adjacency_begin) + bytes(w.adjacency) + bytes(w.part_adjacency_begin) + bytes(w.part_adjacency);
+                      bytes(w.adjacency_begin) + bytes(w.adjacency) + bytes(w.part_adjacency_begin) + bytes(w.part_adjacency) +
+                      bytes(w.face_begin) + bytes(w.world_face_normals) + bytes(w.world_face_offsets_m) +
+                      bytes(w.travel) + bytes(w.pair_clear_until);
   return m;
 }
 
