@@ -399,10 +399,6 @@ RunResult run_scene(const RunOptions& options) {
   return result;
 }
 
-}  // namespace app
-
-namespace app {
-
 bool run_complete_for(const RunOptions& options) {
   const std::filesystem::path& dir = options.out_dir;
   if (!std::filesystem::exists(dir / kRunRequestFile) || !std::filesystem::exists(dir / "forces.csv")) return false;
