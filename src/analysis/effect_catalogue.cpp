@@ -136,8 +136,11 @@ double model_value(const EffectInfo& effect, std::span<const std::pair<std::stri
 
 std::vector<double> probe_values_for(const EffectInfo& effect, double model_value) {
   std::vector<double> probes;
-  for (double p : effect.probe_values)
-    probes.push_back(std::clamp(effect.relative ? p : p + (model_value - effect.baseline), effect.min, effect.max));
+  for (double p : effect.probe_values) {
+    const double v = std::clamp(effect.relative ? p : p + (model_value - effect.baseline), effect.min, effect.max);
+    // a probe clamped onto the model's value or onto another probe would repeat a run
+    if (v != model_value && std::find(probes.begin(), probes.end(), v) == probes.end()) probes.push_back(v);
+  }
   return probes;
 }
 

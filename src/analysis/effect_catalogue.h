@@ -64,7 +64,7 @@ double model_value(const EffectInfo& effect, std::span<const std::pair<std::stri
 double scene_key_value(const EffectInfo& effect, std::span<const std::pair<std::string, double>> scene_values);
 // The values a screening simulates: the catalogue's probes, taken as factors for a
 // relative effect and shifted by (model value - catalogue baseline) otherwise, kept
-// inside [min, max].
+// inside [min, max]; a probe that lands on the model's value or another probe is dropped.
 std::vector<double> probe_values_for(const EffectInfo& effect, double model_value);
 
 }  // namespace analysis

@@ -91,6 +91,8 @@ TEST(EffectCatalogue, HasTheIssueNamesAndParsesAssignments) {
   EXPECT_EQ(probe_values_for(size, 1.0), (std::vector<double>{0.7, 1.3}));
   EXPECT_EQ(probe_values_for(*find_effect("interface_friction"), 30.0), (std::vector<double>{20.0, 40.0}));
   EXPECT_EQ(probe_values_for(*find_effect("interface_friction"), 10.0), (std::vector<double>{5.0, 20.0}));
+  // at the range's edge the low probe would clamp onto the model's own value: no run repeated
+  EXPECT_EQ(probe_values_for(*find_effect("interface_friction"), 5.0), (std::vector<double>{15.0}));
   // every physical effect marked implemented is a key the scene readers of `bucketdem run`
   // accept, at each probe value (a misspelt or unread key would fail reject_unused)
   const std::filesystem::path source(BUCKETDEM_SOURCE_DIR);
