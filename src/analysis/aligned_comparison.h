@@ -3,10 +3,11 @@
 //   1. the measurement is preprocessed (spikes removed, time 0 at first contact
 //      from its forces, noise level estimated) and its phases found on the whole
 //      record (the phase baseline needs the leading second in the air);
-//   2. each simulation's clock is re-zeroed by the same force-based contact
-//      detector when its record has the leading second to run it on, so both
-//      sides define "time 0" alike (a run's own time 0 is the first touch of a
-//      particle, which a load cell cannot see);
+//   2. each simulation is put on the measurement's clock: by the bucket's path when
+//      both follow the same one (a prescribed path: analysis/path_alignment.h), else
+//      re-zeroed by the same force-based contact detector when its record has the
+//      leading second to run it on, so both sides define "time 0" alike (a run's own
+//      time 0 is the first touch of a particle, which a load cell cannot see);
 //   3. all are resampled onto a grid at the simulations' step, covering only the
 //      times every record has (nothing is extrapolated);
 //   4. the replicates form the scatter band (mean +- 2 std; one run: zero width).
@@ -28,6 +29,11 @@ struct AlignmentOptions {
   PreprocessOptions preprocess;
   PhaseOptions phases;
   bool realign_simulations = true;
+  // align by the path when the overlaid paths differ by at most this (rms, m): the same
+  // prescribed path sampled twice differs by interpolation only (sub-mm), while an
+  // operator's path on another pile differs by cm
+  bool align_by_path = true;
+  double path_tolerance_m = 0.005;
   double band_sigmas = 2.0;
 };
 
@@ -41,6 +47,7 @@ struct AlignedComparison {
   std::vector<std::string> notes;  // what the alignment did, for the report
   std::size_t spikes_removed = 0;  // samples the Hampel filter replaced
   std::size_t raw_samples = 0;     // samples x components the filter looked at
+  bool aligned_by_path = false;    // every replicate was put on the measured clock by its path
 };
 
 // A record of phases on other times: each target takes the label of the source
@@ -51,6 +58,12 @@ PhaseSegmentation phases_on_times(const PhaseSegmentation& source, std::span<con
 // A simulated record re-zeroed by the measurement's contact detector (unchanged
 // when it lacks the leading window or never rises above the detector's level).
 Record realign_simulation(const Record& simulated, const FirstContactOptions& options, std::string* note = nullptr);
+
+// A simulated record on the clock of `measured` (preprocessed: time 0 at its first
+// contact): shifted by the bucket's path when options.align_by_path and the paths
+// overlay within options.path_tolerance_m, otherwise as realign_simulation does.
+Record align_simulation(const Record& measured, const Record& simulated, const AlignmentOptions& options,
+                        std::string* note = nullptr);
 
 // The grid: multiples of step_s within every record's time range.
 std::vector<double> common_grid(std::span<const Record* const> records, double step_s);

@@ -184,8 +184,11 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
 
   // time_lag: both records are zeroed at their force contact, so a lag between the
   // force and trajectory channels shows as a shifted trajectory. The replicates'
-  // own shifts (different piles touch at different times) are its scatter.
-  if (a.measured.has_trajectory() && a.replicates.size() >= 1 && a.replicates.front().has_trajectory()) {
+  // own shifts (different piles touch at different times) are its scatter. Records
+  // aligned by their paths have no such shift: there the lag shifts the forces and is
+  // fitted as a model term with the other instrumental candidates.
+  if (!a.aligned_by_path && a.measured.has_trajectory() && a.replicates.size() >= 1 &&
+      a.replicates.front().has_trajectory()) {
     const Record& reference = a.replicates.front();
     const std::optional<double> measured_shift = trajectory_shift_s(a.measured, reference, 1.0, options.max_lag_s);
     std::vector<double> shifts;
@@ -249,12 +252,13 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   std::optional<Record> reference;  // the baseline re-simulated with the reference seed
   auto simulate = [&](const std::vector<std::string>& overrides) {
     ++d.runs_spent;
-    return on_grid(realign_simulation(input.simulator(overrides), input.contact), a.measured.time_s);
+    return on_grid(align_simulation(a.measured, input.simulator(overrides), input.alignment), a.measured.time_s);
   };
   for (const std::string& name : names) {
     const EffectInfo* info = find_effect(name);
     if (!info) throw std::invalid_argument(unknown_effect_message(name));
-    if (name == "spikes" || name == "time_lag") continue;  // from preprocessing and the trajectory, above
+    // from preprocessing and (unless aligned by the path) the trajectory, above
+    if (name == "spikes" || (name == "time_lag" && !a.aligned_by_path)) continue;
     CandidateResult result;
     result.effect = name;
     result.kind = info->kind;
@@ -393,7 +397,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   d.selected_fit = current;
   // later joins refit earlier parameters: report the final model's values
   for (NamedEffect& n : d.effects) {
-    if (n.effect == "spikes" || n.effect == "time_lag" || n.decided_by == "ambiguous") continue;
+    if (n.effect == "spikes" || (n.effect == "time_lag" && !a.aligned_by_path) || n.decided_by == "ambiguous") continue;
     n.parameters.clear();
     for (const ParameterEstimate& p : current.parameters)
       if (p.name == n.effect || p.name.rfind(n.effect + ".", 0) == 0) n.parameters.push_back(p);
@@ -432,7 +436,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   }
   finish(extended);
   const bool named = std::any_of(d.effects.begin(), d.effects.end(),
-                                 [](const NamedEffect& n) { return n.effect != "spikes" && n.effect != "time_lag"; });
+                                 [](const NamedEffect& n) { return n.effect != "spikes"; });
   if (named || spikes || time_lag)
     d.verdict = "cause found";
   else

@@ -73,7 +73,7 @@ struct DiagnosisInput {
   std::vector<std::string> candidates;           // empty: the whole catalogue
   // the physical parameters' values in the baseline scene (default: catalogue baseline)
   std::vector<std::pair<std::string, double>> scene_values;
-  FirstContactOptions contact;                   // to re-zero simulated records like the baseline's
+  AlignmentOptions alignment;                    // to align re-simulations like the baseline's
 };
 
 struct CandidateResult {

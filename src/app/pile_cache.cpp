@@ -1,6 +1,8 @@
 #include "app/pile_cache.h"
 
 #include <chrono>
+#include <cstddef>
+#include <cstring>
 
 #include "dem/particles.h"
 #include "scene/binary_io.h"
@@ -19,8 +21,15 @@ std::string progress_bytes(const scene::PileProgress& p) {
 }
 
 scene::PileProgress progress_of(const std::string& bytes, const std::filesystem::path& file) {
-  scene::BinaryReader r{bytes, 0, file.string()};
   scene::PileProgress p;
+  // piles cached before removed_by_cut existed end where it begins (nothing was cut)
+  constexpr size_t kWithoutCut = offsetof(scene::PileProgress, removed_by_cut);
+  if (bytes.size() == kWithoutCut) {
+    std::memcpy(static_cast<void*>(&p), bytes.data(), kWithoutCut);
+    p.removed_by_cut = 0;
+    return p;
+  }
+  scene::BinaryReader r{bytes, 0, file.string()};
   r.pod(p);
   return p;
 }

@@ -130,6 +130,7 @@ scene::JsonValue pile_json(const Pile& pile, const scene::PileScene& ps) {
       .set("bulk_unit_weight_kN_m3", f.bulk_unit_weight_kN_m3)
       .set("solid_fraction", f.solid_fraction)
       .set("drops", pile.protocol.batches)
+      .set("removed_by_cut", pile.protocol.removed_by_cut)
       .set("removed_by_trim", pile.protocol.removed_by_trim)
       .set("unsettled_stages", pile.protocol.unsettled_stages)
       .set("seed", ps.seed)

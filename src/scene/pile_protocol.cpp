@@ -1,7 +1,9 @@
 #include "scene/pile_protocol.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 #include "dem/particles.h"
@@ -83,6 +85,15 @@ void PileProtocol::drop_batch(dem::State& state) {
   fill_region(model_, state, region, gsd_, wanted_m3, seed_);
 }
 
+void PileProtocol::cut_slope(dem::State& state) {
+  const double rise = std::tan(settings_.cut_slope_deg * std::numbers::pi / 180.0);
+  const double toe_x_m = bin_.box_min_x_m;  // the gate's inner face, at the floor
+  progress_.removed_by_cut = static_cast<std::int32_t>(dem::remove_particles(state, [&](int i) {
+    const dem::Vec3& x = state.particles.position_m[static_cast<size_t>(i)];
+    return x.z() - bin_.floor_z_m > rise * (x.x() - toe_x_m);
+  }));
+}
+
 bool PileProtocol::advance(dem::State& state) {
   PileProgress& g = progress_;
   const SettleCriteria& c = settings_.settle;
@@ -94,6 +105,7 @@ bool PileProtocol::advance(dem::State& state) {
           // stop half-way into the margin: the last drop aimed at the full margin
           const double stop_m = settings_.height_m * (1.0 + 0.5 * (settings_.fill_margin - 1.0));
           if (g.surface_m >= stop_m) {
+            if (settings_.cut_slope_deg > 0.0) cut_slope(state);
             g.stage = PileStage::flow;
             state.bodies[static_cast<size_t>(bin_.gate_body)].active = false;
             g.watch.start(state.time_s);

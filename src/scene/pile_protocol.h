@@ -3,6 +3,8 @@
 //          orientations; scene::fill_region) into the pile box from above the
 //          particles already there, each allowed to settle, until the settled
 //          surface stands at fill_margin x H;
+//   cut:   (only with pile.cut_slope_deg > 0) every particle above the plane rising from
+//          the gate's foot at that angle is removed, the gate still in place;
 //   flow:  the gate goes (BodyState::active = false) and the pile flows until it settles;
 //   trim:  every particle whose centroid is above H is removed, the rest settles;
 //   done.
@@ -33,6 +35,7 @@ struct PileProgress {
   std::int32_t removed_by_trim = 0;
   double surface_m = 0.0;          // settled surface in the box after the last drop
   SettleWatch watch;
+  std::int32_t removed_by_cut = 0;  // last: checkpoints written before it existed still load
 };
 
 class PileProtocol {
@@ -52,6 +55,7 @@ class PileProtocol {
 
  private:
   void drop_batch(dem::State& state);
+  void cut_slope(dem::State& state);  // pile.cut_slope_deg: remove what stands above the slope
   double box_surface_m(const dem::State& state) const;
 
   const dem::Model& model_;

@@ -39,6 +39,9 @@ PileSettings read_pile_settings(const Config& cfg) {
                                            "alpha_d while the drops fall and settle (the flow uses the scene's global_damping)");
   s.flow_min_s = pile.get<double>("flow_min_s", d.flow_min_s, Range{0.0, 100.0}, "s",
                                   "the pile flows at least this long after the gate is removed");
+  s.cut_slope_deg = pile.get<double>("cut_slope_deg", d.cut_slope_deg, Range{0.0, 60.0}, "deg",
+                                     "> 0: cut the box's contents to this slope from the gate's foot before the gate goes "
+                                     "(0: the paper's free flow)");
   s.half_domain = pile.get<bool>("half_domain", d.half_domain, {}, "",
                                  "simulate y > 0 only, with a frictionless symmetry plate at y = 0 (docs/scene-format.md)");
   s.settle = read_settle(pile.section("settle"), d.settle, "the flow and the trimmed pile");

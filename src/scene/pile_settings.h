@@ -28,6 +28,11 @@ struct PileSettings {
   int max_fill_batches = 12;   // drops before giving up (the box too small for the GSD?)
   double fill_global_damping = 0.0;  // alpha_d while the batches fall and settle (not while the pile flows)
   double flow_min_s = 0.3;     // the pile flows at least this long after the gate goes
+  // > 0: before the gate goes, every particle above the plane rising at this angle (deg)
+  // from the gate's foot into the box is removed, so the slope is formed rather than left
+  // to the free flow (which does not repeat for piles a few grains high). 0: the paper's
+  // protocol.
+  double cut_slope_deg = 0.0;
   SettleCriteria settle;       // the flow and the trimmed pile
   // each drop into the box: loose, the next drop lands on it anyway
   SettleCriteria drop_settle = {0.2, 1e-3, 0.02, 0.1, 5.0, 0.01};

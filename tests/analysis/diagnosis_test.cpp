@@ -139,10 +139,13 @@ TEST(Diagnosis, FindsAHiddenInstrumentalEffect) {
   const char* effects[] = {"sensor_gain", "time_lag", "sensor_offset"};
   for (int trial = 0; trial < 3; ++trial) {
     const std::string effect = effects[trial];
-    // magnitudes well above the chaos: gain 8-15 %, lag 0.12-0.25 s (the contact
-    // detector scatters by ~0.03 s across piles, so 3 sigma is ~0.1 s), offset 8-15 N
+    // magnitudes well above the chaos: gain 8-15 %, lag 0.2-0.28 s, offset 8-15 N.
+    // The replicates follow the measured path, so they are aligned by it and a lag
+    // shows only in the forces, as lag x dF/dt (~29 N/s rms on the surrogate): 0.16 s
+    // gave 4.8 N rms against its 3.7 N of chaos (measured), too little for the 40 %
+    // gain asked below; 0.2-0.28 s gives 1.6-2.2x the chaos
     double value = effect == "sensor_gain" ? away_from(draw, 1.0, 0.08, 0.15)
-                   : effect == "time_lag"  ? away_from(draw, 0.0, 0.12, 0.25)
+                   : effect == "time_lag"  ? away_from(draw, 0.0, 0.2, 0.28)
                                            : away_from(draw, 0.0, 8.0, 15.0);
     Case c;
     const std::string text = effect == "sensor_offset" ? "sensor_offset.fz=" : effect + "=";

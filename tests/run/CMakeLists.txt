@@ -17,5 +17,7 @@ add_test(NAME run.kill_and_resume
           ${CMAKE_CURRENT_SOURCE_DIR}/reduced_dig.yaml ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(run.kill_and_resume PROPERTIES FIXTURES_REQUIRED "reduced_pile;reduced_dig"
   LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 1200)
+add_test(NAME run.cut_pile COMMAND run_tests --gtest_filter=RunPipeline.ACutSlope*)
+set_tests_properties(run.cut_pile PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 300)
 add_test(NAME run.bad_scenes COMMAND run_tests --gtest_filter=RunCommand.*)
 set_tests_properties(run.bad_scenes PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 120)

@@ -3,6 +3,7 @@
 // against what the operator model and statics require, and bad scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,8 +13,10 @@
 
 #include "app/pile_cache.h"
 #include "app/run_scene.h"
+#include "dem/particles.h"
 #include "scene/config.h"
 #include "scene/input_error.h"
+#include "scene/pile_protocol.h"
 #include "scene/pile_scene.h"
 #include "scene/trajectory_settings.h"
 
@@ -69,6 +72,43 @@ TEST(RunPipeline, ReducedPileHasThePapersSlopeAndUnitWeight) {
   EXPECT_GE(f.slope.angle_deg, 25.0);
   EXPECT_LE(f.slope.angle_deg, 38.0);
   EXPECT_NEAR(f.bulk_unit_weight_kN_m3, 14.3, 0.15 * 14.3);
+}
+
+// scenes/small-dig.yaml cuts its slope at 25 deg before the gate goes: at that moment no
+// centroid lies above the plane and the count removed is what the box lost; after the
+// gate goes the face, under the soil's repose, stands: no grain runs out beyond one
+// largest size in front of the gate's foot, none stands a largest size above the plane.
+TEST(RunPipeline, ACutSlopeIsCutBeforeTheGateGoesAndStands) {
+  const scene::Config cfg = scene::Config::load(kSource / "scenes/small-dig.yaml");
+  const scene::PileScene ps = scene::read_pile_scene(cfg, kSource / "assets/prototypes.yaml");
+  ASSERT_GT(ps.pile.cut_slope_deg, 0.0);
+  const double rise = std::tan(ps.pile.cut_slope_deg * std::acos(-1.0) / 180.0);
+  const double toe_x_m = ps.bin.box_min_x_m, d_max_m = ps.engine.gsd.max_size_m();
+  auto above_plane_m = [&](const dem::Vec3& x) { return x.z() - ps.bin.floor_z_m - rise * (x.x() - toe_x_m); };
+  dem::State state;
+  dem::init_bodies(ps.engine.model, state);
+  scene::PileProtocol protocol(ps.engine.model, ps.bin, ps.engine.gsd, ps.pile, ps.seed);
+  size_t before = 0;
+  while (protocol.progress().stage == scene::PileStage::fill) {
+    before = state.particles.size();
+    ASSERT_TRUE(protocol.advance(state));
+  }
+  EXPECT_GT(protocol.progress().removed_by_cut, 0);
+  EXPECT_EQ(static_cast<size_t>(protocol.progress().removed_by_cut), before - state.particles.size());
+  EXPECT_FALSE(state.bodies[static_cast<size_t>(ps.bin.gate_body)].active);
+  for (const dem::Vec3& x : state.particles.position_m) ASSERT_LE(above_plane_m(x), 0.0);
+  while (protocol.advance(state)) {
+  }
+  double highest_m = -1.0, front_x_m = 1e9;
+  for (const dem::Vec3& x : state.particles.position_m) {
+    highest_m = std::max(highest_m, above_plane_m(x));
+    front_x_m = std::min(front_x_m, x.x());
+  }
+  std::printf("cut pile: %zu grains, %d cut, highest centroid %.3f m above the plane, front centroid at x = %.3f m "
+              "(toe %.3f m), %.2f s simulated\n",
+              state.particles.size(), protocol.progress().removed_by_cut, highest_m, front_x_m, toe_x_m, state.time_s);
+  EXPECT_LT(highest_m, d_max_m);
+  EXPECT_GT(front_x_m, toe_x_m - d_max_m);
 }
 
 TEST(RunPipeline, ReducedDigPushesToTheLimitAndWeighsItsPayload) {
