@@ -5,7 +5,8 @@
 # reproducing the paper (scenes/series/ does that).
 extends: base.yaml
 
-time_step_s: 4.5e-4          # s, 60 % of the undamped critical step of the 30 mm particles
+time_step_fraction: 0.7      # of the critical step of the smallest grains (4.5e-4 s for 30 mm), so
+                             # that particle_size probes with smaller grains get a stable step too
 soil:
   size_scale: 3              # 30-60 mm instead of 10-20 mm
 pile:
@@ -29,7 +30,7 @@ trajectory:
   kind: csv
   file: small-dig-trajectory.csv
 dig:
-  duration_s: 5.0            # s (the path ends at 3.8 s, the run 0.5 s later)
+  duration_s: 6.0            # s (the path ends at 4.9 s, the run 0.5 s later)
   hold_s: 0.5                # s
 output:
   snapshot_interval_s: 2.0   # s

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Makes the small dig's programmed bucket path, scenes/small-dig-trajectory.csv: the
 # operator model's path on the small pile of seed 1 (push at 0.1 m/s to 400 N, then curl
-# 20 deg/s about the hinge while lifting at 0.06 m/s, cutting edge 0.02 m above the floor),
+# 20 deg/s about the hinge while lifting at 0.06 m/s, cutting edge 5 mm above the floor),
 # sampled every 0.1 s until it holds, after 0.5 s more of approach in the air. Re-run only to change the
 # path: it is committed, and every run of scenes/small-dig.yaml follows it.
 set -euo pipefail
@@ -10,7 +10,7 @@ bin=${1:-build/bucketdem}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$bin" run scenes/small-dig.yaml --quiet --threads 1 --cache "$work/cache" --out "$work/operator" \
-  --set seed=1 --set trajectory.kind=operator --set trajectory.start.z_m="${EDGE_Z_M:-0.02}" \
+  --set seed=1 --set trajectory.kind=operator --set trajectory.start.z_m="${EDGE_Z_M:-0.005}" \
   --set trajectory.operator.push_speed_m_s=0.1 --set trajectory.operator.force_limit_N=400 \
   --set trajectory.operator.rotate_rate_deg_s=20 --set trajectory.operator.lift_speed_m_s=0.06
 python3 - "$work/operator/forces.csv" "${TRAJECTORY_OUT:-scenes/small-dig-trajectory.csv}" <<'PY'
@@ -22,7 +22,7 @@ start = poses[0]
 out = ["# The small dig's programmed bucket path (scenes/small-dig.yaml), made by",
        "# scripts/make_small_dig_trajectory.sh: the operator model's path on the small pile of",
        "# seed 1 (push 0.1 m/s to 400 N, curl 20 deg/s about the hinge while lifting 0.06 m/s,",
-       "# cutting edge 0.02 m above the floor), sampled every 0.1 s until it holds, after 0.5 s",
+       "# cutting edge 5 mm above the floor), sampled every 0.1 s until it holds, after 0.5 s",
        "# more of approach in the air. A prescribed path makes every run of the scene follow the same",
        "# poses whatever its pile or physics, so the analysis tests' truths and re-simulations",
        "# share one trajectory.",

@@ -78,6 +78,10 @@ EngineSettings read_engine_settings(const Config& cfg, const std::filesystem::pa
   const dem::Model d;
   model.dt_s = cfg.get<double>("time_step_s", 1.216e-4, Range::positive(), "s",
                                "integration time step (the paper's 1.216e-4 s)");
+  // wins over time_step_s, which the base scene a scene extends usually sets
+  const double step_fraction = cfg.get<double>(
+      "time_step_fraction", 0.0, Range{0.0, 1.0}, "",
+      "> 0: replaces time_step_s by this fraction of the critical step of the smallest particles");
   model.gravity_m_s2 = cfg.get<dem::Vec3>("gravity_m_s2", d.gravity_m_s2, {}, "m/s^2", "gravitational acceleration");
   model.global_damping = cfg.get<double>("global_damping", 0.0, Range{0.0, 1.0, true, false}, "",
                                          "alpha_d, Cundall's local damping of net forces and torques");
@@ -116,6 +120,9 @@ EngineSettings read_engine_settings(const Config& cfg, const std::filesystem::pa
 
   // an unstable step blows the run up after minutes of work: refuse it at start-up
   const double limit_s = dem::critical_time_step_s(model, gsd.min_size_m());
+  // a step tied to the grains' critical step follows them when they are scaled (e.g. by
+  // diagnose's particle_size probes): a fixed one would be refused for smaller grains
+  if (step_fraction > 0.0) model.dt_s = step_fraction * limit_s;
   if (model.dt_s > limit_s)
     cfg.fail("time_step_s", std::string("time step ") + three_digits(model.dt_s) +
                                 " s exceeds the critical step " + three_digits(limit_s) +

@@ -208,6 +208,27 @@ TEST(ModelSettings, TooLargeTimeStepIsRefusedWithASuggestion) {
   EXPECT_NE(error_of([&] { scene::read_model(fine, kPrototypes); }).find("0.005 m, soil.gsd"), std::string::npos);
 }
 
+// time_step_fraction ties the step to the critical step, so scaled grains keep a stable one
+TEST(ModelSettings, AStepFractionFollowsTheGrainsCriticalStep) {
+  const dem::Model defaults = scene::read_model(Config::parse("", "d.yaml"), kPrototypes);
+  const double limit_s = dem::critical_time_step_s(defaults, 0.010);
+  const dem::Model half = scene::read_model(Config::parse("time_step_fraction: 0.5\n", "h.yaml"), kPrototypes);
+  EXPECT_DOUBLE_EQ(half.dt_s, 0.5 * limit_s);
+  // grains 0.6x: a fixed step at 70 % of the default grains' limit is refused, the fraction is not
+  const std::string fine = "soil: {size_scale: 0.6}\n";
+  EXPECT_THROW(scene::read_model(Config::parse(fine + "time_step_s: " + scene::format_number(0.7 * limit_s) + "\n",
+                                               "fixed.yaml"),
+                                 kPrototypes),
+               InputError);
+  const dem::Model scaled = scene::read_model(Config::parse(fine + "time_step_fraction: 0.7\n", "f.yaml"), kPrototypes);
+  EXPECT_LT(scaled.dt_s, 0.7 * limit_s);
+  EXPECT_DOUBLE_EQ(scaled.dt_s, 0.7 * dem::critical_time_step_s(scaled, 0.006));
+  // it replaces a time_step_s (which a base scene sets)
+  EXPECT_DOUBLE_EQ(
+      scene::read_model(Config::parse("time_step_s: 1e-4\ntime_step_fraction: 0.5\n", "b.yaml"), kPrototypes).dt_s,
+      0.5 * limit_s);
+}
+
 TEST(ModelSettings, EveryKeyIsDocumented) {
   const Config cfg = Config::parse("", "s.yaml");
   scene::read_model(cfg, kPrototypes);
