@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/hampel_filter.h"
 #include "analysis/path_alignment.h"
 #include "analysis/resampling.h"
 
@@ -130,6 +131,17 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
   if (!pre.log.steps.empty() && pre.log.steps.front().name == "spike removal")
     out.spikes_removed = pre.log.steps.front().samples_affected;
   out.raw_samples = measured.record.size() * measured.record.components().size();
+  std::size_t replicate_replaced = 0, replicate_samples = 0;
+  for (const Record& s : simulations)
+    for (Component c : measured.record.components()) {
+      if (!s.has(c)) continue;
+      HampelOptions hampel = options.preprocess.hampel;
+      hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
+      replicate_replaced += hampel_filter(s.force(c), hampel).replaced.size();
+      replicate_samples += s.size();
+    }
+  if (replicate_samples > 0)
+    out.replicate_spike_rate = static_cast<double>(replicate_replaced) / static_cast<double>(replicate_samples);
   const PhaseSegmentation full_phases = find_phases(pre.record, options.phases);
 
   std::vector<Record> sims;

@@ -47,6 +47,10 @@ struct AlignedComparison {
   std::vector<std::string> notes;  // what the alignment did, for the report
   std::size_t spikes_removed = 0;  // samples the Hampel filter replaced
   std::size_t raw_samples = 0;     // samples x components the filter looked at
+  // the share of samples the same filter (at the measurement's noise floor) replaces in
+  // the replicate runs: a DEM record has sharp transients of its own (grain impacts),
+  // which a Gaussian-noise rate would take for spikes
+  double replicate_spike_rate = 0.0;
   bool aligned_by_path = false;    // every replicate was put on the measured clock by its path
 };
 

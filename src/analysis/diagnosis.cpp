@@ -168,8 +168,11 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   const Record centre = a.band.centre_record();
   d.baseline_comparison = compare(a.measured, a.band, a.phases, a.noise_sigma_N, options.significance);
 
-  // spikes: more replaced samples than the filter touches in Gaussian noise
-  const double expected_false = 5e-4 * static_cast<double>(a.raw_samples);
+  // spikes: more replaced samples than the filter touches in Gaussian noise, or in the
+  // model's own records (their transients are no instrument's fault)
+  const double noise_expected = 5e-4 * static_cast<double>(a.raw_samples);
+  const double model_expected = a.replicate_spike_rate * static_cast<double>(a.raw_samples);
+  const double expected_false = std::max(noise_expected, model_expected);
   const double spike_threshold = expected_false + 4.0 * std::sqrt(expected_false) + 1.0;
   std::optional<NamedEffect> spikes;
   std::optional<NamedEffect> time_lag;
@@ -178,7 +181,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     s.effect = "spikes";
     s.parameters.push_back({"spikes", static_cast<double>(a.spikes_removed), std::sqrt(expected_false), 0.0, "", false});
     s.decided_by = "the Hampel filter replaced " + std::to_string(a.spikes_removed) + " samples, where noise alone would "
-                   "touch about " + fmt(expected_false, 2);
+                   "touch about " + fmt(noise_expected, 2) + " and the model's own transients about " +
+                   fmt(model_expected, 2);
     spikes = s;
   }
 
