@@ -2,7 +2,7 @@
 # (issue 4), on real simulations of scenes/small-dig.yaml. hidden.baseline makes the three
 # baseline replicates once (fixture); the diagnoses share one directory of re-simulations
 # (RESOURCE_LOCK: one at a time). Labels `hidden` and `long`: left out of CI. On the small
-# dig the pile-to-pile scatter (slopes 9-24 deg across seeds, 310 grains) still swamps the
+# dig the pile-to-pile scatter (payload 2.7-4.2 kg across seeds, 170 grains) still swamps the
 # hidden effects, so these fail today (docs/analysis.md, "Tests that hide an effect").
 add_executable(hidden_effect_tests hidden_effect_test.cpp)
 target_link_libraries(hidden_effect_tests PRIVATE GTest::gtest_main yaml-cpp bucketdem_warnings)
