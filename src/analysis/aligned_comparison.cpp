@@ -78,34 +78,28 @@ Record realign_simulation(const Record& simulated, const FirstContactOptions& op
   }
 }
 
-Record align_simulation(const Record& measured, const Record& simulated, const AlignmentOptions& options,
-                        std::string* note) {
-  std::string contact_note;
-  Record by_contact = realign_simulation(simulated, options.preprocess.contact, &contact_note);
-  if (options.align_by_path) {
-    const double contact_shift_s = simulated.time_s.empty() ? 0.0 : simulated.time_s.front() - by_contact.time_s.front();
-    const std::optional<PathShift> path = best_path_shift(measured, simulated, contact_shift_s);
-    if (path && path->rms_m <= options.path_tolerance_m) {
-      Record out = simulated;
-      for (double& t : out.time_s) t -= path->shift_s;
-      if (note) {
-        std::ostringstream text;
-        text << "aligned by the bucket's path: shifted by " << -path->shift_s << " s (paths differ by "
-             << path->rms_m * 1e3 << " mm rms over " << path->samples << " samples; the contact detector would have shifted by "
-             << -contact_shift_s << " s)";
-        *note = text.str();
-      }
-      return out;
-    }
-    if (path && note) {
-      std::ostringstream text;
-      text << " (not by the path: the paths differ by " << path->rms_m * 1e3 << " mm rms, more than "
-           << options.path_tolerance_m * 1e3 << " mm)";
-      contact_note += text.str();
-    }
+AlignedRun align_simulation(const Record& measured, const Record& simulated, const AlignmentOptions& options) {
+  AlignedRun out;
+  out.record = realign_simulation(simulated, options.preprocess.contact, &out.note);
+  if (!options.align_by_path) return out;
+  const double contact_shift_s = simulated.time_s.empty() ? 0.0 : simulated.time_s.front() - out.record.time_s.front();
+  const std::optional<PathShift> path = best_path_shift(measured, simulated, contact_shift_s);
+  if (!path) return out;
+  std::ostringstream text;
+  if (path->rms_m > options.path_tolerance_m) {
+    text << " (not by the path: the paths differ by " << path->rms_m * 1e3 << " mm rms, more than "
+         << options.path_tolerance_m * 1e3 << " mm)";
+    out.note += text.str();
+    return out;
   }
-  if (note) *note = contact_note;
-  return by_contact;
+  out.record = simulated;
+  for (double& t : out.record.time_s) t -= path->shift_s;
+  out.by_path = true;
+  text << "aligned by the bucket's path: shifted by " << -path->shift_s << " s (paths differ by " << path->rms_m * 1e3
+       << " mm rms over " << path->samples << " samples; the contact detector would have shifted by "
+       << -contact_shift_s << " s)";
+  out.note = text.str();
+  return out;
 }
 
 std::vector<double> common_grid(std::span<const Record* const> records, double step_s) {
@@ -147,11 +141,14 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
   std::vector<Record> sims;
   out.aligned_by_path = options.realign_simulations && options.align_by_path;
   for (std::size_t k = 0; k < simulations.size(); ++k) {
-    std::string note;
-    sims.push_back(options.realign_simulations ? align_simulation(pre.record, simulations[k], options, &note)
-                                               : simulations[k]);
-    if (options.realign_simulations) out.notes.push_back("run " + std::to_string(k + 1) + ": " + note);
-    if (note.rfind("aligned by the bucket's path", 0) != 0) out.aligned_by_path = false;
+    if (!options.realign_simulations) {
+      sims.push_back(simulations[k]);
+      continue;
+    }
+    AlignedRun run = align_simulation(pre.record, simulations[k], options);
+    out.notes.push_back("run " + std::to_string(k + 1) + ": " + run.note);
+    out.aligned_by_path = out.aligned_by_path && run.by_path;
+    sims.push_back(std::move(run.record));
   }
   std::vector<const Record*> all{&pre.record};
   for (const Record& s : sims) all.push_back(&s);

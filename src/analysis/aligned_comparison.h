@@ -66,8 +66,12 @@ Record realign_simulation(const Record& simulated, const FirstContactOptions& op
 // A simulated record on the clock of `measured` (preprocessed: time 0 at its first
 // contact): shifted by the bucket's path when options.align_by_path and the paths
 // overlay within options.path_tolerance_m, otherwise as realign_simulation does.
-Record align_simulation(const Record& measured, const Record& simulated, const AlignmentOptions& options,
-                        std::string* note = nullptr);
+struct AlignedRun {
+  Record record;
+  bool by_path = false;
+  std::string note;  // what was done, for the report
+};
+AlignedRun align_simulation(const Record& measured, const Record& simulated, const AlignmentOptions& options);
 
 // The grid: multiples of step_s within every record's time range.
 std::vector<double> common_grid(std::span<const Record* const> records, double step_s);

@@ -183,7 +183,7 @@ class Evaluator {
         throw std::invalid_argument(problem_.records[k].name + ": neither fx nor fz in both the record and the run");
       g.ready = true;
     }
-    const Record run = on_grid(align_simulation(g.measured, simulated, alignment), g.measured.time_s);
+    const Record run = on_grid(align_simulation(g.measured, simulated, alignment).record, g.measured.time_s);
     std::vector<double> out;
     out.reserve(g.components.size() * g.measured.size());
     for (Component c : g.components) {

@@ -256,7 +256,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   std::optional<Record> reference;  // the baseline re-simulated with the reference seed
   auto simulate = [&](const std::vector<std::string>& overrides) {
     ++d.runs_spent;
-    return on_grid(align_simulation(a.measured, input.simulator(overrides), input.alignment), a.measured.time_s);
+    return on_grid(align_simulation(a.measured, input.simulator(overrides), input.alignment).record, a.measured.time_s);
   };
   for (const std::string& name : names) {
     const EffectInfo* info = find_effect(name);

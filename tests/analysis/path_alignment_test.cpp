@@ -66,16 +66,15 @@ TEST(PathAlignment, SamePathAlignsByThePathNotByTheContact) {
   run.pitch_deg = measured_dig.make().pitch_deg;
   run.time_s.resize(run.x_m.size());
   for (Component c : run.components()) run.force(c).resize(run.x_m.size());
-  std::string note;
-  const Record aligned = align_simulation(measured, run, AlignmentOptions{}, &note);
-  EXPECT_NE(note.find("aligned by the bucket's path"), std::string::npos) << note;
-  EXPECT_NEAR(aligned.time_s.front(), measured.time_s.front(), 1e-4) << note;
+  const AlignedRun aligned = align_simulation(measured, run, AlignmentOptions{});
+  EXPECT_TRUE(aligned.by_path) << aligned.note;
+  EXPECT_NEAR(aligned.record.time_s.front(), measured.time_s.front(), 1e-4) << aligned.note;
 
   AlignmentOptions by_contact;
   by_contact.align_by_path = false;
-  const Record contact = align_simulation(measured, run, by_contact, &note);
-  EXPECT_EQ(note.find("aligned by the bucket's path"), std::string::npos) << note;
-  EXPECT_NEAR(contact.time_s.front(), measured.time_s.front() - 0.3, 0.02) << note;
+  const AlignedRun contact = align_simulation(measured, run, by_contact);
+  EXPECT_FALSE(contact.by_path) << contact.note;
+  EXPECT_NEAR(contact.record.time_s.front(), measured.time_s.front() - 0.3, 0.02) << contact.note;
 }
 
 TEST(PathAlignment, AnotherPathFallsBackToTheContact) {
@@ -84,10 +83,10 @@ TEST(PathAlignment, AnotherPathFallsBackToTheContact) {
   for (double& t : measured.time_s) t -= measured_dig.contact_s;
   testing::SyntheticDig faster = measured_dig;
   faster.push_rate_m_s = 0.07;
-  std::string note;
-  align_simulation(measured, faster.make(), AlignmentOptions{}, &note);
-  EXPECT_NE(note.find("not by the path"), std::string::npos) << note;
-  EXPECT_NE(note.find("contact detector"), std::string::npos) << note;
+  const AlignedRun run = align_simulation(measured, faster.make(), AlignmentOptions{});
+  EXPECT_FALSE(run.by_path);
+  EXPECT_NE(run.note.find("not by the path"), std::string::npos) << run.note;
+  EXPECT_NE(run.note.find("contact detector"), std::string::npos) << run.note;
 }
 
 }  // namespace
