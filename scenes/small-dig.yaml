@@ -14,7 +14,7 @@ pile:
   # the slope is cut at 25 deg (just under the 25.5 deg this soil's reduced pile flows to)
   # before the gate goes: the paper's free flow, with grains a third of H, leaves heaps of
   # 7 to 21 deg for seeds 1-5 (measured), a different pile for every seed; the cut piles
-  # hold 161-189 grains
+  # hold 164-198 grains (seeds 1-6)
   cut_slope_deg: 25          # deg
 # beta_d = 0.3 (restitution ~0.37) instead of Table II's 0.02 (~0.94): with 0.02 these
 # coarse grains bounce and roll out of a 0.15 m pile and leave a 6 deg heap and a floor

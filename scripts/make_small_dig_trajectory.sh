@@ -2,8 +2,9 @@
 # Makes the small dig's programmed bucket path, scenes/small-dig-trajectory.csv: the
 # operator model's path on the small pile of seed 1 (push at 0.1 m/s to 400 N, then curl
 # 20 deg/s about the hinge while lifting at 0.06 m/s, cutting edge 5 mm above the floor),
-# sampled every 0.1 s until it holds, after 0.5 s more of approach in the air. Re-run only to change the
-# path: it is committed, and every run of scenes/small-dig.yaml follows it.
+# sampled every 0.1 s until it holds, after 0.5 s more of approach in the air. Re-run only to
+# change the path: it is committed, and every run of scenes/small-dig.yaml follows it.
+# Environment, for experiments: EDGE_Z_M (the edge's height, m), TRAJECTORY_OUT (another file).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build/bucketdem}
