@@ -7,6 +7,7 @@
 
 #include "analysis/hampel_filter.h"
 #include "analysis/path_alignment.h"
+#include "analysis/prediction_band.h"
 #include "analysis/resampling.h"
 
 namespace analysis {
@@ -159,13 +160,18 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
                                 " samples of time");
   out.measured = resample_linear(pre.record, grid);
   for (const Record& s : sims) out.replicates.push_back(resample_linear(s, grid));
-  out.band = out.replicates.size() >= 2 ? band_from_replicates(out.replicates, BandKind::mean_std, options.band_sigmas)
+  out.band = out.replicates.size() >= 2 ? band_from_replicates(out.replicates, BandKind::prediction, options.band_sigmas)
                                         : band_from_single(out.replicates.front());
   out.phases = phases_on_times(full_phases, pre.record.time_s, grid);
   std::ostringstream text;
   text << "common grid: " << grid.size() << " samples every " << step_s << " s from " << grid.front() << " to "
        << grid.back() << " s; band from " << out.replicates.size() << " replicate run(s)"
-       << (out.replicates.size() >= 2 ? " (mean +- 2 std)" : " (zero width: give replicate runs)");
+       << " (";
+  if (out.replicates.size() >= 2)
+    text << "mean +- " << prediction_factor(out.replicates.size(), gaussian_coverage(options.band_sigmas))
+         << " std: holds the next pile as often as +-" << options.band_sigmas << " sigma hold a Gaussian draw)";
+  else
+    text << "zero width: give replicate runs)";
   out.notes.push_back(text.str());
   return out;
 }

@@ -34,6 +34,8 @@ struct AlignmentOptions {
   // operator's path on another pile differs by cm
   bool align_by_path = true;
   double path_tolerance_m = 0.005;
+  // the band holds the next realisation (pile) as often as +-band_sigmas hold a Gaussian
+  // draw, allowing for the few replicates (comparison.h, BandKind::prediction)
   double band_sigmas = 2.0;
 };
 

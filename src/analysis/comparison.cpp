@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/prediction_band.h"
+
 namespace analysis {
 
 Record ScatterBand::centre_record() const {
@@ -15,8 +17,9 @@ Record ScatterBand::centre_record() const {
 
 ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind kind, double k) {
   if (replicates.empty()) throw std::invalid_argument("band: no replicate records");
-  if (kind == BandKind::mean_std && replicates.size() < 2)
+  if (kind != BandKind::min_max && replicates.size() < 2)
     throw std::invalid_argument("band: mean +- k std needs at least two replicates");
+  const double std_factor = kind == BandKind::prediction ? prediction_factor(replicates.size(), gaussian_coverage(k)) : k;
   std::vector<Component> components = replicates.front().components();
   for (const Record& r : replicates) {
     const std::vector<Component> both = common_components(replicates.front(), r);
@@ -48,7 +51,7 @@ ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind ki
         double squares = 0.0;
         for (const Record& r : replicates) squares += (r.force(c)[i] - m) * (r.force(c)[i] - m);
         band.centre_N[ci][i] = m;
-        band.half_width_N[ci][i] = k * std::sqrt(squares / (count - 1.0));
+        band.half_width_N[ci][i] = std_factor * std::sqrt(squares / (count - 1.0));
       }
     }
   }

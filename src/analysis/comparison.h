@@ -40,12 +40,15 @@ struct ScatterBand {
   Record centre_record() const;
 };
 
-enum class BandKind { mean_std, min_max };
+enum class BandKind { mean_std, prediction, min_max };
 
 // From replicate simulated records on identical times. mean_std: centre = mean,
-// half-width = k x sample std (needs >= 2 replicates); min_max: centre = mid-range,
+// half-width = k x sample std (needs >= 2 replicates); prediction: centre = mean,
+// half-width = the width that holds the next realisation as often as +-k sigma hold a
+// Gaussian draw (prediction_band.h: t quantile x sqrt(1 + 1/n) x std; 5.23 std for
+// k = 2 and 3 replicates, 2.86 for 6, -> 2 for many); min_max: centre = mid-range,
 // half-width = half the range (k unused).
-ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind kind = BandKind::mean_std,
+ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind kind = BandKind::prediction,
                                  double k = 2.0);
 // A single run: zero width (only the measurement noise is tolerated).
 ScatterBand band_from_single(const Record& simulated);

@@ -1,0 +1,25 @@
+#include "analysis/prediction_band.h"
+
+#include <gsl/gsl_cdf.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace analysis {
+
+double gaussian_coverage(double k_sigmas) {
+  if (!(k_sigmas > 0.0)) throw std::invalid_argument("band: the width in sigmas must be positive");
+  return std::erf(k_sigmas / std::sqrt(2.0));
+}
+
+double prediction_factor(std::size_t replicates, double coverage) {
+  if (replicates < 2)
+    throw std::invalid_argument("band: a prediction band needs at least two replicates, got " +
+                                std::to_string(replicates));
+  if (!(coverage > 0.0 && coverage < 1.0)) throw std::invalid_argument("band: coverage must lie in (0, 1)");
+  const auto n = static_cast<double>(replicates);
+  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), n - 1.0) * std::sqrt(1.0 + 1.0 / n);
+}
+
+}  // namespace analysis
