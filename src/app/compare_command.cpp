@@ -23,8 +23,9 @@ constexpr const char* kHelp = R"(usage: bucketdem compare --measured M.csv RUN_D
 Compares a measured load-cell record with simulation runs of the same dig. The
 measurement is validated (docs/measured-data.md) and preprocessed (spikes removed,
 time 0 at first contact, resampled onto the runs' 100 Hz times); replicate runs
-with different pile seeds give the simulation's scatter band (mean +- 2 std; use 5
-or more: with 2 or 3 the band's own uncertainty is large). Per phase (approach,
+with different pile seeds give the simulation's scatter band (a prediction band for one
+more pile: mean +- t x sqrt(1 + 1/n) x std, as wide as +-2 sigma of a Gaussian, i.e.
+5.2 std for 3 runs, 2.9 for 6; use 5 or more, or nothing small will stand out). Per phase (approach,
 penetration, rotate and lift, separated) and force component: RMSE, bias, peak
 ratio, peak timing, the final vertical force (payload), and whether the difference
 stands out of the band and the measurement noise.

@@ -1,5 +1,5 @@
 # Tests that hide an effect in synthetic data and require `bucketdem diagnose` to find it
-# (issue 4), on real simulations of scenes/small-dig.yaml. hidden.baseline makes the three
+# (issue 4), on real simulations of scenes/small-dig.yaml. hidden.baseline makes the six
 # baseline replicates once (fixture); the diagnoses share one directory of re-simulations
 # (RESOURCE_LOCK: one at a time). Labels `hidden` and `long`: left out of CI. On the small
 # dig the pile-to-pile scatter (payload 2.7-4.2 kg across seeds, 170 grains) still swamps the

@@ -1,8 +1,8 @@
 // Tests that hide an effect (issue 4), on real simulations of scenes/small-dig.yaml:
 // a seeded generator that the analysis never sees draws the effect's magnitude,
 // `bucketdem synthesize` makes the "measurement" from a truth run on its own pile
-// (seed 11, noise 0.5 N, two spikes), and `bucketdem diagnose` against three baseline
-// replicates (pile seeds 1-3) must name the hidden cause, fit its size and lower the
+// (seed 11, noise 0.5 N, two spikes), and `bucketdem diagnose` against six baseline
+// replicates (pile seeds 1-6) must name the hidden cause, fit its size and lower the
 // error. The diagnoses share one directory of re-simulations (the probes are the same
 // for every measurement, the path being prescribed), so the tests run one at a time.
 #include <gtest/gtest.h>
@@ -26,6 +26,9 @@ using app_test::run;
 const fs::path kWork(HIDDEN_WORK_DIR);
 const std::string kScene = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig.yaml";
 const int kTruthSeed = 11;
+// baseline piles: with 3 the prediction band is 5.2 std wide and its std a guess (three
+// small-dig piles, seeds 1-3, happened to agree on the payload within 2.3 N; seeds 1-6 spread 15 N)
+constexpr int kReplicates = 6;
 // the catalogue screened in CI: every instrumental effect and the physical one whose
 // probes share the baseline pile (particle_size needs piles of its own: label long)
 const char* kCandidates = "interface_friction,sensor_gain,sensor_offset,time_lag,spikes";
@@ -51,7 +54,7 @@ double secret_draw(std::uint64_t secret, double lo, double hi) {
 
 std::string baseline_runs() {
   std::string runs;
-  for (int k = 1; k <= 3; ++k) runs.append(" ").append(path(kWork / "base-").append(std::to_string(k)));
+  for (int k = 1; k <= kReplicates; ++k) runs.append(" ").append(path(kWork / "base-").append(std::to_string(k)));
   return runs;
 }
 
@@ -89,14 +92,15 @@ std::vector<std::string> named_effects(const YAML::Node& diagnosis) {
   return names;
 }
 
-// the fitted value of the named effect's parameter (the first, or the one called `parameter`)
-YAML::Node fitted(const YAML::Node& diagnosis, const std::string& effect, const std::string& parameter = "") {
+// the fitted value of the named effect's parameter (the first, or the one called `parameter`);
+// NaN, with a failure, when the effect was not named
+double fitted(const YAML::Node& diagnosis, const std::string& effect, const std::string& parameter = "") {
   for (const YAML::Node& e : diagnosis["effects"])
     if (e["effect"].as<std::string>() == effect)
       for (const YAML::Node& p : e["parameters"])
-        if (parameter.empty() || p["name"].as<std::string>() == parameter) return p;
+        if (parameter.empty() || p["name"].as<std::string>() == parameter) return p["value"].as<double>();
   ADD_FAILURE() << effect << " " << parameter << " not among the named effects";
-  return YAML::Node();
+  return std::nan("");
 }
 
 // the error of the whole record, per component: baseline and extended model
@@ -116,7 +120,7 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 }
 
 TEST(HiddenEffect, BaselineReplicates) {
-  for (int k = 1; k <= 3; ++k) {
+  for (int k = 1; k <= kReplicates; ++k) {
     const fs::path dir = path(kWork / "base-").append(std::to_string(k));
     const app_test::Result r =
         run("run " + kScene + " --set seed=" + std::to_string(k) + " --out " + path(dir) + " --quiet" + common());
@@ -139,7 +143,7 @@ TEST(HiddenEffect, instrumental_SensorGainIsFoundAndFitted) {
   const std::vector<std::string> names = named_effects(d);
   EXPECT_TRUE(contains(names, "sensor_gain")) << "hidden: sensor_gain";
   EXPECT_TRUE(contains(names, "spikes"));
-  EXPECT_NEAR(fitted(d, "sensor_gain")["value"].as<double>(), gain, kGainTolerance) << "hidden gain " << gain;
+  EXPECT_NEAR(fitted(d, "sensor_gain"), gain, kGainTolerance) << "hidden gain " << gain;
   const WholeError fx = whole_error(d, "horizontal");
   EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
 }
@@ -152,7 +156,7 @@ TEST(HiddenEffect, physical_InterfaceFrictionIsFoundAndFitted) {
                                                "truth-friction");
   EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
   EXPECT_TRUE(contains(named_effects(d), "interface_friction")) << "hidden: interface_friction";
-  EXPECT_NEAR(fitted(d, "interface_friction")["value"].as<double>(), friction, kFrictionTolerance_deg)
+  EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg)
       << "hidden friction " << friction;
   const WholeError fx = whole_error(d, "horizontal");
   EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
@@ -169,8 +173,8 @@ TEST(HiddenEffect, pair_FrictionAndOffsetAreBothFound) {
   const std::vector<std::string> names = named_effects(d);
   EXPECT_TRUE(contains(names, "interface_friction"));
   EXPECT_TRUE(contains(names, "sensor_offset"));
-  EXPECT_NEAR(fitted(d, "interface_friction")["value"].as<double>(), friction, kFrictionTolerance_deg);
-  EXPECT_NEAR(fitted(d, "sensor_offset", "sensor_offset.fz")["value"].as<double>(), offset, kOffsetTolerance_N);
+  EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg);
+  EXPECT_NEAR(fitted(d, "sensor_offset", "sensor_offset.fz"), offset, kOffsetTolerance_N);
   const WholeError fz = whole_error(d, "vertical");
   EXPECT_LT(fz.extended_N, (1.0 - kMinGain) * fz.baseline_N);
 }
@@ -183,7 +187,7 @@ TEST(HiddenEffect, paper_case_SmallerParticlesAreFoundInThePenetrationsVerticalF
   const YAML::Node d = synthesize_and_diagnose("paper_case", {assignment("particle_size", factor)}, "truth-size",
                                                2, std::string(kCandidates) + ",particle_size");
   EXPECT_TRUE(contains(named_effects(d), "particle_size")) << "hidden: particle_size " << factor;
-  EXPECT_NEAR(fitted(d, "particle_size")["value"].as<double>(), factor, 0.15);
+  EXPECT_NEAR(fitted(d, "particle_size"), factor, 0.15);
   for (const YAML::Node& e : d["errors"]) {
     if (e["phase"].as<std::string>() == "penetration" && e["component"].as<std::string>() == "vertical") {
       EXPECT_GT(e["gain_percent"].as<double>(), 100.0 * kMinGain);
