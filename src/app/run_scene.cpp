@@ -8,6 +8,7 @@
 #include <iterator>
 #include <optional>
 
+#include "app/engine_stats.h"
 #include "app/measured_plot_samples.h"
 #include "app/pile_cache.h"
 #include "app/progress_line.h"
@@ -246,6 +247,7 @@ RunResult run_scene(const RunOptions& options) {
   scene::PlanarPose pose = op ? op->pose() : csv->pose_at(state.time_s - dp.dig_start_s);
   body.pose = pose.to_pose();
 
+  EngineStats engine(state);  // from here: the dig
   const auto save_outputs = [&](bool complete, double wall_s) {
     recorder.save_csv(out / "forces.csv");
     auto json = scene::JsonValue::object();
@@ -276,6 +278,7 @@ RunResult run_scene(const RunOptions& options) {
         .set("dig_wall_time_s", dp.wall_s)
         .set("particle_steps_per_s", dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0)
         .set("wall_s_per_simulated_s", dig_s > 0 ? dp.wall_s / dig_s : 0.0)
+        .set("engine", engine.json(state))
         .set("first_contact_time_s", recorder.first_contact_s())
         .set("render_wall_time_s", render_wall_s)
         .set("half_domain", ps.pile.half_domain)
@@ -350,6 +353,7 @@ RunResult run_scene(const RunOptions& options) {
     dem::step(model, state);
     body.pose = pose.to_pose();  // the trajectory's pose, not the integrated one: no drift
     if (recorder.after_step(state, bucket_body, bucket, pose, phase)) {
+      engine.sample(state);
       if (!contact_known && recorder.first_contact_s() >= 0.0) {
         contact_known = true;
         refresh_plot();  // every earlier sample moves to negative time

@@ -1,0 +1,35 @@
+#include "app/engine_stats.h"
+
+namespace app {
+
+EngineStats::EngineStats(const dem::State& state)
+    : neighbour_s0_(state.work.neighbour_s),
+      detection_s0_(state.work.detection_s),
+      force_s0_(state.work.force_s),
+      integration_s0_(state.work.integration_s),
+      builds0_(state.neighbours.builds) {}
+
+void EngineStats::sample(const dem::State& state) {
+  for (const dem::ContactGeometry& g : state.work.particle_contact) particle_contacts_ += g.touching ? 1.0 : 0.0;
+  for (const dem::ContactGeometry& g : state.work.part_contact) part_contacts_ += g.touching ? 1.0 : 0.0;
+  candidate_pairs_ += static_cast<double>(state.neighbours.particle_pairs.size());
+  ++samples_;
+}
+
+scene::JsonValue EngineStats::json(const dem::State& state) const {
+  const double n = samples_ > 0 ? samples_ : 1.0;
+  const dem::Workspace& w = state.work;
+  return scene::JsonValue::object()
+      .set("samples", static_cast<int>(samples_))
+      .set("particle_contacts_per_step", particle_contacts_ / n)
+      .set("plate_contacts_per_step", part_contacts_ / n)
+      .set("candidate_pairs_per_step", candidate_pairs_ / n)
+      .set("neighbour_rebuilds", static_cast<std::int64_t>(state.neighbours.builds - builds0_))
+      .set("time_split_s", scene::JsonValue::object()
+                               .set("neighbours", w.neighbour_s - neighbour_s0_)
+                               .set("detection", w.detection_s - detection_s0_)
+                               .set("forces", w.force_s - force_s0_)
+                               .set("integration", w.integration_s - integration_s0_));
+}
+
+}  // namespace app
