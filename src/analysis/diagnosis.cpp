@@ -165,6 +165,7 @@ std::optional<double> trajectory_shift_s(const Record& record, const Record& ref
 Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options) {
   const AlignedComparison& a = *input.aligned;
   Diagnosis d;
+  d.min_significance = options.min_significance;
   const Record centre = a.band.centre_record();
   d.baseline_comparison = compare(a.measured, a.band, a.phases, a.noise_sigma_N, options.significance);
 

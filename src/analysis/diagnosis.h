@@ -129,6 +129,9 @@ struct Diagnosis {
   Comparison baseline_comparison;
   std::optional<Comparison> extended_comparison;
   int runs_spent = 0;
+  // a parameter is named only this many sigma from its baseline value (options.min_significance):
+  // with sigma from the scatter, the smallest effect this measurement and these runs can show
+  double min_significance = 3.0;
   std::vector<std::string> messages;     // skipped candidates, notes
 };
 

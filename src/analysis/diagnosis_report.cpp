@@ -15,6 +15,9 @@ namespace {
 std::string phase_label(std::optional<Phase> p) { return p ? std::string(phase_name(*p)) : "whole record"; }
 scene::JsonValue number(double v) { return std::isfinite(v) ? scene::JsonValue(v) : scene::JsonValue(); }
 
+// the detection limit: the parameter must lie this far from its baseline value to be named
+double named_beyond(const ParameterEstimate& p, double min_significance) { return min_significance * p.sigma; }
+
 scene::JsonValue parameter_json(const ParameterEstimate& p) {
   return scene::JsonValue::object()
       .set("name", p.name)
@@ -23,6 +26,10 @@ scene::JsonValue parameter_json(const ParameterEstimate& p) {
       .set("baseline", number(p.baseline))
       .set("unit", p.unit)
       .set("extrapolated", p.extrapolated);
+}
+
+scene::JsonValue screened_parameter_json(const ParameterEstimate& p, double min_significance) {
+  return parameter_json(p).set("named_beyond", number(named_beyond(p, min_significance)));
 }
 
 std::string sign_text(double mean_residual_N) {
@@ -79,7 +86,7 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
     j.set("effect", c.effect).set("status", c.status).set("runs", c.runs);
     if (c.fit) {
       scene::JsonValue params = scene::JsonValue::array();
-      for (const ParameterEstimate& p : c.fit->parameters) params.push(parameter_json(p));
+      for (const ParameterEstimate& p : c.fit->parameters) params.push(screened_parameter_json(p, d.min_significance));
       j.set("delta_bic", number(c.delta_bic)).set("rms_N", c.fit->rms_N()).set("parameters", params);
     }
     screening.push(j);
@@ -133,14 +140,22 @@ std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector
     md << "\n";
   }
   if (d.ambiguity) md << "\n" << d.ambiguity->message << "\n";
-  md << "\n## Candidates (each alone against the baseline)\n\n| effect | status | runs | BIC gain | RMS (N) | fitted |\n"
-        "|---|---|---|---|---|---|\n";
+  md << "\n## Candidates (each alone against the baseline)\n\nA parameter is named only when it lies more than "
+     << format_number(d.min_significance, 2)
+     << " sigma from the model's value; sigma comes from the runs' scatter and the noise, so `named beyond` is "
+        "the smallest effect this measurement and these runs can show.\n\n"
+        "| effect | status | runs | BIC gain | RMS (N) | fitted | named beyond |\n|---|---|---|---|---|---|---|\n";
   for (const CandidateResult& c : d.screening) {
     md << "| " << c.effect << " | " << c.status << " | " << c.runs << " | "
        << (c.fit ? format_number(c.delta_bic, 4) : "") << " | " << (c.fit ? format_number(c.fit->rms_N(), 3) : "")
        << " | ";
     if (c.fit)
       for (const ParameterEstimate& p : c.fit->parameters) md << parameter_text(p) << "<br>";
+    md << " | ";
+    if (c.fit)
+      for (const ParameterEstimate& p : c.fit->parameters)
+        md << p.name << ": " << format_number(p.baseline, 4) << " +- " << format_number(named_beyond(p, d.min_significance), 2)
+           << "<br>";
     md << " |\n";
   }
   md << "\n## Error per phase and component: baseline vs extended model\n\n| phase | component | baseline RMSE (N) | "

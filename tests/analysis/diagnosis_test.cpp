@@ -162,6 +162,16 @@ TEST(Diagnosis, FindsAHiddenInstrumentalEffect) {
     EXPECT_NEAR(p->value, value, 4.0 * p->sigma);
     EXPECT_LT(p->sigma, effect == "sensor_gain" ? 0.02 : effect == "time_lag" ? 0.05 : 2.0);
     expect_gain(d);
+    // the report states each screened parameter's detection limit: min_significance sigma
+    const DiagnosisReportInput report{"m.csv", {}, &o.aligned, &d};
+    const std::string json = diagnosis_json(report).dump();
+    for (const CandidateResult& r : d.screening)
+      if (r.fit && r.effect == effect)
+        for (const ParameterEstimate& q : r.fit->parameters) {
+          EXPECT_NE(json.find("\"named_beyond\": " + scene::JsonValue(3.0 * q.sigma).dump()), std::string::npos)
+              << q.name << " sigma " << q.sigma;
+        }
+    EXPECT_NE(diagnosis_markdown(report, {}).find("named beyond"), std::string::npos);
   }
 }
 
