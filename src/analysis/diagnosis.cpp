@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/resampling.h"
+#include "analysis/sample_weights.h"
 
 namespace analysis {
 
@@ -103,6 +104,9 @@ Evidence evidence_of(const Record& measured, const Record& before, const Record&
 // n_eff/n of the residuals a correct model leaves: the measurement's chaos less
 // the replicate mean, plus white noise. The chaos's variance and lag-1
 // covariance per sample come from the replicates' deviations from their mean.
+// Unweighted also for weighted fits (sample_weights.h): weighting would let the quiet,
+// uncorrelated samples of the approach (noise only) dilute the correlation of the
+// dig's chaos, where the physical effects' information lies, and claim too much.
 double effective_fraction(const AlignedComparison& a, const std::vector<std::size_t>& samples) {
   const std::size_t replicates = a.replicates.size();
   if (replicates < 2) return 0.0;
@@ -227,6 +231,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   if (time_lag) d.effects.push_back(*time_lag);
 
   ModelContext context{&a.measured, &centre, {}, options.max_lag_s, 41};
+  const SampleWeights weights = options.weighted ? sample_weights(a) : SampleWeights{};
+  context.weights = &weights;
   context.effective_fraction = effective_fraction(a, scored_samples(context));
   d.baseline_fit = fit_effect_model(context, {});
   d.extended = centre;
@@ -336,7 +342,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       ModelFit fit = step == 0 ? *c.fit : fit_effect_model(context, model);
       const double delta = delta_bic(current, fit);
       if (delta > options.selection_delta_bic && new_parameter_significance(fit, c.effect) > options.min_significance &&
-          fit.rms_N() < (1.0 - options.min_rms_reduction) * current.rms_N())
+          fit.score_rms() < (1.0 - options.min_rms_reduction) * current.score_rms())
         acceptable.push_back({c.effect, std::move(fit), delta});
     }
     // a candidate that contradicts a side measurement is out
@@ -355,7 +361,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     std::vector<const Trial*> ties;
     for (const Trial& t : consistent)
       if (t.delta_bic >= consistent.front().delta_bic - options.ambiguity_delta_bic ||
-          t.fit.rms_N() <= (1.0 + options.ambiguity_rms_fraction) * consistent.front().fit.rms_N())
+          t.fit.score_rms() <= (1.0 + options.ambiguity_rms_fraction) * consistent.front().fit.score_rms())
         ties.push_back(&t);
     const bool decided_by_unit_weight = consistent.size() < acceptable.size();
     if (ties.size() > 1) {
@@ -430,6 +436,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       for (const std::string& s : selected)
         if (find_effect(s)->kind == EffectKind::instrumental) instrumental.push_back(s);
       ModelContext confirmed{&a.measured, &reference_run, {}, options.max_lag_s, 41};
+      confirmed.weights = &weights;
       const ModelFit refit = fit_effect_model(confirmed, instrumental);
       extended = refit.prediction;
       std::ostringstream note;

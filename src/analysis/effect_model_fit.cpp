@@ -15,7 +15,9 @@ double ParameterEstimate::significance() const {
   return std::abs(value - baseline) / sigma;
 }
 
-double ModelFit::rms_N() const { return samples ? std::sqrt(rss / static_cast<double>(samples)) : 0.0; }
+double ModelFit::score_rms() const { return samples ? std::sqrt(rss / static_cast<double>(samples)) : 0.0; }
+
+double ModelFit::rms_N() const { return samples ? std::sqrt(unweighted_rss / static_cast<double>(samples)) : 0.0; }
 
 std::vector<std::size_t> scored_samples(const ModelContext& context) {
   const std::vector<double>& t = context.measured->time_s;
@@ -32,6 +34,7 @@ namespace {
 struct Evaluation {
   Record prediction;
   double rss = 0.0;
+  double unweighted_rss = 0.0;
   double rho = 0.0;
   std::size_t samples = 0;
   InstrumentalFit instrumental;
@@ -63,6 +66,7 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
     o.fit_gain = s.gain;
     o.fit_lag = s.lag;
     o.max_lag_s = s.context.max_lag_s;
+    o.weights = s.context.weights;
     e.instrumental = fit_instrumental(reference, *s.context.measured, o);
     gain = e.instrumental.gain.value;
     lag_s = e.instrumental.lag_s.value;
@@ -77,13 +81,18 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
       p[i] = gain * (lag_s == 0.0 ? reference.force(c)[i]
                                   : interpolate_linear(reference.time_s, reference.force(c), reference.time_s[i] - lag_s)) +
              offset[ci];
+    const std::vector<double>* w = s.context.weights != nullptr && !(*s.context.weights)[ci].empty()
+                                       ? &(*s.context.weights)[ci]
+                                       : nullptr;
     double previous = 0.0;
     bool first = true;
     for (std::size_t i : s.samples) {
       const double r = s.context.measured->force(c)[i] - p[i];
-      e.rss += r * r;
-      if (!first) numerator += r * previous;
-      previous = r;
+      const double weighted = w != nullptr ? std::sqrt((*w)[i]) * r : r;  // sqrt(w) r
+      e.rss += weighted * weighted;
+      e.unweighted_rss += r * r;
+      if (!first) numerator += weighted * previous;
+      previous = weighted;
       first = false;
     }
   }
@@ -165,6 +174,7 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
   fit.prediction = std::move(e.prediction);
   fit.samples = e.samples;
   fit.rss = e.rss;
+  fit.unweighted_rss = e.unweighted_rss;
   fit.rho = e.rho;
   const auto n = static_cast<double>(fit.samples);
   fit.effective_samples = context.effective_fraction > 0.0 ? std::max(2.0, n * context.effective_fraction)

@@ -16,7 +16,8 @@
 // diagnosis takes the larger model's: diagnosis.cpp). RSS is taken over the same samples for
 // every model (the grid less max_lag_s at each end), so scores compare.
 // Uncertainty of a physical theta: 2 sigma^2 / RSS''(theta) x n/n_eff, as for
-// the lag in instrumental_fit.h.
+// the lag in instrumental_fit.h. With sample weights RSS is sum w r^2 and rho that of
+// sqrt(w) r; the RMS reported stays the plain one, in N.
 #pragma once
 
 #include <map>
@@ -45,12 +46,14 @@ struct ModelFit {
   std::vector<ParameterEstimate> parameters;
   Record prediction;  // on the grid, forces only
   std::size_t samples = 0;  // residuals in the score (samples x components)
-  double rss = 0.0;
+  double rss = 0.0;         // sum of w r^2 (w = 1 without weights)
+  double unweighted_rss = 0.0;  // N^2, for rms_N
   double rho = 0.0;
   double effective_samples = 0.0;
   int k = 0;
   double bic = 0.0;
-  double rms_N() const;
+  double rms_N() const;      // plain RMS of the residuals (N)
+  double score_rms() const;  // sqrt(rss / samples): the RMS the fit minimised (weighted, if weights)
 };
 
 struct ModelContext {
@@ -62,6 +65,8 @@ struct ModelContext {
   // n_eff / n for every model, e.g. from the replicates' own scatter (a correct
   // model leaves chaos and noise); 0: from each model's residuals
   double effective_fraction = 0.0;  // physical search grid over the catalogue range
+  // weighted least squares (instrumental_fit.h, sample_weights.h); none: unweighted
+  const SampleWeights* weights = nullptr;
 };
 
 // Throws std::invalid_argument for an unknown or unavailable effect.

@@ -19,13 +19,21 @@ struct Problem {
   std::vector<std::size_t> samples;  // measured indices used
   bool fit_gain = true;
   bool fit_offset = true;
+  const SampleWeights* weights = nullptr;
+  double weight(Component c, std::size_t i) const {
+    if (weights == nullptr) return 1.0;
+    const std::vector<double>& w = (*weights)[static_cast<std::size_t>(c)];
+    return w.empty() ? 1.0 : w[i];
+  }
 };
 
 struct LinearSolution {
   Eigen::VectorXd parameters;  // [gain?, offsets...]
   Eigen::MatrixXd inverse_normal;  // (A^T A)^-1
   Eigen::VectorXd residuals;   // component-major: all samples of the first component, then the next
-  double rss = 0.0;
+  Eigen::VectorXd weights;     // of those rows
+  double rss = 0.0;            // sum of w r^2
+  double unweighted_rss = 0.0;
 };
 
 // Least squares for gain and offsets with the reference shifted by lag_s.
@@ -39,6 +47,7 @@ LinearSolution solve_at_lag(const Problem& p, double lag_s) {
   const Eigen::Index columns = gain_columns + (p.fit_offset ? static_cast<Eigen::Index>(components) : 0);
   Eigen::VectorXd shifted(static_cast<Eigen::Index>(n * components));
   Eigen::VectorXd y(static_cast<Eigen::Index>(n * components));
+  Eigen::VectorXd w(static_cast<Eigen::Index>(n * components));
   Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(columns, columns);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(columns);
   for (std::size_t k = 0; k < components; ++k) {
@@ -49,16 +58,18 @@ LinearSolution solve_at_lag(const Problem& p, double lag_s) {
       const auto row = static_cast<Eigen::Index>(k * n + j);
       const double s = interpolate_linear(p.reference.time_s, p.reference.force(c), p.measured.time_s[i] - lag_s);
       const double m = p.measured.force(c)[i];
+      const double wi = p.weight(c, i);
       shifted(row) = s;
       y(row) = p.fit_gain ? m : m - s;
+      w(row) = wi;
       if (p.fit_gain) {
-        normal(0, 0) += s * s;
-        rhs(0) += s * y(row);
+        normal(0, 0) += wi * s * s;
+        rhs(0) += wi * s * y(row);
       }
       if (p.fit_offset) {
-        normal(offset_column, offset_column) += 1.0;
-        rhs(offset_column) += y(row);
-        if (p.fit_gain) normal(0, offset_column) += s;
+        normal(offset_column, offset_column) += wi;
+        rhs(offset_column) += wi * y(row);
+        if (p.fit_gain) normal(0, offset_column) += wi * s;
       }
     }
   }
@@ -77,17 +88,24 @@ LinearSolution solve_at_lag(const Problem& p, double lag_s) {
         solution.residuals(row) -= predicted;
       }
   }
-  solution.rss = solution.residuals.squaredNorm();
+  solution.weights = w;
+  solution.rss = solution.residuals.cwiseProduct(solution.residuals).dot(w);
+  solution.unweighted_rss = solution.residuals.squaredNorm();
   return solution;
 }
 
-double residual_autocorrelation(const Eigen::VectorXd& residuals, std::size_t components, std::size_t n) {
+// of the weighted residuals sqrt(w) r
+double residual_autocorrelation(const LinearSolution& s, std::size_t components, std::size_t n) {
   double numerator = 0.0, denominator = 0.0;
+  auto weighted = [&](std::size_t row) {
+    const auto r = static_cast<Eigen::Index>(row);
+    return std::sqrt(s.weights(r)) * s.residuals(r);
+  };
   for (std::size_t k = 0; k < components; ++k)
     for (std::size_t j = 0; j < n; ++j) {
-      const double r = residuals(static_cast<Eigen::Index>(k * n + j));
+      const double r = weighted(k * n + j);
       denominator += r * r;
-      if (j > 0) numerator += r * residuals(static_cast<Eigen::Index>(k * n + j - 1));
+      if (j > 0) numerator += r * weighted(k * n + j - 1);
     }
   return denominator > 0.0 ? numerator / denominator : 0.0;
 }
@@ -102,7 +120,11 @@ InstrumentalFit fit_instrumental(const Record& reference, const Record& measured
     throw std::invalid_argument("instrumental fit: nothing to fit");
   if (reference.size() < 2 || measured.size() < 2) throw std::invalid_argument("instrumental fit: records too short");
 
-  Problem p{reference, measured, {}, {}, options.fit_gain, options.fit_offset};
+  Problem p{reference, measured, {}, {}, options.fit_gain, options.fit_offset, options.weights};
+  if (options.weights != nullptr)
+    for (const std::vector<double>& w : *options.weights)
+      if (!w.empty() && w.size() != measured.size())
+        throw std::invalid_argument("instrumental fit: weights do not match the measured samples");
   for (Component c : measured.components())
     if (reference.has(c)) p.components.push_back(c);
   const double step_s = median_time_step_s(measured);
@@ -152,10 +174,10 @@ InstrumentalFit fit_instrumental(const Record& reference, const Record& measured
   const LinearSolution solution = solve_at_lag(p, lag_s);
   const double dof = static_cast<double>(rows - parameters);
   const double sigma2 = solution.rss / dof;
-  const double rho = std::max(0.0, residual_autocorrelation(solution.residuals, p.components.size(), n));
+  const double rho = std::max(0.0, residual_autocorrelation(solution, p.components.size(), n));
   fit.effective_samples = static_cast<double>(rows) * (1.0 - rho) / (1.0 + rho);
   const double inflation = static_cast<double>(rows) / std::max(fit.effective_samples, 1.0);
-  fit.rms_after_N = std::sqrt(solution.rss / static_cast<double>(rows));
+  fit.rms_after_N = std::sqrt(solution.unweighted_rss / static_cast<double>(rows));
 
   Eigen::Index column = 0;
   if (options.fit_gain) {
@@ -180,15 +202,15 @@ InstrumentalFit fit_instrumental(const Record& reference, const Record& measured
 }
 
 InstrumentalFit fit_sensor_offset(const Record& reference, const Record& measured) {
-  return fit_instrumental(reference, measured, {true, false, false, 0.0, 0.0});
+  return fit_instrumental(reference, measured, {true, false, false, 0.0, 0.0, nullptr});
 }
 
 InstrumentalFit fit_sensor_gain(const Record& reference, const Record& measured) {
-  return fit_instrumental(reference, measured, {false, true, false, 0.0, 0.0});
+  return fit_instrumental(reference, measured, {false, true, false, 0.0, 0.0, nullptr});
 }
 
 InstrumentalFit fit_time_lag(const Record& reference, const Record& measured, double max_lag_s) {
-  return fit_instrumental(reference, measured, {false, false, true, max_lag_s, 0.0});
+  return fit_instrumental(reference, measured, {false, false, true, max_lag_s, 0.0, nullptr});
 }
 
 }  // namespace analysis

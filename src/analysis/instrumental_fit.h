@@ -16,11 +16,19 @@
 //
 // Only measured samples whose t - lag lies within the reference for every lag
 // searched enter, so all lags are compared on the same samples.
+//
+// Weights (optional, per component and measured sample, sample_weights.h): weighted
+// least squares, RSS = sum w r^2, sigma^2 = RSS/(n - p) (the weights' scale is not
+// assumed known). Samples where the runs agree (the bucket in the air) then pin an
+// offset that the chaos of the dig would hide.
 #pragma once
 
 #include "analysis/record.h"
 
 namespace analysis {
+
+// per component (indexed by Component) and sample of a record: empty = weight 1
+using SampleWeights = std::array<std::vector<double>, 3>;
 
 struct InstrumentalFitOptions {
   bool fit_offset = true;
@@ -28,6 +36,7 @@ struct InstrumentalFitOptions {
   bool fit_lag = true;
   double max_lag_s = 0.5;
   double lag_step_s = 0.0;  // 0: a quarter of the measured record's median step
+  const SampleWeights* weights = nullptr;  // none: every sample counts the same
 };
 
 struct FittedValue {
