@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/resampling.h"
+#include "analysis/pile_scatter.h"
 #include "analysis/sample_weights.h"
 
 namespace analysis {
@@ -104,10 +105,11 @@ Evidence evidence_of(const Record& measured, const Record& before, const Record&
 // n_eff/n of the residuals a correct model leaves: the measurement's chaos less
 // the replicate mean, plus white noise. The chaos's variance and lag-1
 // covariance per sample come from the replicates' deviations from their mean.
-// Unweighted also for weighted fits (sample_weights.h): weighting would let the quiet,
-// uncorrelated samples of the approach (noise only) dilute the correlation of the
-// dig's chaos, where the physical effects' information lies, and claim too much.
-double effective_fraction(const AlignedComparison& a, const std::vector<std::size_t>& samples) {
+// With weights, of the weighted residuals sqrt(w) r: the quiet, uncorrelated samples of the
+// approach then count as what they are, independent. (The physical effects' information lies
+// in the correlated dig, so their sigma would claim too much: pile_scatter.h bounds it.)
+double effective_fraction(const AlignedComparison& a, const std::vector<std::size_t>& samples,
+                          const SampleWeights& weights) {
   const std::size_t replicates = a.replicates.size();
   if (replicates < 2) return 0.0;
   const double scale = (1.0 + 1.0 / static_cast<double>(replicates)) / static_cast<double>(replicates - 1);
@@ -116,16 +118,19 @@ double effective_fraction(const AlignedComparison& a, const std::vector<std::siz
     const auto ci = static_cast<std::size_t>(c);
     if (a.band.centre_N[ci].empty()) continue;
     const double noise = a.noise_sigma_N[ci] * a.noise_sigma_N[ci];
+    const std::vector<double>& w = weights[ci];
     for (std::size_t j = 0; j < samples.size(); ++j) {
       const std::size_t i = samples[j];
+      const double wi = w.empty() ? 1.0 : w[i];
+      const double wij = w.empty() || j == 0 ? 1.0 : std::sqrt(wi * w[samples[j - 1]]);
       double v = 0.0, cov = 0.0;
       for (const Record& r : a.replicates) {
         const double d = r.force(c)[i] - a.band.centre_N[ci][i];
         v += d * d;
         if (j > 0) cov += d * (r.force(c)[samples[j - 1]] - a.band.centre_N[ci][samples[j - 1]]);
       }
-      c0 += scale * v + noise;
-      c1 += scale * cov;
+      c0 += wi * (scale * v + noise);
+      c1 += wij * scale * cov;
     }
   }
   const double rho = c0 > 0.0 ? std::clamp(c1 / c0, 0.0, 0.999) : 0.0;
@@ -233,7 +238,9 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   ModelContext context{&a.measured, &centre, {}, options.max_lag_s, 41};
   const SampleWeights weights = options.weighted ? sample_weights(a) : SampleWeights{};
   context.weights = &weights;
-  context.effective_fraction = effective_fraction(a, scored_samples(context));
+  const ChaosProfile chaos = chaos_profile(a);
+  if (options.weighted) context.chaos = &chaos;
+  context.effective_fraction = effective_fraction(a, scored_samples(context), weights);
   d.baseline_fit = fit_effect_model(context, {});
   d.extended = centre;
   auto finish = [&](const Record& extended) {
@@ -303,7 +310,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
         continue;
       }
     }
-    result.fit = fit_effect_model(context, {name});
+    result.fit = fit_with_pile_scatter(a, context, {name});
     result.delta_bic = delta_bic(*d.baseline_fit, *result.fit);
     result.status = "fitted";
     d.screening.push_back(std::move(result));
@@ -339,7 +346,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       if (!c.fit || std::find(selected.begin(), selected.end(), c.effect) != selected.end()) continue;
       std::vector<std::string> model = selected;
       model.push_back(c.effect);
-      ModelFit fit = step == 0 ? *c.fit : fit_effect_model(context, model);
+      ModelFit fit = step == 0 ? *c.fit : fit_with_pile_scatter(a, context, model);
       const double delta = delta_bic(current, fit);
       if (delta > options.selection_delta_bic && new_parameter_significance(fit, c.effect) > options.min_significance &&
           fit.score_rms() < (1.0 - options.min_rms_reduction) * current.score_rms())
@@ -437,6 +444,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
         if (find_effect(s)->kind == EffectKind::instrumental) instrumental.push_back(s);
       ModelContext confirmed{&a.measured, &reference_run, {}, options.max_lag_s, 41};
       confirmed.weights = &weights;
+      confirmed.chaos = context.chaos;
       const ModelFit refit = fit_effect_model(confirmed, instrumental);
       extended = refit.prediction;
       std::ostringstream note;

@@ -56,11 +56,10 @@ struct DiagnosisOptions {
   double min_rms_reduction = 0.10;
   double min_significance = 3.0;  // sigma
   // weighted least squares, each sample by 1/(one more pile's variance + noise^2) from the
-  // replicates (sample_weights.h). Experimental, off by default: on the real small dig it
-  // pins a hidden offset to +-1 N but fits a hidden gain of 1.34 as 1.68 +- 0.06 (the
-  // weights trust per-sample variances of 6 runs), and on the surrogate it tells density
-  // from gain without the unit weight at an implausible +-4 kg/m3 (docs/analysis.md)
-  bool weighted = false;
+  // replicates (sample_weights.h), each parameter's sigma inflated by the chaos's correlation
+  // seen through its own sensitivity; false: every sample the same, one n_eff for all (the
+  // version before session 5). Either way sigma is at least the pile scatter (pile_scatter.h).
+  bool weighted = true;
   std::size_t max_effects = 2;
   double max_lag_s = 0.3;
   // relative standard uncertainty of a lab's bulk unit weight (a few %, from the

@@ -27,6 +27,7 @@
 #include "analysis/instrumental_fit.h"
 #include "analysis/physical_response.h"
 #include "analysis/record.h"
+#include "analysis/sample_weights.h"
 
 namespace analysis {
 
@@ -67,6 +68,9 @@ struct ModelContext {
   double effective_fraction = 0.0;  // physical search grid over the catalogue range
   // weighted least squares (instrumental_fit.h, sample_weights.h); none: unweighted
   const SampleWeights* weights = nullptr;
+  // with weights: each parameter's sigma inflated by the chaos's correlation as seen through
+  // that parameter's sensitivity (correlation_inflation), not by one n_eff for all
+  const ChaosProfile* chaos = nullptr;
 };
 
 // Throws std::invalid_argument for an unknown or unavailable effect.

@@ -27,7 +27,7 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem diagnose --measured M.csv --runs RUN_DIR [RUN_DIR ...] [--scene S]
                           [--candidates A,B,...] [--max-effects N] [--out DIR] [--json FILE]
-                          [--runs-dir DIR] [--cache DIR] [--threads N] [--weighted]
+                          [--runs-dir DIR] [--cache DIR] [--threads N] [--unweighted]
 
 Names the cause of a disagreement between a measurement and the simulation, from the
 catalogue of effects (docs/analysis.md). The baseline runs (replicates with different
@@ -54,9 +54,10 @@ removed more samples than noise explains.
                      reuse each other's runs
   --cache DIR        the pile cache of the re-simulations (default output/cache)
   --threads N        threads of each re-simulation (default: all)
-  --weighted         experimental: weighted least squares, each sample by 1 / (the runs'
-                     scatter there + the noise), so that a quiet phase (the bucket in the
-                     air) pins an offset the dig's chaos hides (docs/analysis.md)
+  --unweighted       every sample counts the same in the fits (before session 5). By
+                     default each sample is weighted by 1 / (the runs' scatter there + the
+                     noise), so that a quiet phase (the bucket in the air) pins an offset
+                     that the dig's chaos hides (docs/analysis.md)
 
 Without --scene, physical candidates are listed as skipped (they need re-simulation).
 With it, each re-simulation is a `bucketdem run` of the scene with the first baseline
@@ -90,7 +91,7 @@ int diagnose_command(const Args& raw) {
   const std::string runs_dir_text = o.text("--runs-dir", "");
   const std::string cache_dir = o.text("--cache", "output/cache");
   const int threads = static_cast<int>(o.integer("--threads", 0, 0, 1024));
-  const bool weighted = o.flag("--weighted");
+  const bool weighted = !o.flag("--unweighted");
   if (!o.finish()) return kExitUsage;
   if (measured_path.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --measured M.csv\n"), kExitUsage;
   if (runs.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --runs RUN_DIR [...]\n"), kExitUsage;

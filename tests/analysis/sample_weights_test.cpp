@@ -86,3 +86,37 @@ TEST(SampleWeights, PinAnOffsetTheDigsChaosHides) {
 
 }  // namespace
 }  // namespace analysis
+
+namespace analysis {
+namespace {
+
+// AR(1) chaos of lag-1 correlation rho while digging (second half), white noise in the air:
+// an offset's inflation comes from the air, a gain's from the dig
+TEST(CorrelationInflation, FollowsTheSamplesAParameterLearnsFrom) {
+  constexpr std::size_t n = 400;
+  constexpr double rho = 0.9;
+  ChaosProfile chaos;
+  SampleWeights w;
+  std::array<std::vector<double>, 3> offset, gain;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool digging = i >= n / 2;
+    const double v = digging ? 400.0 : 0.25;  // N^2
+    chaos.variance[0].push_back(v);
+    chaos.lag1_covariance[0].push_back(digging && i > n / 2 ? rho * v : 0.0);
+    w[0].push_back(1.0 / v);
+    offset[0].push_back(1.0);
+    gain[0].push_back(digging ? 50.0 : 0.0);  // the force it scales
+  }
+  std::vector<std::size_t> samples(n);
+  for (std::size_t i = 0; i < n; ++i) samples[i] = i;
+  const double white = correlation_inflation(chaos, w, offset, samples);
+  const double correlated = correlation_inflation(chaos, w, gain, samples);
+  // the dig's 200 samples have 199 lag-1 pairs: rho seen = 0.9 x 199/200
+  const double seen = rho * (n / 2 - 1) / (n / 2);
+  EXPECT_NEAR(correlated, (1.0 + seen) / (1.0 - seen), 1e-9);
+  EXPECT_LT(white, 0.6 * (1.0 + rho) / (1.0 - rho)) << "the air's samples weigh as much as the dig's";
+  EXPECT_GE(white, 1.0);
+}
+
+}  // namespace
+}  // namespace analysis

@@ -109,7 +109,7 @@ struct WholeError {
 };
 WholeError whole_error(const YAML::Node& diagnosis, const std::string& component) {
   for (const YAML::Node& e : diagnosis["errors"])
-    if (e["phase"].as<std::string>() == "whole" && e["component"].as<std::string>() == component)
+    if (e["phase"].as<std::string>() == "whole record" && e["component"].as<std::string>() == component)
       return {e["baseline_rmse_N"].as<double>(), e["extended_rmse_N"].as<double>()};
   ADD_FAILURE() << "no whole-record error for " << component;
   return {};

@@ -1,0 +1,35 @@
+// How far a fitted parameter moves from pile to pile, measured on the replicates themselves.
+//
+// A fit's own sigma (effect_model_fit.h) models the residuals as noise with a lag-1
+// correlation. A pile's chaos is not that: a pile that holds more gravel stays above the
+// others for the whole dig, a level shift worth one sample, and a gain or an offset fitted
+// to it takes that shift for an effect. Measured on the real small dig: the truth pile
+// (seed 11) with no gain at all fits a gain of 1.20 +- 0.07.
+//
+// So each replicate in turn plays the measurement, against the mean of the others, and
+// the same model is fitted to it: those values scatter as the estimate would if the
+// measurement were one more pile with no effect. Their RMS about the baseline value,
+// scaled from "one of n against n - 1" to "one more against n" by
+// sqrt((1 + 1/n) / (1 + 1/(n - 1))), is the pile scatter; a parameter's sigma becomes the
+// larger of its fit's and that. Needs 3 or more replicates (else left alone). No runs are
+// spent: the physical responses are those already simulated.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/aligned_comparison.h"
+#include "analysis/effect_model_fit.h"
+
+namespace analysis {
+
+// the pile scatter of each parameter of fit_effect_model(context, effects), by name (empty
+// with fewer than 3 replicates)
+std::vector<std::pair<std::string, double>> pile_scatter(const AlignedComparison& aligned, const ModelContext& context,
+                                                         const std::vector<std::string>& effects);
+
+// fit_effect_model with every parameter's sigma raised to at least its pile scatter
+ModelFit fit_with_pile_scatter(const AlignedComparison& aligned, const ModelContext& context,
+                               const std::vector<std::string>& effects);
+
+}  // namespace analysis
