@@ -37,10 +37,26 @@ namespace {
 // BIC gain of `candidate` over the nested `current`, both scored on the
 // candidate's effective sample count (its residuals are the whiter ones; one
 // n_eff for both keeps the two scores on one scale)
-double delta_bic(const ModelFit& current, const ModelFit& candidate) {
+double rss_delta_bic(const ModelFit& current, const ModelFit& candidate) {
   const double n = candidate.effective_samples;
   return n * std::log(std::max(current.rss, 1e-300) / std::max(candidate.rss, 1e-300)) -
          (candidate.k - current.k) * std::log(n);
+}
+
+// The same with the likelihood gain taken from the new parameters' own evidence, the Wald
+// statistic sum z^2 (z = |value - baseline| / sigma), which for a nested model is -2 ln of the
+// likelihood ratio to first order. For weighted fits: their sigmas carry each parameter's own
+// correlation and the pile scatter, while one n_eff for the whole record is set by the dig's
+// chaos and undervalues an offset whose evidence is the quiet approach (measured: a 6-sigma
+// offset had an RSS-based BIC gain of -2.5).
+double wald_delta_bic(const ModelFit& current, const ModelFit& candidate) {
+  double z2 = 0.0;
+  for (const ParameterEstimate& p : candidate.parameters) {
+    const bool known = std::any_of(current.parameters.begin(), current.parameters.end(),
+                                   [&](const ParameterEstimate& q) { return q.name == p.name; });
+    if (!known) z2 += std::isfinite(p.significance()) ? p.significance() * p.significance() : 0.0;
+  }
+  return z2 - (candidate.k - current.k) * std::log(candidate.effective_samples);
 }
 
 std::string fmt(double v, int digits = 3) {
@@ -175,6 +191,9 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   const AlignedComparison& a = *input.aligned;
   Diagnosis d;
   d.min_significance = options.min_significance;
+  const auto delta_bic = [&](const ModelFit& current, const ModelFit& candidate) {
+    return options.weighted ? wald_delta_bic(current, candidate) : rss_delta_bic(current, candidate);
+  };
   const Record centre = a.band.centre_record();
   d.baseline_comparison = compare(a.measured, a.band, a.phases, a.noise_sigma_N, options.significance);
 
@@ -310,14 +329,23 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
         continue;
       }
     }
+    result.term = name;
     result.fit = fit_with_pile_scatter(a, context, {name});
     result.delta_bic = delta_bic(*d.baseline_fit, *result.fit);
+    if (name == "sensor_offset")
+      for (Component c : a.measured.components()) {
+        if (!centre.has(c)) continue;
+        const std::string one = name + "." + std::string(component_column(c));
+        ModelFit fit = fit_with_pile_scatter(a, context, {one});
+        const double gain = delta_bic(*d.baseline_fit, fit);
+        if (gain > result.delta_bic) result.term = one, result.fit = std::move(fit), result.delta_bic = gain;
+      }
     result.status = "fitted";
     d.screening.push_back(std::move(result));
   }
 
   // --- forward selection ----------------------------------------------------------------------
-  std::vector<std::string> selected;
+  std::vector<std::string> selected, selected_terms;  // catalogue names, and the model terms fitted
   ModelFit current = *d.baseline_fit;
   const std::optional<double> gamma_measured = input.metadata.bulk_unit_weight_kN_m3;
   const std::optional<double> gamma_simulated = input.simulated_bulk_unit_weight_kN_m3;
@@ -338,19 +366,21 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   for (std::size_t step = 0; step < options.max_effects; ++step) {
     struct Trial {
       std::string effect;
+      std::string term;  // the model term (CandidateResult::term)
       ModelFit fit;
       double delta_bic;
     };
     std::vector<Trial> acceptable;
     for (const CandidateResult& c : d.screening) {
       if (!c.fit || std::find(selected.begin(), selected.end(), c.effect) != selected.end()) continue;
-      std::vector<std::string> model = selected;
-      model.push_back(c.effect);
+      const std::string term = c.term.empty() ? c.effect : c.term;
+      std::vector<std::string> model = selected_terms;
+      model.push_back(term);
       ModelFit fit = step == 0 ? *c.fit : fit_with_pile_scatter(a, context, model);
       const double delta = delta_bic(current, fit);
       if (delta > options.selection_delta_bic && new_parameter_significance(fit, c.effect) > options.min_significance &&
           fit.score_rms() < (1.0 - options.min_rms_reduction) * current.score_rms())
-        acceptable.push_back({c.effect, std::move(fit), delta});
+        acceptable.push_back({c.effect, term, std::move(fit), delta});
     }
     // a candidate that contradicts a side measurement is out
     std::vector<Trial> consistent;
@@ -410,6 +440,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     }
     d.effects.push_back(n);
     selected.push_back(best.effect);
+    selected_terms.push_back(best.term);
     current = best.fit;
   }
   d.selected_fit = current;
@@ -440,8 +471,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
           for (std::size_t i = 0; i < centre.size(); ++i) reference_run.force(c)[i] += delta.force(c)[i];
       // the selected instrumental terms, refitted on the confirmed forces
       std::vector<std::string> instrumental;
-      for (const std::string& s : selected)
-        if (find_effect(s)->kind == EffectKind::instrumental) instrumental.push_back(s);
+      for (std::size_t k = 0; k < selected.size(); ++k)
+        if (find_effect(selected[k])->kind == EffectKind::instrumental) instrumental.push_back(selected_terms[k]);
       ModelContext confirmed{&a.measured, &reference_run, {}, options.max_lag_s, 41};
       confirmed.weights = &weights;
       confirmed.chaos = context.chaos;

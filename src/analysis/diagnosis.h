@@ -83,6 +83,9 @@ struct DiagnosisInput {
 
 struct CandidateResult {
   std::string effect;
+  // the model term fitted: the effect, or for sensor_offset the best of all cells together
+  // and each cell alone ("sensor_offset.fz": a rig often mis-tares one cell)
+  std::string term;
   EffectKind kind = EffectKind::instrumental;
   std::string status;  // "fitted", "skipped: ..."
   std::optional<ModelFit> fit;

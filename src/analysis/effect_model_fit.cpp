@@ -47,6 +47,7 @@ struct Setup {
   std::vector<Component> components;
   std::vector<std::string> physical;  // names
   bool offset = false, gain = false, lag = false;
+  unsigned offset_components = 0b111;  // "sensor_offset.fz": that cell alone
 };
 
 Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
@@ -65,6 +66,7 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
   if (s.offset || s.gain || s.lag) {
     InstrumentalFitOptions o;
     o.fit_offset = s.offset;
+    o.offset_components = s.offset_components;
     o.fit_gain = s.gain;
     o.fit_lag = s.lag;
     o.max_lag_s = s.context.max_lag_s;
@@ -126,6 +128,17 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
   for (Component c : context.measured->components())
     if (context.centre->has(c)) s.components.push_back(c);
   for (const std::string& name : effects) {
+    // one cell's offset: sensor_offset.fx, .fz or .fy
+    if (name.rfind("sensor_offset.", 0) == 0) {
+      bool known = false;
+      for (Component c : s.components)
+        if (name == "sensor_offset." + std::string(component_column(c))) {
+          s.offset = known = true;
+          s.offset_components = 1u << static_cast<unsigned>(c);
+        }
+      if (!known) throw std::invalid_argument(name + ": no such load-cell component in both records");
+      continue;
+    }
     const EffectInfo* e = find_effect(name);
     if (!e) throw std::invalid_argument(unknown_effect_message(name));
     if (e->kind == EffectKind::physical) {
@@ -183,7 +196,11 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
                                                            : std::max(2.0, n * (1.0 - fit.rho) / (1.0 + fit.rho));
   const double inflation = n / fit.effective_samples;
   fit.k = static_cast<int>(s.physical.size()) + (s.gain ? 1 : 0) + (s.lag ? 1 : 0) +
-          (s.offset ? static_cast<int>(s.components.size()) : 0);
+          (s.offset ? static_cast<int>(std::count_if(s.components.begin(), s.components.end(),
+                                                     [&](Component c) {
+                                                       return (s.offset_components >> static_cast<unsigned>(c)) & 1u;
+                                                     }))
+                    : 0);
   fit.bic = fit.effective_samples * std::log(std::max(fit.rss, 1e-300) / n) +
             fit.k * std::log(fit.effective_samples);
   const double sigma2 = fit.rss / std::max(1.0, n - fit.k);
@@ -213,6 +230,7 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
   if (s.offset)
     for (Component c : s.components) {
       const FittedValue& v = e.instrumental.offset_N[static_cast<std::size_t>(c)];
+      if (!v.fitted) continue;
       fit.parameters.push_back({"sensor_offset." + std::string(component_column(c)), v.value, v.sigma, 0.0, "N", false});
     }
   if (context.chaos == nullptr || context.weights == nullptr) return fit;

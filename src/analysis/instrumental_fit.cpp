@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -20,6 +21,7 @@ struct Problem {
   bool fit_gain = true;
   bool fit_offset = true;
   const SampleWeights* weights = nullptr;
+  std::vector<Eigen::Index> offset_column;  // per component: its column, or -1 (no offset)
   double weight(Component c, std::size_t i) const {
     if (weights == nullptr) return 1.0;
     const std::vector<double>& w = (*weights)[static_cast<std::size_t>(c)];
@@ -44,7 +46,8 @@ LinearSolution solve_at_lag(const Problem& p, double lag_s) {
   const std::size_t n = p.samples.size();
   const std::size_t components = p.components.size();
   const Eigen::Index gain_columns = p.fit_gain ? 1 : 0;
-  const Eigen::Index columns = gain_columns + (p.fit_offset ? static_cast<Eigen::Index>(components) : 0);
+  Eigen::Index columns = gain_columns;
+  for (Eigen::Index c : p.offset_column) columns = std::max(columns, c + 1);
   Eigen::VectorXd shifted(static_cast<Eigen::Index>(n * components));
   Eigen::VectorXd y(static_cast<Eigen::Index>(n * components));
   Eigen::VectorXd w(static_cast<Eigen::Index>(n * components));
@@ -52,7 +55,7 @@ LinearSolution solve_at_lag(const Problem& p, double lag_s) {
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(columns);
   for (std::size_t k = 0; k < components; ++k) {
     const Component c = p.components[k];
-    const Eigen::Index offset_column = gain_columns + static_cast<Eigen::Index>(k);
+    const Eigen::Index offset_column = p.offset_column[k];
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t i = p.samples[j];
       const auto row = static_cast<Eigen::Index>(k * n + j);
@@ -66,14 +69,14 @@ LinearSolution solve_at_lag(const Problem& p, double lag_s) {
         normal(0, 0) += wi * s * s;
         rhs(0) += wi * s * y(row);
       }
-      if (p.fit_offset) {
+      if (offset_column >= 0) {
         normal(offset_column, offset_column) += wi;
         rhs(offset_column) += wi * y(row);
         if (p.fit_gain) normal(0, offset_column) += wi * s;
       }
     }
   }
-  if (p.fit_gain && p.fit_offset)
+  if (p.fit_gain)
     for (Eigen::Index j = 1; j < columns; ++j) normal(j, 0) = normal(0, j);
   LinearSolution solution;
   solution.residuals = y;
@@ -84,7 +87,7 @@ LinearSolution solve_at_lag(const Problem& p, double lag_s) {
       for (std::size_t j = 0; j < n; ++j) {
         const auto row = static_cast<Eigen::Index>(k * n + j);
         double predicted = p.fit_gain ? solution.parameters(0) * shifted(row) : 0.0;
-        if (p.fit_offset) predicted += solution.parameters(gain_columns + static_cast<Eigen::Index>(k));
+        if (p.offset_column[k] >= 0) predicted += solution.parameters(p.offset_column[k]);
         solution.residuals(row) -= predicted;
       }
   }
@@ -120,13 +123,20 @@ InstrumentalFit fit_instrumental(const Record& reference, const Record& measured
     throw std::invalid_argument("instrumental fit: nothing to fit");
   if (reference.size() < 2 || measured.size() < 2) throw std::invalid_argument("instrumental fit: records too short");
 
-  Problem p{reference, measured, {}, {}, options.fit_gain, options.fit_offset, options.weights};
+  Problem p{reference, measured, {}, {}, options.fit_gain, options.fit_offset, options.weights, {}};
   if (options.weights != nullptr)
     for (const std::vector<double>& w : *options.weights)
       if (!w.empty() && w.size() != measured.size())
         throw std::invalid_argument("instrumental fit: weights do not match the measured samples");
   for (Component c : measured.components())
     if (reference.has(c)) p.components.push_back(c);
+  Eigen::Index next_column = options.fit_gain ? 1 : 0;
+  for (Component c : p.components)
+    p.offset_column.push_back(options.fit_offset && (options.offset_components >> static_cast<unsigned>(c)) & 1u
+                                  ? next_column++
+                                  : -1);
+  const std::size_t offsets = static_cast<std::size_t>(next_column - (options.fit_gain ? 1 : 0));
+  if (options.fit_offset && offsets == 0) throw std::invalid_argument("instrumental fit: no component to offset");
   const double step_s = median_time_step_s(measured);
   const double lag_step_s = options.lag_step_s > 0.0 ? options.lag_step_s : 0.25 * step_s;
   // the curvature of the residual is taken one sample either side of the best lag
@@ -138,7 +148,7 @@ InstrumentalFit fit_instrumental(const Record& reference, const Record& measured
   const std::size_t n = p.samples.size();
   const std::size_t rows = n * p.components.size();
   const std::size_t parameters =
-      (options.fit_gain ? 1 : 0) + (options.fit_offset ? p.components.size() : 0) + (options.fit_lag ? 1 : 0);
+      (options.fit_gain ? 1 : 0) + offsets + (options.fit_lag ? 1 : 0);
   if (n < 10 || rows <= parameters + 2) throw std::invalid_argument("instrumental fit: too few overlapping samples");
 
   InstrumentalFit fit;
@@ -179,14 +189,12 @@ InstrumentalFit fit_instrumental(const Record& reference, const Record& measured
   const double inflation = static_cast<double>(rows) / std::max(fit.effective_samples, 1.0);
   fit.rms_after_N = std::sqrt(solution.unweighted_rss / static_cast<double>(rows));
 
-  Eigen::Index column = 0;
-  if (options.fit_gain) {
+  if (options.fit_gain)
     fit.gain = {solution.parameters(0), std::sqrt(sigma2 * solution.inverse_normal(0, 0) * inflation), true};
-    column = 1;
-  }
   if (options.fit_offset)
     for (std::size_t k = 0; k < p.components.size(); ++k) {
-      const Eigen::Index j = column + static_cast<Eigen::Index>(k);
+      const Eigen::Index j = p.offset_column[k];
+      if (j < 0) continue;
       fit.offset_N[static_cast<std::size_t>(p.components[k])] = {
           solution.parameters(j), std::sqrt(sigma2 * solution.inverse_normal(j, j) * inflation), true};
     }
@@ -202,15 +210,15 @@ InstrumentalFit fit_instrumental(const Record& reference, const Record& measured
 }
 
 InstrumentalFit fit_sensor_offset(const Record& reference, const Record& measured) {
-  return fit_instrumental(reference, measured, {true, false, false, 0.0, 0.0, nullptr});
+  return fit_instrumental(reference, measured, {true, false, false, 0.0, 0.0, nullptr, 0b111});
 }
 
 InstrumentalFit fit_sensor_gain(const Record& reference, const Record& measured) {
-  return fit_instrumental(reference, measured, {false, true, false, 0.0, 0.0, nullptr});
+  return fit_instrumental(reference, measured, {false, true, false, 0.0, 0.0, nullptr, 0b111});
 }
 
 InstrumentalFit fit_time_lag(const Record& reference, const Record& measured, double max_lag_s) {
-  return fit_instrumental(reference, measured, {false, false, true, max_lag_s, 0.0, nullptr});
+  return fit_instrumental(reference, measured, {false, false, true, max_lag_s, 0.0, nullptr, 0b111});
 }
 
 }  // namespace analysis

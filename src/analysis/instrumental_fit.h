@@ -37,6 +37,8 @@ struct InstrumentalFitOptions {
   double max_lag_s = 0.5;
   double lag_step_s = 0.0;  // 0: a quarter of the measured record's median step
   const SampleWeights* weights = nullptr;  // none: every sample counts the same
+  // with fit_offset: which components get an offset (bit Component); a rig often mis-tares one cell
+  unsigned offset_components = 0b111;
 };
 
 struct FittedValue {

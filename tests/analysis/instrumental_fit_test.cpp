@@ -112,5 +112,23 @@ TEST(InstrumentalFit, CorrelatedResidualsInflateTheUncertainty) {
   EXPECT_LT(fit.effective_samples, 0.1 * static_cast<double>(fit.samples));
 }
 
+// One mis-tared cell: an offset on fz alone is fitted as one parameter, the others left alone.
+TEST(InstrumentalFit, AnOffsetOnOneCellAlone) {
+  Hidden hidden;
+  hidden.offset_N = {0.0, 7.5, 0.0};
+  const Record measured = measure(kReference, hidden, 2.0, 901);
+  InstrumentalFitOptions o;
+  o.fit_gain = o.fit_lag = false;
+  o.offset_components = 1u << static_cast<unsigned>(Component::vertical);
+  const InstrumentalFit fit = fit_instrumental(kReference, measured, o);
+  EXPECT_FALSE(fit.offset_N[static_cast<std::size_t>(Component::horizontal)].fitted);
+  const FittedValue& fz = fit.offset_N[static_cast<std::size_t>(Component::vertical)];
+  ASSERT_TRUE(fz.fitted);
+  EXPECT_NEAR(fz.value, 7.5, 4.0 * fz.sigma);
+  EXPECT_LT(fz.sigma, 0.5);
+  o.offset_components = 0;
+  EXPECT_THROW(fit_instrumental(kReference, measured, o), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace analysis
