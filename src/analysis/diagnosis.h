@@ -11,7 +11,10 @@
 //   3. screening: each candidate alone. Instrumental ones are fitted to the
 //      baseline centre directly; a physical one is simulated at its probe values
 //      with the reference seed (physical_response.h), its response interpolated
-//      and its parameter fitted. Score: BIC on effective samples (effect_model_fit.h).
+//      and its parameter fitted. Score: BIC on effective samples (effect_model_fit.h);
+//      weighted fits (the default, sample_weights.h) take the likelihood gain from the
+//      new parameters' Wald statistic, their sigmas at least the pile scatter (pile_scatter.h).
+//      sensor_offset is tried on all cells and on each cell alone.
 //   4. forward selection, up to max_effects: the candidate that lowers the BIC
 //      most joins when it lowers it by more than selection_delta_bic (10: "very
 //      strong" on Kass & Raftery's scale), its parameter lies more than
