@@ -122,8 +122,8 @@ Evidence evidence_of(const Record& measured, const Record& before, const Record&
 // the replicate mean, plus white noise. The chaos's variance and lag-1
 // covariance per sample come from the replicates' deviations from their mean.
 // With weights, of the weighted residuals sqrt(w) r: the quiet, uncorrelated samples of the
-// approach then count as what they are, independent. (The physical effects' information lies
-// in the correlated dig, so their sigma would claim too much: pile_scatter.h bounds it.)
+// approach then count as what they are, independent. This n_eff scores whole models; each
+// parameter's sigma has its own inflation (correlation_inflation in sample_weights.h).
 double effective_fraction(const AlignedComparison& a, const std::vector<std::size_t>& samples,
                           const SampleWeights& weights) {
   const std::size_t replicates = a.replicates.size();
@@ -257,7 +257,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   ModelContext context{&a.measured, &centre, {}, options.max_lag_s, 41};
   const SampleWeights weights = options.weighted ? sample_weights(a) : SampleWeights{};
   context.weights = &weights;
-  const ChaosProfile chaos = chaos_profile(a);
+  const ChaosProfile chaos = options.weighted ? chaos_profile(a) : ChaosProfile{};
   if (options.weighted) context.chaos = &chaos;
   context.effective_fraction = effective_fraction(a, scored_samples(context), weights);
   d.baseline_fit = fit_effect_model(context, {});

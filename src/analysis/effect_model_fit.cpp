@@ -33,7 +33,6 @@ namespace {
 
 struct Evaluation {
   Record prediction;
-  Record reference;  // centre + physical responses, before the instrumental terms
   double rss = 0.0;
   double unweighted_rss = 0.0;
   double rho = 0.0;
@@ -60,7 +59,6 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
   }
   Evaluation e;
   e.prediction.time_s = reference.time_s;
-  e.reference = reference;
   double gain = 1.0, lag_s = 0.0;
   PerComponent offset{};
   if (s.offset || s.gain || s.lag) {
@@ -119,6 +117,61 @@ double golden_minimum(F f, double lo, double hi, int iterations = 30) {
     }
   }
   return fc < fd ? c : d;
+}
+
+// Weighted fits: each sigma from its white-noise value (the fit's, less the one inflation
+// for all) times its own correlation inflation, the chaos seen through that parameter's
+// sensitivity d prediction / d parameter (sample_weights.h).
+void inflate_by_sensitivity(const Setup& s, const Evaluation& e, const std::vector<const EffectInfo*>& infos,
+                            const std::vector<double>& thetas, double inflation, ModelFit& fit) {
+  const ModelContext& context = s.context;
+  const double instrumental_inflation =
+      e.instrumental.effective_samples > 0.0
+          ? static_cast<double>(e.instrumental.samples) / std::max(1.0, e.instrumental.effective_samples)
+          : 1.0;
+  const double gain = s.gain ? e.instrumental.gain.value : 1.0;
+  const std::size_t size = fit.prediction.size();
+  using Sensitivity = std::array<std::vector<double>, 3>;
+  auto inflate = [&](ParameterEstimate& p, double white_sigma, const Sensitivity& j) {
+    p.sigma = white_sigma * std::sqrt(correlation_inflation(*context.chaos, *context.weights, j, s.samples));
+  };
+  for (std::size_t j = 0; j < s.physical.size(); ++j) {
+    const double h = 0.02 * (infos[j]->max - infos[j]->min);
+    std::vector<double> lo = thetas, hi = thetas;
+    lo[j] -= h, hi[j] += h;
+    const Evaluation below = evaluate(s, lo), above = evaluate(s, hi);
+    Sensitivity sensitivity;
+    for (Component c : s.components) {
+      const auto ci = static_cast<std::size_t>(c);
+      sensitivity[ci].resize(size);
+      for (std::size_t i = 0; i < size; ++i)
+        sensitivity[ci][i] = (above.prediction.force(c)[i] - below.prediction.force(c)[i]) / (2.0 * h);
+    }
+    ParameterEstimate& p = fit.parameters[j];
+    if (std::isfinite(p.sigma)) inflate(p, p.sigma / std::sqrt(inflation), sensitivity);
+  }
+  for (std::size_t k = s.physical.size(); k < fit.parameters.size(); ++k) {  // the instrumental ones
+    ParameterEstimate& p = fit.parameters[k];
+    if (!std::isfinite(p.sigma)) continue;
+    Sensitivity sensitivity;
+    for (Component c : s.components) {
+      const auto ci = static_cast<std::size_t>(c);
+      const std::vector<double>& pred = fit.prediction.force(c);
+      std::vector<double>& out = sensitivity[ci];
+      if (p.name == "sensor_gain") {
+        const double offset = s.offset ? e.instrumental.offset_N[ci].value : 0.0;
+        out.resize(size);
+        for (std::size_t i = 0; i < size; ++i) out[i] = gain != 0.0 ? (pred[i] - offset) / gain : 0.0;
+      } else if (p.name == "time_lag") {
+        out.assign(size, 0.0);  // d prediction / d lag = - d prediction / dt
+        for (std::size_t i = 1; i + 1 < size; ++i)
+          out[i] = -(pred[i + 1] - pred[i - 1]) / (fit.prediction.time_s[i + 1] - fit.prediction.time_s[i - 1]);
+      } else {
+        out.assign(size, p.name == "sensor_offset." + std::string(component_column(c)) ? 1.0 : 0.0);
+      }
+    }
+    inflate(p, p.sigma / std::sqrt(instrumental_inflation), sensitivity);
+  }
 }
 
 }  // namespace
@@ -233,56 +286,7 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
       if (!v.fitted) continue;
       fit.parameters.push_back({"sensor_offset." + std::string(component_column(c)), v.value, v.sigma, 0.0, "N", false});
     }
-  if (context.chaos == nullptr || context.weights == nullptr) return fit;
-
-  // weighted: each sigma from its white-noise value and its own correlation inflation
-  const double instrumental_inflation =
-      e.instrumental.effective_samples > 0.0
-          ? static_cast<double>(e.instrumental.samples) / std::max(1.0, e.instrumental.effective_samples)
-          : 1.0;
-  const double gain = s.gain ? e.instrumental.gain.value : 1.0;
-  const std::size_t size = fit.prediction.size();
-  using Sensitivity = std::array<std::vector<double>, 3>;
-  auto inflate = [&](ParameterEstimate& p, double white_sigma, const Sensitivity& j) {
-    p.sigma = white_sigma * std::sqrt(correlation_inflation(*context.chaos, *context.weights, j, s.samples));
-  };
-  for (std::size_t j = 0; j < s.physical.size(); ++j) {
-    const double h = 0.02 * (infos[j]->max - infos[j]->min);
-    std::vector<double> lo = thetas, hi = thetas;
-    lo[j] -= h, hi[j] += h;
-    const Evaluation below = evaluate(s, lo), above = evaluate(s, hi);
-    Sensitivity sensitivity;
-    for (Component c : s.components) {
-      const auto ci = static_cast<std::size_t>(c);
-      sensitivity[ci].resize(size);
-      for (std::size_t i = 0; i < size; ++i)
-        sensitivity[ci][i] = (above.prediction.force(c)[i] - below.prediction.force(c)[i]) / (2.0 * h);
-    }
-    ParameterEstimate& p = fit.parameters[j];
-    if (std::isfinite(p.sigma)) inflate(p, p.sigma / std::sqrt(inflation), sensitivity);
-  }
-  for (std::size_t k = s.physical.size(); k < fit.parameters.size(); ++k) {  // the instrumental ones
-    ParameterEstimate& p = fit.parameters[k];
-    if (!std::isfinite(p.sigma)) continue;
-    Sensitivity sensitivity;
-    for (Component c : s.components) {
-      const auto ci = static_cast<std::size_t>(c);
-      const std::vector<double>& pred = fit.prediction.force(c);
-      std::vector<double>& out = sensitivity[ci];
-      if (p.name == "sensor_gain") {
-        const double offset = s.offset ? e.instrumental.offset_N[ci].value : 0.0;
-        out.resize(size);
-        for (std::size_t i = 0; i < size; ++i) out[i] = gain != 0.0 ? (pred[i] - offset) / gain : 0.0;
-      } else if (p.name == "time_lag") {
-        out.assign(size, 0.0);  // d prediction / d lag = - d prediction / dt
-        for (std::size_t i = 1; i + 1 < size; ++i)
-          out[i] = -(pred[i + 1] - pred[i - 1]) / (fit.prediction.time_s[i + 1] - fit.prediction.time_s[i - 1]);
-      } else {
-        out.assign(size, p.name == "sensor_offset." + std::string(component_column(c)) ? 1.0 : 0.0);
-      }
-    }
-    inflate(p, p.sigma / std::sqrt(instrumental_inflation), sensitivity);
-  }
+  if (context.chaos != nullptr && context.weights != nullptr) inflate_by_sensitivity(s, e, infos, thetas, inflation, fit);
   return fit;
 }
 
