@@ -378,9 +378,20 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       model.push_back(term);
       ModelFit fit = step == 0 ? *c.fit : fit_with_pile_scatter(a, context, model);
       const double delta = delta_bic(current, fit);
-      if (delta > options.selection_delta_bic && new_parameter_significance(fit, c.effect) > options.min_significance &&
-          fit.score_rms() < (1.0 - options.min_rms_reduction) * current.score_rms())
+      const double significance = new_parameter_significance(fit, c.effect);
+      const double rms_drop = current.score_rms() > 0.0 ? 1.0 - fit.score_rms() / current.score_rms() : 0.0;
+      const bool strong = delta > options.selection_delta_bic, big = rms_drop > options.min_rms_reduction;
+      if (strong && significance > options.min_significance && big) {
         acceptable.push_back({c.effect, term, std::move(fit), delta});
+      } else if (significance > options.min_significance) {
+        // say why a clearly non-zero parameter is not named (the report would only show its fit)
+        d.messages.push_back(c.effect + " is " + fmt(significance, 2) + " sigma from the model's value but not named: " +
+                             (strong ? "" : "BIC gain " + fmt(delta, 3) + " (more than " +
+                                                fmt(options.selection_delta_bic) + " asked)") +
+                             (!strong && !big ? ", " : "") +
+                             (big ? "" : "it lowers the fitted RMS by " + fmt(100.0 * rms_drop, 2) + " % (" +
+                                             fmt(100.0 * options.min_rms_reduction) + " % asked)"));
+      }
     }
     // a candidate that contradicts a side measurement is out
     std::vector<Trial> consistent;

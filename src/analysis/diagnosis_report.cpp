@@ -55,6 +55,8 @@ std::string diagnosis_summary(const Diagnosis& d) {
   if (d.ambiguity) out << "\n  " << d.ambiguity->message;
   if (!d.messages.empty() && d.messages.front().find("not examined") != std::string::npos)
     out << "\n  note: " << d.messages.front();
+  for (const std::string& m : d.messages)
+    if (m.find("but not named") != std::string::npos) out << "\n  note: " << m;
   out << "\n  simulation runs spent: " << d.runs_spent;
   return out.str();
 }
