@@ -7,31 +7,24 @@ namespace analysis {
 
 SampleWeights sample_weights(const AlignedComparison& a, const SampleWeightOptions& options) {
   SampleWeights out;
-  const std::size_t replicates = a.replicates.size();
-  if (replicates < 2) return out;  // no scatter known: every sample the same
-  const auto n = static_cast<double>(replicates);
-  const double scale = (1.0 + 1.0 / n) / (n - 1.0);  // (1 + 1/n) x the sample variance's 1/(n - 1)
-  const std::size_t samples = a.measured.size();
+  if (a.replicates.size() < 2) return out;  // no scatter known: every sample the same
+  const ChaosProfile profile = chaos_profile(a);
   double sum = 0.0, count = 0.0;
-  for (Component c : a.measured.components()) {
-    const auto ci = static_cast<std::size_t>(c);
-    if (a.band.centre_N[ci].size() != samples) continue;
-    std::vector<double> chaos(samples, 0.0);
-    for (std::size_t i = 0; i < samples; ++i)
-      for (const Record& r : a.replicates) {
-        const double d = r.force(c)[i] - a.band.centre_N[ci][i];
-        chaos[i] += scale * d * d;
-      }
-    const double noise = std::max(a.noise_sigma_N[ci], options.min_sigma_N);
+  for (std::size_t ci = 0; ci < 3; ++ci) {
+    const std::vector<double>& v = profile.variance[ci];
+    if (v.empty()) continue;
+    const double noise2 = a.noise_sigma_N[ci] * a.noise_sigma_N[ci];
+    const double floor = std::max(a.noise_sigma_N[ci], options.min_sigma_N);
+    const std::size_t samples = v.size();
     std::vector<double>& w = out[ci];
     w.resize(samples);
     for (std::size_t i = 0; i < samples; ++i) {
       const std::size_t lo = i >= options.half_window ? i - options.half_window : 0;
       const std::size_t hi = std::min(samples, i + options.half_window + 1);
-      const double variance = *std::max_element(chaos.begin() + static_cast<std::ptrdiff_t>(lo),
-                                                chaos.begin() + static_cast<std::ptrdiff_t>(hi)) +
-                              noise * noise;
-      w[i] = 1.0 / variance;
+      const double chaos = *std::max_element(v.begin() + static_cast<std::ptrdiff_t>(lo),
+                                             v.begin() + static_cast<std::ptrdiff_t>(hi)) -
+                           noise2;
+      w[i] = 1.0 / (chaos + floor * floor);
       sum += w[i];
       count += 1.0;
     }
