@@ -118,39 +118,18 @@ Evidence evidence_of(const Record& measured, const Record& before, const Record&
   return best;
 }
 
-// n_eff/n of the residuals a correct model leaves: the measurement's chaos less
-// the replicate mean, plus white noise. The chaos's variance and lag-1
-// covariance per sample come from the replicates' deviations from their mean.
-// With weights, of the weighted residuals sqrt(w) r: the quiet, uncorrelated samples of the
-// approach then count as what they are, independent. This n_eff scores whole models; each
-// parameter's sigma has its own inflation (correlation_inflation in sample_weights.h).
-double effective_fraction(const AlignedComparison& a, const std::vector<std::size_t>& samples,
+// n_eff/n of the residuals a correct model leaves: the measurement's chaos less the
+// replicate mean, plus white noise (the replicates' chaos profile), = 1 / the correlation
+// inflation of a parameter that every sample informs alike. With weights, of the weighted
+// residuals sqrt(w) r: the quiet, uncorrelated samples of the approach then count as what they
+// are, independent. This n_eff scores whole models; each parameter's sigma has its own inflation.
+double effective_fraction(const AlignedComparison& a, const ChaosProfile& chaos, const std::vector<std::size_t>& samples,
                           const SampleWeights& weights) {
-  const std::size_t replicates = a.replicates.size();
-  if (replicates < 2) return 0.0;
-  const double scale = (1.0 + 1.0 / static_cast<double>(replicates)) / static_cast<double>(replicates - 1);
-  double c0 = 0.0, c1 = 0.0;
-  for (Component c : a.measured.components()) {
-    const auto ci = static_cast<std::size_t>(c);
-    if (a.band.centre_N[ci].empty()) continue;
-    const double noise = a.noise_sigma_N[ci] * a.noise_sigma_N[ci];
-    const std::vector<double>& w = weights[ci];
-    for (std::size_t j = 0; j < samples.size(); ++j) {
-      const std::size_t i = samples[j];
-      const double wi = w.empty() ? 1.0 : w[i];
-      const double wij = w.empty() || j == 0 ? 1.0 : std::sqrt(wi * w[samples[j - 1]]);
-      double v = 0.0, cov = 0.0;
-      for (const Record& r : a.replicates) {
-        const double d = r.force(c)[i] - a.band.centre_N[ci][i];
-        v += d * d;
-        if (j > 0) cov += d * (r.force(c)[samples[j - 1]] - a.band.centre_N[ci][samples[j - 1]]);
-      }
-      c0 += wi * (scale * v + noise);
-      c1 += wij * scale * cov;
-    }
-  }
-  const double rho = c0 > 0.0 ? std::clamp(c1 / c0, 0.0, 0.999) : 0.0;
-  return (1.0 - rho) / (1.0 + rho);
+  if (a.replicates.size() < 2) return 0.0;
+  std::array<std::vector<double>, 3> every_sample;
+  for (std::size_t ci = 0; ci < 3; ++ci)
+    if (!chaos.variance[ci].empty()) every_sample[ci].assign(chaos.variance[ci].size(), 1.0);
+  return 1.0 / correlation_inflation(chaos, weights, every_sample, samples);
 }
 
 // The shift s (s) that best maps the reference trajectory onto the record's,
@@ -257,9 +236,9 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   ModelContext context{&a.measured, &centre, {}, options.max_lag_s, 41};
   const SampleWeights weights = options.weighted ? sample_weights(a) : SampleWeights{};
   context.weights = &weights;
-  const ChaosProfile chaos = options.weighted ? chaos_profile(a) : ChaosProfile{};
+  const ChaosProfile chaos = chaos_profile(a);
   if (options.weighted) context.chaos = &chaos;
-  context.effective_fraction = effective_fraction(a, scored_samples(context), weights);
+  context.effective_fraction = effective_fraction(a, chaos, scored_samples(context), weights);
   d.baseline_fit = fit_effect_model(context, {});
   d.extended = centre;
   auto finish = [&](const Record& extended) {

@@ -210,15 +210,22 @@ InstrumentalFit fit_instrumental(const Record& reference, const Record& measured
 }
 
 InstrumentalFit fit_sensor_offset(const Record& reference, const Record& measured) {
-  return fit_instrumental(reference, measured, {true, false, false, 0.0, 0.0, nullptr, 0b111});
+  InstrumentalFitOptions o;
+  o.fit_gain = o.fit_lag = false;
+  return fit_instrumental(reference, measured, o);
 }
 
 InstrumentalFit fit_sensor_gain(const Record& reference, const Record& measured) {
-  return fit_instrumental(reference, measured, {false, true, false, 0.0, 0.0, nullptr, 0b111});
+  InstrumentalFitOptions o;
+  o.fit_offset = o.fit_lag = false;
+  return fit_instrumental(reference, measured, o);
 }
 
 InstrumentalFit fit_time_lag(const Record& reference, const Record& measured, double max_lag_s) {
-  return fit_instrumental(reference, measured, {false, false, true, max_lag_s, 0.0, nullptr, 0b111});
+  InstrumentalFitOptions o;
+  o.fit_offset = o.fit_gain = false;
+  o.max_lag_s = max_lag_s;
+  return fit_instrumental(reference, measured, o);
 }
 
 }  // namespace analysis

@@ -4,27 +4,9 @@
 #include <cmath>
 #include <map>
 
+#include "analysis/comparison.h"
+
 namespace analysis {
-namespace {
-
-// the mean of the replicates but one, forces only, on their grid
-Record mean_without(const std::vector<Record>& replicates, std::size_t left_out) {
-  Record mean;
-  mean.time_s = replicates.front().time_s;
-  const double others = static_cast<double>(replicates.size() - 1);
-  for (Component c : replicates.front().components()) {
-    std::vector<double>& m = mean.force(c);
-    m.assign(mean.time_s.size(), 0.0);
-    for (std::size_t r = 0; r < replicates.size(); ++r) {
-      if (r == left_out) continue;
-      const std::vector<double>& f = replicates[r].force(c);
-      for (std::size_t i = 0; i < m.size(); ++i) m[i] += f[i] / others;
-    }
-  }
-  return mean;
-}
-
-}  // namespace
 
 std::vector<std::pair<std::string, double>> pile_scatter(const AlignedComparison& a, const ModelContext& context,
                                                          const std::vector<std::string>& effects) {
@@ -33,10 +15,13 @@ std::vector<std::pair<std::string, double>> pile_scatter(const AlignedComparison
   std::map<std::string, double> squares;
   std::vector<std::string> order;
   for (std::size_t r = 0; r < n; ++r) {
-    const Record centre = mean_without(a.replicates, r);
+    std::vector<Record> others = a.replicates;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(r));
+    const Record centre = band_from_replicates(others, BandKind::mean_std).centre_record();
     ModelContext pseudo = context;
     pseudo.measured = &a.replicates[r];
     pseudo.centre = &centre;
+    pseudo.chaos = nullptr;  // only the values are used: skip the sigmas' inflation
     for (const ParameterEstimate& p : fit_effect_model(pseudo, effects).parameters) {
       if (!squares.contains(p.name)) order.push_back(p.name);
       squares[p.name] += (p.value - p.baseline) * (p.value - p.baseline);

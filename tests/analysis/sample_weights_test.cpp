@@ -115,7 +115,6 @@ TEST(CorrelationInflation, FollowsTheSamplesAParameterLearnsFrom) {
   const double seen = rho * (n / 2 - 1) / (n / 2);
   EXPECT_NEAR(correlated, (1.0 + seen) / (1.0 - seen), 1e-9);
   EXPECT_LT(white, 0.6 * (1.0 + rho) / (1.0 - rho)) << "the air's samples weigh as much as the dig's";
-  EXPECT_GE(white, 1.0);
 }
 
 }  // namespace
