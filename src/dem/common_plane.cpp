@@ -150,6 +150,36 @@ void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedC
   }
 }
 
+// The search of a pair still overlapping along its cached normal n, without
+// the climb. The gap along n is -d < 0, so B - A lies in the half-space
+// x.(-n) <= d; if B - A holds the origin, the ray from it along -n leaves
+// B - A within d: a boundary point x with |x| <= d, which is all the Minkowski
+// face search needs (R = d) to find the global maximum of the gap. Whether the
+// origin is inside is decided by what the search finds: a face with a positive
+// gap separates the pair (then GJK measures the link from it), and a non-empty
+// overlap volume along the best face proves the overlap. Neither (an empty
+// overlap along a negative face: the pair may have separated, or touch at round-off):
+// returns false, and the caller climbs as before.
+bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
+                   const GapEval& g, const Vec3& n, double length_m, Plane& p,
+                   std::optional<OverlapIntegrals>& overlap, int& iterations) {
+  const double d_m = -g.gap_m;
+  ++iterations;
+  const AxisGap m = max_gap_over_minkowski_faces(a, fa, b, fb, n, g.bottom_b_m - d_m, g.top_a_m + d_m, -INFINITY);
+  if (!(m.gap_m > -INFINITY)) return false;
+  const GapEval gm = gap_along(a, b, m.normal);
+  if (gm.gap_m > 0.0) {
+    GjkSimplex simplex;
+    p = shortest_link(a, b, m.normal, gm, length_m, simplex, iterations);
+    return p.exact_link;
+  }
+  OverlapIntegrals o;
+  if (!overlap_integrals(a, fa, b, fb, m.normal, gm.top_a_m, gm.bottom_b_m, 1e-9 * length_m, o)) return false;
+  p = plane_of(m.normal, gm);
+  overlap = o;
+  return true;
+}
+
 void check(const PlacedConvex& body) {
   if (body.shape == nullptr) throw std::invalid_argument("find_common_plane: body without shape");
   if (body.world_vertices.size() != body.shape->vertices().size())
@@ -197,15 +227,25 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
       fb.emplace(b);
     }
   };
+  std::optional<OverlapIntegrals> overlap;
   if (cached_gap != nullptr) {
     const GapEval& g = *cached_gap;
-    GjkSimplex simplex = cached_link(cache, a, b);
-    p = shortest_link(a, b, cache.normal, g, length_m, simplex, out.iterations);
-    if (!p.exact_link) {
+    bool direct = false;
+    if (g.gap_m < 0.0) {
       faces();
-      complete_locally(a, *fa, b, *fb, length_m, p, simplex, out.iterations);
+      direct = direct_search(a, *fa, b, *fb, g, cache.normal, length_m, p, overlap, out.iterations);
     }
-    store_link(simplex, cache);
+    if (direct) {
+      store_link(GjkSimplex{}, cache);
+    } else {
+      GjkSimplex simplex = cached_link(cache, a, b);
+      p = shortest_link(a, b, cache.normal, g, length_m, simplex, out.iterations);
+      if (!p.exact_link) {
+        faces();
+        complete_locally(a, *fa, b, *fb, length_m, p, simplex, out.iterations);
+      }
+      store_link(simplex, cache);
+    }
   } else {
     GjkSimplex simplex;
     p = cold_search(a, b, length_m, simplex, out.iterations);
@@ -218,16 +258,18 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
   cache.valid = true;
   const GapEval g = eval_of(a, b, p);
   if (out.touching) {
-    OverlapIntegrals overlap;
-    faces();
-    if (!overlap_integrals(a, *fa, b, *fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, overlap)) {
-      // no volume to round-off: the middle of the supporting features
-      overlap.centroid_m = overlap.area_centre_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
+    if (!overlap) {
+      faces();
+      overlap.emplace();
+      if (!overlap_integrals(a, *fa, b, *fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, *overlap)) {
+        // no volume to round-off: the middle of the supporting features
+        overlap->centroid_m = overlap->area_centre_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
+      }
     }
-    const Vec3& c = overlap.centroid_m;
-    const Vec3& area = overlap.area_centre_m;
-    out.overlap_volume_m3 = overlap.volume_m3;
-    out.contact_area_m2 = overlap.contact_area_m2;
+    const Vec3& c = overlap->centroid_m;
+    const Vec3& area = overlap->area_centre_m;
+    out.overlap_volume_m3 = overlap->volume_m3;
+    out.contact_area_m2 = overlap->contact_area_m2;
     out.point_m = c;
     // the common plane lies half-way between the two supporting planes
     const double mid_m = 0.5 * (g.top_a_m + g.bottom_b_m);

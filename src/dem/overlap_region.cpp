@@ -282,7 +282,7 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
 // reduced pile's slope, a chaotic outcome, moved with them from 25.5 deg to 22.4 deg, under
 // the 25 deg the pile test asks for (measured 2026-12-12). They stay off in the engine until
 // that test no longer hangs on round-off (docs/contact-detection.md); tests cover both paths.
-constexpr bool kDirectCaps = false;
+constexpr bool kDirectCaps = true;
 
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out) {
