@@ -165,7 +165,9 @@ bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConv
                    std::optional<OverlapIntegrals>& overlap, int& iterations) {
   const double d_m = -g.gap_m;
   ++iterations;
-  const AxisGap m = max_gap_over_minkowski_faces(a, fa, b, fb, n, g.bottom_b_m - d_m, g.top_a_m + d_m, -INFINITY);
+  // the gap along n bounds the maximum from below: faces under it need no support scan
+  const AxisGap m = max_gap_over_minkowski_faces(a, fa, b, fb, n, g.bottom_b_m - d_m, g.top_a_m + d_m,
+                                                 g.gap_m - 1e-12 * length_m);
   if (!(m.gap_m > -INFINITY)) return false;
   const GapEval gm = gap_along(a, b, m.normal);
   if (gm.gap_m > 0.0) {

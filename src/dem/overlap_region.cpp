@@ -276,17 +276,72 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
   return true;
 }
 
+// the edge of a body whose two end points are exactly the vertices in the slab
+const ShapeTopology::Edge* slab_edge(const PlacedConvex& x, std::uint64_t in_slab) {
+  if (std::popcount(in_slab) != 2) return nullptr;
+  for (const ShapeTopology::Edge& e : x.shape->topology().edges)
+    if (((std::uint64_t{1} << e.lo) | (std::uint64_t{1} << e.hi)) == in_slab) return &e;
+  return nullptr;
+}
+
+// An edge of A pressed across an edge of B, the other common case (a third of
+// the touching pairs of a settled bed). Let T be the intersection of the four
+// half-spaces of the faces that meet at the two edges: A ∩ B lies in T, and if
+// T is a tetrahedron whose four vertices lie strictly (by more than tol_m) inside
+// every other face plane of A and of B, T lies in A and in B (both convex), so
+// A ∩ B = T. Its vertices: the line of A's edge cut by B's two planes and the line
+// of B's edge cut by A's two. Returns false, leaving mom alone, otherwise.
+bool add_wedges(const PlacedConvex& a, std::uint64_t slab_a, const WorldFaces& pa, const PlacedConvex& b,
+                std::uint64_t slab_b, const WorldFaces& pb, double tol_m, Moments& mom) {
+  const ShapeTopology::Edge* ea = slab_edge(a, slab_a);
+  if (ea == nullptr) return false;
+  const ShapeTopology::Edge* eb = slab_edge(b, slab_b);
+  if (eb == nullptr) return false;
+  const Vec3 n[4] = {pa.normal[ea->face_lo_hi], pa.normal[ea->face_hi_lo], pb.normal[eb->face_lo_hi],
+                     pb.normal[eb->face_hi_lo]};
+  const double o[4] = {pa.offset_m[ea->face_lo_hi], pa.offset_m[ea->face_hi_lo], pb.offset_m[eb->face_lo_hi],
+                       pb.offset_m[eb->face_hi_lo]};
+  // vertex k of T lies on the three planes other than plane k
+  Vec3 v[4];
+  for (int k = 0; k < 4; ++k) {
+    const int i = k == 0 ? 1 : 0, j = k <= 1 ? 2 : 1, l = k <= 2 ? 3 : 2;
+    const Vec3 jl = n[j].cross(n[l]);
+    const double det = n[i].dot(jl);
+    // planes (nearly) through one line (parallel faces): no tetrahedron to trust
+    if (!(std::abs(det) > 1e-9)) return false;
+    v[k] = (o[i] * jl + o[j] * n[l].cross(n[i]) + o[l] * n[i].cross(n[j])) / det;
+    if (!(n[k].dot(v[k]) - o[k] < -tol_m)) return false;
+  }
+  auto inside_others = [&](const WorldFaces& planes, int skip1, int skip2) {
+    for (int f = 0; f < planes.count; ++f) {
+      if (f == skip1 || f == skip2) continue;
+      for (const Vec3& q : v)
+        if (!(planes.normal[f].dot(q) - planes.offset_m[f] < -tol_m)) return false;
+    }
+    return true;
+  };
+  if (!inside_others(pa, ea->face_lo_hi, ea->face_hi_lo) || !inside_others(pb, eb->face_lo_hi, eb->face_hi_lo))
+    return false;
+  // the face of T in plane k: the three other vertices, counter-clockwise seen along n[k]
+  for (int k = 0; k < 4; ++k) {
+    Vec3 tri[3];
+    for (int q = 0, m = 0; q < 4; ++q)
+      if (q != k) tri[m++] = v[q];
+    if ((tri[1] - tri[0]).cross(tri[2] - tri[0]).dot(n[k]) < 0.0) std::swap(tri[1], tri[2]);
+    add_fan(tri, 3, mom);
+  }
+  return true;
+}
+
 }  // namespace
 
-// The direct caps are exact but round differently from the clipping (last bits), and the
-// reduced pile's slope, a chaotic outcome, moved with them from 25.5 deg to 22.4 deg, under
-// the 25 deg the pile test asks for (measured 2026-12-12). They stay off in the engine until
-// that test no longer hangs on round-off (docs/contact-detection.md); tests cover both paths.
-constexpr bool kDirectCaps = true;
+// The closed forms (cap, wedges) are exact but round differently from the clipping
+// (last bits); the engine uses them, the tests compare them with the clipping.
+constexpr bool kClosedForms = true;
 
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out) {
-  return overlap_integrals(a, pa, b, pb, n, top_a_m, bottom_b_m, tol_m, kDirectCaps, out);
+  return overlap_integrals(a, pa, b, pb, n, top_a_m, bottom_b_m, tol_m, kClosedForms, out);
 }
 
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const PlacedConvex& b, const WorldFaces& pb,
@@ -296,11 +351,16 @@ bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const Placed
   const SlabFaces sb = faces_near(slab_faces(b, -n, -top_a_m - tol_m), pb, a, tol_m);
   Moments mom;
   mom.up = n;
-  // one body's few vertices in the slab pressed through a face of the other:
-  // the cap needs no clipping (faces pressed flat on a plate give large S)
-  const bool cap = allow_cap &&
-                   (add_cap(a, sa.vertices, pb, sb, tol_m, mom) || add_cap(b, sb.vertices, pa, sa, tol_m, mom));
-  if (!cap) {
+  // one body's few vertices in the slab pressed through a face of the other, or
+  // two edges pressed across each other, need no clipping
+  out.method = OverlapMethod::clipping;
+  if (allow_cap) {
+    if (add_cap(a, sa.vertices, pb, sb, tol_m, mom) || add_cap(b, sb.vertices, pa, sa, tol_m, mom))
+      out.method = OverlapMethod::cap;
+    else if (add_wedges(a, sa.vertices, pa, b, sb.vertices, pb, tol_m, mom))
+      out.method = OverlapMethod::wedges;
+  }
+  if (out.method == OverlapMethod::clipping) {
     add_clipped_faces(a, sa, nullptr, pb, sb, tol_m, mom);
     add_clipped_faces(b, sb, &pb, pa, sa, tol_m, mom);
   }

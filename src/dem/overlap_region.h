@@ -18,17 +18,21 @@ namespace dem {
 // tol_m) can belong to A ∩ B, so only those are clipped.
 // Returns false if A ∩ B has no volume to round-off.
 // fa, fb: the world face planes of a and b.
+// how A ∩ B was found: polygon clipping, or one of the closed forms
+enum class OverlapMethod { clipping, cap, wedges };
 struct OverlapIntegrals {
   double volume_m3 = 0.0;             // volume of A ∩ B
   Vec3 centroid_m = Vec3::Zero();     // its centroid
   double contact_area_m2 = 0.0;       // the part of its boundary facing +n, projected along n
   Vec3 area_centre_m = Vec3::Zero();  // the centroid of that area (not yet on the common plane)
+  OverlapMethod method = OverlapMethod::clipping;
 };
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out);
 
-// The same; allow_cap = false always clips polygons (the direct cap of a vertex,
-// an edge or a face pressed through one face is not tried): the tests' reference.
+// The same; allow_cap = false always clips polygons (the closed forms are not
+// tried: the cap of a vertex, an edge or a face pressed through one face, and the
+// tetrahedron of two edges pressed across each other): the tests' reference.
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, bool allow_cap,
                        OverlapIntegrals& out);

@@ -1,5 +1,6 @@
-// The direct cap of a vertex, edge or face pressed through a face (overlap_region.cpp) against
-// the polygon clipping it replaces, on random touching pairs of the prototypes.
+// The closed forms of A ∩ B (overlap_region.cpp) against the polygon clipping they replace, on
+// random touching pairs of the prototypes: the cap of a vertex, edge or face pressed through a
+// face, and the tetrahedron of two edges pressed across each other.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,7 +36,7 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
   const std::vector<ParticleShape> protos = test::six_prototypes();
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  int touching = 0, capped = 0;
+  int touching = 0, capped = 0, wedged = 0;
   double worst_volume = 0.0, worst_point = 0.0, worst_area = 0.0, worst_area_centre = 0.0;
   for (int trial = 0; trial < 3000; ++trial) {
     Body a{&protos[rng() % protos.size()].shape, {Vec3(0.1, -0.2, 0.3), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
@@ -70,9 +71,13 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
         overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, false, clipped);
     ASSERT_EQ(has_fast, has_clipped) << "trial " << trial;
     if (!has_fast) continue;
-    const bool differs = fast.volume_m3 != clipped.volume_m3 || fast.centroid_m != clipped.centroid_m;
-    if (!differs) continue;  // the clipping ran in both
-    ++capped;
+    ASSERT_EQ(clipped.method, OverlapMethod::clipping);
+    if (fast.method == OverlapMethod::clipping) {
+      // the clipping ran in both
+      EXPECT_EQ(fast.volume_m3, clipped.volume_m3);
+      continue;
+    }
+    ++(fast.method == OverlapMethod::cap ? capped : wedged);
     // the clipping counts points within tol outside a plane as inside: a volume
     // change of about tol times the overlap's surface, relative ~tol / depth
     const double depth = -g.gap_m;
@@ -86,11 +91,12 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
     worst_area_centre =
         std::max(worst_area_centre, (fast.area_centre_m - clipped.area_centre_m).norm() / width / (tol / depth));
   }
-  std::printf("%d touching pairs, %d by the direct cap; worst: volume %.2g tol/depth, area %.2g tol/depth, "
-              "point %.2g, area centre %.2g width tol/depth\n",
-              touching, capped, worst_volume, worst_area, worst_point, worst_area_centre);
+  std::printf("%d touching pairs, %d by the direct cap, %d by two wedges; worst: volume %.2g tol/depth, area "
+              "%.2g tol/depth, point %.2g, area centre %.2g width tol/depth\n",
+              touching, capped, wedged, worst_volume, worst_area, worst_point, worst_area_centre);
   EXPECT_GT(touching, 2000);
   EXPECT_GT(capped, 400);  // vertex-face and edge-face contacts are common
+  EXPECT_GT(wedged, 100);  // and edge-edge ones
   EXPECT_LT(worst_volume, 10.0);
   EXPECT_LT(worst_area, 10.0);
   EXPECT_LT(worst_point, 100.0);
@@ -135,6 +141,43 @@ TEST(OverlapCap, CornerOfACubeInAPlateMatchesTheClosedForm) {
     // the clipping is off by its tolerance: relative tol / h
     EXPECT_NEAR(clipped.volume_m3, volume, 10 * tol / h * volume) << h;
     EXPECT_NE(fast.volume_m3, clipped.volume_m3);  // the closed form did run
+  }
+}
+
+// Two unit cubes' edges crossed at right angles: A's edge along x on top of A
+// (faces at 45 deg), B's along y under B, pressed h into each other. Near the
+// edges A is z <= -|y| and B is z >= -h + |x|: A ∩ B is the tetrahedron with
+// vertices (+-h, 0, 0) and (0, +-h, -h), volume 2 h^3 / 3, centroid (0, 0, -h / 2);
+// facing B (+z), A's two faces, projected: the square |x| + |y| <= h, area 2 h^2.
+TEST(OverlapCap, TwoEdgesCrossedAtRightAnglesMatchTheClosedForm) {
+  const ConvexPolyhedron cube = test::box(Vec3(1, 1, 1));
+  const double half = 0.006, s2 = std::sqrt(2.0);
+  // A: the cube turned 45 deg about x, its top edge along x at z = 0
+  const Quat a_turn(Eigen::AngleAxisd(std::acos(-1.0) / 4, Vec3::UnitX()));
+  // B: turned 45 deg about y, its bottom edge along y at z = -h
+  const Quat b_turn(Eigen::AngleAxisd(std::acos(-1.0) / 4, Vec3::UnitY()));
+  for (double h : {1e-7, 1e-5, 3e-4}) {
+    Body a{&cube, {Vec3(0, 0, -s2 * half), a_turn}, half, {}};
+    Body b{&cube, {Vec3(0, 0, -h + s2 * half), b_turn}, half, {}};
+    a.place();
+    b.place();
+    const Vec3 n = Vec3::UnitZ();
+    double top_a = 0.0, bottom_b = 0.0;
+    support_vertex(a.world, n, top_a);
+    support_vertex(b.world, -n, bottom_b);
+    bottom_b = -bottom_b;
+    const WorldFaces fa(a.placed()), fb(b.placed());
+    const double tol = 1e-9 * half;
+    OverlapIntegrals fast, clipped;
+    ASSERT_TRUE(overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol, true, fast));
+    ASSERT_TRUE(overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol, false, clipped));
+    EXPECT_EQ(fast.method, OverlapMethod::wedges) << h;
+    const double volume = 2.0 * h * h * h / 3.0, area = 2.0 * h * h;
+    EXPECT_NEAR(fast.volume_m3, volume, 1e-9 * volume) << h;
+    EXPECT_NEAR(fast.contact_area_m2, area, 1e-9 * area) << h;
+    EXPECT_LT((fast.centroid_m - Vec3(0, 0, -0.5 * h)).norm(), 1e-9 * h) << h;
+    EXPECT_LT(fast.area_centre_m.head<2>().norm(), 1e-9 * h) << h;
+    EXPECT_NEAR(clipped.volume_m3, volume, 10 * tol / h * volume) << h;
   }
 }
 
