@@ -8,12 +8,23 @@ namespace {
 
 // exact flow of the free body restricted to rotation about body axis k for time h:
 // the body turns by angle pi_k / I_k * h about its k axis, so in the body frame the
-// angular momentum turns the other way
+// angular momentum turns the other way. Written out (one sincos of the half angle,
+// the two components that change) rather than through Eigen's AngleAxis, which
+// builds a rotation matrix and a quaternion with two sincos per call.
 void rotate_about_axis(int k, double h, const Vec3& inertia, Vec3& body_momentum, Quat& q) {
   const double angle = body_momentum[k] / inertia[k] * h;
-  const Eigen::AngleAxisd turn(angle, Vec3::Unit(k));
-  body_momentum = turn.inverse() * body_momentum;
-  q = q * Quat(turn);
+  const double sh = std::sin(0.5 * angle), ch = std::cos(0.5 * angle);  // of the half angle
+  const double c = ch * ch - sh * sh, s = 2.0 * sh * ch;  // of the angle
+  const int i = (k + 1) % 3, j = (k + 2) % 3;  // the plane turned, right-handed about k
+  const double pi = body_momentum[i], pj = body_momentum[j];
+  body_momentum[i] = c * pi + s * pj;
+  body_momentum[j] = c * pj - s * pi;
+  // q * (ch, sh e_k)
+  const double w = q.w();
+  Vec3 v = q.vec();
+  const Vec3 e = sh * Vec3::Unit(k);
+  q.w() = w * ch - v.dot(e);
+  q.vec() = ch * v + w * e + v.cross(e);
 }
 
 double damped(double force, double velocity, double alpha) {
