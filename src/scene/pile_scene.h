@@ -15,8 +15,9 @@
 
 namespace scene {
 
-// bumped when the protocol changes what it makes from the same inputs
-inline constexpr const char* kPileRecipe = "pile-v1";
+// bumped when the protocol or the engine changes what it makes from the same inputs
+// (v2: the engine's closed-form overlaps and direct search, other last bits)
+inline constexpr const char* kPileRecipe = "pile-v2";
 
 struct PileScene {
   EngineSettings engine;  // engine.model holds the bin's bodies (and the half-domain mirror)
