@@ -118,6 +118,34 @@ Evidence evidence_of(const Record& measured, const Record& before, const Record&
   return best;
 }
 
+// sqrt(mean over the cell of r^2 / var): the residual of a phase and component in units of
+// one more pile's scatter plus the noise (chaos.variance holds both)
+double chaos_scaled_rms(const Record& measured, const Record& prediction, const ChaosProfile& chaos,
+                        const PhaseInterval& interval, Component c) {
+  const std::vector<double>& var = chaos.variance[static_cast<std::size_t>(c)];
+  if (var.size() != measured.size() || interval.end <= interval.begin) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = interval.begin; i < interval.end; ++i) {
+    const double r = measured.force(c)[i] - prediction.force(c)[i];
+    sum += r * r / std::max(var[i], 1e-12);
+  }
+  return std::sqrt(sum / static_cast<double>(interval.end - interval.begin));
+}
+
+// The largest relative drop of the chaos-scaled RMS from `before` to `after` over the phase
+// and component cells whose `before` stands out (above min_standout); 0 if none does.
+double best_cell_drop(const Record& measured, const Record& before, const Record& after, const ChaosProfile& chaos,
+                      const PhaseSegmentation& phases, double min_standout) {
+  double best = 0.0;
+  for (const PhaseInterval& interval : phases.intervals)
+    for (Component c : measured.components()) {
+      const double b = chaos_scaled_rms(measured, before, chaos, interval, c);
+      if (!(b > min_standout)) continue;
+      best = std::max(best, 1.0 - chaos_scaled_rms(measured, after, chaos, interval, c) / b);
+    }
+  return best;
+}
+
 // n_eff/n of the residuals a correct model leaves: the measurement's chaos less the
 // replicate mean, plus white noise (the replicates' chaos profile), = 1 / the correlation
 // inflation of a parameter that every sample informs alike. With weights, of the weighted
@@ -359,7 +387,11 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       const double delta = delta_bic(current, fit);
       const double significance = new_parameter_significance(fit, c.effect);
       const double rms_drop = current.score_rms() > 0.0 ? 1.0 - fit.score_rms() / current.score_rms() : 0.0;
-      const bool strong = delta > options.selection_delta_bic, big = rms_drop > options.min_rms_reduction;
+      const double cell_drop = options.weighted ? best_cell_drop(a.measured, current.prediction, fit.prediction, chaos,
+                                                                 a.phases, options.min_cell_standout)
+                                                : 0.0;
+      const bool strong = delta > options.selection_delta_bic;
+      const bool big = rms_drop > options.min_rms_reduction || cell_drop > options.min_rms_reduction;
       if (strong && significance > options.min_significance && big) {
         acceptable.push_back({c.effect, term, std::move(fit), delta});
       } else if (significance > options.min_significance) {
@@ -369,7 +401,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
                                                 fmt(options.selection_delta_bic) + " asked)") +
                              (!strong && !big ? ", " : "") +
                              (big ? "" : "it lowers the fitted RMS by " + fmt(100.0 * rms_drop, 2) + " % (" +
-                                             fmt(100.0 * options.min_rms_reduction) + " % asked)"));
+                                             fmt(100.0 * options.min_rms_reduction) + " % asked), and that of no " +
+                                             "phase standing out by more"));
       }
     }
     // a candidate that contradicts a side measurement is out

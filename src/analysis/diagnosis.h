@@ -57,6 +57,12 @@ struct DiagnosisOptions {
   // effect that improves the fit by less is not worth a model change, and residual
   // structure of that size comes from contact-time alignment and chaos
   double min_rms_reduction = 0.10;
+  // or, weighted, lowers by that fraction the chaos-scaled RMS of one phase and component
+  // whose baseline stands out: sqrt(mean r^2 / var) over the cell above this, var the
+  // variance of one more pile plus the noise's (1 for a correct model). An effect confined
+  // to a short phase (an offset seen in the quiet approach) moves the whole record's RMS by
+  // a few per cent only (the shipped rig measurement: 1.1 % for a 6-sigma offset)
+  double min_cell_standout = 2.0;
   double min_significance = 3.0;  // sigma
   // weighted least squares, each sample by 1/(one more pile's variance + noise^2) from the
   // replicates (sample_weights.h), each parameter's sigma inflated by the chaos's correlation

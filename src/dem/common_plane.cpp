@@ -136,7 +136,7 @@ void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedC
   const double r_m = p.boundary_radius_m;
   // a better face by round-off only: keep the climb's plane and its simplex
   const AxisGap m = max_gap_over_minkowski_faces(a, fa, b, fb, p.normal, g.bottom_b_m - r_m, g.top_a_m + r_m,
-                                                 p.gap_m + 1e-12 * length_m);
+                                                 p.gap_m + 1e-12 * length_m, false);
   ++iterations;
   if (!(m.gap_m > p.gap_m + 1e-12 * length_m)) return;
   // the gap along the new normal, from the supports (the search's value assumes its features)
@@ -167,7 +167,7 @@ bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConv
   ++iterations;
   // the gap along n bounds the maximum from below: faces under it need no support scan
   const AxisGap m = max_gap_over_minkowski_faces(a, fa, b, fb, n, g.bottom_b_m - d_m, g.top_a_m + d_m,
-                                                 g.gap_m - 1e-12 * length_m);
+                                                 g.gap_m - 1e-12 * length_m, true);
   if (!(m.gap_m > -INFINITY)) return false;
   const GapEval gm = gap_along(a, b, m.normal);
   if (gm.gap_m > 0.0) {

@@ -51,6 +51,8 @@ class ConvexPolyhedron {
   const std::vector<Edge>& edges() const { return edges_; }
   // face/edge/vertex adjacency for the contact kernels
   const ShapeTopology& topology() const { return topology_; }
+  // the length of topology().edges[k] (m), rounded up by 1e-12 of itself: a bound
+  const std::vector<double>& topology_edge_lengths_m() const { return topology_edge_lengths_m_; }
   // radius of the smallest origin-centred sphere holding every vertex (m)
   double bounding_radius_m() const { return bounding_radius_m_; }
 
@@ -71,6 +73,7 @@ class ConvexPolyhedron {
   std::vector<double> offsets_;
   std::vector<Edge> edges_;
   ShapeTopology topology_;
+  std::vector<double> topology_edge_lengths_m_;
   double bounding_radius_m_ = 0.0;
 };
 

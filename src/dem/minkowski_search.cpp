@@ -17,6 +17,8 @@ struct Arc {
   Vec3 n1, n2;  // world face normals (reversed for B: the Gauss map of -B)
   Vec3 pole;    // n1 x n2, normal of the arc's great circle
   Vec3 dir_m;   // world edge vector
+  Vec3 mid_m;   // the middle of the edge's piece within reach
+  double half_m;  // half that piece's length
   int vertex;   // an end point
   int f1, f2;   // the faces of n1 and n2, as positions in the body's list of reaching faces
 };
@@ -34,12 +36,17 @@ int reaching_faces(const ShapeTopology& t, std::uint64_t reach, int* out, int* p
 
 // arcs of the edges with an end point in reach, in the shape's fixed edge order.
 // Both faces of such an edge hold that end point, so both are reaching faces.
+// height[i]: vertex i's height along the search's direction; the piece within
+// reach is the part at height >= level (A) or <= level (B, reversed).
 int edge_arcs(const PlacedConvex& body, const WorldFaces& faces, bool reversed, std::uint64_t reach,
-              const int* position, Arc* arcs) {
+              const int* position, const double* height, double level_m, Arc* arcs) {
   const double sign = reversed ? -1.0 : 1.0;
   const auto v = body.world_vertices;
+  const auto& edges = body.shape->topology().edges;
+  const auto& lengths = body.shape->topology_edge_lengths_m();
   int count = 0;
-  for (const ShapeTopology::Edge& e : body.shape->topology().edges) {
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const ShapeTopology::Edge& e = edges[k];
     if ((((reach >> e.lo) | (reach >> e.hi)) & 1) == 0) continue;
     if (e.face_lo_hi < 0 || e.face_hi_lo < 0) continue;  // not a closed surface: cannot happen
     if (count == kMaxEdges) throw std::length_error("minkowski search: more than 96 edges");
@@ -51,6 +58,14 @@ int edge_arcs(const PlacedConvex& body, const WorldFaces& faces, bool reversed, 
     arc.pole = arc.n1.cross(arc.n2);
     arc.vertex = e.lo;
     arc.dir_m = v[e.hi] - v[e.lo];
+    // the piece within reach, [from, to] along the edge: all of it, or from the
+    // end point in reach to the level (a bound only: its round-off does not matter)
+    double from = 0.0, to = 1.0;
+    const double s_lo = sign * (height[e.lo] - level_m), s_hi = sign * (height[e.hi] - level_m);
+    if (s_lo < 0.0) from = s_lo / (s_lo - s_hi);
+    if (s_hi < 0.0) to = s_lo / (s_lo - s_hi);
+    arc.mid_m = v[e.lo] + (0.5 * (from + to)) * arc.dir_m;
+    arc.half_m = 0.5 * (to - from) * body.scale * lengths[k] * (1.0 + 1e-9);
   }
   return count;
 }
@@ -95,20 +110,25 @@ bool arcs_cross(const Arc& p, const Arc& q, Vec3& at) {
 
 AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const PlacedConvex& b) {
   const WorldFaces fa(a), fb(b);
-  return max_gap_over_minkowski_faces(a, fa, b, fb, Vec3::UnitZ(), -INFINITY, INFINITY, -INFINITY);
+  return max_gap_over_minkowski_faces(a, fa, b, fb, Vec3::UnitZ(), -INFINITY, INFINITY, -INFINITY, false);
 }
 
 AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
                                      const WorldFaces& fb, const Vec3& n_filter, double min_height_a_m,
-                                     double max_height_b_m, double better_than_m) {
+                                     double max_height_b_m, double better_than_m, bool overlapping) {
   const auto va = a.world_vertices, vb = b.world_vertices;
   std::uint64_t reach_a = 0, reach_b = 0;
   int near_a[32], near_b[32];  // the vertices in reach
   int nna = 0, nnb = 0;
-  for (int i = 0; i < static_cast<int>(va.size()); ++i)
-    if (va[i].dot(n_filter) >= min_height_a_m) reach_a |= std::uint64_t{1} << i, near_a[nna++] = i;
-  for (int i = 0; i < static_cast<int>(vb.size()); ++i)
-    if (vb[i].dot(n_filter) <= max_height_b_m) reach_b |= std::uint64_t{1} << i, near_b[nnb++] = i;
+  double height_a[32], height_b[32];  // along n_filter
+  for (int i = 0; i < static_cast<int>(va.size()); ++i) {
+    height_a[i] = va[i].dot(n_filter);
+    if (height_a[i] >= min_height_a_m) reach_a |= std::uint64_t{1} << i, near_a[nna++] = i;
+  }
+  for (int i = 0; i < static_cast<int>(vb.size()); ++i) {
+    height_b[i] = vb[i].dot(n_filter);
+    if (height_b[i] <= max_height_b_m) reach_b |= std::uint64_t{1} << i, near_b[nnb++] = i;
+  }
   AxisGap best;
   best.gap_m = better_than_m;
   bool found = false;
@@ -147,11 +167,23 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
   // The first side test only uses B's face normals, so it is done once per arc
   // of A against them, not once per pair.
   Arc arcs_a[kMaxEdges], arcs_b[kMaxEdges];
-  const int na = edge_arcs(a, fa, false, reach_a, position_a, arcs_a);
-  const int nb = na > 0 ? edge_arcs(b, fb, true, reach_b, position_b, arcs_b) : 0;
+  const int na = edge_arcs(a, fa, false, reach_a, position_a, height_a, min_height_a_m, arcs_a);
+  const int nb = na > 0 ? edge_arcs(b, fb, true, reach_b, position_b, height_b, max_height_b_m, arcs_b) : 0;
   for (int i = 0; i < na; ++i) {
-    const Sides b_about_a = sides_of(gauss_b, nfb, arcs_a[i].pole);
+    Sides b_about_a{0, 0};
+    bool sides_known = false;
     for (int j = 0; j < nb; ++j) {
+      if (overlapping && best.gap_m < 0.0) {
+        // B - A holds the origin: its best face holds the foot of the origin's
+        // perpendicular, a difference b - a of points of the two edges as long as
+        // the depth, no longer than the best so far, and both points within reach
+        const double reach_m = (arcs_a[i].half_m + arcs_b[j].half_m - best.gap_m) * (1.0 + 1e-9);
+        if ((arcs_a[i].mid_m - arcs_b[j].mid_m).squaredNorm() > reach_m * reach_m) continue;
+      }
+      if (!sides_known) {
+        b_about_a = sides_of(gauss_b, nfb, arcs_a[i].pole);
+        sides_known = true;
+      }
       if (!straddles(b_about_a, arcs_b[j])) continue;
       Vec3 at;
       if (!arcs_cross(arcs_a[i], arcs_b[j], at)) continue;

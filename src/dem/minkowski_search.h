@@ -29,8 +29,13 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const PlacedConvex& 
 // overlapping pairs, and positive for disjoint ones. Only faces with a gap
 // above better_than_m are looked at; if none, the gap returned is -infinity.
 // fa, fb: the world face planes of a and b.
+// overlapping = true: the caller uses the result only once it has shown that the
+// pair overlaps. Then the best face of B - A holds the foot of the perpendicular
+// from the origin, so it is made of two features with points a, b within reach
+// and |b - a| = its depth; edge pairs farther apart than the best depth so far
+// are skipped unexamined (a separating face may then be missed).
 AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
                                      const WorldFaces& fb, const Vec3& n, double min_height_a_m,
-                                     double max_height_b_m, double better_than_m);
+                                     double max_height_b_m, double better_than_m, bool overlapping);
 
 }  // namespace dem

@@ -14,6 +14,7 @@
 // systematic part and leaves chaos and noise.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -40,6 +41,7 @@ struct Case {
   std::vector<EffectAssignment> instrumental;
   bool keep_unit_weight = true;
   std::size_t spikes = 0;
+  std::vector<std::string> candidates;  // empty: the whole catalogue
 };
 
 struct Outcome {
@@ -102,6 +104,7 @@ Outcome run_case(const Case& c, DiagnosisOptions options = {}) {
   in.aligned = &out.aligned;
   in.metadata = data.metadata;
   in.simulated_bulk_unit_weight_kN_m3 = unit_weight;
+  in.candidates = c.candidates;
   in.simulator = [](const std::vector<std::string>& overrides) {
     return testing::surrogate_run(testing::parameters_from_overrides(overrides), 1);  // the reference seed
   };
@@ -173,6 +176,35 @@ TEST(Diagnosis, FindsAHiddenInstrumentalEffect) {
         }
     EXPECT_NE(diagnosis_markdown(report, {}).find("named beyond"), std::string::npos);
   }
+}
+
+// The shipped rig measurement's situation: an offset of a few N on the vertical cell, 4-6x
+// the noise in the quiet approach and under the chaos (2.5 N) once the bucket cuts, in a dig
+// that also differs by something the candidates do not hold (a bucket friction of 45 deg, the
+// friction not screened). The whole record's RMS then barely moves with the offset; the
+// approach's, in units of its own scatter, stands out and falls to the noise.
+TEST(Diagnosis, AnOffsetSeenOnlyInTheQuietApproachIsNamed) {
+  SeededRandom draw(31);
+  const double offset = away_from(draw, 0.0, 2.0, 3.0);
+  Case c;
+  c.truth.friction_deg = 45.0;
+  c.truth_overrides = {"contact.particle_bucket.friction_deg=45"};
+  c.instrumental.push_back(parse_effect_assignment("sensor_offset.fz=" + std::to_string(offset)));
+  c.candidates = {"sensor_offset", "time_lag", "spikes"};
+  const Outcome o = run_case(c);
+  const Diagnosis& d = o.diagnosis;
+  SCOPED_TRACE("offset " + std::to_string(offset) + " N\n" + diagnosis_summary(d));
+  const NamedEffect* n = named(d, "sensor_offset");
+  ASSERT_NE(n, nullptr);
+  const ParameterEstimate* p = estimate(*n, "sensor_offset.fz");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->value, offset, 4.0 * p->sigma);
+  EXPECT_LT(p->sigma, 0.5);
+  // by the whole record's RMS alone it would not be named
+  DiagnosisOptions whole_record_only;
+  whole_record_only.min_cell_standout = INFINITY;
+  const Outcome w = run_case(c, whole_record_only);
+  EXPECT_EQ(named(w.diagnosis, "sensor_offset"), nullptr) << diagnosis_summary(w.diagnosis);
 }
 
 TEST(Diagnosis, FindsAHiddenPhysicalEffectByResimulation) {
