@@ -362,11 +362,16 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     double predicted = *gamma_simulated;
     if (effect == "density")
       if (const ParameterEstimate* p = parameter(fit, "density")) predicted *= p->value / p->baseline;
-    const double z = std::abs(predicted - *gamma_measured) / (options.unit_weight_relative_sigma * *gamma_measured);
+    // the lab's uncertainty and the simulated piles' own scatter (scaled with the prediction)
+    const double lab = options.unit_weight_relative_sigma * *gamma_measured;
+    const double piles = input.simulated_bulk_unit_weight_scatter_kN_m3 * predicted / *gamma_simulated;
+    const double sigma = std::sqrt(lab * lab + piles * piles);
+    const double z = std::abs(predicted - *gamma_measured) / sigma;
     if (why)
       *why = effect + " predicts a bulk unit weight of " + fmt(predicted, 4) + " kN/m^3, measured " +
-             fmt(*gamma_measured, 4) + " kN/m^3 (" + fmt(z, 2) + " sigma at " +
-             fmt(100.0 * options.unit_weight_relative_sigma, 2) + " %)";
+             fmt(*gamma_measured, 4) + " kN/m^3 (" + fmt(z, 2) + " sigma of " + fmt(sigma, 2) + " kN/m^3: " +
+             fmt(100.0 * options.unit_weight_relative_sigma, 2) + " % of the lab's and the piles' own scatter, " +
+             fmt(input.simulated_bulk_unit_weight_scatter_kN_m3, 2) + " kN/m^3)";
     return z <= 2.0;
   };
   std::vector<Record> steps{centre};

@@ -82,7 +82,11 @@ struct DiagnosisOptions {
 struct DiagnosisInput {
   const AlignedComparison* aligned = nullptr;
   MeasuredMetadata metadata;                     // the measured pile's slope and unit weight
-  std::optional<double> simulated_bulk_unit_weight_kN_m3;  // the baseline runs' pile
+  std::optional<double> simulated_bulk_unit_weight_kN_m3;  // the baseline runs' pile (their mean)
+  // how far one more pile's unit weight strays from that mean (std of the runs' values times
+  // sqrt(1 + 1/n); 0: unknown): a candidate is judged against the measured unit weight
+  // within this and the lab's uncertainty together
+  double simulated_bulk_unit_weight_scatter_kN_m3 = 0.0;
   Simulator simulator;                           // empty: physical candidates are skipped
   std::vector<std::string> candidates;           // empty: the whole catalogue
   // the physical parameters' values in the baseline scene (default: catalogue baseline)

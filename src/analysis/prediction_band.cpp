@@ -22,4 +22,16 @@ double prediction_factor(std::size_t replicates, double coverage) {
   return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), n - 1.0) * std::sqrt(1.0 + 1.0 / n);
 }
 
+ReplicateSpread replicate_spread(const std::vector<double>& values) {
+  ReplicateSpread out;
+  if (values.empty()) return out;
+  const auto n = static_cast<double>(values.size());
+  for (double v : values) out.mean += v / n;
+  if (values.size() < 2) return out;
+  double ss = 0.0;
+  for (double v : values) ss += (v - out.mean) * (v - out.mean);
+  out.one_more = std::sqrt(ss / (n - 1.0) * (1.0 + 1.0 / n));
+  return out;
+}
+
 }  // namespace analysis

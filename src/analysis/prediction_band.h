@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 namespace analysis {
 
@@ -18,5 +19,14 @@ double gaussian_coverage(double k_sigmas);
 // f above for n >= 2 replicates and coverage p in (0, 1); f -> k as n grows when p is
 // gaussian_coverage(k). Throws std::invalid_argument otherwise.
 double prediction_factor(std::size_t replicates, double coverage);
+
+// The replicates' mean and the standard deviation of one more draw about it, s sqrt(1 + 1/n)
+// (s the sample std; 0 for fewer than two values): a side figure of a pile, such as its bulk
+// unit weight, compared with a measurement.
+struct ReplicateSpread {
+  double mean = 0.0;
+  double one_more = 0.0;
+};
+ReplicateSpread replicate_spread(const std::vector<double>& values);
 
 }  // namespace analysis

@@ -10,6 +10,7 @@
 #include "analysis/diagnosis.h"
 #include "analysis/diagnosis_report.h"
 #include "analysis/measured_data.h"
+#include "analysis/prediction_band.h"
 #include "app/analysis_command_support.h"
 #include "app/cached_scene_simulator.h"
 #include "app/commands.h"
@@ -107,8 +108,7 @@ int diagnose_command(const Args& raw) {
   return with_exit_codes("diagnose", [&] {
     const analysis::MeasuredData measured = analysis::load_measured(measured_path);
     std::vector<analysis::Record> records;
-    double unit_weight = 0.0;
-    int unit_weights = 0;
+    std::vector<double> unit_weights;  // the runs' piles
     std::vector<std::string> baseline_overrides;  // the first run's, its seed included
     for (const std::string& r : runs) {
       analysis::SimulationRun run = analysis::load_run(r);
@@ -119,14 +119,18 @@ int diagnose_command(const Args& raw) {
                                         [](const std::string& o) { return o.rfind("seed=", 0) == 0; });
         if (run.metadata.seed && !seeded) baseline_overrides.push_back("seed=" + std::to_string(*run.metadata.seed));
       }
-      if (run.metadata.pile.bulk_unit_weight_kN_m3) unit_weight += *run.metadata.pile.bulk_unit_weight_kN_m3, ++unit_weights;
+      if (run.metadata.pile.bulk_unit_weight_kN_m3) unit_weights.push_back(*run.metadata.pile.bulk_unit_weight_kN_m3);
       records.push_back(std::move(run.record));
     }
     const analysis::AlignedComparison aligned = analysis::align_for_comparison(measured, records);
     analysis::DiagnosisInput input;
     input.aligned = &aligned;
     input.metadata = measured.metadata;
-    if (unit_weights > 0) input.simulated_bulk_unit_weight_kN_m3 = unit_weight / unit_weights;
+    if (!unit_weights.empty()) {
+      const analysis::ReplicateSpread spread = analysis::replicate_spread(unit_weights);
+      input.simulated_bulk_unit_weight_kN_m3 = spread.mean;
+      input.simulated_bulk_unit_weight_scatter_kN_m3 = spread.one_more;
+    }
     input.candidates = candidates;
     // physical candidates: the scene re-run with the first baseline run's overrides and
     // seed plus the candidate's; each run in its own folder, reused when complete

@@ -24,6 +24,7 @@
 #include "analysis/diagnosis_report.h"
 #include "analysis/measured_csv.h"
 #include "analysis/measured_data.h"
+#include "analysis/prediction_band.h"
 #include "analysis/synthesis.h"
 #include "surrogate_dig.h"
 
@@ -93,17 +94,19 @@ Outcome run_case(const Case& c, DiagnosisOptions options = {}) {
   std::filesystem::remove_all(dir);
 
   std::vector<Record> replicates;
-  double unit_weight = 0.0;
+  std::vector<double> unit_weights;
   for (int k = 1; k <= kReplicates; ++k) {
     replicates.push_back(testing::surrogate_run({}, static_cast<std::uint64_t>(k)));
-    unit_weight += testing::surrogate_unit_weight_kN_m3({}, static_cast<std::uint64_t>(k)) / kReplicates;
+    unit_weights.push_back(testing::surrogate_unit_weight_kN_m3({}, static_cast<std::uint64_t>(k)));
   }
+  const ReplicateSpread unit_weight = replicate_spread(unit_weights);
   Outcome out;
   out.aligned = align_for_comparison(data, replicates);
   DiagnosisInput in;
   in.aligned = &out.aligned;
   in.metadata = data.metadata;
-  in.simulated_bulk_unit_weight_kN_m3 = unit_weight;
+  in.simulated_bulk_unit_weight_kN_m3 = unit_weight.mean;
+  in.simulated_bulk_unit_weight_scatter_kN_m3 = unit_weight.one_more;
   in.candidates = c.candidates;
   in.simulator = [](const std::vector<std::string>& overrides) {
     return testing::surrogate_run(testing::parameters_from_overrides(overrides), 1);  // the reference seed

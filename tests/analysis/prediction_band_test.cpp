@@ -57,5 +57,15 @@ TEST(PredictionBand, RefusesWhatItCannotEstimate) {
   EXPECT_THROW(gaussian_coverage(0.0), std::invalid_argument);
 }
 
+// 1, 2, 3: mean 2, sample std 1, one more draw sqrt(1 + 1/3); a single value has no spread
+TEST(PredictionBand, ReplicateSpreadIsTheStdOfOneMoreDraw) {
+  const ReplicateSpread s = replicate_spread({1.0, 2.0, 3.0});
+  EXPECT_DOUBLE_EQ(s.mean, 2.0);
+  EXPECT_DOUBLE_EQ(s.one_more, std::sqrt(4.0 / 3.0));
+  EXPECT_DOUBLE_EQ(replicate_spread({5.0}).mean, 5.0);
+  EXPECT_EQ(replicate_spread({5.0}).one_more, 0.0);
+  EXPECT_EQ(replicate_spread({}).mean, 0.0);
+}
+
 }  // namespace
 }  // namespace analysis
