@@ -30,8 +30,10 @@ struct PlacedConvex {
 
 // What a pair remembers between steps: the last common-plane normal (A to B),
 // and the vertex pairs of the last shortest link (GJK simplex, indices into A's
-// and B's vertices), which lets the next search confirm an unchanged contact
-// in one GJK iteration. A default-constructed cache means "new pair".
+// and B's vertices), which lets the next climb restart GJK where it stopped
+// (empty after a contact found without GJK: a pair still overlapping along its
+// cached normal goes straight to the face search, docs/contact-detection.md).
+// A default-constructed cache means "new pair".
 struct PlaneCache {
   Vec3 normal = Vec3::Zero();
   bool valid = false;
