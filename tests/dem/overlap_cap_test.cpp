@@ -27,6 +27,21 @@ struct Body {
   PlacedConvex placed() const { return {shape, pose, scale, world}; }
 };
 
+// A ∩ B along n (A to B) by the closed forms and by the clipping alone; false if
+// either finds no volume
+bool overlap_both_ways(const Body& a, const Body& b, const Vec3& n, double tol_m, OverlapIntegrals& fast,
+                       OverlapIntegrals& clipped) {
+  double top_a = 0.0, bottom_b = 0.0;
+  support_vertex(a.world, n, top_a);
+  support_vertex(b.world, -n, bottom_b);
+  bottom_b = -bottom_b;
+  const WorldFaces fa(a.placed()), fb(b.placed());
+  const bool has_fast = overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol_m, true, fast);
+  const bool has_clipped =
+      overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol_m, false, clipped);
+  return has_fast && has_clipped;
+}
+
 Quat random_rotation(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
   return Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
@@ -119,15 +134,9 @@ TEST(OverlapCap, CornerOfACubeInAPlateMatchesTheClosedForm) {
     a.place();
     b.place();
     const Vec3 n = -Vec3::UnitZ();  // from the cube (A) into the plate (B)
-    double top_a = 0.0, bottom_b = 0.0;
-    support_vertex(a.world, n, top_a);
-    support_vertex(b.world, -n, bottom_b);
-    bottom_b = -bottom_b;
-    const WorldFaces fa(a.placed()), fb(b.placed());
     const double tol = 1e-9 * half;
     OverlapIntegrals fast, clipped;
-    ASSERT_TRUE(overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol, true, fast));
-    ASSERT_TRUE(overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol, false, clipped));
+    ASSERT_TRUE(overlap_both_ways(a, b, n, tol, fast, clipped)) << h;
     const double volume = std::pow(std::sqrt(3.0) * h, 3) / 6.0;
     const double area = std::sqrt(3.0) / 4.0 * 6.0 * h * h;
     const Vec3 corner(0.01, 0.02, -h);
@@ -161,16 +170,9 @@ TEST(OverlapCap, TwoEdgesCrossedAtRightAnglesMatchTheClosedForm) {
     Body b{&cube, {Vec3(0, 0, -h + s2 * half), b_turn}, half, {}};
     a.place();
     b.place();
-    const Vec3 n = Vec3::UnitZ();
-    double top_a = 0.0, bottom_b = 0.0;
-    support_vertex(a.world, n, top_a);
-    support_vertex(b.world, -n, bottom_b);
-    bottom_b = -bottom_b;
-    const WorldFaces fa(a.placed()), fb(b.placed());
     const double tol = 1e-9 * half;
     OverlapIntegrals fast, clipped;
-    ASSERT_TRUE(overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol, true, fast));
-    ASSERT_TRUE(overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol, false, clipped));
+    ASSERT_TRUE(overlap_both_ways(a, b, Vec3::UnitZ(), tol, fast, clipped)) << h;
     EXPECT_EQ(fast.method, OverlapMethod::wedges) << h;
     const double volume = 2.0 * h * h * h / 3.0, area = 2.0 * h * h;
     EXPECT_NEAR(fast.volume_m3, volume, 1e-9 * volume) << h;
