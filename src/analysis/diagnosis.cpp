@@ -132,17 +132,30 @@ double chaos_scaled_rms(const Record& measured, const Record& prediction, const 
   return std::sqrt(sum / static_cast<double>(interval.end - interval.begin));
 }
 
-// The largest relative drop of the chaos-scaled RMS from `before` to `after` over the phase
-// and component cells whose `before` stands out (above min_standout); 0 if none does.
-double best_cell_drop(const Record& measured, const Record& before, const Record& after, const ChaosProfile& chaos,
-                      const PhaseSegmentation& phases, double min_standout) {
-  double best = 0.0;
+// The phase and component cells whose chaos-scaled RMS under `before` stands out (above
+// min_standout), with that RMS
+struct StandingCell {
+  const PhaseInterval* interval;
+  Component component;
+  double rms;
+};
+std::vector<StandingCell> standing_cells(const Record& measured, const Record& before, const ChaosProfile& chaos,
+                                         const PhaseSegmentation& phases, double min_standout) {
+  std::vector<StandingCell> cells;
   for (const PhaseInterval& interval : phases.intervals)
     for (Component c : measured.components()) {
-      const double b = chaos_scaled_rms(measured, before, chaos, interval, c);
-      if (!(b > min_standout)) continue;
-      best = std::max(best, 1.0 - chaos_scaled_rms(measured, after, chaos, interval, c) / b);
+      const double rms = chaos_scaled_rms(measured, before, chaos, interval, c);
+      if (rms > min_standout) cells.push_back({&interval, c, rms});
     }
+  return cells;
+}
+
+// the largest relative drop of their chaos-scaled RMS under `after`; 0 if none stands out
+double best_cell_drop(const Record& measured, const Record& after, const ChaosProfile& chaos,
+                      const std::vector<StandingCell>& cells) {
+  double best = 0.0;
+  for (const StandingCell& cell : cells)
+    best = std::max(best, 1.0 - chaos_scaled_rms(measured, after, chaos, *cell.interval, cell.component) / cell.rms);
   return best;
 }
 
@@ -383,6 +396,10 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       double delta_bic;
     };
     std::vector<Trial> acceptable;
+    const std::vector<StandingCell> standing =
+        options.weighted
+            ? standing_cells(a.measured, current.prediction, chaos, a.phases, options.min_cell_standout)
+            : std::vector<StandingCell>{};
     for (const CandidateResult& c : d.screening) {
       if (!c.fit || std::find(selected.begin(), selected.end(), c.effect) != selected.end()) continue;
       const std::string term = c.term.empty() ? c.effect : c.term;
@@ -392,9 +409,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       const double delta = delta_bic(current, fit);
       const double significance = new_parameter_significance(fit, c.effect);
       const double rms_drop = current.score_rms() > 0.0 ? 1.0 - fit.score_rms() / current.score_rms() : 0.0;
-      const double cell_drop = options.weighted ? best_cell_drop(a.measured, current.prediction, fit.prediction, chaos,
-                                                                 a.phases, options.min_cell_standout)
-                                                : 0.0;
+      const double cell_drop = best_cell_drop(a.measured, fit.prediction, chaos, standing);
       const bool strong = delta > options.selection_delta_bic;
       const bool big = rms_drop > options.min_rms_reduction || cell_drop > options.min_rms_reduction;
       if (strong && significance > options.min_significance && big) {

@@ -161,7 +161,7 @@ void ConvexPolyhedron::build_derived() {
   topology_ = make_shape_topology(faces_, static_cast<int>(vertices_.size()));
   topology_edge_lengths_m_.clear();
   for (const ShapeTopology::Edge& e : topology_.edges)
-    topology_edge_lengths_m_.push_back((vertices_[e.hi] - vertices_[e.lo]).norm() * (1.0 + 1e-12));
+    topology_edge_lengths_m_.push_back((vertices_[e.hi] - vertices_[e.lo]).norm());
   bounding_radius_m_ = 0.0;
   for (const Vec3& v : vertices_) bounding_radius_m_ = std::max(bounding_radius_m_, v.norm());
 }

@@ -51,7 +51,7 @@ class ConvexPolyhedron {
   const std::vector<Edge>& edges() const { return edges_; }
   // face/edge/vertex adjacency for the contact kernels
   const ShapeTopology& topology() const { return topology_; }
-  // the length of topology().edges[k] (m), rounded up by 1e-12 of itself: a bound
+  // the length of topology().edges[k] (m)
   const std::vector<double>& topology_edge_lengths_m() const { return topology_edge_lengths_m_; }
   // radius of the smallest origin-centred sphere holding every vertex (m)
   double bounding_radius_m() const { return bounding_radius_m_; }

@@ -65,7 +65,7 @@ int edge_arcs(const PlacedConvex& body, const WorldFaces& faces, bool reversed, 
     if (s_lo < 0.0) from = s_lo / (s_lo - s_hi);
     if (s_hi < 0.0) to = s_lo / (s_lo - s_hi);
     arc.mid_m = v[e.lo] + (0.5 * (from + to)) * arc.dir_m;
-    arc.half_m = 0.5 * (to - from) * body.scale * lengths[k] * (1.0 + 1e-9);
+    arc.half_m = 0.5 * (to - from) * body.scale * lengths[k];
   }
   return count;
 }
@@ -177,6 +177,7 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
         // B - A holds the origin: its best face holds the foot of the origin's
         // perpendicular, a difference b - a of points of the two edges as long as
         // the depth, no longer than the best so far, and both points within reach
+        // (1e-9 more: the pieces' own round-off)
         const double reach_m = (arcs_a[i].half_m + arcs_b[j].half_m - best.gap_m) * (1.0 + 1e-9);
         if ((arcs_a[i].mid_m - arcs_b[j].mid_m).squaredNorm() > reach_m * reach_m) continue;
       }
