@@ -8,6 +8,7 @@
 #include "dem/gjk.h"
 #include "dem/minkowski_search.h"
 #include "dem/overlap_region.h"
+#include "dem/steady_face.h"
 #include "dem/support.h"
 
 namespace dem {
@@ -160,14 +161,24 @@ void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedC
 // overlap volume along the best face proves the overlap. Neither (an empty
 // overlap along a negative face: the pair may have separated, or touch at round-off):
 // returns false, and the caller climbs as before.
+// A steady face whose budget is not spent stands in for the face search: it is
+// then the search's result (steady_face.h) as long as its gap is negative and
+// passes the bar. Each complete search that proves the overlap renews it.
 bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                    const GapEval& g, const Vec3& n, double length_m, Plane& p,
-                   std::optional<OverlapIntegrals>& overlap, int& iterations) {
+                   std::optional<OverlapIntegrals>& overlap, int& iterations, SteadyFace* steady) {
   const double d_m = -g.gap_m;
   ++iterations;
   // the gap along n bounds the maximum from below: faces under it need no support scan
-  const AxisGap m = max_gap_over_minkowski_faces(a, fa, b, fb, n, g.bottom_b_m - d_m, g.top_a_m + d_m,
-                                                 g.gap_m - 1e-12 * length_m, true);
+  const double bar_m = g.gap_m - 1e-12 * length_m;
+  const double eps_m = 1e-9 * length_m;  // the steady face's lead over every other face
+  AxisGap m;
+  bool searched = true;
+  if (steady != nullptr && steady->usable) {
+    m = gap_of_minkowski_face(a, fa, b, fb, steady->face);
+    searched = !(m.gap_m < -eps_m && m.gap_m > bar_m);
+  }
+  if (searched) m = max_gap_over_minkowski_faces(a, fa, b, fb, n, g.bottom_b_m - d_m, g.top_a_m + d_m, bar_m, true);
   if (!(m.gap_m > -INFINITY)) return false;
   const GapEval gm = gap_along(a, b, m.normal);
   if (gm.gap_m > 0.0) {
@@ -179,6 +190,15 @@ bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConv
   if (!overlap_integrals(a, fa, b, fb, m.normal, gm.top_a_m, gm.bottom_b_m, 1e-9 * length_m, o)) return false;
   p = plane_of(m.normal, gm);
   overlap = o;
+  if (steady != nullptr) {
+    if (!searched) {
+      steady->outcome = SteadyFace::Outcome::kUsed;
+    } else {
+      steady->face = m.face;
+      steady->budget_m = steady_face_budget_m(a, fa, b, fb, m.face, m.normal, gm.gap_m, gm.ia, gm.ib, eps_m);
+      steady->outcome = SteadyFace::Outcome::kRenewed;
+    }
+  }
   return true;
 }
 
@@ -215,7 +235,7 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
 // everything past the quick test: search, contact point, cache update.
 // Kept out of line so that the quick test stays small.
 [[gnu::noinline]] ContactGeometry full_query(const PlacedConvex& a, const PlacedConvex& b, PlaneCache& cache,
-                                             const GapEval* cached_gap) {
+                                             const GapEval* cached_gap, SteadyFace* steady) {
   ContactGeometry out;
   // the smaller body sets the scale of the round-off thresholds
   const double length_m =
@@ -235,7 +255,7 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
     bool direct = false;
     if (g.gap_m < 0.0) {
       faces();
-      direct = direct_search(a, *fa, b, *fb, g, cache.normal, length_m, p, overlap, out.iterations);
+      direct = direct_search(a, *fa, b, *fb, g, cache.normal, length_m, p, overlap, out.iterations, steady);
     }
     if (direct) {
       store_link(GjkSimplex{}, cache);
@@ -288,12 +308,13 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
 }  // namespace
 
 ContactGeometry find_common_plane(const PlacedConvex& a, const PlacedConvex& b, PlaneCache& cache,
-                                  double margin_m) {
+                                  double margin_m, SteadyFace* steady) {
   check(a);
   check(b);
-  if (!cache.valid) return full_query(a, b, cache, nullptr);
+  if (steady != nullptr) steady->outcome = SteadyFace::Outcome::kDropped;
+  if (!cache.valid) return full_query(a, b, cache, nullptr, steady);
   const GapEval g = gap_along(a, b, cache.normal);
-  if (!(g.gap_m > margin_m)) return full_query(a, b, cache, &g);
+  if (!(g.gap_m > margin_m)) return full_query(a, b, cache, &g, steady);
   // the old plane still separates the pair by more than the margin
   ContactGeometry out;
   out.separated_by_cached_plane = true;

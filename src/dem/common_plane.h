@@ -59,12 +59,17 @@ struct ContactGeometry {
   int iterations = 0;           // search effort, for diagnostics and benchmarks
 };
 
+struct SteadyFace;
+
 // Finds the common plane of A and B. The cache is read as the warm start and
 // overwritten with the new normal. Pairs whose gap along the cached normal
 // exceeds margin_m are reported as disjoint without a full search (the plane
 // still separates them); gap_m is then a lower bound of the true gap.
+// steady (steady_face.h), if given: the pair's steady face, used in place of the
+// face search where its budget allows and renewed by each complete search; the
+// result is the same bits with or without it.
 ContactGeometry find_common_plane(const PlacedConvex& a, const PlacedConvex& b, PlaneCache& cache,
-                                  double margin_m);
+                                  double margin_m, SteadyFace* steady = nullptr);
 
 // support of a placed body: max over world vertices of x.n, with the vertex index
 int support_vertex(std::span<const Vec3> world_vertices, const Vec3& n, double& height_m);

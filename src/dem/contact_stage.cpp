@@ -6,6 +6,7 @@
 
 #include "dem/neighbour_search.h"
 #include "dem/separation_bound.h"
+#include "dem/steady_face.h"
 #include "dem/world_faces.h"
 
 namespace dem {
@@ -72,6 +73,7 @@ void update_world_geometry(const Model& model, State& state) {
     // no previous vertices to measure the motion from: no pair may be skipped
     w.travel.assign(p.size(), 0);
     w.pair_clear_until.clear();
+    w.pair_steady_until.clear();
   }
   w.angular_velocity_rad_s.resize(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
@@ -131,7 +133,13 @@ void detect_contacts(const Model& model, State& state) {
   // thresholds of another list (rebuilt, or loaded from a checkpoint): test every pair
   if (w.pair_clear_until.size() != pairs.size() || w.clearance_builds != state.neighbours.builds) {
     w.pair_clear_until.assign(pairs.size(), kNoClearance);
+    w.pair_steady_until.clear();
     w.clearance_builds = state.neighbours.builds;
+  }
+  // no steady faces yet (another list, or cleared to search every face)
+  if (w.pair_steady_until.size() != pairs.size() || w.pair_steady_face.size() != pairs.size()) {
+    w.pair_steady_until.assign(pairs.size(), kNoClearance);
+    w.pair_steady_face.assign(pairs.size(), MinkowskiFace{});
   }
   const int np = static_cast<int>(pairs.size());
 #pragma omp parallel for schedule(dynamic, 512) if (np >= kMinParallelItems)
@@ -152,9 +160,23 @@ void detect_contacts(const Model& model, State& state) {
     if (d.squaredNorm() > reach * reach) {  // bounding spheres apart: nothing to search
       g = ContactGeometry{};
       clear_until = travelled + clearance_units(std::sqrt(d.squaredNorm()) - reach, scale_m);
+      w.pair_steady_until[static_cast<size_t>(k)] = kNoClearance;
       continue;
     }
-    g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane, 0.0);
+    // the face search of a steady contact is skipped while its face's budget lasts (steady_face.h)
+    std::int64_t& steady_until = w.pair_steady_until[static_cast<size_t>(k)];
+    SteadyFace steady;
+    steady.face = w.pair_steady_face[static_cast<size_t>(k)];
+    steady.usable = travelled <= steady_until;
+    g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane, 0.0,
+                          &steady);
+    if (steady.outcome == SteadyFace::Outcome::kRenewed) {
+      w.pair_steady_face[static_cast<size_t>(k)] = steady.face;
+      const std::int64_t units = clearance_units(steady.budget_m, scale_m);
+      steady_until = units > 0 ? travelled + units : kNoClearance;
+    } else if (steady.outcome == SteadyFace::Outcome::kDropped) {
+      steady_until = kNoClearance;
+    }
     // (the gap along n moves by at most |n| times the travel: |n| is 1 but for round-off)
     clear_until = g.separated_by_cached_plane
                       ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)

@@ -20,6 +20,7 @@ struct Arc {
   Vec3 mid_m;   // the middle of the edge's piece within reach
   double half_m;  // half that piece's length
   int vertex;   // an end point
+  int edge;     // the edge's index in the shape's topology
   int f1, f2;   // the faces of n1 and n2, as positions in the body's list of reaching faces
 };
 
@@ -32,6 +33,17 @@ int reaching_faces(const ShapeTopology& t, std::uint64_t reach, int* out, int* p
     out[count++] = static_cast<int>(f);
   }
   return count;
+}
+
+// the arc of edge k (sign -1: on the Gauss map of -B), without its piece in reach
+void place_arc(const PlacedConvex& body, const WorldFaces& faces, double sign, int k, Arc& arc) {
+  const ShapeTopology::Edge& e = body.shape->topology().edges[static_cast<size_t>(k)];
+  arc.n1 = sign * faces.normal[e.face_lo_hi];  // the same bits as the lists of reaching normals
+  arc.n2 = sign * faces.normal[e.face_hi_lo];
+  arc.pole = arc.n1.cross(arc.n2);
+  arc.vertex = e.lo;
+  arc.edge = k;
+  arc.dir_m = body.world_vertices[static_cast<size_t>(e.hi)] - body.world_vertices[static_cast<size_t>(e.lo)];
 }
 
 // arcs of the edges with an end point in reach, in the shape's fixed edge order.
@@ -51,13 +63,9 @@ int edge_arcs(const PlacedConvex& body, const WorldFaces& faces, bool reversed, 
     if (e.face_lo_hi < 0 || e.face_hi_lo < 0) continue;  // not a closed surface: cannot happen
     if (count == kMaxEdges) throw std::length_error("minkowski search: more than 96 edges");
     Arc& arc = arcs[count++];
+    place_arc(body, faces, sign, static_cast<int>(k), arc);
     arc.f1 = position[e.face_lo_hi];
     arc.f2 = position[e.face_hi_lo];
-    arc.n1 = sign * faces.normal[e.face_lo_hi];  // the same bits as the lists of reaching normals
-    arc.n2 = sign * faces.normal[e.face_hi_lo];
-    arc.pole = arc.n1.cross(arc.n2);
-    arc.vertex = e.lo;
-    arc.dir_m = v[e.hi] - v[e.lo];
     // the piece within reach, [from, to] along the edge: all of it, or from the
     // end point in reach to the level (a bound only: its round-off does not matter)
     double from = 0.0, to = 1.0;
@@ -106,6 +114,36 @@ bool arcs_cross(const Arc& p, const Arc& q, Vec3& at) {
   return at.dot(other) > 0.0;
 }
 
+// the face of B - A of two edges whose arcs cross (q straddling p's great
+// circle): its outward normal and gap; false for (nearly) parallel edges, which
+// have no reliable cross product (their face of B - A is then parallel to a face
+// normal candidate)
+bool edge_pair_face(const PlacedConvex& a, const PlacedConvex& b, const Arc& p, const Arc& q, Vec3& n, double& gap_m) {
+  Vec3 at;
+  if (!arcs_cross(p, q, at)) return false;
+  n = p.dir_m.cross(q.dir_m);
+  const double len = n.norm();
+  if (!(len > 1e-9 * p.dir_m.norm() * q.dir_m.norm())) return false;
+  n /= at.dot(n) < 0.0 ? -len : len;
+  gap_m = n.dot(b.world_vertices[static_cast<size_t>(q.vertex)] - a.world_vertices[static_cast<size_t>(p.vertex)]);
+  return true;
+}
+
+// the gap along a face normal n of A (offset: the face's plane), or along a
+// reversed face normal n of B (offset: that face's plane along -n)
+double gap_of_face_of_a(const PlacedConvex& b, const Vec3& n, double offset_m) {
+  double h = 0.0;
+  support_index(b.world_vertices, -n, h);
+  return -h - offset_m;
+}
+double gap_of_face_of_b(const PlacedConvex& a, const Vec3& n, double offset_m) {
+  double h = 0.0;
+  support_index(a.world_vertices, n, h);
+  return -offset_m - h;
+}
+
+using Kind = MinkowskiFace::Kind;
+
 }  // namespace
 
 AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const PlacedConvex& b) {
@@ -132,7 +170,6 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
   AxisGap best;
   best.gap_m = better_than_m;
   bool found = false;
-  double h = 0.0;
   int faces_a[WorldFaces::kMax], faces_b[WorldFaces::kMax];
   int position_a[WorldFaces::kMax], position_b[WorldFaces::kMax];
   const int nfa = reaching_faces(a.shape->topology(), reach_a, faces_a, position_a);
@@ -149,18 +186,18 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
     double low = INFINITY;
     for (int k = 0; k < nnb; ++k) low = std::min(low, vb[near_b[k]].dot(n));
     if (!(low - fa.offset_m[faces_a[r]] > best.gap_m)) continue;
-    support_index(vb, -n, h);
-    const double gap = -h - fa.offset_m[faces_a[r]];
-    if (gap > best.gap_m) best = {n, gap}, found = true;
+    const double gap = gap_of_face_of_a(b, n, fa.offset_m[faces_a[r]]);
+    if (gap > best.gap_m)
+      best = {n, gap, {Kind::kFaceOfA, static_cast<std::int8_t>(faces_a[r]), -1}}, found = true;
   }
   for (int r = 0; r < nfb; ++r) {
     const Vec3& n = gauss_b[r];
     double high = -INFINITY;
     for (int k = 0; k < nna; ++k) high = std::max(high, va[near_a[k]].dot(n));
     if (!(-fb.offset_m[faces_b[r]] - high > best.gap_m)) continue;
-    support_index(va, n, h);
-    const double gap = -fb.offset_m[faces_b[r]] - h;
-    if (gap > best.gap_m) best = {n, gap}, found = true;
+    const double gap = gap_of_face_of_b(a, n, fb.offset_m[faces_b[r]]);
+    if (gap > best.gap_m)
+      best = {n, gap, {Kind::kFaceOfB, -1, static_cast<std::int8_t>(faces_b[r])}}, found = true;
   }
   // edge pairs that make a face of B - A: edge of A and edge of B are then the
   // supporting features along the cross product, so the gap needs no search.
@@ -186,20 +223,48 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
         sides_known = true;
       }
       if (!straddles(b_about_a, arcs_b[j])) continue;
-      Vec3 at;
-      if (!arcs_cross(arcs_a[i], arcs_b[j], at)) continue;
-      Vec3 n = arcs_a[i].dir_m.cross(arcs_b[j].dir_m);
-      const double len = n.norm();
-      // (nearly) parallel edges have no reliable cross product; their face of
-      // B - A is then parallel to a face normal candidate
-      if (!(len > 1e-9 * arcs_a[i].dir_m.norm() * arcs_b[j].dir_m.norm())) continue;
-      n /= at.dot(n) < 0.0 ? -len : len;
-      const double gap = n.dot(vb[arcs_b[j].vertex] - va[arcs_a[i].vertex]);
-      if (gap > best.gap_m) best = {n, gap}, found = true;
+      Vec3 n;
+      double gap = 0.0;
+      if (!edge_pair_face(a, b, arcs_a[i], arcs_b[j], n, gap)) continue;
+      if (gap > best.gap_m)
+        best = {n, gap,
+                {Kind::kEdges, static_cast<std::int8_t>(arcs_a[i].edge), static_cast<std::int8_t>(arcs_b[j].edge)}},
+        found = true;
     }
   }
   if (!found) best.gap_m = -INFINITY;
   return best;
+}
+
+AxisGap gap_of_minkowski_face(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
+                              const WorldFaces& fb, const MinkowskiFace& face) {
+  AxisGap out;
+  out.face = face;
+  out.gap_m = -INFINITY;
+  switch (face.kind) {
+    case Kind::kFaceOfA:
+      out.normal = fa.normal[face.a];
+      out.gap_m = gap_of_face_of_a(b, out.normal, fa.offset_m[face.a]);
+      break;
+    case Kind::kFaceOfB:
+      out.normal = -1.0 * fb.normal[face.b];
+      out.gap_m = gap_of_face_of_b(a, out.normal, fb.offset_m[face.b]);
+      break;
+    case Kind::kEdges: {
+      Arc p, q;
+      place_arc(a, fa, 1.0, face.a, p);
+      place_arc(b, fb, -1.0, face.b, q);
+      // q straddles p's great circle, tested as sides_of does
+      const double d1 = q.n1.dot(p.pole), d2 = q.n2.dot(p.pole);
+      if (!((d1 > kTol && d2 < -kTol) || (d1 < -kTol && d2 > kTol))) break;
+      double gap = 0.0;
+      if (edge_pair_face(a, b, p, q, out.normal, gap)) out.gap_m = gap;
+      break;
+    }
+    case Kind::kNone:
+      break;
+  }
+  return out;
 }
 
 }  // namespace dem

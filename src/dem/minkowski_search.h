@@ -7,14 +7,26 @@
 // climb of the gap may stop at a local maximum.
 #pragma once
 
+#include <cstdint>
+
 #include "dem/common_plane.h"
 #include "dem/world_faces.h"
 
 namespace dem {
 
+// a face of B - A by the features that make it: a face of A (with B's lowest
+// feature), a face of B (with A's highest), or an edge of A and an edge of B
+struct MinkowskiFace {
+  enum class Kind : std::int8_t { kNone, kFaceOfA, kFaceOfB, kEdges };
+  Kind kind = Kind::kNone;
+  std::int8_t a = -1;  // A's face, or A's edge (index into topology().edges)
+  std::int8_t b = -1;  // B's face, or B's edge
+};
+
 struct AxisGap {
   Vec3 normal = Vec3::UnitZ();  // unit, A to B
   double gap_m = 0.0;           // min_B x.n - max_A x.n
+  MinkowskiFace face;           // the face of B - A along normal
 };
 
 // the direction of largest gap over all faces of B - A (exact for overlapping
@@ -37,5 +49,12 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const PlacedConvex& 
 AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
                                      const WorldFaces& fb, const Vec3& n, double min_height_a_m,
                                      double max_height_b_m, double better_than_m, bool overlapping);
+
+// One face of B - A, evaluated as the searches above evaluate it (the same bits
+// of normal and gap): what a search would return if that face were its best.
+// A pair of edges whose arcs no longer cross (or are parallel) is no face:
+// the gap returned is -infinity.
+AxisGap gap_of_minkowski_face(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
+                              const WorldFaces& fb, const MinkowskiFace& face);
 
 }  // namespace dem

@@ -7,6 +7,7 @@
 
 #include "dem/common_plane.h"
 #include "dem/contact_law.h"
+#include "dem/minkowski_search.h"
 #include "dem/types.h"
 
 namespace dem {
@@ -93,6 +94,10 @@ struct Workspace {
   std::vector<std::int64_t> travel;            // per particle: odometer of its largest vertex displacement
   std::vector<std::int64_t> pair_clear_until;  // per particle pair: not tested while travel[a] + travel[b] < this
   std::int64_t clearance_builds = -1;          // the neighbour-list build those thresholds belong to
+  // the exact skip of the face search of steady contacts (steady_face.h), per particle pair:
+  // its last face of B - A stands in for the search while travel[a] + travel[b] <= until
+  std::vector<MinkowskiFace> pair_steady_face;
+  std::vector<std::int64_t> pair_steady_until;
   // time per stage (s), accumulated
   double neighbour_s = 0, detection_s = 0, force_s = 0, integration_s = 0;
 };

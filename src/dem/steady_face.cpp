@@ -1,0 +1,156 @@
+#include "dem/steady_face.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "dem/support.h"
+
+namespace dem {
+namespace {
+
+// The sine of the angle between unit x and the nearest point of a feature of a
+// Gauss map (a face normal u, or the arc of an edge from u1 to u2); 1 for 90
+// degrees or more, which is all the bound needs to know of far features.
+double sine_to_point(const Vec3& x, const Vec3& u) {
+  if (!(x.dot(u) > 0.0)) return 1.0;
+  return std::min(1.0, x.cross(u).norm());
+}
+
+double sine_to_arc(const Vec3& x, const Vec3& u1, const Vec3& u2) {
+  const Vec3 pole = u1.cross(u2);
+  // x projects into the arc (not its antipode): the nearest point is that projection
+  if (u1.cross(x).dot(pole) >= 0.0 && x.cross(u2).dot(pole) >= 0.0) {
+    const double len = pole.norm();
+    if (len > 0.0) return std::min(1.0, std::abs(x.dot(pole)) / len);
+  }
+  return std::min(sine_to_point(x, u1), sine_to_point(x, u2));
+}
+
+// the nearest arc of a body's Gauss map to x, all edges but `skip`
+double sine_to_arcs(const PlacedConvex& body, const WorldFaces& faces, const Vec3& x, int skip) {
+  double s = 1.0;
+  const auto& edges = body.shape->topology().edges;
+  for (size_t k = 0; k < edges.size(); ++k)
+    if (static_cast<int>(k) != skip)
+      s = std::min(s, sine_to_arc(x, faces.normal[edges[k].face_lo_hi], faces.normal[edges[k].face_hi_lo]));
+  return s;
+}
+
+// the nearest face normal of a body to x, all faces but `skip`
+double sine_to_face_normals(const WorldFaces& faces, const Vec3& x, int skip) {
+  double s = 1.0;
+  for (int f = 0; f < faces.count; ++f)
+    if (f != skip) s = std::min(s, sine_to_point(x, faces.normal[f]));
+  return s;
+}
+
+// The distance (m) from point p, in the plane of face f, to the face's sides;
+// <= 0 if p is not inside the face.
+double distance_inside_face(const PlacedConvex& body, const WorldFaces& faces, int f, const Vec3& p) {
+  const ShapeTopology& t = body.shape->topology();
+  const int begin = t.face_begin[static_cast<size_t>(f)], end = t.face_begin[static_cast<size_t>(f) + 1];
+  double low = INFINITY, high = -INFINITY;  // signed distances; the winding's sense decides the sign
+  for (int k = begin; k < end; ++k) {
+    const Vec3& p0 = body.world_vertices[static_cast<size_t>(t.face_vertex[static_cast<size_t>(k)])];
+    const Vec3& p1 =
+        body.world_vertices[static_cast<size_t>(t.face_vertex[static_cast<size_t>(k + 1 < end ? k + 1 : begin)])];
+    const Vec3 e = p1 - p0;
+    const double s = e.cross(p - p0).dot(faces.normal[f]) / e.norm();
+    low = std::min(low, s);
+    high = std::max(high, s);
+  }
+  if (low > 0.0) return low;
+  if (high < 0.0) return -high;
+  return 0.0;
+}
+
+// The same for the parallelogram face of B - A of edges ea (of A) and eb (of B):
+// the foot of the perpendicular is the pair of nearest points of the two lines.
+double distance_inside_edge_face(const PlacedConvex& a, int ea, const PlacedConvex& b, int eb) {
+  const auto& ka = a.shape->topology().edges[static_cast<size_t>(ea)];
+  const auto& kb = b.shape->topology().edges[static_cast<size_t>(eb)];
+  const Vec3& pa = a.world_vertices[static_cast<size_t>(ka.lo)];
+  const Vec3& pb = b.world_vertices[static_cast<size_t>(kb.lo)];
+  const Vec3 da = a.world_vertices[static_cast<size_t>(ka.hi)] - pa;
+  const Vec3 db = b.world_vertices[static_cast<size_t>(kb.hi)] - pb;
+  const Vec3 w = pa - pb;
+  const double aa = da.dot(da), ab = da.dot(db), bb = db.dot(db), aw = da.dot(w), bw = db.dot(w);
+  const double det = aa * bb - ab * ab;  // |da x db|^2
+  if (!(det > 0.0)) return 0.0;
+  const double s = (ab * bw - bb * aw) / det, t = (aa * bw - ab * aw) / det;  // along da and db
+  if (!(s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0)) return 0.0;
+  // a side of the parallelogram runs along db at s = 0 or 1: |s da| sin(angle) away
+  const double sine_times_lengths = std::sqrt(det);
+  return sine_times_lengths * std::min(std::min(s, 1.0 - s) / std::sqrt(bb), std::min(t, 1.0 - t) / std::sqrt(aa));
+}
+
+double inradius_m(const PlacedConvex& body) {
+  const auto& offsets = body.shape->face_offsets();
+  return body.scale * *std::min_element(offsets.begin(), offsets.end());
+}
+
+}  // namespace
+
+double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
+                            const WorldFaces& fb, const MinkowskiFace& face, const Vec3& n, double gap_m,
+                            int top_a, int bottom_b, double eps_m) {
+  using Kind = MinkowskiFace::Kind;
+  const double depth_m = -gap_m;
+  if (!(depth_m > 0.0)) return 0.0;
+  // the disc of F about the foot, and the sines of the nearest other features of
+  // A's Gauss map (about n) and of -B's (B's own, about -n)
+  double disc_m = 0.0, sine_a = 1.0, sine_b = 1.0;
+  switch (face.kind) {
+    case Kind::kFaceOfA:  // F = (B's lowest vertex) - (face of A)
+      disc_m = distance_inside_face(a, fa, face.a, b.world_vertices[static_cast<size_t>(bottom_b)] - gap_m * n);
+      sine_a = sine_to_face_normals(fa, n, face.a);
+      sine_b = sine_to_arcs(b, fb, -n, -1);
+      break;
+    case Kind::kFaceOfB:  // F = (face of B) - (A's highest vertex)
+      disc_m = distance_inside_face(b, fb, face.b, a.world_vertices[static_cast<size_t>(top_a)] + gap_m * n);
+      sine_a = sine_to_arcs(a, fa, n, -1);
+      sine_b = sine_to_face_normals(fb, -n, face.b);
+      break;
+    case Kind::kEdges:
+      disc_m = distance_inside_edge_face(a, face.a, b, face.b);
+      sine_a = sine_to_arcs(a, fa, n, face.a);
+      sine_b = sine_to_arcs(b, fb, -n, face.b);
+      break;
+    case Kind::kNone:
+      return 0.0;
+  }
+  if (!(disc_m > 0.0)) return 0.0;
+  const double rho_a = inradius_m(a), rho_b = inradius_m(b);
+  if (!(rho_a > 0.0 && rho_b > 0.0)) return 0.0;
+  constexpr double kAngleSlack = 1e-9;  // rad, for the round-off of the sines
+  const double psi_a = std::asin(sine_a) - kAngleSlack, psi_b = std::asin(sine_b) - kAngleSlack;
+  // theta_1 = acos(D / rho0) - acos(T / rho0) <= (T - D) / sqrt(rho0^2 - T^2),
+  // T = D + 2 delta + eps; with T kept under the middle of D and rho0 the root is >= S
+  const double rho0 = std::hypot(depth_m, disc_m);
+  const double t_cap = 0.5 * (depth_m + rho0);
+  const double s = std::sqrt((rho0 - t_cap) * (rho0 + t_cap));
+  constexpr double kTurnPerTravel = 0.5 * std::numbers::pi;  // rad per (m / inradius)
+  const double by_a = (psi_a - eps_m / s) / (2.0 / s + kTurnPerTravel / rho_a);
+  const double by_b = (psi_b - eps_m / s) / (2.0 / s + kTurnPerTravel / rho_b);
+  const double by_cap = 0.5 * (t_cap - depth_m - eps_m);
+  const double budget_m = std::min({by_a, by_b, by_cap});
+  if (!(budget_m > 0.0)) return 0.0;
+  // the far side: between theta_2 and pi, G(n) <= q.n <= H cos + L sin must stay under -T
+  const double t_m = depth_m + 2.0 * budget_m + eps_m;
+  double h_m = 0.0;
+  const int low_a = support_index(a.world_vertices, -n, h_m);
+  const int high_b = support_index(b.world_vertices, n, h_m);
+  const Vec3 q = b.world_vertices[static_cast<size_t>(high_b)] - a.world_vertices[static_cast<size_t>(low_a)];
+  const double along_m = q.dot(n), across_m = (q - along_m * n).norm();
+  const double root = std::sqrt(std::max(0.0, (rho0 - t_m) * (rho0 + t_m)));
+  const double cos2 = (depth_m * t_m - disc_m * root) / (rho0 * rho0);
+  const double sin2 = (disc_m * t_m + depth_m * root) / (rho0 * rho0);
+  // H cos + L sin peaks at atan2(L, H): if that lies in [theta_2, pi] the bound is positive there
+  const double norm_q = std::hypot(along_m, across_m);
+  if (!(norm_q > 0.0) || along_m / norm_q <= cos2) return 0.0;
+  if (!(along_m * cos2 + across_m * sin2 < -t_m - eps_m)) return 0.0;
+  return budget_m;
+}
+
+}  // namespace dem

@@ -1,0 +1,59 @@
+// Skipping the face search of a steady contact, exactly.
+//
+// For a pair that overlaps, the common plane is the face of B - A nearest to the
+// origin (minkowski_search.h). At rest that face stays the same for many steps,
+// yet the complete face search runs at every step. This bound says for how long
+// it may be replaced by the evaluation of that one face, with the same result.
+//
+// Write G(n) = min_B x.n - max_A x.n (the gap along n); the search found the face
+// F with normal n* and gap G* = -D < 0, the maximum of G over the sphere.
+// 1. Motion. If A's and B's vertices have moved by at most t_A and t_B (their
+//    travel odometers, separation_bound.h), every support changes by at most
+//    that, so |G'(n) - G(n)| <= delta = t_A + t_B for every n; and a body whose
+//    vertices moved by t turned by at most (pi / 2) t / rho, rho its inradius
+//    about the centroid (its projection on any plane holds a disc of radius
+//    rho, so two vertices lie 2 rho apart across any axis).
+// 2. Where the best face can go. The best face n' of the moved pair has
+//    G'(n') >= G'(n*) >= G* - delta, so G(n') >= G* - 2 delta. F holds a disc of
+//    radius r about the foot of the origin's perpendicular, so at an angle theta
+//    from n*, G(n) <= -D cos(theta) - r sin(theta); and a far point q of B - A
+//    (the highest of B minus the lowest of A along n*) gives G(n) <= q.n near
+//    -n*. Both together keep every direction with G >= G* - 2 delta - eps
+//    within theta_1 of n*, theta_1 <= (2 delta + eps) / S (S below).
+// 3. Which faces are there. The faces of B - A are the face normals of A and of
+//    -B and the crossings of their arcs (edges) on the Gauss map. If every
+//    feature of the two Gauss maps other than F's own stays farther than
+//    theta_1 + (its body's turn) from n*, the only face within theta_1 is F.
+// So while delta stays under the budget returned here, F is the best face by a
+// margin eps over all others, and the complete search would return it: the
+// evaluation of F alone (gap_of_minkowski_face) gives the same bits. The
+// caller checks that F's gap is still negative (a pair that separated takes
+// the full path) and that it passes the search's bar.
+#pragma once
+
+#include "dem/common_plane.h"
+#include "dem/minkowski_search.h"
+#include "dem/world_faces.h"
+
+namespace dem {
+
+// The travel t_A + t_B (m) during which F stays the best face of B - A by eps_m,
+// for a pair that overlaps along n (unit) by -gap_m > 0 with the supports
+// top_a (A's highest vertex along n) and bottom_b (B's lowest). 0: no such
+// guarantee (F's foot outside F, features of the Gauss maps too near n*).
+double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
+                            const WorldFaces& fb, const MinkowskiFace& face, const Vec3& n, double gap_m,
+                            int top_a, int bottom_b, double eps_m);
+
+// What the contact query does with a pair's steady face: in, whether the last
+// face found may stand in for the search (its budget not spent); out, what
+// happened, and the face and budget when a complete search renewed them.
+struct SteadyFace {
+  enum class Outcome { kDropped, kUsed, kRenewed };
+  MinkowskiFace face;
+  bool usable = false;
+  Outcome outcome = Outcome::kDropped;
+  double budget_m = 0.0;
+};
+
+}  // namespace dem

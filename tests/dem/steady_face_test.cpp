@@ -1,0 +1,173 @@
+// The exact skip of the face search of steady contacts (dem/steady_face.h):
+// within its budget the face found stays the best face of B - A, and a run
+// with the skip is bit-identical to one that searches every touching pair at
+// every step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "dem/common_plane.h"
+#include "dem/minkowski_search.h"
+#include "dem/particles.h"
+#include "dem/random.h"
+#include "dem/state_hash.h"
+#include "dem/steady_face.h"
+#include "dem/step.h"
+#include "dem/support.h"
+#include "dem/time_step.h"
+#include "test_shapes.h"
+
+namespace dem {
+namespace {
+
+struct Body {
+  const ConvexPolyhedron* shape;
+  Pose pose;
+  double scale;
+  std::vector<Vec3> world;
+  void place() {
+    world.clear();
+    for (const Vec3& v : shape->vertices()) world.push_back(pose.to_world(scale * v));
+  }
+  PlacedConvex placed() const { return {shape, pose, scale, world}; }
+  double radius_m() const {
+    double r = 0.0;
+    for (const Vec3& v : shape->vertices()) r = std::max(r, scale * v.norm());
+    return r;
+  }
+};
+
+Quat random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  return Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
+}
+
+Vec3 random_direction(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  return Vec3(g(rng), g(rng), g(rng)).normalized();
+}
+
+// moves a body so that no vertex travels farther than travel_m: a turn about
+// its centroid and a shift, sharing the travel at random
+void move_by(Body& body, double travel_m, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double share = u(rng);
+  // a vertex at distance R moves by 2 R sin(angle / 2) when the body turns
+  const double chord_m = std::min(share * travel_m, 2.0 * body.radius_m());
+  const double angle = 2.0 * std::asin(chord_m / (2.0 * body.radius_m()));
+  body.pose.orientation = (Quat(Eigen::AngleAxisd(angle, random_direction(rng))) * body.pose.orientation).normalized();
+  body.pose.position_m += (travel_m - chord_m) * random_direction(rng);
+  body.place();
+}
+
+bool same_face(const MinkowskiFace& x, const MinkowskiFace& y) {
+  return x.kind == y.kind && x.a == y.a && x.b == y.b;
+}
+
+// Random overlapping pairs of the prototypes (depth 1e-5 to 1e-2 of the size):
+// after any motion within the budget the complete face search returns the
+// same face, and that face alone evaluates to the same bits. Motions of many
+// budgets do change the face (the check can see a change).
+TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
+  const std::vector<ParticleShape> protos = test::six_prototypes();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int with_budget = 0, checked = 0, changed_far_out = 0, tried_far_out = 0;
+  double budgets_over_depth = 0.0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Body a{&protos[rng() % protos.size()].shape, {Vec3(0.1, -0.2, 0.3), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
+    Body b{&protos[rng() % protos.size()].shape, {Vec3::Zero(), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
+    a.place();
+    const Vec3 dir = random_direction(rng);
+    double lo = 0.0, hi = 0.1;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      b.pose.position_m = a.pose.position_m + mid * dir;
+      b.place();
+      PlaneCache cold;
+      (find_common_plane(a.placed(), b.placed(), cold, 0.0).touching ? lo : hi) = mid;
+    }
+    const double size = std::min(a.scale, b.scale);
+    b.pose.position_m = a.pose.position_m + (lo - size * std::pow(10.0, -5.0 + 3.0 * u(rng))) * dir;
+    b.place();
+    const AxisGap best = max_gap_over_minkowski_faces(a.placed(), b.placed());
+    ASSERT_LT(best.gap_m, 0.0);
+    ASSERT_NE(best.face.kind, MinkowskiFace::Kind::kNone);
+    double top = 0.0, bottom = 0.0;
+    const int ia = support_vertex(a.world, best.normal, top);
+    const int ib = support_vertex(b.world, -best.normal, bottom);
+    const double gap = -bottom - top;
+    const double length = std::min(a.scale * a.shape->bounding_radius_m(), b.scale * b.shape->bounding_radius_m());
+    const double budget = steady_face_budget_m(a.placed(), WorldFaces(a.placed()), b.placed(), WorldFaces(b.placed()),
+                                               best.face, best.normal, gap, ia, ib, 1e-9 * length);
+    ASSERT_GE(budget, 0.0);
+    if (!(budget > 0.0)) continue;
+    ++with_budget;
+    budgets_over_depth += budget / -gap;
+    for (const double times : {1.0, 0.3, 1000.0}) {
+      Body a2 = a, b2 = b;
+      const double share = u(rng);
+      move_by(a2, times * share * budget, rng);
+      move_by(b2, times * (1.0 - share) * budget, rng);
+      const AxisGap moved = max_gap_over_minkowski_faces(a2.placed(), b2.placed());
+      if (times > 1.0) {
+        ++tried_far_out;
+        changed_far_out += same_face(moved.face, best.face) ? 0 : 1;
+        continue;
+      }
+      ++checked;
+      ASSERT_TRUE(same_face(moved.face, best.face)) << "trial " << trial << ", " << times << " of the budget";
+      const AxisGap alone =
+          gap_of_minkowski_face(a2.placed(), WorldFaces(a2.placed()), b2.placed(), WorldFaces(b2.placed()), best.face);
+      EXPECT_EQ(alone.normal, moved.normal) << "trial " << trial;
+      EXPECT_EQ(alone.gap_m, moved.gap_m) << "trial " << trial;
+    }
+  }
+  // most contacts of this kind have a budget, worth many steps of a settled bed
+  EXPECT_GT(with_budget, 1500);
+  EXPECT_GT(checked, 3000);
+  EXPECT_GT(changed_far_out, tried_far_out / 20);
+  RecordProperty("mean_budget_over_depth", std::to_string(budgets_over_depth / with_budget));
+}
+
+// A pour that settles: every kind of contact is born, steadies and is lost;
+// skipping the face search must change no bit, and it must happen.
+TEST(SteadyFace, SettlingPourIsBitIdenticalToSearchingEveryStep) {
+  Model m = test::model_with_floor(0.1);
+  m.dt_s = 0.75 * critical_time_step_s(m, 0.010);
+  State s;
+  init_bodies(m, s);
+  const double pitch = 0.03;  // m
+  for (int i = 0; i < 48; ++i) {
+    const Vec3 x(pitch * (i % 4 - 1.5), pitch * ((i / 4) % 4 - 1.5), 0.02 + pitch * (i / 16));
+    const Vec3 axis = Vec3(random_uniform(9, 1, i) - 0.5, random_uniform(9, 2, i) - 0.5, 0.3).normalized();
+    add_particle(m, s, i % 6, 0.010 + 0.004 * random_uniform(9, 3, i),
+                 Pose{x, Quat(Eigen::AngleAxisd(6.283 * random_uniform(9, 4, i), axis))});
+  }
+  State full = s;
+  long used = 0, touching = 0;
+  for (int i = 0; i < 6000; ++i) {
+    const auto& until = s.work.pair_steady_until;
+    for (size_t k = 0; k < until.size() && k < s.neighbours.particle_pairs.size(); ++k) {
+      const ParticlePair& p = s.neighbours.particle_pairs[k];
+      used += s.work.travel[static_cast<size_t>(p.a)] + s.work.travel[static_cast<size_t>(p.b)] <= until[k] ? 1 : 0;
+    }
+    step(m, s);
+    full.work.pair_steady_until.clear();  // every touching pair searches all its faces
+    step(m, full);
+    if (i % 100 == 99) {
+      ASSERT_EQ(state_hash(s), state_hash(full)) << "step " << i;
+    }
+    for (const ContactGeometry& g : s.work.particle_contact) touching += g.touching ? 1 : 0;
+  }
+  EXPECT_EQ(state_hash(s), state_hash(full));
+  EXPECT_GT(touching, 30000);     // the pour made contacts and they lasted
+  EXPECT_GT(used, touching / 4);  // and many steps of them skipped the face search
+  RecordProperty("steady_faces_used", std::to_string(used));
+  RecordProperty("touching_pair_steps", std::to_string(touching));
+}
+
+}  // namespace
+}  // namespace dem
