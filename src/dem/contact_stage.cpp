@@ -73,7 +73,7 @@ void update_world_geometry(const Model& model, State& state) {
     // no previous vertices to measure the motion from: no pair may be skipped
     w.travel.assign(p.size(), 0);
     w.pair_clear_until.clear();
-    w.pair_steady_until.clear();
+    w.pair_steady.clear();
   }
   w.angular_velocity_rad_s.resize(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
@@ -104,6 +104,7 @@ void update_world_geometry(const Model& model, State& state) {
   for (size_t b = 0; b < model.bodies.size(); ++b)
     w.part_begin[b + 1] = w.part_begin[b] + static_cast<int>(model.bodies[b].parts.size());
   w.part_world_vertices_m.resize(static_cast<size_t>(w.part_begin.back()));
+  w.part_travel.resize(static_cast<size_t>(w.part_begin.back()), 0);
   w.part_world_face_normals.resize(static_cast<size_t>(w.part_begin.back()));
   w.part_world_face_offsets_m.resize(static_cast<size_t>(w.part_begin.back()));
   for (size_t b = 0; b < model.bodies.size(); ++b) {
@@ -113,8 +114,15 @@ void update_world_geometry(const Model& model, State& state) {
       auto& out = w.part_world_vertices_m[slot];
       const ConvexPolyhedron& shape = model.bodies[b].parts[q].shape;
       const auto& verts = shape.vertices();
+      // a part without previous vertices (new, or loaded) has moved by "a kilometre"
+      double moved2_m2 = out.size() == verts.size() ? 0.0 : INFINITY;
       out.resize(verts.size());
-      for (size_t v = 0; v < verts.size(); ++v) out[v] = state.bodies[b].pose.to_world(verts[v]);
+      for (size_t v = 0; v < verts.size(); ++v) {
+        const Vec3 x = state.bodies[b].pose.to_world(verts[v]);
+        moved2_m2 = std::max(moved2_m2, (x - out[v]).squaredNorm());
+        out[v] = x;
+      }
+      w.part_travel[slot] += travel_units(std::sqrt(moved2_m2));
       auto& normals = w.part_world_face_normals[slot];
       auto& offsets = w.part_world_face_offsets_m[slot];
       normals.resize(shape.face_normals().size());
@@ -133,14 +141,14 @@ void detect_contacts(const Model& model, State& state) {
   // thresholds of another list (rebuilt, or loaded from a checkpoint): test every pair
   if (w.pair_clear_until.size() != pairs.size() || w.clearance_builds != state.neighbours.builds) {
     w.pair_clear_until.assign(pairs.size(), kNoClearance);
-    w.pair_steady_until.clear();
+    w.pair_steady.clear();
+    w.part_pair_steady.clear();
     w.clearance_builds = state.neighbours.builds;
   }
   // no steady faces yet (another list, or cleared to search every face)
-  if (w.pair_steady_until.size() != pairs.size() || w.pair_steady_face.size() != pairs.size()) {
-    w.pair_steady_until.assign(pairs.size(), kNoClearance);
-    w.pair_steady_face.assign(pairs.size(), MinkowskiFace{});
-  }
+  auto& part_pairs = state.neighbours.part_pairs;
+  if (w.pair_steady.size() != pairs.size()) w.pair_steady.assign(pairs.size(), SteadyRecord{});
+  if (w.part_pair_steady.size() != part_pairs.size()) w.part_pair_steady.assign(part_pairs.size(), SteadyRecord{});
   const int np = static_cast<int>(pairs.size());
 #pragma omp parallel for schedule(dynamic, 512) if (np >= kMinParallelItems)
   for (int k = 0; k < np; ++k) {
@@ -160,36 +168,34 @@ void detect_contacts(const Model& model, State& state) {
     if (d.squaredNorm() > reach * reach) {  // bounding spheres apart: nothing to search
       g = ContactGeometry{};
       clear_until = travelled + clearance_units(std::sqrt(d.squaredNorm()) - reach, scale_m);
-      w.pair_steady_until[static_cast<size_t>(k)] = kNoClearance;
+      w.pair_steady[static_cast<size_t>(k)].until = kNoClearance;
       continue;
     }
     // the face search of a steady contact is skipped while its face's budget lasts (steady_face.h)
-    std::int64_t& steady_until = w.pair_steady_until[static_cast<size_t>(k)];
-    SteadyFace steady;
-    steady.face = w.pair_steady_face[static_cast<size_t>(k)];
-    steady.usable = travelled <= steady_until;
+    SteadyFace steady = steady_face_request(w.pair_steady[static_cast<size_t>(k)], travelled);
     g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane, 0.0,
                           &steady);
-    if (steady.outcome == SteadyFace::Outcome::kRenewed) {
-      w.pair_steady_face[static_cast<size_t>(k)] = steady.face;
-      const std::int64_t units = clearance_units(steady.budget_m, scale_m);
-      steady_until = units > 0 ? travelled + units : kNoClearance;
-    } else if (steady.outcome == SteadyFace::Outcome::kDropped) {
-      steady_until = kNoClearance;
-    }
+    update_steady_record(steady, travelled, scale_m, w.pair_steady[static_cast<size_t>(k)]);
     // (the gap along n moves by at most |n| times the travel: |n| is 1 but for round-off)
     clear_until = g.separated_by_cached_plane
                       ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
                       : kNoClearance;
   }
-  auto& part_pairs = state.neighbours.part_pairs;
   w.part_contact.resize(part_pairs.size());
   const int nq = static_cast<int>(part_pairs.size());
 #pragma omp parallel for schedule(dynamic, 256) if (nq >= kMinParallelItems)
   for (int k = 0; k < nq; ++k) {
     PartPair& pair = part_pairs[static_cast<size_t>(k)];
-    w.part_contact[static_cast<size_t>(k)] = find_common_plane(
-        placed_particle(model, state, pair.particle), placed_part(model, state, pair.body, pair.part), pair.plane, 0.0);
+    const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(pair.body)] + pair.part);
+    const std::int64_t travelled = w.travel[static_cast<size_t>(pair.particle)] + w.part_travel[q];
+    const PlacedConvex part = placed_part(model, state, pair.body, pair.part);
+    const double scale_m = state.particles.position_m[static_cast<size_t>(pair.particle)].norm() +
+                           particle_radius_m(model, state, static_cast<size_t>(pair.particle)) +
+                           part.pose.position_m.norm() + part.shape->bounding_radius_m();
+    SteadyFace steady = steady_face_request(w.part_pair_steady[static_cast<size_t>(k)], travelled);
+    w.part_contact[static_cast<size_t>(k)] =
+        find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
+    update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);
   }
 }
 

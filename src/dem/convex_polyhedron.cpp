@@ -164,6 +164,12 @@ void ConvexPolyhedron::build_derived() {
     topology_edge_lengths_m_.push_back((vertices_[e.hi] - vertices_[e.lo]).norm());
   bounding_radius_m_ = 0.0;
   for (const Vec3& v : vertices_) bounding_radius_m_ = std::max(bounding_radius_m_, v.norm());
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& v : vertices_) mean += v;
+  mean /= static_cast<double>(vertices_.size());
+  inner_radius_m_ = INFINITY;
+  for (size_t f = 0; f < normals_.size(); ++f)
+    inner_radius_m_ = std::min(inner_radius_m_, offsets_[f] - normals_[f].dot(mean));
 }
 
 MassProperties ConvexPolyhedron::mass_properties() const {

@@ -55,6 +55,8 @@ class ConvexPolyhedron {
   const std::vector<double>& topology_edge_lengths_m() const { return topology_edge_lengths_m_; }
   // radius of the smallest origin-centred sphere holding every vertex (m)
   double bounding_radius_m() const { return bounding_radius_m_; }
+  // radius of a ball inside: about the vertices' mean, the nearest face plane (m)
+  double inner_radius_m() const { return inner_radius_m_; }
 
   MassProperties mass_properties() const;
 
@@ -75,6 +77,7 @@ class ConvexPolyhedron {
   ShapeTopology topology_;
   std::vector<double> topology_edge_lengths_m_;
   double bounding_radius_m_ = 0.0;
+  double inner_radius_m_ = 0.0;
 };
 
 // A shape moved to its principal frame: centroid at the origin, principal axes

@@ -7,7 +7,7 @@
 
 #include "dem/common_plane.h"
 #include "dem/contact_law.h"
-#include "dem/minkowski_search.h"
+#include "dem/steady_face.h"
 #include "dem/types.h"
 
 namespace dem {
@@ -94,10 +94,10 @@ struct Workspace {
   std::vector<std::int64_t> travel;            // per particle: odometer of its largest vertex displacement
   std::vector<std::int64_t> pair_clear_until;  // per particle pair: not tested while travel[a] + travel[b] < this
   std::int64_t clearance_builds = -1;          // the neighbour-list build those thresholds belong to
-  // the exact skip of the face search of steady contacts (steady_face.h), per particle pair:
-  // its last face of B - A stands in for the search while travel[a] + travel[b] <= until
-  std::vector<MinkowskiFace> pair_steady_face;
-  std::vector<std::int64_t> pair_steady_until;
+  // the exact skip of the face search of steady contacts (steady_face.h), per particle
+  // pair and per particle-part pair; the parts' odometers, per part (part_begin order)
+  std::vector<SteadyRecord> pair_steady, part_pair_steady;
+  std::vector<std::int64_t> part_travel;
   // time per stage (s), accumulated
   double neighbour_s = 0, detection_s = 0, force_s = 0, integration_s = 0;
 };

@@ -85,9 +85,34 @@ double distance_inside_edge_face(const PlacedConvex& a, int ea, const PlacedConv
   return sine_times_lengths * std::min(std::min(s, 1.0 - s) / std::sqrt(bb), std::min(t, 1.0 - t) / std::sqrt(aa));
 }
 
-double inradius_m(const PlacedConvex& body) {
-  const auto& offsets = body.shape->face_offsets();
-  return body.scale * *std::min_element(offsets.begin(), offsets.end());
+// Whether G(n) < limit for every n at an angle in [theta_2, pi] from n (cos2,
+// sin2: of theta_2), from a point q of B - A: G(n) <= q.n. With q = H n + L m
+// (m across n), q.n <= H cos + L sin, which peaks at atan2(L, H). Two points
+// are tried: t n, where the line from A's vertex mean c along n leaves B at
+// c + t n (L = 0: good for wide plates, whose far corners are far across), and
+// the highest vertex of B less the lowest of A along n (the largest H).
+bool far_side_below(const PlacedConvex& a, const PlacedConvex& b, const WorldFaces& fb, const Vec3& n, double cos2,
+                    double sin2, double limit) {
+  Vec3 c = Vec3::Zero();
+  for (const Vec3& v : a.world_vertices) c += v;
+  c /= static_cast<double>(a.world_vertices.size());
+  double enter_m = -INFINITY, leave_m = INFINITY;  // the line c + t n within B
+  for (int f = 0; f < fb.count; ++f) {
+    const double along = fb.normal[f].dot(n), room = fb.offset_m[f] - fb.normal[f].dot(c);
+    if (along > 0.0) leave_m = std::min(leave_m, room / along);
+    else if (along < 0.0) enter_m = std::max(enter_m, room / along);
+    else if (room < 0.0) leave_m = -INFINITY;  // parallel and outside
+  }
+  if (leave_m >= enter_m && cos2 < 0.0 && leave_m * cos2 < limit) return true;
+  double h_m = 0.0;
+  const int low_a = support_index(a.world_vertices, -n, h_m);
+  const int high_b = support_index(b.world_vertices, n, h_m);
+  const Vec3 q = b.world_vertices[static_cast<size_t>(high_b)] - a.world_vertices[static_cast<size_t>(low_a)];
+  const double along_m = q.dot(n), across_m = (q - along_m * n).norm();
+  const double norm_q = std::hypot(along_m, across_m);
+  // the peak inside [theta_2, pi]: the bound is positive there
+  if (!(norm_q > 0.0) || along_m / norm_q <= cos2) return false;
+  return along_m * cos2 + across_m * sin2 < limit;
 }
 
 }  // namespace
@@ -121,7 +146,7 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
       return 0.0;
   }
   if (!(disc_m > 0.0)) return 0.0;
-  const double rho_a = inradius_m(a), rho_b = inradius_m(b);
+  const double rho_a = a.scale * a.shape->inner_radius_m(), rho_b = b.scale * b.shape->inner_radius_m();
   if (!(rho_a > 0.0 && rho_b > 0.0)) return 0.0;
   constexpr double kAngleSlack = 1e-9;  // rad, for the round-off of the sines
   const double psi_a = std::asin(sine_a) - kAngleSlack, psi_b = std::asin(sine_b) - kAngleSlack;
@@ -136,21 +161,37 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
   const double by_cap = 0.5 * (t_cap - depth_m - eps_m);
   const double budget_m = std::min({by_a, by_b, by_cap});
   if (!(budget_m > 0.0)) return 0.0;
-  // the far side: between theta_2 and pi, G(n) <= q.n <= H cos + L sin must stay under -T
+  // the far side: between theta_2 and pi, G must stay under -T too
   const double t_m = depth_m + 2.0 * budget_m + eps_m;
-  double h_m = 0.0;
-  const int low_a = support_index(a.world_vertices, -n, h_m);
-  const int high_b = support_index(b.world_vertices, n, h_m);
-  const Vec3 q = b.world_vertices[static_cast<size_t>(high_b)] - a.world_vertices[static_cast<size_t>(low_a)];
-  const double along_m = q.dot(n), across_m = (q - along_m * n).norm();
   const double root = std::sqrt(std::max(0.0, (rho0 - t_m) * (rho0 + t_m)));
   const double cos2 = (depth_m * t_m - disc_m * root) / (rho0 * rho0);
   const double sin2 = (disc_m * t_m + depth_m * root) / (rho0 * rho0);
-  // H cos + L sin peaks at atan2(L, H): if that lies in [theta_2, pi] the bound is positive there
-  const double norm_q = std::hypot(along_m, across_m);
-  if (!(norm_q > 0.0) || along_m / norm_q <= cos2) return 0.0;
-  if (!(along_m * cos2 + across_m * sin2 < -t_m - eps_m)) return 0.0;
+  if (!(far_side_below(a, b, fb, n, cos2, sin2, -t_m - eps_m))) return 0.0;
   return budget_m;
+}
+
+SteadyFace steady_face_request(const SteadyRecord& record, std::int64_t travelled) {
+  SteadyFace s;
+  s.face = record.face;
+  s.usable = travelled <= record.until;
+  s.want_budget = s.usable && record.until - travelled < travelled - record.since;
+  return s;
+}
+
+void update_steady_record(const SteadyFace& steady, std::int64_t travelled, double coordinate_scale_m,
+                          SteadyRecord& record) {
+  if (steady.outcome == SteadyFace::Outcome::kDropped) {
+    record.until = kNoClearance;
+    return;
+  }
+  if (!(steady.budget_m >= 0.0)) return;  // used, its budget unchanged
+  record.face = steady.face;
+  const std::int64_t units = clearance_units(steady.budget_m, coordinate_scale_m);
+  if (steady.outcome == SteadyFace::Outcome::kRenewed)
+    record.until = units > 0 ? travelled + units : kNoClearance;
+  else
+    record.until = std::max(record.until, travelled + units);
+  record.since = travelled;
 }
 
 }  // namespace dem

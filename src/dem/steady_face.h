@@ -10,15 +10,16 @@
 // 1. Motion. If A's and B's vertices have moved by at most t_A and t_B (their
 //    travel odometers, separation_bound.h), every support changes by at most
 //    that, so |G'(n) - G(n)| <= delta = t_A + t_B for every n; and a body whose
-//    vertices moved by t turned by at most (pi / 2) t / rho, rho its inradius
-//    about the centroid (its projection on any plane holds a disc of radius
-//    rho, so two vertices lie 2 rho apart across any axis).
+//    vertices moved by t turned by at most (pi / 2) t / rho, rho the radius of
+//    a ball inside it (its projection on any plane holds a disc of radius rho,
+//    so two vertices lie 2 rho apart across any axis).
 // 2. Where the best face can go. The best face n' of the moved pair has
 //    G'(n') >= G'(n*) >= G* - delta, so G(n') >= G* - 2 delta. F holds a disc of
 //    radius r about the foot of the origin's perpendicular, so at an angle theta
 //    from n*, G(n) <= -D cos(theta) - r sin(theta); and a far point q of B - A
-//    (the highest of B minus the lowest of A along n*) gives G(n) <= q.n near
-//    -n*. Both together keep every direction with G >= G* - 2 delta - eps
+//    (where the line from inside A along n* leaves B, or the highest of B
+//    minus the lowest of A along n*) gives G(n) <= q.n near -n*. Both
+//    together keep every direction with G >= G* - 2 delta - eps
 //    within theta_1 of n*, theta_1 <= (2 delta + eps) / S (S below).
 // 3. Which faces are there. The faces of B - A are the face normals of A and of
 //    -B and the crossings of their arcs (edges) on the Gauss map. If every
@@ -31,8 +32,11 @@
 // the full path) and that it passes the search's bar.
 #pragma once
 
+#include <cstdint>
+
 #include "dem/common_plane.h"
 #include "dem/minkowski_search.h"
+#include "dem/separation_bound.h"
 #include "dem/world_faces.h"
 
 namespace dem {
@@ -46,14 +50,36 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
                             int top_a, int bottom_b, double eps_m);
 
 // What the contact query does with a pair's steady face: in, whether the last
-// face found may stand in for the search (its budget not spent); out, what
-// happened, and the face and budget when a complete search renewed them.
+// face found may stand in for the search (its budget not spent) and whether a
+// new budget is wanted; out, what happened, and the face and budget (from the
+// pose of this step) where they were computed. A face that stood in is the
+// best face at this step, so the bound holds from here as well: its budget can
+// be renewed without a search.
 struct SteadyFace {
   enum class Outcome { kDropped, kUsed, kRenewed };
   MinkowskiFace face;
   bool usable = false;
+  bool want_budget = false;  // when used: compute a new budget
   Outcome outcome = Outcome::kDropped;
-  double budget_m = 0.0;
+  double budget_m = -1.0;  // < 0: not computed
 };
+
+// A pair's steady face between steps, with the readings of the two bodies'
+// summed travel odometers (separation_bound.h) that bound its use.
+struct SteadyRecord {
+  MinkowskiFace face;
+  std::int64_t until = kNoClearance;  // the face may stand in while the reading is <= until
+  std::int64_t since = 0;             // the reading when its budget was computed
+};
+
+// The query's request at odometer reading `travelled`: the face is usable
+// within its budget, and a new budget is wanted once half of it is spent.
+SteadyFace steady_face_request(const SteadyRecord& record, std::int64_t travelled);
+
+// The record after the query: dropped, kept, or renewed from this step's pose
+// (a face that stood in keeps its old budget where the new one is shorter).
+// coordinate_scale_m: the size of the coordinates the budget was computed from.
+void update_steady_record(const SteadyFace& steady, std::int64_t travelled, double coordinate_scale_m,
+                          SteadyRecord& record);
 
 }  // namespace dem

@@ -106,7 +106,7 @@ TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
     if (!(budget > 0.0)) continue;
     ++with_budget;
     budgets_over_depth += budget / -gap;
-    for (const double times : {1.0, 0.3, 1000.0}) {
+    for (const double times : {1.0, 1.0, 1.0, 0.3, 1000.0}) {
       Body a2 = a, b2 = b;
       const double share = u(rng);
       move_by(a2, times * share * budget, rng);
@@ -127,12 +127,12 @@ TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
   }
   // most contacts of this kind have a budget, worth many steps of a settled bed
   EXPECT_GT(with_budget, 1500);
-  EXPECT_GT(checked, 3000);
+  EXPECT_GT(checked, 6000);
   EXPECT_GT(changed_far_out, tried_far_out / 20);
   RecordProperty("mean_budget_over_depth", std::to_string(budgets_over_depth / with_budget));
 }
 
-// A pour that settles: every kind of contact is born, steadies and is lost;
+// A pour that settles on a floor: every kind of contact is born, steadies and is lost;
 // skipping the face search must change no bit, and it must happen.
 TEST(SteadyFace, SettlingPourIsBitIdenticalToSearchingEveryStep) {
   Model m = test::model_with_floor(0.1);
@@ -147,22 +147,34 @@ TEST(SteadyFace, SettlingPourIsBitIdenticalToSearchingEveryStep) {
                  Pose{x, Quat(Eigen::AngleAxisd(6.283 * random_uniform(9, 4, i), axis))});
   }
   State full = s;
-  long used = 0, touching = 0;
+  long used = 0, touching = 0, used_on_floor = 0, touching_floor = 0;
   for (int i = 0; i < 6000; ++i) {
-    const auto& until = s.work.pair_steady_until;
-    for (size_t k = 0; k < until.size() && k < s.neighbours.particle_pairs.size(); ++k) {
+    const auto& steady = s.work.pair_steady;
+    for (size_t k = 0; k < steady.size() && k < s.neighbours.particle_pairs.size(); ++k) {
       const ParticlePair& p = s.neighbours.particle_pairs[k];
-      used += s.work.travel[static_cast<size_t>(p.a)] + s.work.travel[static_cast<size_t>(p.b)] <= until[k] ? 1 : 0;
+      used += s.work.travel[static_cast<size_t>(p.a)] + s.work.travel[static_cast<size_t>(p.b)] <= steady[k].until ? 1 : 0;
+    }
+    const auto& on_parts = s.work.part_pair_steady;
+    for (size_t k = 0; k < on_parts.size() && k < s.neighbours.part_pairs.size(); ++k) {
+      const PartPair& p = s.neighbours.part_pairs[k];
+      const size_t q = static_cast<size_t>(s.work.part_begin[static_cast<size_t>(p.body)] + p.part);
+      used_on_floor += s.work.travel[static_cast<size_t>(p.particle)] + s.work.part_travel[q] <= on_parts[k].until ? 1 : 0;
     }
     step(m, s);
-    full.work.pair_steady_until.clear();  // every touching pair searches all its faces
+    full.work.pair_steady.clear();  // every touching pair searches all its faces
+    full.work.part_pair_steady.clear();
     step(m, full);
     if (i % 100 == 99) {
       ASSERT_EQ(state_hash(s), state_hash(full)) << "step " << i;
     }
     for (const ContactGeometry& g : s.work.particle_contact) touching += g.touching ? 1 : 0;
+    for (const ContactGeometry& g : s.work.part_contact) touching_floor += g.touching ? 1 : 0;
   }
   EXPECT_EQ(state_hash(s), state_hash(full));
+  EXPECT_GT(touching_floor, 30000);
+  EXPECT_GT(used_on_floor, touching_floor / 4);
+  RecordProperty("steady_faces_used_on_the_floor", std::to_string(used_on_floor));
+  RecordProperty("touching_floor_steps", std::to_string(touching_floor));
   EXPECT_GT(touching, 30000);     // the pour made contacts and they lasted
   EXPECT_GT(used, touching / 4);  // and many steps of them skipped the face search
   RecordProperty("steady_faces_used", std::to_string(used));
