@@ -10,22 +10,13 @@
 #include "dem/common_plane.h"
 #include "dem/overlap_region.h"
 #include "dem/support.h"
+#include "random_pairs.h"
 #include "test_shapes.h"
 
 namespace dem {
 namespace {
 
-struct Body {
-  const ConvexPolyhedron* shape;
-  Pose pose;
-  double scale;
-  std::vector<Vec3> world;
-  void place() {
-    world.clear();
-    for (const Vec3& v : shape->vertices()) world.push_back(pose.to_world(scale * v));
-  }
-  PlacedConvex placed() const { return {shape, pose, scale, world}; }
-};
+using test::Body;
 
 // A ∩ B along n (A to B) by the closed forms and by the clipping alone; false if
 // either finds no volume
@@ -42,11 +33,6 @@ bool overlap_both_ways(const Body& a, const Body& b, const Vec3& n, double tol_m
   return has_fast && has_clipped;
 }
 
-Quat random_rotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  return Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
-}
-
 TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
   const std::vector<ParticleShape> protos = test::six_prototypes();
   std::mt19937_64 rng(11);
@@ -54,22 +40,8 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
   int touching = 0, capped = 0, wedged = 0;
   double worst_volume = 0.0, worst_point = 0.0, worst_area = 0.0, worst_area_centre = 0.0;
   for (int trial = 0; trial < 3000; ++trial) {
-    Body a{&protos[rng() % protos.size()].shape, {Vec3(0.1, -0.2, 0.3), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
-    Body b{&protos[rng() % protos.size()].shape, {Vec3::Zero(), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
-    a.place();
-    const Vec3 dir = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
-    // first contact along dir by bisection, then pushed in by 1e-5 to 1e-2 of the size
-    double lo = 0.0, hi = 0.1;
-    for (int it = 0; it < 50; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      b.pose.position_m = a.pose.position_m + mid * dir;
-      b.place();
-      PlaneCache cold;
-      (find_common_plane(a.placed(), b.placed(), cold, 0.0).touching ? lo : hi) = mid;
-    }
-    const double size = std::min(a.scale, b.scale);
-    b.pose.position_m = a.pose.position_m + (lo - size * std::pow(10.0, -5.0 + 3.0 * u(rng))) * dir;
-    b.place();
+    Body a, b;
+    test::random_touching_pair(protos, rng, a, b);
     PlaneCache cache;
     const ContactGeometry g = find_common_plane(a.placed(), b.placed(), cache, 0.0);
     if (!g.touching) continue;
@@ -79,7 +51,7 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
     support_vertex(b.world, -g.normal, bottom_b);
     bottom_b = -bottom_b;
     const WorldFaces fa(a.placed()), fb(b.placed());
-    const double tol = 1e-9 * size;
+    const double tol = 1e-9 * std::min(a.scale, b.scale);
     OverlapIntegrals fast, clipped;
     const bool has_fast = overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, true, fast);
     const bool has_clipped =

@@ -66,17 +66,9 @@ TEST(SeparationSkip, ApproachingPairIsDetectedAtTheSameStep) {
 // A small pour: particles fall from a lattice, meet, bounce and rest. Every pair
 // goes from apart to touching and back many times.
 TEST(SeparationSkip, PourIsBitIdenticalToTestingEveryPair) {
-  Model m = test::model_with_floor(0.1);
-  m.dt_s = 0.75 * critical_time_step_s(m, 0.010);
-  State s;
-  init_bodies(m, s);
-  const double pitch = 0.03;  // m: every pair starts apart
-  for (int i = 0; i < 48; ++i) {
-    const Vec3 x(pitch * (i % 4 - 1.5), pitch * ((i / 4) % 4 - 1.5), 0.02 + pitch * (i / 16));
-    const Vec3 axis = Vec3(random_uniform(7, 1, i) - 0.5, random_uniform(7, 2, i) - 0.5, 0.3).normalized();
-    add_particle(m, s, i % 6, 0.010 + 0.004 * random_uniform(7, 3, i),
-                 Pose{x, Quat(Eigen::AngleAxisd(6.283 * random_uniform(7, 4, i), axis))});
-  }
+  test::Pour pour = test::lattice_pour(7);
+  const Model& m = pour.model;
+  State& s = pour.state;
   State full = s;
   long skipped = 0, touching = 0;
   for (int i = 0; i < 3000; ++i) {

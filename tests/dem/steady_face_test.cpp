@@ -17,31 +17,19 @@
 #include "dem/step.h"
 #include "dem/support.h"
 #include "dem/time_step.h"
+#include "random_pairs.h"
 #include "test_shapes.h"
 
 namespace dem {
 namespace {
 
-struct Body {
-  const ConvexPolyhedron* shape;
-  Pose pose;
-  double scale;
-  std::vector<Vec3> world;
-  void place() {
-    world.clear();
-    for (const Vec3& v : shape->vertices()) world.push_back(pose.to_world(scale * v));
-  }
-  PlacedConvex placed() const { return {shape, pose, scale, world}; }
-  double radius_m() const {
-    double r = 0.0;
-    for (const Vec3& v : shape->vertices()) r = std::max(r, scale * v.norm());
-    return r;
-  }
-};
+using test::Body;
 
-Quat random_rotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  return Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
+// the largest distance of a vertex from the body's centre (m)
+double radius_m(const Body& body) {
+  double r = 0.0;
+  for (const Vec3& v : body.shape->vertices()) r = std::max(r, body.scale * v.norm());
+  return r;
 }
 
 Vec3 random_direction(std::mt19937_64& rng) {
@@ -55,8 +43,8 @@ void move_by(Body& body, double travel_m, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double share = u(rng);
   // a vertex at distance R moves by 2 R sin(angle / 2) when the body turns
-  const double chord_m = std::min(share * travel_m, 2.0 * body.radius_m());
-  const double angle = 2.0 * std::asin(chord_m / (2.0 * body.radius_m()));
+  const double chord_m = std::min(share * travel_m, 2.0 * radius_m(body));
+  const double angle = 2.0 * std::asin(chord_m / (2.0 * radius_m(body)));
   body.pose.orientation = (Quat(Eigen::AngleAxisd(angle, random_direction(rng))) * body.pose.orientation).normalized();
   body.pose.position_m += (travel_m - chord_m) * random_direction(rng);
   body.place();
@@ -77,21 +65,8 @@ TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
   int with_budget = 0, checked = 0, changed_far_out = 0, tried_far_out = 0;
   double budgets_over_depth = 0.0;
   for (int trial = 0; trial < 3000; ++trial) {
-    Body a{&protos[rng() % protos.size()].shape, {Vec3(0.1, -0.2, 0.3), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
-    Body b{&protos[rng() % protos.size()].shape, {Vec3::Zero(), random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
-    a.place();
-    const Vec3 dir = random_direction(rng);
-    double lo = 0.0, hi = 0.1;
-    for (int it = 0; it < 50; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      b.pose.position_m = a.pose.position_m + mid * dir;
-      b.place();
-      PlaneCache cold;
-      (find_common_plane(a.placed(), b.placed(), cold, 0.0).touching ? lo : hi) = mid;
-    }
-    const double size = std::min(a.scale, b.scale);
-    b.pose.position_m = a.pose.position_m + (lo - size * std::pow(10.0, -5.0 + 3.0 * u(rng))) * dir;
-    b.place();
+    Body a, b;
+    test::random_touching_pair(protos, rng, a, b);
     const AxisGap best = max_gap_over_minkowski_faces(a.placed(), b.placed());
     ASSERT_LT(best.gap_m, 0.0);
     ASSERT_NE(best.face.kind, MinkowskiFace::Kind::kNone);
@@ -135,17 +110,9 @@ TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
 // A pour that settles on a floor: every kind of contact is born, steadies and is lost;
 // skipping the face search must change no bit, and it must happen.
 TEST(SteadyFace, SettlingPourIsBitIdenticalToSearchingEveryStep) {
-  Model m = test::model_with_floor(0.1);
-  m.dt_s = 0.75 * critical_time_step_s(m, 0.010);
-  State s;
-  init_bodies(m, s);
-  const double pitch = 0.03;  // m
-  for (int i = 0; i < 48; ++i) {
-    const Vec3 x(pitch * (i % 4 - 1.5), pitch * ((i / 4) % 4 - 1.5), 0.02 + pitch * (i / 16));
-    const Vec3 axis = Vec3(random_uniform(9, 1, i) - 0.5, random_uniform(9, 2, i) - 0.5, 0.3).normalized();
-    add_particle(m, s, i % 6, 0.010 + 0.004 * random_uniform(9, 3, i),
-                 Pose{x, Quat(Eigen::AngleAxisd(6.283 * random_uniform(9, 4, i), axis))});
-  }
+  test::Pour pour = test::lattice_pour(9);
+  const Model& m = pour.model;
+  State& s = pour.state;
   State full = s;
   long used = 0, touching = 0, used_on_floor = 0, touching_floor = 0;
   for (int i = 0; i < 6000; ++i) {

@@ -4,8 +4,14 @@
 
 #include <vector>
 
+#include <cstdint>
+
 #include "dem/model.h"
 #include "dem/particle_shape.h"
+#include "dem/particles.h"
+#include "dem/random.h"
+#include "dem/state.h"
+#include "dem/time_step.h"
 
 namespace dem::test {
 
@@ -44,6 +50,28 @@ inline Model model_with_floor(double half_width_m = 0.5) {
   floor.parts.push_back({"floor", box(Vec3(half_width_m, half_width_m, 0.025)).transformed(Mat3::Identity(), Vec3(0, 0, -0.025), 1.0), 1});
   m.bodies.push_back(floor);
   return m;
+}
+
+// A small pour on the floor of model_with_floor(0.1): 48 particles of the six
+// prototypes (10-14 mm) on a 30 mm lattice, every pair apart, in random
+// orientations from seed; dt 0.75 of the critical step of a 10 mm particle. Its
+// pairs go from apart to touching and back many times, and it settles.
+struct Pour {
+  Model model;
+  State state;
+};
+inline Pour lattice_pour(std::uint64_t seed) {
+  Pour p{model_with_floor(0.1), State{}};
+  p.model.dt_s = 0.75 * critical_time_step_s(p.model, 0.010);
+  init_bodies(p.model, p.state);
+  const double pitch = 0.03;  // m
+  for (int i = 0; i < 48; ++i) {
+    const Vec3 x(pitch * (i % 4 - 1.5), pitch * ((i / 4) % 4 - 1.5), 0.02 + pitch * (i / 16));
+    const Vec3 axis = Vec3(random_uniform(seed, 1, i) - 0.5, random_uniform(seed, 2, i) - 0.5, 0.3).normalized();
+    add_particle(p.model, p.state, i % 6, 0.010 + 0.004 * random_uniform(seed, 3, i),
+                 Pose{x, Quat(Eigen::AngleAxisd(6.283 * random_uniform(seed, 4, i), axis))});
+  }
+  return p;
 }
 
 }  // namespace dem::test
