@@ -9,32 +9,12 @@
 namespace dem {
 namespace {
 
-// The sine of the angle between unit x and the nearest point of a feature of a
-// Gauss map (a face normal u, or the arc of an edge from u1 to u2); 1 for 90
-// degrees or more, which is all the bound needs to know of far features.
+// The sine of the angle between unit x and a feature of a Gauss map (a face
+// normal u, or the arc of an edge); 1 for 90 degrees or more, which is all the
+// bound needs to know of far features.
 double sine_to_point(const Vec3& x, const Vec3& u) {
   if (!(x.dot(u) > 0.0)) return 1.0;
   return std::min(1.0, x.cross(u).norm());
-}
-
-double sine_to_arc(const Vec3& x, const Vec3& u1, const Vec3& u2) {
-  const Vec3 pole = u1.cross(u2);
-  // x projects into the arc (not its antipode): the nearest point is that projection
-  if (u1.cross(x).dot(pole) >= 0.0 && x.cross(u2).dot(pole) >= 0.0) {
-    const double len = pole.norm();
-    if (len > 0.0) return std::min(1.0, std::abs(x.dot(pole)) / len);
-  }
-  return std::min(sine_to_point(x, u1), sine_to_point(x, u2));
-}
-
-// the nearest arc of a body's Gauss map to x, all edges but `skip`
-double sine_to_arcs(const PlacedConvex& body, const WorldFaces& faces, const Vec3& x, int skip) {
-  double s = 1.0;
-  const auto& edges = body.shape->topology().edges;
-  for (size_t k = 0; k < edges.size(); ++k)
-    if (static_cast<int>(k) != skip)
-      s = std::min(s, sine_to_arc(x, faces.normal[edges[k].face_lo_hi], faces.normal[edges[k].face_hi_lo]));
-  return s;
 }
 
 // the nearest face normal of a body to x, all faces but `skip`
@@ -42,6 +22,26 @@ double sine_to_face_normals(const WorldFaces& faces, const Vec3& x, int skip) {
   double s = 1.0;
   for (int f = 0; f < faces.count; ++f)
     if (f != skip) s = std::min(s, sine_to_point(x, faces.normal[f]));
+  return s;
+}
+
+// the nearest arc of a body's Gauss map to x, all edges but `skip`. Every face
+// normal ends some arc other than `skip` (a face has three edges or more), so
+// the arcs' end points are the face normals, and an arc's inside counts only
+// where x projects into it (not its antipode) nearer than the best so far.
+double sine_to_arcs(const PlacedConvex& body, const WorldFaces& faces, const Vec3& x, int skip) {
+  double s = sine_to_face_normals(faces, x, -1);
+  const auto& edges = body.shape->topology().edges;
+  for (size_t k = 0; k < edges.size(); ++k) {
+    if (static_cast<int>(k) == skip) continue;
+    const Vec3& u1 = faces.normal[edges[k].face_lo_hi];
+    const Vec3& u2 = faces.normal[edges[k].face_hi_lo];
+    const Vec3 pole = u1.cross(u2);
+    const double along = x.dot(pole), pole2 = pole.squaredNorm();
+    if (!(pole2 > 0.0) || along * along >= s * s * pole2) continue;  // its great circle is no nearer
+    if (u1.cross(x).dot(pole) >= 0.0 && x.cross(u2).dot(pole) >= 0.0)
+      s = std::min(s, std::abs(along) / std::sqrt(pole2));
+  }
   return s;
 }
 
