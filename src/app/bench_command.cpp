@@ -11,6 +11,7 @@
 #include "app/frame_of_state.h"
 #include "app/options.h"
 #include "app/test_bed.h"
+#include "dem/contact_stage.h"
 #include "dem/state_hash.h"
 #include "dem/step.h"
 #include "render/renderer.h"
@@ -69,13 +70,14 @@ int bench_command(const Args& args) {
   }
   s.work.neighbour_s = s.work.detection_s = s.work.force_s = s.work.integration_s = 0.0;
   const std::int64_t builds0 = s.neighbours.builds;
-  double contacts = 0.0;
+  double contacts = 0.0, steady = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   try {
   for (int i = 0; i < steps; ++i) {
     dem::step(bed.model, s);
-    for (const auto& g : s.work.particle_contact) contacts += g.touching ? 1.0 : 0.0;
-    for (const auto& g : s.work.part_contact) contacts += g.touching ? 1.0 : 0.0;
+    const dem::SteadyFaceCount c = dem::count_steady_faces(s);
+    contacts += static_cast<double>(c.touching);
+    steady += static_cast<double>(c.steady);
   }
   } catch (const dem::SimulationError& e) {
     std::fprintf(stderr, "bucketdem: the simulation blew up: %s\n", e.what());
@@ -90,17 +92,20 @@ int bench_command(const Args& args) {
         "{\"particles\": %d, \"threads\": %d, \"steps\": %d, \"seconds\": %.6f, \"particle_steps_per_s\": %.1f, "
         "\"contacts_per_step\": %.1f, \"candidate_pairs\": %zu, \"neighbour_rebuilds\": %lld, \"dt_s\": %.4g, "
         "\"time_split_s\": {\"neighbours\": %.4f, \"detection\": %.4f, \"forces\": %.4f, \"integration\": %.4f}, "
+        "\"steady_face_share\": %.3f, "
         "\"state_bytes_per_particle\": %.0f, \"workspace_bytes_per_particle\": %.0f, \"state_hash\": \"%016llx\"}\n",
         particles, threads, steps, seconds, rate, contacts / steps, s.neighbours.particle_pairs.size(),
         static_cast<long long>(s.neighbours.builds - builds0), bed.model.dt_s, w.neighbour_s, w.detection_s, w.force_s,
-        w.integration_s, mem.state_bytes / particles, mem.workspace_bytes / particles,
-        static_cast<unsigned long long>(dem::state_hash(s)));
+        w.integration_s, contacts > 0 ? steady / contacts : 0.0, mem.state_bytes / particles,
+        mem.workspace_bytes / particles, static_cast<unsigned long long>(dem::state_hash(s)));
   } else {
     std::printf("bench: %d particles, %d thread(s), %d steps of dt = %.4g s in %.3f s\n", particles, threads, steps,
                 bed.model.dt_s, seconds);
     std::printf("  %.0f particle-steps/s, %.1f contacts per step (%zu candidate pairs, %lld list rebuilds)\n", rate,
                 contacts / steps, s.neighbours.particle_pairs.size(),
                 static_cast<long long>(s.neighbours.builds - builds0));
+    std::printf("  %.0f%% of the touching pairs hold a steady face (their face search is skipped)\n",
+                contacts > 0 ? 100 * steady / contacts : 0.0);
     const double total = w.neighbour_s + w.detection_s + w.force_s + w.integration_s;
     std::printf("  time: neighbours %.0f%%, contact detection %.0f%%, forces %.0f%%, integration %.0f%%\n",
                 100 * w.neighbour_s / total, 100 * w.detection_s / total, 100 * w.force_s / total,

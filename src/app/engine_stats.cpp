@@ -1,5 +1,7 @@
 #include "app/engine_stats.h"
 
+#include "dem/contact_stage.h"
+
 namespace app {
 
 EngineStats::EngineStats(const dem::State& state)
@@ -12,6 +14,9 @@ EngineStats::EngineStats(const dem::State& state)
 void EngineStats::sample(const dem::State& state) {
   for (const dem::ContactGeometry& g : state.work.particle_contact) particle_contacts_ += g.touching ? 1.0 : 0.0;
   for (const dem::ContactGeometry& g : state.work.part_contact) part_contacts_ += g.touching ? 1.0 : 0.0;
+  const dem::SteadyFaceCount c = dem::count_steady_faces(state);
+  touching_ += static_cast<double>(c.touching);
+  steady_ += static_cast<double>(c.steady);
   candidate_pairs_ += static_cast<double>(state.neighbours.particle_pairs.size());
   ++samples_;
 }
@@ -25,6 +30,7 @@ scene::JsonValue EngineStats::json(const dem::State& state) const {
       .set("plate_contacts_per_step", part_contacts_ / n)
       .set("candidate_pairs_per_step", candidate_pairs_ / n)
       .set("neighbour_rebuilds", static_cast<std::int64_t>(state.neighbours.builds - builds0_))
+      .set("steady_face_share", touching_ > 0 ? steady_ / touching_ : 0.0)
       .set("time_split_s", scene::JsonValue::object()
                                .set("neighbours", w.neighbour_s - neighbour_s0_)
                                .set("detection", w.detection_s - detection_s0_)

@@ -20,6 +20,7 @@ class EngineStats {
   double neighbour_s0_, detection_s0_, force_s0_, integration_s0_;
   std::int64_t builds0_;
   double samples_ = 0, particle_contacts_ = 0, part_contacts_ = 0, candidate_pairs_ = 0;
+  double touching_ = 0, steady_ = 0;  // touching pairs, and those holding a steady face
 };
 
 }  // namespace app

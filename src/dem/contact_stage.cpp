@@ -312,4 +312,25 @@ void accumulate_forces(const Model&, State& state) {
   }
 }
 
+SteadyFaceCount count_steady_faces(const State& state) {
+  const Workspace& w = state.work;
+  SteadyFaceCount c;
+  const auto& pairs = state.neighbours.particle_pairs;
+  for (size_t k = 0; k < pairs.size() && k < w.particle_contact.size(); ++k) {
+    if (!w.particle_contact[k].touching) continue;
+    ++c.touching;
+    const std::int64_t travelled = w.travel[static_cast<size_t>(pairs[k].a)] + w.travel[static_cast<size_t>(pairs[k].b)];
+    if (k < w.pair_steady.size() && travelled <= w.pair_steady[k].until) ++c.steady;
+  }
+  const auto& part_pairs = state.neighbours.part_pairs;
+  for (size_t k = 0; k < part_pairs.size() && k < w.part_contact.size(); ++k) {
+    if (!w.part_contact[k].touching) continue;
+    ++c.touching;
+    const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(part_pairs[k].body)] + part_pairs[k].part);
+    const std::int64_t travelled = w.travel[static_cast<size_t>(part_pairs[k].particle)] + w.part_travel[q];
+    if (k < w.part_pair_steady.size() && travelled <= w.part_pair_steady[k].until) ++c.steady;
+  }
+  return c;
+}
+
 }  // namespace dem

@@ -21,4 +21,13 @@ void compute_contact_forces(const Model& model, State& state);
 // per-particle and per-part sums, in a fixed order whatever the thread count
 void accumulate_forces(const Model& model, State& state);
 
+// After detection: the touching pairs (particle and particle-part), and how many of
+// them hold a steady face whose budget is not spent (steady_face.h): a measure of
+// how much of the face search the exact skip saves.
+struct SteadyFaceCount {
+  long touching = 0;
+  long steady = 0;
+};
+SteadyFaceCount count_steady_faces(const State& state);
+
 }  // namespace dem

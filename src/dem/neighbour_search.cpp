@@ -1,4 +1,6 @@
 #include "dem/neighbour_search.h"
+
+#include "dem/separation_bound.h"
 #include "dem/parallel.h"
 
 #include <algorithm>
@@ -106,7 +108,9 @@ void for_each_candidate(const Grid& g, const std::vector<Vec3>& x, const std::ve
       }
 }
 
-void build_particle_pairs(const Model& model, State& state, const std::vector<double>& radius) {
+// from[k]: the index in the old list of new pair k, -1 for a new pair
+void build_particle_pairs(const Model& model, State& state, const std::vector<double>& radius,
+                          std::vector<int>& from) {
   const auto& x = state.particles.position_m;
   const int n = static_cast<int>(x.size());
   std::vector<ParticlePair> fresh;
@@ -134,18 +138,21 @@ void build_particle_pairs(const Model& model, State& state, const std::vector<do
   }
   // carry what the surviving pairs remember (both lists sorted by (a, b))
   const auto& old = state.neighbours.particle_pairs;
+  from.assign(fresh.size(), -1);
   size_t k = 0;
-  for (ParticlePair& p : fresh) {
+  for (size_t q = 0; q < fresh.size(); ++q) {
+    ParticlePair& p = fresh[q];
     while (k < old.size() && (old[k].a < p.a || (old[k].a == p.a && old[k].b < p.b))) ++k;
     if (k < old.size() && old[k].a == p.a && old[k].b == p.b) {
       p.plane = old[k].plane;
       p.history = old[k].history;
+      from[q] = static_cast<int>(k);
     }
   }
   state.neighbours.particle_pairs = std::move(fresh);
 }
 
-void build_part_pairs(const Model& model, State& state, const std::vector<double>& radius) {
+void build_part_pairs(const Model& model, State& state, const std::vector<double>& radius, std::vector<int>& from) {
   const auto& x = state.particles.position_m;
   std::vector<PartPair> fresh;
   for (size_t b = 0; b < model.bodies.size(); ++b) {
@@ -171,15 +178,31 @@ void build_part_pairs(const Model& model, State& state, const std::vector<double
   }
   const auto& old = state.neighbours.part_pairs;
   auto key = [](const PartPair& p) { return std::tuple(p.body, p.part, p.particle); };
+  from.assign(fresh.size(), -1);
   size_t k = 0;
-  for (PartPair& p : fresh) {
+  for (size_t q = 0; q < fresh.size(); ++q) {
+    PartPair& p = fresh[q];
     while (k < old.size() && key(old[k]) < key(p)) ++k;
     if (k < old.size() && key(old[k]) == key(p)) {
       p.plane = old[k].plane;
       p.history = old[k].history;
+      from[q] = static_cast<int>(k);
     }
   }
   state.neighbours.part_pairs = std::move(fresh);
+}
+
+// The workspace's per-pair records (separation_bound.h, steady_face.h) of the pairs
+// that survive a rebuild go with them, so that a rebuild does not undo the skips:
+// they depend on the pair and the odometers only, not on the list. v is kept
+// only if it belongs to the old list (old_size entries); new pairs get `fresh`.
+template <class T>
+void carry(std::vector<T>& v, const std::vector<int>& from, size_t old_size, bool valid, const T& fresh) {
+  std::vector<T> out(from.size(), fresh);
+  if (valid && v.size() == old_size)
+    for (size_t k = 0; k < from.size(); ++k)
+      if (from[k] >= 0) out[k] = v[static_cast<size_t>(from[k])];
+  v = std::move(out);
 }
 
 // for each particle its pair slots in increasing pair order: fixed summation order
@@ -221,9 +244,18 @@ bool update_neighbour_lists(const Model& model, State& state) {
   const size_t n = state.particles.size();
   std::vector<double> radius(n);
   for (size_t i = 0; i < n; ++i) radius[i] = particle_radius_m(model, state, i);
-  build_particle_pairs(model, state, radius);
-  build_part_pairs(model, state, radius);
-  build_adjacency(n, state.neighbours.particle_pairs, state.neighbours.part_pairs, state.work);
+  // the workspace's records belong to the lists being replaced (not, e.g., to a checkpoint's)
+  Workspace& w = state.work;
+  const bool records_valid = w.clearance_builds == state.neighbours.builds;
+  const size_t old_pairs = state.neighbours.particle_pairs.size(), old_parts = state.neighbours.part_pairs.size();
+  std::vector<int> from_pairs, from_parts;
+  build_particle_pairs(model, state, radius, from_pairs);
+  build_part_pairs(model, state, radius, from_parts);
+  build_adjacency(n, state.neighbours.particle_pairs, state.neighbours.part_pairs, w);
+  carry(w.pair_clear_until, from_pairs, old_pairs, records_valid, kNoClearance);
+  carry(w.particle_contact, from_pairs, old_pairs, records_valid, ContactGeometry{});
+  carry(w.pair_steady, from_pairs, old_pairs, records_valid, SteadyRecord{});
+  carry(w.part_pair_steady, from_parts, old_parts, records_valid, SteadyRecord{});
   NeighbourLists& nl = state.neighbours;
   nl.reference_position_m = state.particles.position_m;
   nl.reference_body_pose.clear();
@@ -234,6 +266,7 @@ bool update_neighbour_lists(const Model& model, State& state) {
   }
   nl.valid = true;
   ++nl.builds;
+  w.clearance_builds = nl.builds;
   return true;
 }
 
