@@ -163,7 +163,8 @@ void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedC
 // returns false, and the caller climbs as before.
 // A steady face whose budget is not spent stands in for the face search: it is
 // then the search's result (steady_face.h) as long as its gap is negative and
-// passes the bar. Each complete search that proves the overlap renews it.
+// passes the bar. Each complete search that proves the overlap renews it, and so
+// does a step where it stood in, when the caller asks (steady_face_request).
 bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                    const GapEval& g, const Vec3& n, double length_m, Plane& p,
                    std::optional<OverlapIntegrals>& overlap, int& iterations, SteadyFace* steady) {
@@ -191,13 +192,11 @@ bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConv
   p = plane_of(m.normal, gm);
   overlap = o;
   if (steady != nullptr) {
-    if (!searched) {
-      steady->outcome = SteadyFace::Outcome::kUsed;
-    } else {
-      steady->face = m.face;
+    steady->outcome = searched ? SteadyFace::Outcome::kRenewed : SteadyFace::Outcome::kUsed;
+    steady->face = m.face;
+    // a face that stood in is the best face here too: its bound holds from this pose
+    if (searched || steady->want_budget)
       steady->budget_m = steady_face_budget_m(a, fa, b, fb, m.face, m.normal, gm.gap_m, gm.ia, gm.ib, eps_m);
-      steady->outcome = SteadyFace::Outcome::kRenewed;
-    }
   }
   return true;
 }
