@@ -74,6 +74,7 @@ void update_world_geometry(const Model& model, State& state) {
     w.travel.assign(p.size(), 0);
     w.pair_clear_until.clear();
     w.pair_steady.clear();
+    w.part_pair_steady.clear();
   }
   w.angular_velocity_rad_s.resize(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelItems)

@@ -22,6 +22,7 @@ int add_particle(const Model& model, State& state, int shape, double size_m, con
   p.angular_momentum_kg_m2_s.push_back(Vec3::Zero());
   p.force_N.push_back(Vec3::Zero());
   p.torque_N_m.push_back(Vec3::Zero());
+  state.work.clearance_builds = -1;  // the workspace's per-pair records are of the old lists
   state.neighbours.valid = false;
   return static_cast<int>(p.size() - 1);
 }
@@ -75,6 +76,7 @@ size_t remove_particles(State& state, const std::function<bool(int)>& remove) {
   }
   nl.part_pairs = std::move(part_pairs);
   nl.valid = false;  // history is kept; the lists are rebuilt (and the history carried) next step
+  state.work.clearance_builds = -1;  // the workspace's per-pair records are of the old numbering
   return removed;
 }
 

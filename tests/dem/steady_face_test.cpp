@@ -107,8 +107,9 @@ TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
   RecordProperty("mean_budget_over_depth", std::to_string(budgets_over_depth / with_budget));
 }
 
-// A pour that settles on a floor: every kind of contact is born, steadies and is lost;
-// skipping the face search must change no bit, and it must happen.
+// A pour that settles on a floor: every kind of contact is born, steadies and is lost,
+// grains are taken out and put in; skipping the face search (and the separated pairs)
+// must change no bit, and it must happen.
 TEST(SteadyFace, SettlingPourIsBitIdenticalToSearchingEveryStep) {
   test::Pour pour = test::lattice_pour(9);
   const Model& m = pour.model;
@@ -116,19 +117,36 @@ TEST(SteadyFace, SettlingPourIsBitIdenticalToSearchingEveryStep) {
   State full = s;
   long used = 0, touching = 0, used_on_floor = 0, touching_floor = 0;
   for (int i = 0; i < 6000; ++i) {
+    // a record that may stand in was made since the odometers last started (not before the
+    // renumbering of a removal, whose odometers were others)
     const auto& steady = s.work.pair_steady;
     for (size_t k = 0; k < steady.size() && k < s.neighbours.particle_pairs.size(); ++k) {
       const ParticlePair& p = s.neighbours.particle_pairs[k];
-      used += s.work.travel[static_cast<size_t>(p.a)] + s.work.travel[static_cast<size_t>(p.b)] <= steady[k].until ? 1 : 0;
+      const std::int64_t travelled = s.work.travel[static_cast<size_t>(p.a)] + s.work.travel[static_cast<size_t>(p.b)];
+      if (travelled > steady[k].until) continue;
+      ++used;
+      ASSERT_LE(steady[k].since, travelled) << "a stale particle-pair record, step " << i;
     }
     const auto& on_parts = s.work.part_pair_steady;
     for (size_t k = 0; k < on_parts.size() && k < s.neighbours.part_pairs.size(); ++k) {
       const PartPair& p = s.neighbours.part_pairs[k];
       const size_t q = static_cast<size_t>(s.work.part_begin[static_cast<size_t>(p.body)] + p.part);
-      used_on_floor += s.work.travel[static_cast<size_t>(p.particle)] + s.work.part_travel[q] <= on_parts[k].until ? 1 : 0;
+      const std::int64_t travelled = s.work.travel[static_cast<size_t>(p.particle)] + s.work.part_travel[q];
+      if (travelled > on_parts[k].until) continue;
+      ++used_on_floor;
+      ASSERT_LE(on_parts[k].since, travelled) << "a stale floor record, step " << i;
+    }
+    // grains taken out and put in renumber the pairs (as the pile protocol's trim and drops do)
+    if (i == 2500 || i == 3500) {
+      for (State* x : {&s, &full}) {
+        if (i == 2500) remove_particles(*x, [](int k) { return k % 7 == 3; });
+        if (i == 3500) add_particle(m, *x, 2, 0.012, Pose{Vec3(0.0, 0.0, 0.15), Quat::Identity()});
+      }
     }
     step(m, s);
-    full.work.pair_steady.clear();  // every touching pair searches all its faces
+    // the reference skips nothing: every pair tested, every touching pair searches all its faces
+    full.work.pair_clear_until.clear();
+    full.work.pair_steady.clear();
     full.work.part_pair_steady.clear();
     step(m, full);
     if (i % 100 == 99) {
