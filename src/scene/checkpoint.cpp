@@ -18,6 +18,24 @@ constexpr std::uint32_t kVersion = 3;  // 2: the caller's extra bytes at the end
 using Writer = BinaryWriter;
 using Reader = BinaryReader;
 
+// A PartPair has padding after `part` (its PlaneCache is 8-aligned); written raw it
+// would carry whatever bytes the pair was built with, so two equal states could give
+// different files. Each pair is written from a copy with zeroed padding.
+void part_pairs_io(Writer& w, const std::vector<dem::PartPair>& pairs) {
+  w.pod(static_cast<std::uint64_t>(pairs.size()));
+  for (const dem::PartPair& p : pairs) {
+    dem::PartPair c;
+    std::memset(static_cast<void*>(&c), 0, sizeof c);
+    c.particle = p.particle;
+    c.body = p.body;
+    c.part = p.part;
+    c.plane = p.plane;
+    c.history = p.history;
+    w.pod(c);
+  }
+}
+void part_pairs_io(Reader& r, std::vector<dem::PartPair>& pairs) { r.vec(pairs); }
+
 template <class IO, class S>
 void fields(IO& io, S& s) {
   io.pod(s.time_s);
@@ -35,7 +53,7 @@ void fields(IO& io, S& s) {
   io.vec(p.torque_N_m);
   auto& nl = s.neighbours;
   io.vec(nl.particle_pairs);
-  io.vec(nl.part_pairs);
+  part_pairs_io(io, nl.part_pairs);
   io.vec(nl.reference_position_m);
   io.vec(nl.reference_body_pose);
   io.vec(nl.reference_body_active);

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "dem/particles.h"
 #include "dem/random.h"
@@ -36,6 +39,34 @@ Heap falling_heap() {
     dem::add_particle(s.model, s.state, i % 6, 0.012, dem::Pose{x, q});
   }
   return s;
+}
+
+std::string bytes_of(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Equal states give equal files, whatever bytes the pairs' padding held (the
+// particle-plate pairs have some): files can be compared to compare runs.
+TEST(Checkpoint, EqualStatesGiveEqualFiles) {
+  static_assert(sizeof(dem::PartPair) > 3 * sizeof(int) + sizeof(dem::PlaneCache) + sizeof(dem::ContactHistory),
+                "no padding: this test would prove nothing");
+  const scene_test::TempDir dir;
+  Heap a = falling_heap();
+  for (int i = 0; i < 300; ++i) dem::step(a.model, a.state);
+  ASSERT_GT(a.state.neighbours.part_pairs.size(), 0u);
+  save_checkpoint(dir.path() / "clean.ckpt", a.state, 42);
+  for (dem::PartPair& p : a.state.neighbours.part_pairs) {
+    const dem::PartPair keep = p;
+    std::memset(static_cast<void*>(&p), 0xAB, sizeof p);
+    p.particle = keep.particle;
+    p.body = keep.body;
+    p.part = keep.part;
+    p.plane = keep.plane;
+    p.history = keep.history;
+  }
+  save_checkpoint(dir.path() / "poisoned.ckpt", a.state, 42);
+  EXPECT_EQ(bytes_of(dir.path() / "clean.ckpt"), bytes_of(dir.path() / "poisoned.ckpt"));
 }
 
 TEST(Checkpoint, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
