@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 
@@ -181,7 +182,8 @@ bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConv
   }
   if (searched) m = max_gap_over_minkowski_faces(a, fa, b, fb, n, g.bottom_b_m - d_m, g.top_a_m + d_m, bar_m, true);
   if (!(m.gap_m > -INFINITY)) return false;
-  const GapEval gm = gap_along(a, b, m.normal);
+  // the same normal to the bit (a face of a body that has not turned): the same supports
+  const GapEval gm = std::memcmp(m.normal.data(), n.data(), sizeof(Vec3)) == 0 ? g : gap_along(a, b, m.normal);
   if (gm.gap_m > 0.0) {
     GjkSimplex simplex;
     p = shortest_link(a, b, m.normal, gm, length_m, simplex, iterations);

@@ -170,6 +170,8 @@ void ConvexPolyhedron::build_derived() {
   inner_radius_m_ = INFINITY;
   for (size_t f = 0; f < normals_.size(); ++f)
     inner_radius_m_ = std::min(inner_radius_m_, offsets_[f] - normals_[f].dot(mean));
+  min_face_offset_m_ = INFINITY;
+  for (double o : offsets_) min_face_offset_m_ = std::min(min_face_offset_m_, o);
 }
 
 MassProperties ConvexPolyhedron::mass_properties() const {

@@ -57,6 +57,9 @@ class ConvexPolyhedron {
   double bounding_radius_m() const { return bounding_radius_m_; }
   // radius of a ball inside: about the vertices' mean, the nearest face plane (m)
   double inner_radius_m() const { return inner_radius_m_; }
+  // the smallest face offset: the distance from the origin to the nearest face
+  // plane (m), <= 0 if the origin is not inside
+  double min_face_offset_m() const { return min_face_offset_m_; }
 
   MassProperties mass_properties() const;
 
@@ -78,6 +81,7 @@ class ConvexPolyhedron {
   std::vector<double> topology_edge_lengths_m_;
   double bounding_radius_m_ = 0.0;
   double inner_radius_m_ = 0.0;
+  double min_face_offset_m_ = 0.0;
 };
 
 // A shape moved to its principal frame: centroid at the origin, principal axes

@@ -204,33 +204,66 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
   // The first side test only uses B's face normals, so it is done once per arc
   // of A against them, not once per pair.
   Arc arcs_a[kMaxEdges], arcs_b[kMaxEdges];
-  const int na = edge_arcs(a, fa, false, reach_a, position_a, height_a, min_height_a_m, arcs_a);
-  const int nb = na > 0 ? edge_arcs(b, fb, true, reach_b, position_b, height_b, max_height_b_m, arcs_b) : 0;
-  for (int i = 0; i < na; ++i) {
-    Sides b_about_a{0, 0};
-    bool sides_known = false;
-    for (int j = 0; j < nb; ++j) {
-      if (overlapping && best.gap_m < 0.0) {
-        // B - A holds the origin: its best face holds the foot of the origin's
-        // perpendicular, a difference b - a of points of the two edges as long as
-        // the depth, no longer than the best so far, and both points within reach
-        // (1e-9 more: the pieces' own round-off)
-        const double reach_m = (arcs_a[i].half_m + arcs_b[j].half_m - best.gap_m) * (1.0 + 1e-9);
-        if ((arcs_a[i].mid_m - arcs_b[j].mid_m).squaredNorm() > reach_m * reach_m) continue;
+  auto edge_pairs = [&](int na, int nb) {
+    for (int i = 0; i < na; ++i) {
+      Sides b_about_a{0, 0};
+      bool sides_known = false;
+      for (int j = 0; j < nb; ++j) {
+        if (overlapping && best.gap_m < 0.0) {
+          // B - A holds the origin: its best face holds the foot of the origin's
+          // perpendicular, a difference b - a of points of the two edges as long as
+          // the depth, no longer than the best so far, and both points within reach
+          // (1e-9 more: the pieces' own round-off)
+          const double reach_m = (arcs_a[i].half_m + arcs_b[j].half_m - best.gap_m) * (1.0 + 1e-9);
+          if ((arcs_a[i].mid_m - arcs_b[j].mid_m).squaredNorm() > reach_m * reach_m) continue;
+        }
+        if (!sides_known) {
+          b_about_a = sides_of(gauss_b, nfb, arcs_a[i].pole);
+          sides_known = true;
+        }
+        if (!straddles(b_about_a, arcs_b[j])) continue;
+        Vec3 n;
+        double gap = 0.0;
+        if (!edge_pair_face(a, b, arcs_a[i], arcs_b[j], n, gap)) continue;
+        if (gap > best.gap_m)
+          best = {n, gap,
+                  {Kind::kEdges, static_cast<std::int8_t>(arcs_a[i].edge), static_cast<std::int8_t>(arcs_b[j].edge)}},
+          found = true;
       }
-      if (!sides_known) {
-        b_about_a = sides_of(gauss_b, nfb, arcs_a[i].pole);
-        sides_known = true;
-      }
-      if (!straddles(b_about_a, arcs_b[j])) continue;
-      Vec3 n;
-      double gap = 0.0;
-      if (!edge_pair_face(a, b, arcs_a[i], arcs_b[j], n, gap)) continue;
-      if (gap > best.gap_m)
-        best = {n, gap,
-                {Kind::kEdges, static_cast<std::int8_t>(arcs_a[i].edge), static_cast<std::int8_t>(arcs_b[j].edge)}},
-        found = true;
     }
+  };
+  if (overlapping && best.gap_m < 0.0) {
+    // The same argument once per edge of B for all of A's edges at once: A lies
+    // in its bounding ball (centre c, radius R), so an edge of B farther than
+    // R + depth from c holds no point b with |b - a| <= depth for a in A (a
+    // margin far above round-off keeps it so in floating point; the bar only
+    // rises). Should the best gap turn positive, the pairs are gone through again
+    // without this shortcut, as the caller may then need a separating face.
+    const AxisGap before = best;
+    const bool found_before = found;
+    const Vec3& c = a.pose.position_m;
+    const double far_m = (a.scale * a.shape->bounding_radius_m() - best.gap_m) * (1.0 + 1e-6);
+    const int all_b = edge_arcs(b, fb, true, reach_b, position_b, height_b, max_height_b_m, arcs_b);
+    int nb = 0;
+    for (int j = 0; j < all_b; ++j) {
+      const Vec3& p0 = vb[static_cast<size_t>(arcs_b[j].vertex)];
+      const Vec3& d = arcs_b[j].dir_m;
+      const double t = std::clamp((c - p0).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      if ((c - p0 - t * d).squaredNorm() > far_m * far_m) continue;
+      if (nb != j) arcs_b[nb] = arcs_b[j];
+      ++nb;
+    }
+    const int na = nb > 0 ? edge_arcs(a, fa, false, reach_a, position_a, height_a, min_height_a_m, arcs_a) : 0;
+    edge_pairs(na, nb);
+    if (nb < all_b && !(best.gap_m < 0.0)) {
+      best = before;
+      found = found_before;
+      const int na_all = edge_arcs(a, fa, false, reach_a, position_a, height_a, min_height_a_m, arcs_a);
+      edge_pairs(na_all, na_all > 0 ? edge_arcs(b, fb, true, reach_b, position_b, height_b, max_height_b_m, arcs_b) : 0);
+    }
+  } else {
+    const int na = edge_arcs(a, fa, false, reach_a, position_a, height_a, min_height_a_m, arcs_a);
+    edge_pairs(na, na > 0 ? edge_arcs(b, fb, true, reach_b, position_b, height_b, max_height_b_m, arcs_b) : 0);
   }
   if (!found) best.gap_m = -INFINITY;
   return best;

@@ -149,7 +149,7 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
   }
 }
 
-// The slab faces of the second body whose plane has all of the first body,
+// Drops the slab faces of the second body whose plane has all of the first body,
 // grown by the tolerance, strictly on its inner side: such a face cannot meet
 // A (its clipped polygon is empty) and its plane cuts no face of A (no vertex
 // of A is outside it), so dropping them changes no bit of the result. They are
@@ -158,22 +158,20 @@ void add_clipped_faces(const PlacedConvex& x, const SlabFaces& mine, const World
 // distance of A's face planes from its centre c, A grown by tol lies within
 // (1 + tol / rho) A about c, inside the sphere of radius r (1 + tol / rho);
 // the extra 1e-6 r keeps round-off far away.
-SlabFaces faces_near(const SlabFaces& faces, const WorldFaces& planes, const PlacedConvex& other, double tol_m) {
-  const auto& offsets = other.shape->face_offsets();
-  double rho = INFINITY;
-  for (double o : offsets) rho = std::min(rho, other.scale * o);
-  if (!(rho > 0.0)) return faces;  // centre not inside: no bound
+// (scale * min offset is the smallest of scale * offset, to the bit: scale > 0)
+void drop_far_faces(SlabFaces& faces, const WorldFaces& planes, const PlacedConvex& other, double tol_m) {
+  const double rho = other.scale * other.shape->min_face_offset_m();
+  if (!(rho > 0.0)) return;  // centre not inside: no bound
   const double r = other.scale * other.shape->bounding_radius_m();
   const double reach = r * (1.0 + tol_m / rho) + 1e-6 * r;
   const Vec3& c = other.pose.position_m;
-  SlabFaces out;
-  out.vertices = faces.vertices;
+  int kept = 0;
   for (int k = 0; k < faces.count; ++k) {
     const int g = faces.index[k];
     if (planes.normal[g].dot(c) - planes.offset_m[g] < -reach) continue;
-    out.index[out.count++] = g;
+    faces.index[kept++] = g;
   }
-  return out;
+  faces.count = kept;
 }
 
 // The common cases of a vertex, an edge or a face of one body pressed through a
@@ -348,7 +346,8 @@ bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const Placed
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, bool allow_cap,
                        OverlapIntegrals& out) {
   const SlabFaces sa = slab_faces(a, n, bottom_b_m - tol_m);
-  const SlabFaces sb = faces_near(slab_faces(b, -n, -top_a_m - tol_m), pb, a, tol_m);
+  SlabFaces sb = slab_faces(b, -n, -top_a_m - tol_m);
+  drop_far_faces(sb, pb, a, tol_m);
   Moments mom;
   mom.up = n;
   // one body's few vertices in the slab pressed through a face of the other, or

@@ -85,6 +85,27 @@ double distance_inside_edge_face(const PlacedConvex& a, int ea, const PlacedConv
   return sine_times_lengths * std::min(std::min(s, 1.0 - s) / std::sqrt(bb), std::min(t, 1.0 - t) / std::sqrt(aa));
 }
 
+// How much farther than the search's reach every edge of B lies from A: the
+// smallest distance from A's centre c to an edge of B, less A's bounding radius
+// R and the depth, with the search's relative margin (minkowski_search.cpp: an
+// edge of B beyond (R + depth)(1 + 1e-6) of c is skipped with all its pairs).
+// If positive, no edge pair can be the search's answer while each body's edges
+// move by less than a third of it: the face normals alone compete.
+double edges_of_b_clear_m(const PlacedConvex& a, const PlacedConvex& b, double depth_m) {
+  const Vec3& c = a.pose.position_m;
+  const double reach_m = a.scale * a.shape->bounding_radius_m() + depth_m;
+  const double near_m = reach_m * (1.0 + 2e-6);
+  double nearest2_m2 = INFINITY;
+  for (const ShapeTopology::Edge& e : b.shape->topology().edges) {
+    const Vec3& p0 = b.world_vertices[static_cast<size_t>(e.lo)];
+    const Vec3 d = b.world_vertices[static_cast<size_t>(e.hi)] - p0;
+    const double t = std::clamp((c - p0).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    nearest2_m2 = std::min(nearest2_m2, (c - p0 - t * d).squaredNorm());
+    if (nearest2_m2 <= near_m * near_m) return 0.0;  // an edge within reach: not clear
+  }
+  return std::sqrt(nearest2_m2) / (1.0 + 2e-6) - reach_m;
+}
+
 // Whether G(n) < limit for every n at an angle in [theta_2, pi] from n (cos2,
 // sin2: of theta_2), from a point q of B - A: G(n) <= q.n. With q = H n + L m
 // (m across n), q.n <= H cos + L sin, which peaks at atan2(L, H). Two points
@@ -124,17 +145,21 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
   const double depth_m = -gap_m;
   if (!(depth_m > 0.0)) return 0.0;
   // the disc of F about the foot, and the sines of the nearest other features of
-  // A's Gauss map (about n) and of -B's (B's own, about -n)
+  // A's Gauss map (about n) and of -B's (B's own, about -n). Where B's edges are
+  // clear of A (a plate under a particle), no edge pair competes, so only the
+  // other body's face normals count, not its arcs (a grain resting on an edge).
   double disc_m = 0.0, sine_a = 1.0, sine_b = 1.0;
+  double clear_m = 0.0;  // > 0: the edges of B are clear of A by 3 x clear_m of travel
+  if (face.kind == Kind::kFaceOfA || face.kind == Kind::kFaceOfB) clear_m = edges_of_b_clear_m(a, b, depth_m) / 3.0;
   switch (face.kind) {
     case Kind::kFaceOfA:  // F = (B's lowest vertex) - (face of A)
       disc_m = distance_inside_face(a, fa, face.a, b.world_vertices[static_cast<size_t>(bottom_b)] - gap_m * n);
       sine_a = sine_to_face_normals(fa, n, face.a);
-      sine_b = sine_to_arcs(b, fb, -n, -1);
+      sine_b = clear_m > 0.0 ? sine_to_face_normals(fb, -n, -1) : sine_to_arcs(b, fb, -n, -1);
       break;
     case Kind::kFaceOfB:  // F = (face of B) - (A's highest vertex)
       disc_m = distance_inside_face(b, fb, face.b, a.world_vertices[static_cast<size_t>(top_a)] + gap_m * n);
-      sine_a = sine_to_arcs(a, fa, n, -1);
+      sine_a = clear_m > 0.0 ? sine_to_face_normals(fa, n, -1) : sine_to_arcs(a, fa, n, -1);
       sine_b = sine_to_face_normals(fb, -n, face.b);
       break;
     case Kind::kEdges:
@@ -159,7 +184,7 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
   const double by_a = (psi_a - eps_m / s) / (2.0 / s + kTurnPerTravel / rho_a);
   const double by_b = (psi_b - eps_m / s) / (2.0 / s + kTurnPerTravel / rho_b);
   const double by_cap = 0.5 * (t_cap - depth_m - eps_m);
-  const double budget_m = std::min({by_a, by_b, by_cap});
+  const double budget_m = clear_m > 0.0 ? std::min({by_a, by_b, by_cap, clear_m}) : std::min({by_a, by_b, by_cap});
   if (!(budget_m > 0.0)) return 0.0;
   // the far side: between theta_2 and pi, G must stay under -T too
   const double t_m = depth_m + 2.0 * budget_m + eps_m;

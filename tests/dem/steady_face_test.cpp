@@ -107,6 +107,72 @@ TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
   RecordProperty("mean_budget_over_depth", std::to_string(budgets_over_depth / with_budget));
 }
 
+// A grain pressed into a wide plate (a particle-part pair): the plate's edges are
+// far, so no edge pair competes and only the grain's face normals bound the budget,
+// not its arcs. Within the budget the search as the contact query runs it (filtered
+// by the cached normal's slab, with its bar) returns the same face, to the bit.
+TEST(SteadyFace, GrainOnAPlateKeepsItsFaceWithinTheBudget) {
+  const std::vector<ParticleShape> protos = test::six_prototypes();
+  std::vector<Vec3> corners;
+  for (int k = 0; k < 8; ++k) corners.emplace_back(k & 1 ? 0.15 : -0.15, k & 2 ? 0.15 : -0.15, k & 4 ? 0.0 : -0.02);
+  const ConvexPolyhedron plate = ConvexPolyhedron::hull(corners);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // the query's search from a cached normal n (common_plane.cpp, direct_search)
+  auto search = [](const Body& a, const Body& b, const Vec3& n) {
+    double top = 0.0, bottom = 0.0;
+    support_vertex(a.world, n, top);
+    support_vertex(b.world, -n, bottom);
+    const double gap = -bottom - top, length = a.scale * a.shape->bounding_radius_m();
+    return max_gap_over_minkowski_faces(a.placed(), WorldFaces(a.placed()), b.placed(), WorldFaces(b.placed()), n,
+                                        -bottom + gap, top - gap, gap - 1e-12 * length, true);
+  };
+  int with_budget = 0, checked = 0;
+  double budgets_over_depth = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Body a{&protos[rng() % protos.size()].shape, {Vec3::Zero(), test::random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
+    Body b{&plate, {Vec3::Zero(), Quat::Identity()}, 1.0, {}};
+    a.place();
+    b.place();
+    double low = INFINITY;
+    for (const Vec3& v : a.world) low = std::min(low, v.z());
+    const double depth = a.scale * std::pow(10.0, -5.0 + 3.0 * u(rng));
+    a.pose.position_m = Vec3(0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5), -low - depth);
+    a.place();
+    const AxisGap best = search(a, b, Vec3(0.0, 0.0, -1.0));
+    ASSERT_LT(best.gap_m, 0.0);
+    double top = 0.0, bottom = 0.0;
+    const int ia = support_vertex(a.world, best.normal, top);
+    const int ib = support_vertex(b.world, -best.normal, bottom);
+    const double budget = steady_face_budget_m(a.placed(), WorldFaces(a.placed()), b.placed(), WorldFaces(b.placed()),
+                                               best.face, best.normal, -bottom - top, ia, ib,
+                                               1e-9 * a.scale * a.shape->bounding_radius_m());
+    if (!(budget > 0.0)) continue;
+    ++with_budget;
+    budgets_over_depth += budget / depth;
+    // the whole budget (often enough to lift the grain off) and parts of it
+    for (const double times : {1.0, 0.1, 0.01, 0.001}) {
+      Body a2 = a, b2 = b;
+      const double share = u(rng);
+      move_by(a2, times * share * budget, rng);
+      move_by(b2, times * (1.0 - share) * budget, rng);
+      // a pair that has come apart is not offered the face (the query checks its gap)
+      const AxisGap alone =
+          gap_of_minkowski_face(a2.placed(), WorldFaces(a2.placed()), b2.placed(), WorldFaces(b2.placed()), best.face);
+      if (!(alone.gap_m < -1e-9 * a.scale * a.shape->bounding_radius_m())) continue;
+      const AxisGap moved = search(a2, b2, best.normal);
+      ++checked;
+      ASSERT_TRUE(same_face(moved.face, best.face)) << "trial " << trial;
+      EXPECT_EQ(alone.normal, moved.normal) << "trial " << trial;
+      EXPECT_EQ(alone.gap_m, moved.gap_m) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(with_budget, 1500);
+  EXPECT_GT(checked, 5000);
+  RecordProperty("checked", std::to_string(checked));
+  RecordProperty("mean_budget_over_depth", std::to_string(budgets_over_depth / with_budget));
+}
+
 // A pour that settles on a floor: every kind of contact is born, steadies and is lost,
 // grains are taken out and put in; skipping the face search (and the separated pairs)
 // must change no bit, and it must happen.
