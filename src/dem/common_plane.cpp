@@ -242,21 +242,15 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
   const double length_m =
       std::min(a.scale * a.shape->bounding_radius_m(), b.scale * b.shape->bounding_radius_m());
   Plane p;
-  // world face planes, computed on first use
-  std::optional<WorldFaces> fa, fb;
-  auto faces = [&] {
-    if (!fa) {
-      fa.emplace(a);
-      fb.emplace(b);
-    }
-  };
+  // world face planes: views of the caller's (computed here only where it keeps none).
+  // Not std::optional: GCC 12 clears an optional's 2 KB of storage on every query.
+  const WorldFaces fa(a), fb(b);
   std::optional<OverlapIntegrals> overlap;
   if (cached_gap != nullptr) {
     const GapEval& g = *cached_gap;
     bool direct = false;
     if (g.gap_m < 0.0) {
-      faces();
-      direct = direct_search(a, *fa, b, *fb, g, cache.normal, length_m, p, overlap, out.iterations, steady);
+      direct = direct_search(a, fa, b, fb, g, cache.normal, length_m, p, overlap, out.iterations, steady);
     }
     if (direct) {
       store_link(GjkSimplex{}, cache);
@@ -264,8 +258,7 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
       GjkSimplex simplex = cached_link(cache, a, b);
       p = shortest_link(a, b, cache.normal, g, length_m, simplex, out.iterations);
       if (!p.exact_link) {
-        faces();
-        complete_locally(a, *fa, b, *fb, length_m, p, simplex, out.iterations);
+        complete_locally(a, fa, b, fb, length_m, p, simplex, out.iterations);
       }
       store_link(simplex, cache);
     }
@@ -282,9 +275,8 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
   const GapEval g = eval_of(a, b, p);
   if (out.touching) {
     if (!overlap) {
-      faces();
       overlap.emplace();
-      if (!overlap_integrals(a, *fa, b, *fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, *overlap)) {
+      if (!overlap_integrals(a, fa, b, fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, *overlap)) {
         // no volume to round-off: the middle of the supporting features
         overlap->centroid_m = overlap->area_centre_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
       }

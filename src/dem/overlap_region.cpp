@@ -201,10 +201,9 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
       if (!(y.normal[ys.index[k]].dot(q) - y.offset_m[ys.index[k]] < -tol_m)) return false;
   }
   std::uint64_t neighbours = 0;
-  for (const ShapeTopology::Edge& e : topo.edges) {
-    const bool lo_in = (in_slab >> e.lo) & 1, hi_in = (in_slab >> e.hi) & 1;
-    if (lo_in != hi_in) neighbours |= std::uint64_t{1} << (lo_in ? e.hi : e.lo);
-  }
+  for (std::uint64_t bits = in_slab; bits != 0; bits &= bits - 1)
+    neighbours |= topo.vertex_neighbour_mask[static_cast<size_t>(std::countr_zero(bits))];
+  neighbours &= ~in_slab;
   if (neighbours == 0) return false;
   // the cutting plane: the only slab plane of y with every neighbour strictly outside
   int cut = -1;
@@ -230,6 +229,7 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
   // that enters S over the edge F leaves by.
   constexpr int kMaxCut = 32;
   int enter_s[kMaxCut], enter_w[kMaxCut], leave_s[kMaxCut], leave_w[kMaxCut];
+  Vec3 enter_at[kMaxCut];
   int crossed = 0;
   Moments cap = mom;
   Vec3 polygon[kMaxPolygon];
@@ -252,7 +252,7 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
       if (i_in) {
         leave_s[crossed] = s_vertex, leave_w[crossed] = w_vertex, ++leaves;
       } else {
-        enter_s[crossed] = s_vertex, enter_w[crossed] = w_vertex, ++enters;
+        enter_s[crossed] = s_vertex, enter_w[crossed] = w_vertex, enter_at[crossed] = at, ++enters;
       }
     }
     if (enters != leaves || enters > 1) return false;  // not a convex face: cannot happen
@@ -262,7 +262,7 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
   if (crossed < 3) return false;
   Vec3 base[kMaxCut];
   for (int k = 0, n = 0; n < crossed; ++n) {
-    base[n] = crossing(enter_s[k], enter_w[k]);
+    base[n] = enter_at[k];
     int next = 0;
     while (next < crossed && !(enter_s[next] == leave_s[k] && enter_w[next] == leave_w[k])) ++next;
     // one ring through every cut face, back at the first one last: anything else cannot happen

@@ -30,6 +30,12 @@ ShapeTopology make_shape_topology(const std::vector<std::vector<int>>& faces, in
     t.face_vertex_mask.push_back(mask);
     t.face_begin.push_back(static_cast<int>(t.face_vertex.size()));
   }
+  t.vertex_neighbour_mask.assign(static_cast<std::size_t>(vertex_count), 0);
+  for (const ShapeTopology::Edge& e : t.edges) {
+    if (e.hi >= 64) continue;
+    t.vertex_neighbour_mask[static_cast<std::size_t>(e.lo)] |= std::uint64_t{1} << e.hi;
+    t.vertex_neighbour_mask[static_cast<std::size_t>(e.hi)] |= std::uint64_t{1} << e.lo;
+  }
   return t;
 }
 

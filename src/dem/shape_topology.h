@@ -19,6 +19,8 @@ struct ShapeTopology {
   // per face: bit i set if vertex i is on it (vertices 0..63; the contact
   // kernels accept at most 32 vertices)
   std::vector<std::uint64_t> face_vertex_mask;
+  // per vertex: bit j set if an edge joins it to vertex j (vertices 0..63)
+  std::vector<std::uint64_t> vertex_neighbour_mask;
   // the faces' vertex lists, flat: face f is face_vertex[face_begin[f] .. face_begin[f + 1])
   std::vector<int> face_begin, face_vertex;
   // every edge once, in the order of first appearance when the faces are read in
