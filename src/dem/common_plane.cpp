@@ -164,7 +164,7 @@ void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedC
 // returns false, and the caller climbs as before.
 // A steady face whose budget is not spent stands in for the face search: it is
 // then the search's result (steady_face.h) as long as its gap is negative and
-// passes the bar. Each complete search that proves the overlap renews it, and so
+// passes the bar (with a partner: the better of the two, clear of the other by eps). Each complete search that proves the overlap renews it, and so
 // does a step where it stood in, when the caller asks (steady_face_request).
 bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                    const GapEval& g, const Vec3& n, double length_m, Plane& p,
@@ -178,7 +178,18 @@ bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConv
   bool searched = true;
   if (steady != nullptr && steady->usable) {
     m = gap_of_minkowski_face(a, fa, b, fb, steady->face);
-    searched = !(m.gap_m < -eps_m && m.gap_m > bar_m);
+    bool tie = false;
+    if (steady->partner.kind != MinkowskiFace::Kind::kNone) {
+      // a pair of faces: the better one is the search's answer, unless they are within
+      // eps of each other (then only the search knows which of the two it returns)
+      const AxisGap other = gap_of_minkowski_face(a, fa, b, fb, steady->partner);
+      tie = !(std::abs(other.gap_m - m.gap_m) > eps_m);
+      if (other.gap_m > m.gap_m) {
+        steady->partner = m.face;
+        m = other;
+      }
+    }
+    searched = tie || !(m.gap_m < -eps_m && m.gap_m > bar_m);
   }
   if (searched) m = max_gap_over_minkowski_faces(a, fa, b, fb, n, g.bottom_b_m - d_m, g.top_a_m + d_m, bar_m, true);
   if (!(m.gap_m > -INFINITY)) return false;
@@ -198,7 +209,8 @@ bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConv
     steady->face = m.face;
     // a face that stood in is the best face here too: its bound holds from this pose
     if (searched || steady->want_budget)
-      steady->budget_m = steady_face_budget_m(a, fa, b, fb, m.face, m.normal, gm.gap_m, gm.ia, gm.ib, eps_m);
+      steady->budget_m =
+          steady_face_budget_m(a, fa, b, fb, m.face, m.normal, gm.gap_m, gm.ia, gm.ib, eps_m, &steady->partner);
   }
   return true;
 }

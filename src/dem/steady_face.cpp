@@ -25,6 +25,28 @@ double sine_to_face_normals(const WorldFaces& faces, const Vec3& x, int skip) {
   return s;
 }
 
+// the nearest face normal of a body to x (its sine and index) and the sine of
+// the next nearest, all faces but `skip`
+struct NearestFaces {
+  double sine = 1.0, next_sine = 1.0;
+  int face = -1;
+};
+NearestFaces nearest_face_normals(const WorldFaces& faces, const Vec3& x, int skip) {
+  NearestFaces out;
+  for (int f = 0; f < faces.count; ++f) {
+    if (f == skip) continue;
+    const double s = sine_to_point(x, faces.normal[f]);
+    if (s < out.sine) {
+      out.next_sine = out.sine;
+      out.sine = s;
+      out.face = f;
+    } else {
+      out.next_sine = std::min(out.next_sine, s);
+    }
+  }
+  return out;
+}
+
 // the nearest arc of a body's Gauss map to x, all edges but `skip`. Every face
 // normal ends some arc other than `skip` (a face has three edges or more), so
 // the arcs' end points are the face normals, and an arc's inside counts only
@@ -140,8 +162,9 @@ bool far_side_below(const PlacedConvex& a, const PlacedConvex& b, const WorldFac
 
 double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
                             const WorldFaces& fb, const MinkowskiFace& face, const Vec3& n, double gap_m,
-                            int top_a, int bottom_b, double eps_m) {
+                            int top_a, int bottom_b, double eps_m, MinkowskiFace* partner) {
   using Kind = MinkowskiFace::Kind;
+  if (partner != nullptr) *partner = MinkowskiFace{};
   const double depth_m = -gap_m;
   if (!(depth_m > 0.0)) return 0.0;
   // the disc of F about the foot, and the sines of the nearest other features of
@@ -151,16 +174,32 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
   double disc_m = 0.0, sine_a = 1.0, sine_b = 1.0;
   double clear_m = 0.0;  // > 0: the edges of B are clear of A by 3 x clear_m of travel
   if (face.kind == Kind::kFaceOfA || face.kind == Kind::kFaceOfB) clear_m = edges_of_b_clear_m(a, b, depth_m) / 3.0;
+  // with clear edges, the other body's nearest face normal as F's partner: then
+  // its next nearest bounds the budget instead
+  NearestFaces other;
+  double paired_sine_a = 1.0, paired_sine_b = 1.0;
   switch (face.kind) {
     case Kind::kFaceOfA:  // F = (B's lowest vertex) - (face of A)
       disc_m = distance_inside_face(a, fa, face.a, b.world_vertices[static_cast<size_t>(bottom_b)] - gap_m * n);
-      sine_a = sine_to_face_normals(fa, n, face.a);
-      sine_b = clear_m > 0.0 ? sine_to_face_normals(fb, -n, -1) : sine_to_arcs(b, fb, -n, -1);
+      sine_a = paired_sine_a = sine_to_face_normals(fa, n, face.a);
+      if (clear_m > 0.0) {
+        other = nearest_face_normals(fb, -n, -1);
+        sine_b = other.sine;
+        paired_sine_b = other.next_sine;
+      } else {
+        sine_b = sine_to_arcs(b, fb, -n, -1);
+      }
       break;
     case Kind::kFaceOfB:  // F = (face of B) - (A's highest vertex)
       disc_m = distance_inside_face(b, fb, face.b, a.world_vertices[static_cast<size_t>(top_a)] + gap_m * n);
-      sine_a = clear_m > 0.0 ? sine_to_face_normals(fa, n, -1) : sine_to_arcs(a, fa, n, -1);
-      sine_b = sine_to_face_normals(fb, -n, face.b);
+      if (clear_m > 0.0) {
+        other = nearest_face_normals(fa, n, -1);
+        sine_a = other.sine;
+        paired_sine_a = other.next_sine;
+      } else {
+        sine_a = sine_to_arcs(a, fa, n, -1);
+      }
+      sine_b = paired_sine_b = sine_to_face_normals(fb, -n, face.b);
       break;
     case Kind::kEdges:
       disc_m = distance_inside_edge_face(a, face.a, b, face.b);
@@ -174,17 +213,26 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
   const double rho_a = a.scale * a.shape->inner_radius_m(), rho_b = b.scale * b.shape->inner_radius_m();
   if (!(rho_a > 0.0 && rho_b > 0.0)) return 0.0;
   constexpr double kAngleSlack = 1e-9;  // rad, for the round-off of the sines
-  const double psi_a = std::asin(sine_a) - kAngleSlack, psi_b = std::asin(sine_b) - kAngleSlack;
+  const bool may_pair = partner != nullptr && clear_m > 0.0 && other.face >= 0;
   // theta_1 = acos(D / rho0) - acos(T / rho0) <= (T - D) / sqrt(rho0^2 - T^2),
   // T = D + 2 delta + eps; with T kept under the middle of D and rho0 the root is >= S
   const double rho0 = std::hypot(depth_m, disc_m);
   const double t_cap = 0.5 * (depth_m + rho0);
   const double s = std::sqrt((rho0 - t_cap) * (rho0 + t_cap));
   constexpr double kTurnPerTravel = 0.5 * std::numbers::pi;  // rad per (m / inradius)
-  const double by_a = (psi_a - eps_m / s) / (2.0 / s + kTurnPerTravel / rho_a);
-  const double by_b = (psi_b - eps_m / s) / (2.0 / s + kTurnPerTravel / rho_b);
   const double by_cap = 0.5 * (t_cap - depth_m - eps_m);
-  const double budget_m = clear_m > 0.0 ? std::min({by_a, by_b, by_cap, clear_m}) : std::min({by_a, by_b, by_cap});
+  auto budget_of = [&](double sa, double sb) {
+    const double by_a = (std::asin(sa) - kAngleSlack - eps_m / s) / (2.0 / s + kTurnPerTravel / rho_a);
+    const double by_b = (std::asin(sb) - kAngleSlack - eps_m / s) / (2.0 / s + kTurnPerTravel / rho_b);
+    return clear_m > 0.0 ? std::min({by_a, by_b, by_cap, clear_m}) : std::min({by_a, by_b, by_cap});
+  };
+  double budget_m = budget_of(sine_a, sine_b);
+  bool paired = false;
+  if (may_pair) {
+    // the pair pays one more face evaluation per step: worth it for a budget twice as long
+    const double paired_m = budget_of(paired_sine_a, paired_sine_b);
+    if (paired_m > 2.0 * std::max(budget_m, 0.0)) budget_m = paired_m, paired = true;
+  }
   if (!(budget_m > 0.0)) return 0.0;
   // the far side: between theta_2 and pi, G must stay under -T too
   const double t_m = depth_m + 2.0 * budget_m + eps_m;
@@ -192,12 +240,18 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
   const double cos2 = (depth_m * t_m - disc_m * root) / (rho0 * rho0);
   const double sin2 = (disc_m * t_m + depth_m * root) / (rho0 * rho0);
   if (!(far_side_below(a, b, fb, n, cos2, sin2, -t_m - eps_m))) return 0.0;
+  if (paired) {
+    *partner = face.kind == Kind::kFaceOfB
+                   ? MinkowskiFace{Kind::kFaceOfA, static_cast<std::int8_t>(other.face), -1}
+                   : MinkowskiFace{Kind::kFaceOfB, -1, static_cast<std::int8_t>(other.face)};
+  }
   return budget_m;
 }
 
 SteadyFace steady_face_request(const SteadyRecord& record, std::int64_t travelled) {
   SteadyFace s;
   s.face = record.face;
+  s.partner = record.partner;
   s.usable = travelled <= record.until;
   s.want_budget = s.usable && record.until - travelled < travelled - record.since;
   return s;
@@ -210,13 +264,13 @@ void update_steady_record(const SteadyFace& steady, std::int64_t travelled, doub
     return;
   }
   if (!(steady.budget_m >= 0.0)) return;  // used, its budget unchanged
-  record.face = steady.face;
   const std::int64_t units = clearance_units(steady.budget_m, coordinate_scale_m);
-  if (steady.outcome == SteadyFace::Outcome::kRenewed)
-    record.until = units > 0 ? travelled + units : kNoClearance;
-  else
-    record.until = std::max(record.until, travelled + units);
   record.since = travelled;
+  if (steady.outcome == SteadyFace::Outcome::kUsed && record.until >= travelled + units)
+    return;  // the old budget lasts longer: it holds for the old face (and partner)
+  record.face = steady.face;
+  record.partner = steady.partner;
+  record.until = steady.outcome == SteadyFace::Outcome::kRenewed && units <= 0 ? kNoClearance : travelled + units;
 }
 
 }  // namespace dem

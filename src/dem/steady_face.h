@@ -45,9 +45,14 @@ namespace dem {
 // for a pair that overlaps along n (unit) by -gap_m > 0 with the supports
 // top_a (A's highest vertex along n) and bottom_b (B's lowest). 0: no such
 // guarantee (F's foot outside F, features of the Gauss maps too near n*).
+// partner, if given: where F is a face normal and B's edges are clear of A, the
+// other body's face normal nearest n* may be set as F's partner (kind kNone:
+// none) when that buys a longer budget; the budget then says for how long the
+// best face of B - A stays one of the two, each beating every other by eps_m (a
+// grain lying flat on a plate: its own face is a hair from the plate's).
 double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
                             const WorldFaces& fb, const MinkowskiFace& face, const Vec3& n, double gap_m,
-                            int top_a, int bottom_b, double eps_m);
+                            int top_a, int bottom_b, double eps_m, MinkowskiFace* partner = nullptr);
 
 // What the contact query does with a pair's steady face: in, whether the last
 // face found may stand in for the search (its budget not spent) and whether a
@@ -58,6 +63,7 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
 struct SteadyFace {
   enum class Outcome { kDropped, kUsed, kRenewed };
   MinkowskiFace face;
+  MinkowskiFace partner;  // kNone, or the face that stands in with it (the better of the two)
   bool usable = false;
   bool want_budget = false;  // when used: compute a new budget
   Outcome outcome = Outcome::kDropped;
@@ -68,6 +74,7 @@ struct SteadyFace {
 // summed travel odometers (separation_bound.h) that bound its use.
 struct SteadyRecord {
   MinkowskiFace face;
+  MinkowskiFace partner;  // kNone: the face stands in alone
   std::int64_t until = kNoClearance;  // the face may stand in while the reading is <= until
   std::int64_t since = 0;             // the reading when its budget was computed
 };

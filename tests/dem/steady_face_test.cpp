@@ -109,8 +109,10 @@ TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
 
 // A grain pressed into a wide plate (a particle-part pair): the plate's edges are
 // far, so no edge pair competes and only the grain's face normals bound the budget,
-// not its arcs. Within the budget the search as the contact query runs it (filtered
-// by the cached normal's slab, with its bar) returns the same face, to the bit.
+// not its arcs; a grain lying (almost) flat gets its own face as the plate face's
+// partner. Within the budget the stand-in (the face, or the better of the pair when
+// they are more than eps apart) is what the search as the contact query runs it
+// (filtered by the cached normal's slab, with its bar) returns, to the bit.
 TEST(SteadyFace, GrainOnAPlateKeepsItsFaceWithinTheBudget) {
   const std::vector<ParticleShape> protos = test::six_prototypes();
   std::vector<Vec3> corners;
@@ -127,10 +129,23 @@ TEST(SteadyFace, GrainOnAPlateKeepsItsFaceWithinTheBudget) {
     return max_gap_over_minkowski_faces(a.placed(), WorldFaces(a.placed()), b.placed(), WorldFaces(b.placed()), n,
                                         -bottom + gap, top - gap, gap - 1e-12 * length, true);
   };
-  int with_budget = 0, checked = 0;
+  int with_budget = 0, paired = 0, checked = 0, checked_paired = 0, ties = 0;
   double budgets_over_depth = 0.0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    Body a{&protos[rng() % protos.size()].shape, {Vec3::Zero(), test::random_rotation(rng)}, 0.01 + 0.01 * u(rng), {}};
+  for (int trial = 0; trial < 3000; ++trial) {
+    const ConvexPolyhedron& shape = protos[rng() % protos.size()].shape;
+    Quat turn = test::random_rotation(rng);
+    if (trial % 2 == 1) {
+      // flat on a face, tilted by 1e-14 to 1e-2 rad
+      const Vec3 down = shape.face_normals()[rng() % shape.face_normals().size()];
+      const Quat flat = Quat::FromTwoVectors(down, Vec3(0.0, 0.0, -1.0));
+      // one in five exactly flat and square to the plate: the two faces tie to the bit
+      const bool exact = trial % 10 == 1;
+      const Quat yaw(Eigen::AngleAxisd(exact ? 0.0 : 6.3 * u(rng), Vec3::UnitZ()));
+      const double angle = exact ? 0.0 : std::pow(10.0, -14.0 + 12.0 * u(rng));
+      const Quat tilt(Eigen::AngleAxisd(angle, Vec3(u(rng) - 0.5, u(rng) - 0.5, 0.0).normalized()));
+      turn = (tilt * yaw * flat).normalized();
+    }
+    Body a{&shape, {Vec3::Zero(), turn}, 0.01 + 0.01 * u(rng), {}};
     Body b{&plate, {Vec3::Zero(), Quat::Identity()}, 1.0, {}};
     a.place();
     b.place();
@@ -144,32 +159,60 @@ TEST(SteadyFace, GrainOnAPlateKeepsItsFaceWithinTheBudget) {
     double top = 0.0, bottom = 0.0;
     const int ia = support_vertex(a.world, best.normal, top);
     const int ib = support_vertex(b.world, -best.normal, bottom);
+    const double eps = 1e-9 * a.scale * a.shape->bounding_radius_m();
+    MinkowskiFace partner;
     const double budget = steady_face_budget_m(a.placed(), WorldFaces(a.placed()), b.placed(), WorldFaces(b.placed()),
-                                               best.face, best.normal, -bottom - top, ia, ib,
-                                               1e-9 * a.scale * a.shape->bounding_radius_m());
+                                               best.face, best.normal, -bottom - top, ia, ib, eps, &partner);
     if (!(budget > 0.0)) continue;
     ++with_budget;
+    const bool pair = partner.kind != MinkowskiFace::Kind::kNone;
+    paired += pair ? 1 : 0;
     budgets_over_depth += budget / depth;
-    // the whole budget (often enough to lift the grain off) and parts of it
-    for (const double times : {1.0, 0.1, 0.01, 0.001}) {
+    // the whole budget (often enough to lift the grain off) and parts of it; last, a
+    // shift without a turn, which keeps a flat grain's tilt (ties of the two faces)
+    for (const double times : {1.0, 0.1, 0.01, 0.001, -0.001}) {
       Body a2 = a, b2 = b;
-      const double share = u(rng);
-      move_by(a2, times * share * budget, rng);
-      move_by(b2, times * (1.0 - share) * budget, rng);
+      if (times > 0.0) {
+        const double share = u(rng);
+        move_by(a2, times * share * budget, rng);
+        move_by(b2, times * (1.0 - share) * budget, rng);
+      } else {
+        a2.pose.position_m += -times * budget * random_direction(rng);
+        a2.place();
+      }
+      const WorldFaces fa2(a2.placed()), fb2(b2.placed());
+      AxisGap alone = gap_of_minkowski_face(a2.placed(), fa2, b2.placed(), fb2, best.face);
+      if (pair) {
+        const AxisGap other = gap_of_minkowski_face(a2.placed(), fa2, b2.placed(), fb2, partner);
+        if (!(std::abs(other.gap_m - alone.gap_m) > eps)) {  // a near-tie goes to the search
+          ++ties;
+          continue;
+        }
+        if (other.gap_m > alone.gap_m) alone = other;
+      }
       // a pair that has come apart is not offered the face (the query checks its gap)
-      const AxisGap alone =
-          gap_of_minkowski_face(a2.placed(), WorldFaces(a2.placed()), b2.placed(), WorldFaces(b2.placed()), best.face);
-      if (!(alone.gap_m < -1e-9 * a.scale * a.shape->bounding_radius_m())) continue;
+      if (!(alone.gap_m < -eps)) continue;
       const AxisGap moved = search(a2, b2, best.normal);
       ++checked;
-      ASSERT_TRUE(same_face(moved.face, best.face)) << "trial " << trial;
+      checked_paired += pair ? 1 : 0;
+      ASSERT_TRUE(same_face(moved.face, alone.face)) << "trial " << trial << (pair ? ", paired" : "");
       EXPECT_EQ(alone.normal, moved.normal) << "trial " << trial;
       EXPECT_EQ(alone.gap_m, moved.gap_m) << "trial " << trial;
     }
   }
-  EXPECT_GT(with_budget, 1500);
-  EXPECT_GT(checked, 5000);
+  EXPECT_GT(with_budget, 2000);
+  EXPECT_GT(paired, 300);
+  EXPECT_GT(checked, 7000);
+  EXPECT_GT(checked_paired, 1000);
+  // near-ties of the pair occur and go to the search (in these the search returned the
+  // plate's face every time, so a face standing in alone would have passed too: the
+  // partner is there for the proof, which cannot rule out the grain's face winning)
+  EXPECT_GT(ties, 50);
+  RecordProperty("with_budget", std::to_string(with_budget));
+  RecordProperty("paired", std::to_string(paired));
   RecordProperty("checked", std::to_string(checked));
+  RecordProperty("checked_paired", std::to_string(checked_paired));
+  RecordProperty("ties", std::to_string(ties));
   RecordProperty("mean_budget_over_depth", std::to_string(budgets_over_depth / with_budget));
 }
 
