@@ -164,8 +164,9 @@ void complete_locally(const PlacedConvex& a, const WorldFaces& fa, const PlacedC
 // returns false, and the caller climbs as before.
 // A steady face whose budget is not spent stands in for the face search: it is
 // then the search's result (steady_face.h) as long as its gap is negative and
-// passes the bar (with a partner: the better of the two, clear of the other by eps). Each complete search that proves the overlap renews it, and so
-// does a step where it stood in, when the caller asks (steady_face_request).
+// passes the bar (with a partner: the better of the two, clear of the other by
+// eps). Each complete search that proves the overlap renews it, and so does a
+// step where it stood in, when the caller asks (steady_face_request).
 bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                    const GapEval& g, const Vec3& n, double length_m, Plane& p,
                    std::optional<OverlapIntegrals>& overlap, int& iterations, SteadyFace* steady) {
