@@ -121,7 +121,8 @@ MemoryUse memory_use(const dem::State& s) {
                   bytes(s.neighbours.reference_position_m);
   const dem::Workspace& w = s.work;
   m.workspace_bytes = bytes(w.vertex_begin) + bytes(w.world_vertices_m) + bytes(w.angular_velocity_rad_s) +
-                      bytes(w.particle_contact) + bytes(w.particle_force) + bytes(w.part_contact) + bytes(w.part_force) +
+                      bytes(w.particle_contact) + bytes(w.particle_force) + bytes(w.particle_touching) +
+                      bytes(w.part_contact) + bytes(w.part_force) +
                       bytes(w.adjacency_begin) + bytes(w.adjacency) + bytes(w.part_adjacency_begin) + bytes(w.part_adjacency) +
                       bytes(w.face_begin) + bytes(w.world_face_normals) + bytes(w.world_face_offsets_m) +
                       bytes(w.travel) + bytes(w.pair_clear_until) + bytes(w.pair_steady) + bytes(w.part_pair_steady) +

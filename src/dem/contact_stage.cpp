@@ -205,6 +205,7 @@ void compute_contact_forces(const Model& model, State& state) {
   const Particles& p = state.particles;
   auto& pairs = state.neighbours.particle_pairs;
   w.particle_force.resize(pairs.size());
+  w.particle_touching.resize(pairs.size());
   const ContactParameters& pp = model.parameters(kParticleMaterial, kParticleMaterial);
   const double pp_mu = pp.friction_coefficient();
   const int np = static_cast<int>(pairs.size());
@@ -213,6 +214,7 @@ void compute_contact_forces(const Model& model, State& state) {
     ParticlePair& pair = pairs[static_cast<size_t>(k)];
     const ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
     ContactForce& f = w.particle_force[static_cast<size_t>(k)];
+    w.particle_touching[static_cast<size_t>(k)] = g.touching ? 1 : 0;
     if (!g.touching) {
       pair.history = ContactHistory{};
       f = ContactForce{};
@@ -273,7 +275,7 @@ void accumulate_forces(const Model&, State& state) {
     for (int e = w.adjacency_begin[k]; e < w.adjacency_begin[k + 1]; ++e) {
       const int slot = w.adjacency[static_cast<size_t>(e)];
       const size_t pair = static_cast<size_t>(slot / 2);
-      if (!w.particle_contact[pair].touching) continue;
+      if (w.particle_touching[pair] == 0) continue;
       const double sign = slot % 2 == 1 ? 1.0 : -1.0;
       const Vec3 f = sign * w.particle_force[pair].force_on_b_N;
       force += f;

@@ -84,6 +84,9 @@ struct Workspace {
   // per-pair results of contact detection and forces
   std::vector<ContactGeometry> particle_contact;
   std::vector<ContactForce> particle_force;
+  // particle_contact[k].touching, packed: the force sum of each particle reads it for
+  // every neighbour, touching or not, and the geometry is 17 times larger
+  std::vector<std::uint8_t> particle_touching;
   std::vector<ContactGeometry> part_contact;
   std::vector<ContactForce> part_force;
   // adjacency: for particle i, entries [adjacency_begin[i], adjacency_begin[i+1]) of
