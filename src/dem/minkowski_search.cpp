@@ -242,14 +242,12 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
     const AxisGap before = best;
     const bool found_before = found;
     const Vec3& c = a.pose.position_m;
-    const double far_m = (a.scale * a.shape->bounding_radius_m() - best.gap_m) * (1.0 + 1e-6);
+    const double far_m = (a.scale * a.shape->bounding_radius_m() - best.gap_m) * (1.0 + kEdgeReachMargin);
     const int all_b = edge_arcs(b, fb, true, reach_b, position_b, height_b, max_height_b_m, arcs_b);
     int nb = 0;
     for (int j = 0; j < all_b; ++j) {
       const Vec3& p0 = vb[static_cast<size_t>(arcs_b[j].vertex)];
-      const Vec3& d = arcs_b[j].dir_m;
-      const double t = std::clamp((c - p0).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      if ((c - p0 - t * d).squaredNorm() > far_m * far_m) continue;
+      if (squared_distance_to_segment(c, p0, arcs_b[j].dir_m) > far_m * far_m) continue;
       if (nb != j) arcs_b[nb] = arcs_b[j];
       ++nb;
     }
@@ -259,7 +257,9 @@ AxisGap max_gap_over_minkowski_faces(const PlacedConvex& a, const WorldFaces& fa
       best = before;
       found = found_before;
       const int na_all = edge_arcs(a, fa, false, reach_a, position_a, height_a, min_height_a_m, arcs_a);
-      edge_pairs(na_all, na_all > 0 ? edge_arcs(b, fb, true, reach_b, position_b, height_b, max_height_b_m, arcs_b) : 0);
+      const int nb_all =
+          na_all > 0 ? edge_arcs(b, fb, true, reach_b, position_b, height_b, max_height_b_m, arcs_b) : 0;
+      edge_pairs(na_all, nb_all);
     }
   } else {
     const int na = edge_arcs(a, fa, false, reach_a, position_a, height_a, min_height_a_m, arcs_a);

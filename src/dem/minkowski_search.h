@@ -7,6 +7,7 @@
 // climb of the gap may stop at a local maximum.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "dem/common_plane.h"
@@ -28,6 +29,17 @@ struct AxisGap {
   double gap_m = 0.0;           // min_B x.n - max_A x.n
   MinkowskiFace face;           // the face of B - A along normal
 };
+
+// The search's shortcut for B's edges (overlapping pairs): an edge of B farther
+// than (R + depth)(1 + kEdgeReachMargin) from A's centre, R A's bounding radius,
+// is skipped with all its pairs. steady_face.cpp relies on the same rule.
+inline constexpr double kEdgeReachMargin = 1e-6;
+
+// the squared distance (m^2) from c to the segment p0 + t d, t in [0, 1]
+inline double squared_distance_to_segment(const Vec3& c, const Vec3& p0, const Vec3& d) {
+  const double t = std::clamp((c - p0).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (c - p0 - t * d).squaredNorm();
+}
 
 // the direction of largest gap over all faces of B - A (exact for overlapping
 // pairs; a lower bound of the distance for disjoint ones)

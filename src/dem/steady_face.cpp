@@ -17,14 +17,6 @@ double sine_to_point(const Vec3& x, const Vec3& u) {
   return std::min(1.0, x.cross(u).norm());
 }
 
-// the nearest face normal of a body to x, all faces but `skip`
-double sine_to_face_normals(const WorldFaces& faces, const Vec3& x, int skip) {
-  double s = 1.0;
-  for (int f = 0; f < faces.count; ++f)
-    if (f != skip) s = std::min(s, sine_to_point(x, faces.normal[f]));
-  return s;
-}
-
 // the nearest face normal of a body to x (its sine and index) and the sine of
 // the next nearest, all faces but `skip`
 struct NearestFaces {
@@ -45,6 +37,11 @@ NearestFaces nearest_face_normals(const WorldFaces& faces, const Vec3& x, int sk
     }
   }
   return out;
+}
+
+// the nearest face normal of a body to x, all faces but `skip`
+double sine_to_face_normals(const WorldFaces& faces, const Vec3& x, int skip) {
+  return nearest_face_normals(faces, x, skip).sine;
 }
 
 // the nearest arc of a body's Gauss map to x, all edges but `skip`. Every face
@@ -109,23 +106,22 @@ double distance_inside_edge_face(const PlacedConvex& a, int ea, const PlacedConv
 
 // How much farther than the search's reach every edge of B lies from A: the
 // smallest distance from A's centre c to an edge of B, less A's bounding radius
-// R and the depth, with the search's relative margin (minkowski_search.cpp: an
-// edge of B beyond (R + depth)(1 + 1e-6) of c is skipped with all its pairs).
-// If positive, no edge pair can be the search's answer while each body's edges
-// move by less than a third of it: the face normals alone compete.
+// R and the depth, with twice the search's relative margin (its shortcut for
+// B's edges, minkowski_search.h). If positive, no edge pair can be the search's
+// answer while each body's edges move by less than a third of it: the face
+// normals alone compete.
 double edges_of_b_clear_m(const PlacedConvex& a, const PlacedConvex& b, double depth_m) {
   const Vec3& c = a.pose.position_m;
   const double reach_m = a.scale * a.shape->bounding_radius_m() + depth_m;
-  const double near_m = reach_m * (1.0 + 2e-6);
+  const double margin = 1.0 + 2.0 * kEdgeReachMargin;
   double nearest2_m2 = INFINITY;
   for (const ShapeTopology::Edge& e : b.shape->topology().edges) {
     const Vec3& p0 = b.world_vertices[static_cast<size_t>(e.lo)];
     const Vec3 d = b.world_vertices[static_cast<size_t>(e.hi)] - p0;
-    const double t = std::clamp((c - p0).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    nearest2_m2 = std::min(nearest2_m2, (c - p0 - t * d).squaredNorm());
-    if (nearest2_m2 <= near_m * near_m) return 0.0;  // an edge within reach: not clear
+    nearest2_m2 = std::min(nearest2_m2, squared_distance_to_segment(c, p0, d));
+    if (nearest2_m2 <= (reach_m * margin) * (reach_m * margin)) return 0.0;  // an edge within reach: not clear
   }
-  return std::sqrt(nearest2_m2) / (1.0 + 2e-6) - reach_m;
+  return std::sqrt(nearest2_m2) / margin - reach_m;
 }
 
 // Whether G(n) < limit for every n at an angle in [theta_2, pi] from n (cos2,
