@@ -71,10 +71,13 @@ int bench_command(const Args& args) {
   s.work.neighbour_s = s.work.detection_s = s.work.force_s = s.work.integration_s = 0.0;
   const std::int64_t builds0 = s.neighbours.builds;
   double contacts = 0.0, steady = 0.0;
-  const auto t0 = std::chrono::steady_clock::now();
+  // only the steps are timed: the counting below is the bench's own (serial) bookkeeping
+  double seconds = 0.0;
   try {
   for (int i = 0; i < steps; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
     dem::step(bed.model, s);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const dem::SteadyFaceCount c = dem::count_steady_faces(s);
     contacts += static_cast<double>(c.touching);
     steady += static_cast<double>(c.steady);
@@ -83,7 +86,6 @@ int bench_command(const Args& args) {
     std::fprintf(stderr, "bucketdem: the simulation blew up: %s\n", e.what());
     return kExitSimulation;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rate = static_cast<double>(particles) * steps / seconds;
   const MemoryUse mem = memory_use(s);
   const dem::Workspace& w = s.work;

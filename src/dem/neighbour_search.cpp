@@ -1,5 +1,6 @@
 #include "dem/neighbour_search.h"
 
+#include "dem/particle_order.h"
 #include "dem/separation_bound.h"
 #include "dem/parallel.h"
 
@@ -30,8 +31,11 @@ bool stale(const Model& model, const State& state) {
     if (static_cast<bool>(nl.reference_body_active[b]) != state.bodies[b].active) return true;
   double max_particle = 0.0;
   const auto& x = state.particles.position_m;
-  for (size_t i = 0; i < x.size(); ++i)
-    max_particle = std::max(max_particle, (x[i] - nl.reference_position_m[i]).squaredNorm());
+  const int n = static_cast<int>(x.size());
+  // (a maximum does not depend on the order it is taken in)
+#pragma omp parallel for schedule(static) reduction(max : max_particle) if (n >= kMinParallelItems)
+  for (int i = 0; i < n; ++i)
+    max_particle = std::max(max_particle, (x[static_cast<size_t>(i)] - nl.reference_position_m[static_cast<size_t>(i)]).squaredNorm());
   max_particle = std::sqrt(max_particle);
   if (2.0 * max_particle > model.skin_m) return true;
   for (size_t b = 0; b < state.bodies.size(); ++b)
@@ -168,12 +172,18 @@ void build_part_pairs(const Model& model, State& state, const std::vector<double
         offset[f] = shape.face_offsets()[f] + normal[f].dot(pose.position_m);
       }
       // a sphere is clear of a convex part if it lies beyond one face plane
-      for (size_t i = 0; i < x.size(); ++i) {
-        const double reach = radius[i] + model.skin_m;
+      const int n = static_cast<int>(x.size());
+      std::vector<char> near(x.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
+      for (int i = 0; i < n; ++i) {
+        const size_t k = static_cast<size_t>(i);
+        const double reach = radius[k] + model.skin_m;
         bool clear = false;
-        for (size_t f = 0; f < normal.size() && !clear; ++f) clear = normal[f].dot(x[i]) - offset[f] > reach;
-        if (!clear) fresh.push_back(PartPair{static_cast<int>(i), static_cast<int>(b), static_cast<int>(q), {}, {}});
+        for (size_t f = 0; f < normal.size() && !clear; ++f) clear = normal[f].dot(x[k]) - offset[f] > reach;
+        near[k] = clear ? 0 : 1;
       }
+      for (size_t i = 0; i < x.size(); ++i)
+        if (near[i]) fresh.push_back(PartPair{static_cast<int>(i), static_cast<int>(b), static_cast<int>(q), {}, {}});
     }
   }
   const auto& old = state.neighbours.part_pairs;
@@ -199,9 +209,12 @@ void build_part_pairs(const Model& model, State& state, const std::vector<double
 template <class T>
 void carry(std::vector<T>& v, const std::vector<int>& from, size_t old_size, bool valid, const T& fresh) {
   std::vector<T> out(from.size(), fresh);
-  if (valid && v.size() == old_size)
-    for (size_t k = 0; k < from.size(); ++k)
-      if (from[k] >= 0) out[k] = v[static_cast<size_t>(from[k])];
+  const int n = static_cast<int>(from.size());
+  if (valid && v.size() == old_size) {
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
+    for (int k = 0; k < n; ++k)
+      if (from[static_cast<size_t>(k)] >= 0) out[static_cast<size_t>(k)] = v[static_cast<size_t>(from[static_cast<size_t>(k)])];
+  }
   v = std::move(out);
 }
 
@@ -241,6 +254,9 @@ bool update_neighbour_lists(const Model& model, State& state) {
       build_adjacency(state.particles.size(), state.neighbours.particle_pairs, state.neighbours.part_pairs, w);
     return false;
   }
+  // neighbours in space become neighbours in memory (particle_order.h); a small
+  // set fits in the cache whatever its order, and keeps its indices
+  if (state.particles.size() >= kMinSortedParticles) sort_particles_along_curve(model, state);
   const size_t n = state.particles.size();
   std::vector<double> radius(n);
   for (size_t i = 0; i < n; ++i) radius[i] = particle_radius_m(model, state, i);

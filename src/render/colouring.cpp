@@ -1,6 +1,7 @@
 #include "render/colouring.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -31,9 +32,12 @@ Rgb shape_colour(int prototype) {
 
 namespace {
 
-// gravel tones varied per particle by a hash of its index (stable from frame to frame)
-Rgb gravel_colour(std::size_t index) {
-  std::uint32_t h = std::uint32_t(index) * 2654435761u;
+// gravel tones varied per particle by a hash of its size, which is its own for life
+// (sampled from a continuous curve): not of its index, which the engine changes
+// when it re-sorts the particles in space (dem/particle_order.h)
+Rgb gravel_colour(double size_m) {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(size_m);
+  std::uint32_t h = std::uint32_t(bits ^ (bits >> 32)) * 2654435761u;
   h ^= h >> 15;
   const float shade = 0.45f + 0.35f * float(h & 0xff) / 255.0f;
   const float warmth = 0.06f * float((h >> 8) & 0xff) / 255.0f;
@@ -48,7 +52,7 @@ ParticleColouring colour_particles(const FrameScene& scene, const RenderSettings
   out.colours.resize(particles.size());
   if (settings.colour_by == ColourBy::shape || settings.colour_by == ColourBy::palette) {
     for (std::size_t i = 0; i < particles.size(); ++i)
-      out.colours[i] = settings.colour_by == ColourBy::shape ? shape_colour(particles[i].prototype) : gravel_colour(i);
+      out.colours[i] = settings.colour_by == ColourBy::shape ? shape_colour(particles[i].prototype) : gravel_colour(particles[i].size_m);
     return out;
   }
   const bool by_height = settings.colour_by == ColourBy::height;
