@@ -40,9 +40,10 @@ void mirror(ParticlePair& p) {
   for (int k = 0; k < 3; ++k) std::swap(p.plane.link_a[k], p.plane.link_b[k]);
   // the shear force and the rolling couple act on B; the twist is about the normal, on B,
   // so it keeps its sign (both the torque and the normal turn round)
-  p.history.shear_force_N = -p.history.shear_force_N;
-  p.history.last_normal = -p.history.last_normal;
-  p.history.rolling_torque_N_m = -p.history.rolling_torque_N_m;
+  // (0 - x, not -x: a cleared history stays +0, bit for bit)
+  p.history.shear_force_N = Vec3::Zero() - p.history.shear_force_N;
+  p.history.last_normal = Vec3::Zero() - p.history.last_normal;
+  p.history.rolling_torque_N_m = Vec3::Zero() - p.history.rolling_torque_N_m;
 }
 
 // moves each particle's world geometry (count[i] entries from begin[i]) into index order
