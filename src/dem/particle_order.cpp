@@ -98,17 +98,7 @@ void reorder_particles(State& state, const std::vector<int>& order) {
   const size_t n = state.particles.size();
   std::vector<int> new_index(n);
   for (size_t k = 0; k < n; ++k) new_index[static_cast<size_t>(order[k])] = static_cast<int>(k);
-  Particles& p = state.particles;
-  permute(p.shape, order);
-  permute(p.size_m, order);
-  permute(p.mass_kg, order);
-  permute(p.inertia_kg_m2, order);
-  permute(p.position_m, order);
-  permute(p.orientation, order);
-  permute(p.velocity_m_s, order);
-  permute(p.angular_momentum_kg_m2_s, order);
-  permute(p.force_N, order);
-  permute(p.torque_N_m, order);
+  state.particles.for_each_array([&](auto& v) { permute(v, order); });
   NeighbourLists& nl = state.neighbours;
   Workspace& w = state.work;
   permute(nl.reference_position_m, order);

@@ -47,16 +47,7 @@ size_t remove_particles(State& state, const std::function<bool(int)>& remove) {
     if (!remove(static_cast<int>(i))) new_index[i] = kept++;
   const size_t removed = p.size() - static_cast<size_t>(kept);
   if (removed == 0) return 0;
-  compact(p.shape, new_index);
-  compact(p.size_m, new_index);
-  compact(p.mass_kg, new_index);
-  compact(p.inertia_kg_m2, new_index);
-  compact(p.position_m, new_index);
-  compact(p.orientation, new_index);
-  compact(p.velocity_m_s, new_index);
-  compact(p.angular_momentum_kg_m2_s, new_index);
-  compact(p.force_N, new_index);
-  compact(p.torque_N_m, new_index);
+  p.for_each_array([&](auto& v) { compact(v, new_index); });
 
   // renumber the pairs that survive; order by (a, b) is preserved by a monotone map
   NeighbourLists& nl = state.neighbours;

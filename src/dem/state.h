@@ -30,6 +30,14 @@ struct Particles {
   std::vector<Vec3> torque_N_m;
 
   size_t size() const { return position_m.size(); }
+
+  // f(array) for every per-particle array above: for what moves all of them alike
+  // (removing, reordering), so that no array can be forgotten
+  template <class F>
+  void for_each_array(F&& f) {
+    f(shape), f(size_m), f(mass_kg), f(inertia_kg_m2), f(position_m), f(orientation), f(velocity_m_s);
+    f(angular_momentum_kg_m2_s), f(force_N), f(torque_N_m);
+  }
 };
 
 struct BodyState {
