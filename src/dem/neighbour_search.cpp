@@ -31,11 +31,9 @@ bool stale(const Model& model, const State& state) {
     if (static_cast<bool>(nl.reference_body_active[b]) != state.bodies[b].active) return true;
   double max_particle = 0.0;
   const auto& x = state.particles.position_m;
-  const int n = static_cast<int>(x.size());
-  // (a maximum does not depend on the order it is taken in)
-#pragma omp parallel for schedule(static) reduction(max : max_particle) if (n >= kMinParallelItems)
-  for (int i = 0; i < n; ++i)
-    max_particle = std::max(max_particle, (x[static_cast<size_t>(i)] - nl.reference_position_m[static_cast<size_t>(i)]).squaredNorm());
+  // (serial: a parallel region at every step costs more than this loop saves)
+  for (size_t i = 0; i < x.size(); ++i)
+    max_particle = std::max(max_particle, (x[i] - nl.reference_position_m[i]).squaredNorm());
   max_particle = std::sqrt(max_particle);
   if (2.0 * max_particle > model.skin_m) return true;
   for (size_t b = 0; b < state.bodies.size(); ++b)
