@@ -2,10 +2,10 @@
 // pair, and the force sum of a particle reads all its pairs: when neighbours in
 // space are neighbours in memory, those reads hit the cache. The neighbour search
 // keeps the particles in the order of a space-filling (Morton) curve of cells one
-// particle diameter wide, re-sorting them at each list build (as MD codes do) once there are
-// kMinSortedParticles of them.
-// On the 17 000 bench bed that is 17 % more particle-steps per second than the
-// pour's own order (docs/benchmarks.md).
+// largest particle diameter wide (as MD codes do): at a list build, in sets of
+// kMinSortedParticles or more, once enough of them are out of order. On the 17 000
+// bench bed that is 17 % more particle-steps per second than the pour's own order
+// (docs/benchmarks.md).
 //
 // A particle's index is therefore not an identity: it may change at any list
 // build. Its size, shape and everything else travel with it; a reordering carries
