@@ -131,13 +131,14 @@ TEST(ParticleOrder, TheNeighbourSearchKeepsALargeSetInCurveOrder) {
 std::uint64_t sorted_run_hash(int threads) {
   omp_set_num_threads(threads);
   test::Pour p = shuffled_lattice(static_cast<int>(kMinSortedParticles) + 200);
-  std::int64_t builds = 0;
+  int sorts = 0;  // steps that renumbered the particles (sizes travel with them)
   for (int i = 0; i < 1500; ++i) {
+    const std::vector<double> sizes = p.state.particles.size_m;
     step(p.model, p.state);
-    builds = p.state.neighbours.builds;
+    sorts += p.state.particles.size_m != sizes ? 1 : 0;
   }
   omp_set_num_threads(omp_get_num_procs());
-  EXPECT_GT(builds, 3);  // sorted more than once, with contacts
+  EXPECT_GE(sorts, 2);  // the first build's sort and at least one while the particles fall and touch
   return state_hash(p.state);
 }
 
