@@ -1,5 +1,6 @@
 #include "dem/integrator.h"
 #include "dem/parallel.h"
+#include "dem/small_angle.h"
 
 #include <cmath>
 
@@ -13,7 +14,8 @@ namespace {
 // builds a rotation matrix and a quaternion with two sincos per call.
 void rotate_about_axis(int k, double h, const Vec3& inertia, Vec3& body_momentum, Quat& q) {
   const double angle = body_momentum[k] / inertia[k] * h;
-  const double sh = std::sin(0.5 * angle), ch = std::cos(0.5 * angle);  // of the half angle
+  double sh = 0.0, ch = 1.0;  // of the half angle
+  small_angle_sincos(0.5 * angle, sh, ch);
   const double c = ch * ch - sh * sh, s = 2.0 * sh * ch;  // of the angle
   const int i = (k + 1) % 3, j = (k + 2) % 3;  // the plane turned, right-handed about k
   const double pi = body_momentum[i], pj = body_momentum[j];
