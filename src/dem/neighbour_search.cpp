@@ -29,13 +29,23 @@ bool stale(const Model& model, const State& state) {
     return true;
   for (size_t b = 0; b < state.bodies.size(); ++b)
     if (static_cast<bool>(nl.reference_body_active[b]) != state.bodies[b].active) return true;
-  double max_particle = 0.0;
+  // A pair left out at the build was more than the skin apart (bounding spheres about
+  // the centres, so turning does not count): it can touch only once the two particles'
+  // displacements add up to more than the skin, and no two add up to more than the two
+  // largest. (Twice the largest, the textbook test, rebuilds all lists whenever one
+  // grain flies: in a dig of coarse grains that was every second step.)
+  double first2 = 0.0, second2 = 0.0;  // the two largest squared displacements (m^2)
   const auto& x = state.particles.position_m;
   // (serial: a parallel region at every step costs more than this loop saves)
-  for (size_t i = 0; i < x.size(); ++i)
-    max_particle = std::max(max_particle, (x[i] - nl.reference_position_m[i]).squaredNorm());
-  max_particle = std::sqrt(max_particle);
-  if (2.0 * max_particle > model.skin_m) return true;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double d2 = (x[i] - nl.reference_position_m[i]).squaredNorm();
+    if (d2 > second2) {
+      second2 = std::min(d2, first2);
+      first2 = std::max(d2, first2);
+    }
+  }
+  const double max_particle = std::sqrt(first2);
+  if (max_particle + std::sqrt(second2) > model.skin_m) return true;
   for (size_t b = 0; b < state.bodies.size(); ++b)
     if (max_particle + body_displacement_m(model, state, b) > model.skin_m) return true;
   return false;
