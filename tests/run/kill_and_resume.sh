@@ -2,18 +2,19 @@
 # Kills a run with SIGKILL once it has written a checkpoint, resumes it (on another
 # thread count), and requires the resumed run's forces.csv to be byte-identical to the
 # uninterrupted run's (made by run.reduced_dig in WORK/dig, 2 threads). The killed run
-# stops its dig at 3 s: its rows are the first rows of the full run's.
+# stops its dig at 1.5 s (it was 3 s until session 10: 210 s of CI's critical path, now
+# about 110 s): its rows are the first rows of the full run's.
 # Usage: kill_and_resume.sh BUCKETDEM SCENE WORK
 set -euo pipefail
 bin=$1 scene=$2 work=$3
 dir=$work/killed
 rm -rf "$dir"
 "$bin" run "$scene" --out "$dir" --cache "$work/cache" --threads 2 --quiet \
-  --set output.checkpoint_interval_s=2 --set dig.duration_s=3 &
+  --set output.checkpoint_interval_s=2 --set dig.duration_s=1.5 &
 pid=$!
-# wait for a checkpoint taken after the dig is well under way
+# wait for a checkpoint taken with the bucket well into the pile (0.6 s of push at 0.1 m/s)
 for _ in $(seq 1 600); do
-  if [ -f "$dir/checkpoint.bin" ] && [ -f "$dir/forces.csv" ] && [ "$(wc -l < "$dir/forces.csv")" -gt 150 ]; then break; fi
+  if [ -f "$dir/checkpoint.bin" ] && [ -f "$dir/forces.csv" ] && [ "$(wc -l < "$dir/forces.csv")" -gt 60 ]; then break; fi
   if ! kill -0 $pid 2>/dev/null; then echo "the run ended before it could be killed"; exit 1; fi
   sleep 0.5
 done
