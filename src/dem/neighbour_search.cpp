@@ -1,5 +1,7 @@
 #include "dem/neighbour_search.h"
 
+#include <omp.h>
+
 #include "dem/particle_order.h"
 #include "dem/separation_bound.h"
 #include "dem/parallel.h"
@@ -130,22 +132,32 @@ void build_particle_pairs(const Model& model, State& state, const std::vector<do
     double max_radius = 0.0;
     for (double r : radius) max_radius = std::max(max_radius, r);
     const Grid grid = build_grid(x, 2.0 * max_radius + model.skin_m);
-    // two passes (count, then fill) so every thread writes its own slots
-    std::vector<int> begin(static_cast<size_t>(n) + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256) if (n >= kMinParallelItems)
-    for (int i = 0; i < n; ++i) {
-      int count = 0;
-      for_each_candidate(grid, x, radius, model.skin_m, i, [&](int) { ++count; });
-      begin[static_cast<size_t>(i) + 1] = count;
+    // one pass: each thread lists the pairs of one contiguous block of particles
+    // (schedule(static) gives the blocks out in thread order), so the blocks joined in
+    // thread order are the list sorted by (a, b), whatever the thread count. (It was a
+    // counting pass and a filling pass: every distance tested twice.)
+    std::vector<std::vector<ParticlePair>> blocks;
+#pragma omp parallel if (n >= kMinParallelItems)
+    {
+#pragma omp single
+      blocks.resize(static_cast<size_t>(omp_get_num_threads()));
+      std::vector<ParticlePair>& mine = blocks[static_cast<size_t>(omp_get_thread_num())];
+      mine.reserve(8 * static_cast<size_t>(n) / blocks.size());
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        const size_t first = mine.size();
+        for_each_candidate(grid, x, radius, model.skin_m, i, [&](int j) { mine.push_back(ParticlePair{i, j, {}, {}}); });
+        std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end(),
+                  [](const ParticlePair& p, const ParticlePair& q) { return p.b < q.b; });
+      }
     }
-    for (int i = 0; i < n; ++i) begin[static_cast<size_t>(i) + 1] += begin[static_cast<size_t>(i)];
-    fresh.resize(static_cast<size_t>(begin[static_cast<size_t>(n)]));
-#pragma omp parallel for schedule(dynamic, 256) if (n >= kMinParallelItems)
-    for (int i = 0; i < n; ++i) {
-      auto out = fresh.begin() + begin[static_cast<size_t>(i)];
-      auto first = out;
-      for_each_candidate(grid, x, radius, model.skin_m, i, [&](int j) { *out++ = ParticlePair{i, j, {}, {}}; });
-      std::sort(first, out, [](const ParticlePair& p, const ParticlePair& q) { return p.b < q.b; });
+    if (blocks.size() == 1) {
+      fresh = std::move(blocks[0]);
+    } else {
+      size_t total = 0;
+      for (const auto& b : blocks) total += b.size();
+      fresh.reserve(total);
+      for (const auto& b : blocks) fresh.insert(fresh.end(), b.begin(), b.end());
     }
   }
   // carry what the surviving pairs remember (both lists sorted by (a, b))
