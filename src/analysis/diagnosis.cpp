@@ -425,17 +425,34 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
                                              "phase standing out by more"));
       }
     }
-    // a candidate that contradicts a side measurement is out
-    std::vector<Trial> consistent;
-    for (Trial& t : acceptable) {
-      std::string why;
-      const std::optional<bool> ok = unit_weight_check(t.effect, t.fit, &why);
-      if (ok && !*ok) {
-        d.messages.push_back("rejected " + t.effect + ": " + why);
-        continue;
-      }
-      consistent.push_back(std::move(t));
+    // A candidate that contradicts a side measurement is out: density on its own claim
+    // (it changes the unit weight it predicts), the others only where a rival agrees with
+    // the measurement. Where none does and none claims a unit weight of its own, the
+    // measurement says that the truth's pile differs from the simulated ones, which no
+    // candidate here explains, not which of them is wrong. (Until session 10 every
+    // candidate was held to it: a truth pile 2.5 sigma loose rejected a 300-BIC offset.)
+    std::vector<std::optional<bool>> agrees(acceptable.size());
+    std::vector<std::string> why(acceptable.size());
+    bool any_agrees = false;
+    for (std::size_t k = 0; k < acceptable.size(); ++k) {
+      agrees[k] = unit_weight_check(acceptable[k].effect, acceptable[k].fit, &why[k]);
+      any_agrees = any_agrees || (agrees[k] && *agrees[k]);
     }
+    std::vector<Trial> consistent;
+    std::string unexplained;  // the first disagreement kept
+    for (std::size_t k = 0; k < acceptable.size(); ++k) {
+      if (agrees[k] && !*agrees[k]) {
+        if (acceptable[k].effect == "density" || any_agrees) {
+          d.messages.push_back("rejected " + acceptable[k].effect + ": " + why[k]);
+          continue;
+        }
+        if (unexplained.empty()) unexplained = why[k];
+      }
+      consistent.push_back(std::move(acceptable[k]));
+    }
+    if (!unexplained.empty())
+      d.messages.push_back("the measured bulk unit weight agrees with no candidate (" + unexplained +
+                           "): the measured pile differs from the simulated ones; not used to choose");
     if (consistent.empty()) break;
     std::sort(consistent.begin(), consistent.end(), [](const Trial& x, const Trial& y) { return x.delta_bic > y.delta_bic; });
     std::vector<const Trial*> ties;

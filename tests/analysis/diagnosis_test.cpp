@@ -41,6 +41,7 @@ struct Case {
   std::vector<std::string> truth_overrides;
   std::vector<EffectAssignment> instrumental;
   bool keep_unit_weight = true;
+  double unit_weight_scale = 1.0;  // the lab's unit weight times this: a pile unlike the simulated ones
   std::size_t spikes = 0;
   std::vector<std::string> candidates;  // empty: the whole catalogue
 };
@@ -86,6 +87,7 @@ Outcome run_case(const Case& c, DiagnosisOptions options = {}) {
   so.seed = 99;
   SyntheticMeasurement m = synthesize(truth, so);
   if (!c.keep_unit_weight) m.metadata.bulk_unit_weight_kN_m3.reset();
+  if (m.metadata.bulk_unit_weight_kN_m3) *m.metadata.bulk_unit_weight_kN_m3 *= c.unit_weight_scale;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bucketdem-diag-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   write_measured_csv(dir / "m.csv", m.record);
@@ -314,6 +316,31 @@ TEST(Diagnosis, GainAndDensityAreAmbiguousUntilTheUnitWeightIsKnown) {
   SCOPED_TRACE(diagnosis_summary(gain.diagnosis));
   ASSERT_FALSE(gain.diagnosis.effects.empty());
   EXPECT_EQ(gain.diagnosis.effects.front().effect, "sensor_gain");
+}
+
+// The measured pile is 25 % looser than every simulated one (the real small dig's truth pile
+// was 2.5 sigma loose), and the hidden effect is a load-cell offset, which claims nothing
+// about the unit weight: the offset is named, and the disagreement is reported, not held
+// against it. Density, which does claim a unit weight, stays held to it.
+TEST(Diagnosis, ALooseMeasuredPileDoesNotRejectAnEffectThatClaimsNoUnitWeight) {
+  Case c;
+  c.instrumental.push_back(parse_effect_assignment("sensor_offset.fz=12"));
+  c.unit_weight_scale = 0.75;
+  const Outcome o = run_case(c);
+  const Diagnosis& d = o.diagnosis;
+  SCOPED_TRACE(diagnosis_summary(d));
+  const NamedEffect* n = named(d, "sensor_offset");
+  ASSERT_NE(n, nullptr);
+  const ParameterEstimate* p = estimate(*n, "sensor_offset.fz");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->value, 12.0, 4.0 * p->sigma);
+  bool reported = false;
+  for (const std::string& m : d.messages) {
+    reported = reported || m.find("unit weight agrees with no candidate") != std::string::npos;
+    EXPECT_EQ(m.find("rejected sensor_offset"), std::string::npos) << m;
+  }
+  EXPECT_TRUE(reported);
+  EXPECT_EQ(named(d, "density"), nullptr);
 }
 
 TEST(Diagnosis, SpikesAreNamedAndRemoved) {
