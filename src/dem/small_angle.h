@@ -1,7 +1,8 @@
 // sin and cos of the small angles the integrator turns bodies by in one step
 // (|x| ~ 1e-5..1e-2 rad): a short polynomial instead of libm's general sincos,
 // which costs ~90 instructions per call and is called 5 times per particle and
-// step (the splitting's sub-rotations). Also the same bits on every libm.
+// step (the splitting's sub-rotations). Below the threshold the bits also no longer
+// depend on the libm a build links.
 #pragma once
 
 #include <cmath>
