@@ -142,6 +142,7 @@ void build_particle_pairs(const Model& model, State& state, const std::vector<do
 #pragma omp single
       blocks.resize(static_cast<size_t>(omp_get_num_threads()));
       std::vector<ParticlePair>& mine = blocks[static_cast<size_t>(omp_get_thread_num())];
+      // room for 8 candidates per particle (the bench's bed has 4.5, a pile about 11)
       mine.reserve(8 * static_cast<size_t>(n) / blocks.size());
 #pragma omp for schedule(static)
       for (int i = 0; i < n; ++i) {

@@ -28,6 +28,14 @@ std::set<std::pair<int, int>> touching_spheres(const Model& m, const State& s) {
   return out;
 }
 
+// the six prototypes in empty space: no gravity, no walls
+Model free_space() {
+  Model m;
+  m.shapes = test::six_prototypes();
+  m.gravity_m_s2.setZero();
+  return m;
+}
+
 // a loose gas of particles on a jittered lattice (none touching at the start) with
 // random velocities, some fast (no gravity, no walls)
 State gas(const Model& m, int n, std::uint64_t seed) {
@@ -44,9 +52,7 @@ State gas(const Model& m, int n, std::uint64_t seed) {
 }
 
 TEST(NeighbourSearch, EveryPairWhoseSpheresMeetIsListedAtEveryStep) {
-  Model m;
-  m.shapes = test::six_prototypes();
-  m.gravity_m_s2.setZero();
+  Model m = free_space();
   m.dt_s = 2e-5;  // s: the fliers cross the skin in 100 steps and collide without blowing up
   State s = gas(m, 300, 3);
   int met = 0;
@@ -63,12 +69,10 @@ TEST(NeighbourSearch, EveryPairWhoseSpheresMeetIsListedAtEveryStep) {
   EXPECT_GT(s.neighbours.builds, 5);
 }
 
-// Only two particles move, towards each other: the lists must be rebuilt before their
-// spheres meet, although each has moved only half the skin.
+// Only two particles move, towards each other, from 1.6 skins apart: the lists must be
+// rebuilt before their spheres meet, although neither has moved a whole skin by then.
 TEST(NeighbourSearch, TwoApproachingParticlesAreListedInTime) {
-  Model m;
-  m.shapes = test::six_prototypes();
-  m.gravity_m_s2.setZero();
+  Model m = free_space();
   m.dt_s = 1e-5;
   State s;
   const double r = m.shapes[0].shape.bounding_radius_m() * 0.014;
@@ -89,9 +93,7 @@ TEST(NeighbourSearch, TwoApproachingParticlesAreListedInTime) {
 // would rebuild whenever the flier has gone half the skin; the two largest, once it has
 // gone the whole skin.
 TEST(NeighbourSearch, OneFlyingParticleRebuildsOncePerSkin) {
-  Model m;
-  m.shapes = test::six_prototypes();
-  m.gravity_m_s2.setZero();
+  Model m = free_space();
   State s;
   for (int i = 0; i < 20; ++i)
     add_particle(m, s, i % 6, 0.014, Pose{Vec3(0.05 * i, 0, 0), Quat::Identity()},
