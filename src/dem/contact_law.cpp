@@ -51,14 +51,14 @@ Vec3 patch_couple(const ContactParameters& p, double friction_coefficient, const
 }
 
 ContactForce contact_force(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
-                           const Vec3& normal, const Vec3& relative_velocity_m_s, double effective_mass_kg,
-                           double dt_s, ContactHistory& history) {
+                           const Vec3& normal, const Vec3& relative_velocity_m_s, const ContactBody& a,
+                           const ContactBody& b, double dt_s, ContactHistory& history) {
   ContactForce out;
   const double vn = relative_velocity_m_s.dot(normal);  // > 0: separating
   const Vec3 vt = relative_velocity_m_s - vn * normal;
 
   // normal: the elastic force plus a dashpot tuned to its current stiffness; never attractive
-  const double cn = 2.0 * p.damping_ratio * std::sqrt(effective_mass_kg * spring.stiffness_N_m);
+  const double cn = 2.0 * p.damping_ratio * std::sqrt(effective_mass_kg(a, b, normal) * spring.stiffness_N_m);
   out.normal_force_N = std::max(0.0, spring.force_N - cn * vn);
 
   // transport the shear history onto the current plane, keeping its magnitude
@@ -75,7 +75,11 @@ ContactForce contact_force(const ContactParameters& p, double friction_coefficie
   shear -= p.shear_stiffness_N_m * dt_s * vt;
 
   const double limit = friction_coefficient * out.normal_force_N;
-  const double cs = 2.0 * p.damping_ratio * std::sqrt(effective_mass_kg * p.shear_stiffness_N_m);
+  // the shear dashpot acts along the sliding direction (no sliding: no damping force)
+  const double vt_norm = vt.norm();
+  const double cs = vt_norm > 0.0 ? 2.0 * p.damping_ratio *
+                                        std::sqrt(effective_mass_kg(a, b, vt / vt_norm) * p.shear_stiffness_N_m)
+                                  : 0.0;
   Vec3 tangential = shear - cs * vt;
   const double t_norm = tangential.norm();
   if (t_norm > limit) {

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "dem/common_plane.h"
+#include "dem/contact_mass.h"
 #include "dem/types.h"
 
 namespace dem {
@@ -69,11 +70,12 @@ Vec3 patch_couple(const ContactParameters& p, double friction_coefficient, const
 // Force on B at one contact for this step.
 //   spring: the elastic normal force and its stiffness; normal: unit, from A to B
 //   relative_velocity_m_s: velocity of B's material point minus A's at the contact point
-//   effective_mass_kg: m_a m_b / (m_a + m_b); a kinematic body counts as infinite mass
+//   a, b: the two bodies as seen from the contact point; each dashpot is tuned to the
+//   effective mass along its own direction (the normal, the sliding direction)
 // Updates the shear history (transported onto the current plane first).
 //   friction_coefficient: tan(phi), passed in so the hot loop computes no tangent
 ContactForce contact_force(const ContactParameters& p, double friction_coefficient, const NormalSpring& spring,
-                           const Vec3& normal, const Vec3& relative_velocity_m_s, double effective_mass_kg,
-                           double dt_s, ContactHistory& history);
+                           const Vec3& normal, const Vec3& relative_velocity_m_s, const ContactBody& a,
+                           const ContactBody& b, double dt_s, ContactHistory& history);
 
 }  // namespace dem

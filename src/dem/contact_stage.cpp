@@ -40,13 +40,19 @@ PlacedConvex placed_part(const Model& model, const State& state, int body, int p
 struct PairMotion {
   Vec3 velocity_a_m_s, velocity_b_m_s;              // at the contact point
   Vec3 angular_velocity_a_rad_s, angular_velocity_b_rad_s;
-  double effective_mass_kg, rotational_inertia_kg_m2, size_ref_m;
+  ContactBody body_a, body_b;
+  double rotational_inertia_kg_m2, size_ref_m;
 };
+
+// a particle seen from a contact point
+ContactBody contact_body(const Particles& p, size_t i, const Vec3& point_m) {
+  return {1.0 / p.mass_kg[i], point_m - p.position_m[i], p.orientation[i], p.inertia_kg_m2[i].cwiseInverse()};
+}
 
 ContactForce pair_force(const ContactParameters& params, double mu, const ContactGeometry& g, const PairMotion& m,
                         double dt_s, ContactHistory& history) {
   const NormalSpring spring = normal_spring(params, g, m.size_ref_m);
-  ContactForce f = contact_force(params, mu, spring, g.normal, m.velocity_b_m_s - m.velocity_a_m_s, m.effective_mass_kg,
+  ContactForce f = contact_force(params, mu, spring, g.normal, m.velocity_b_m_s - m.velocity_a_m_s, m.body_a, m.body_b,
                                  dt_s, history);
   f.torque_on_b_N_m = patch_couple(params, mu, spring, f.normal_force_N, g.normal,
                                    m.angular_velocity_b_rad_s - m.angular_velocity_a_rad_s, m.rotational_inertia_kg_m2,
@@ -227,7 +233,8 @@ void compute_contact_forces(const Model& model, State& state) {
                             p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(point - p.position_m[b]),
                             w.angular_velocity_rad_s[a],
                             w.angular_velocity_rad_s[b],
-                            p.mass_kg[a] * p.mass_kg[b] / (p.mass_kg[a] + p.mass_kg[b]),
+                            contact_body(p, a, point),
+                            contact_body(p, b, point),
                             ia * ib / (ia + ib),
                             std::min(p.size_m[a], p.size_m[b])};
     f = pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history);
@@ -256,7 +263,8 @@ void compute_contact_forces(const Model& model, State& state) {
                             body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m),
                             w.angular_velocity_rad_s[a],
                             body.angular_velocity_rad_s,
-                            p.mass_kg[a],
+                            contact_body(p, a, point),
+                            ContactBody{},  // kinematic: infinitely heavy
                             p.inertia_kg_m2[a].minCoeff(),
                             p.size_m[a]};
     f = pair_force(model.parameters(kParticleMaterial, material), mu[static_cast<size_t>(material)], g, motion,

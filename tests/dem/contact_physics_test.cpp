@@ -7,6 +7,7 @@
 
 #include "dem/particles.h"
 #include "dem/step.h"
+#include "spring_dashpot_oracle.h"
 #include "test_shapes.h"
 
 namespace dem {
@@ -42,22 +43,9 @@ TEST(ContactPhysics, UndampedImpactConservesKineticEnergy) {
   EXPECT_NEAR(rebound_ratio(0.0, 1e-5), 1.0, 5e-3);
 }
 
-// independent oracle: the 1-D spring-dashpot with the no-tension clip, integrated
-// by RK4 with a step 1000 times finer than the contact time
+// the oracle for a 14 mm cube pressed flat: k = KN
 double oracle_restitution(double beta) {
-  const double m = 2400.0 * kSize * kSize * kSize, k = 1.30e5, c = 2.0 * beta * std::sqrt(m * k);
-  auto accel = [&](double x, double v) { return std::max(0.0, k * x + c * v) / m; };  // x: overlap (m), v = dx/dt (approach)
-  double x = 0.0, v = 0.5;  // approach speed (m/s)
-  const double h = std::numbers::pi * std::sqrt(m / k) / 1000.0;
-  do {  // state (x, v): dx/dt = v, dv/dt = -accel
-    const double k1x = v, k1v = -accel(x, v);
-    const double k2x = v + 0.5 * h * k1v, k2v = -accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
-    const double k3x = v + 0.5 * h * k2v, k3v = -accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
-    const double k4x = v + h * k3v, k4v = -accel(x + h * k3x, v + h * k3v);
-    x += h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    v += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  } while (x > 0.0);
-  return -v / 0.5;
+  return test::spring_dashpot_restitution(2400.0 * kSize * kSize * kSize, 1.30e5, beta);
 }
 
 TEST(ContactPhysics, DampedImpactReboundsWithTheRestitutionOfBetaD) {
