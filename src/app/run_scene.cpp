@@ -412,7 +412,14 @@ bool run_complete_for(const RunOptions& options) {
   if (text.find("\"complete\": true") == std::string::npos) return false;  // written last, by save_outputs(true)
   std::filesystem::path scene_file;
   const std::vector<std::string> overrides = read_run_request(dir, scene_file);
-  return scene_file == std::filesystem::absolute(options.scene) && overrides == options.overrides;
+  if (scene_file != std::filesystem::absolute(options.scene) || overrides != options.overrides) return false;
+  // the same request is not the same run if the scene file was edited since, or the engine
+  // changed what it makes of it (the pile's key holds the pile recipe, bumped with the engine)
+  const scene::Config cfg = scene::Config::load(scene_file, overrides);
+  const RunSettings settings = read_run_settings(cfg);
+  return text.find("\"scene_hash\": \"" + scene::hex_key(dem::text_hash(cfg.canonical_text())) + "\"") !=
+             std::string::npos &&
+         text.find("\"key\": \"" + scene::hex_key(settings.pile.key) + "\"") != std::string::npos;
 }
 
 }  // namespace app

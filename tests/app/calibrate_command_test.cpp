@@ -17,9 +17,11 @@
 #include "analysis/measured_metadata.h"
 #include "analysis/synthesis.h"
 #include "app/cached_scene_simulator.h"
+#include "app/run_scene.h"
 #include "app/run_settings.h"
 #include "dem/state_hash.h"
 #include "run_binary.h"
+#include "scene/config.h"
 #include "scene/pile_scene.h"
 
 namespace {
@@ -99,30 +101,45 @@ TEST_F(CalibrateCommand, MissingOrBadFilesExitWithThree) {
 
 TEST_F(CalibrateCommand, TheSceneSimulatorReusesACompleteRunDirectory) {
   // the directory a run of this scene with these overrides goes to (run-HASH)
-  const std::string scene_path = path("never-run.yaml");  // does not exist: running it would throw
+  const std::string scene_path = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig.yaml";
   const std::vector<std::string> base = {"seed=3"}, trial = {"contact.particle_bucket.friction_deg=30"};
+  const std::vector<std::string> overrides = {"seed=3", "contact.particle_bucket.friction_deg=30"};
   const std::string key = scene_path + "\nseed=3\ncontact.particle_bucket.friction_deg=30\n";
   const std::filesystem::path run_dir = dir_ / "runs" / ("run-" + scene::hex_key(dem::text_hash(key)));
   const analysis::SimulationRun made = analysis::testing::surrogate_simulation_run({}, 3);
-  analysis::testing::write_run_dir(run_dir, made);
-  // what `bucketdem run` leaves in a finished run: its request and run.json saying complete
-  app::write_run_request(run_dir, scene_path, {"seed=3", "contact.particle_bucket.friction_deg=30"});
-  const auto mark_complete = [&](bool complete) {
+  // what `bucketdem run` leaves in a finished run: its request, and run.json saying complete
+  // with the hash of the scene it ran and the key of its pile
+  const scene::Config cfg = scene::Config::load(scene_path, overrides);
+  const std::string scene_hash = scene::hex_key(dem::text_hash(cfg.canonical_text()));
+  const std::string pile_key = scene::hex_key(app::read_run_settings(cfg).pile.key);
+  const auto write_run = [&](bool complete, const std::string& hash, const std::string& pile) {
+    analysis::testing::write_run_dir(run_dir, made);
+    app::write_run_request(run_dir, scene_path, overrides);
     std::ifstream in(run_dir / "run.json");
     std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    json.insert(json.find('{') + 1, complete ? "\n  \"complete\": true," : "\n  \"complete\": false,");
+    json.insert(json.find('{') + 1, std::string("\n  \"complete\": ") + (complete ? "true" : "false") +
+                                        ",\n  \"scene_hash\": \"" + hash + "\",\n  \"pile\": {\"key\": \"" + pile + "\"},");
     std::ofstream(run_dir / "run.json") << json;
   };
-  mark_complete(true);
+  app::RunOptions request;
+  request.scene = scene_path;
+  request.overrides = overrides;
+  request.out_dir = run_dir;
+  write_run(true, scene_hash, pile_key);
+  ASSERT_TRUE(app::run_complete_for(request));
   const analysis::Simulator simulate = app::cached_scene_simulator(scene_path, base, dir_ / "runs", path("cache"), 1, false);
   const analysis::Record r = simulate(trial);
   ASSERT_EQ(r.size(), made.record.size()) << "the run directory was read, not re-run";
   EXPECT_NEAR(r.force(analysis::Component::horizontal)[r.size() / 2],
               made.record.force(analysis::Component::horizontal)[r.size() / 2], 1e-9);
-  // an interrupted run (run.json not complete) is not reused: it is run (and fails here)
-  analysis::testing::write_run_dir(run_dir, made);
-  mark_complete(false);
-  EXPECT_ANY_THROW(simulate(trial));
+  // not reused: an interrupted run (run.json not complete), a run of the scene file as it
+  // was before an edit (another scene hash), a run whose pile another engine made (another key)
+  write_run(false, scene_hash, pile_key);
+  EXPECT_FALSE(app::run_complete_for(request));
+  write_run(true, "0123456789abcdef", pile_key);
+  EXPECT_FALSE(app::run_complete_for(request));
+  write_run(true, scene_hash, "0123456789abcdef");
+  EXPECT_FALSE(app::run_complete_for(request));
 }
 
 }  // namespace
