@@ -1,4 +1,5 @@
-// Tests that hide an effect (issue 4), on real simulations of scenes/small-dig.yaml:
+// Tests that hide an effect (issue 4), on real simulations of HIDDEN_SCENE
+// (scenes/small-dig.yaml, or scenes/small-dig-fine.yaml for label hidden_fine):
 // a seeded generator that the analysis never sees draws the effect's magnitude,
 // `bucketdem synthesize` makes the "measurement" from a truth run on its own pile
 // (seed 11, noise 0.5 N, two spikes), and `bucketdem diagnose` against six baseline
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 using app_test::run;
 
 const fs::path kWork(HIDDEN_WORK_DIR);
-const std::string kScene = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig.yaml";
+const std::string kScene = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/" + HIDDEN_SCENE;
 const int kTruthSeed = 11;
 // baseline piles: with 3 the prediction band is 5.2 std wide and its std a guess (three
 // small-dig piles, seeds 1-3, happened to agree on the payload within 2.3 N; seeds 1-6 spread 15 N)
