@@ -79,10 +79,9 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
     const auto ci = static_cast<std::size_t>(c);
     std::vector<double>& p = e.prediction.force(c);
     p.resize(reference.size());
+    LinearCursor shifted(reference.time_s, reference.force(c));
     for (std::size_t i = 0; i < reference.size(); ++i)
-      p[i] = gain * (lag_s == 0.0 ? reference.force(c)[i]
-                                  : interpolate_linear(reference.time_s, reference.force(c), reference.time_s[i] - lag_s)) +
-             offset[ci];
+      p[i] = gain * (lag_s == 0.0 ? reference.force(c)[i] : shifted.at(reference.time_s[i] - lag_s)) + offset[ci];
     const std::vector<double>* w = s.context.weights != nullptr && !(*s.context.weights)[ci].empty()
                                        ? &(*s.context.weights)[ci]
                                        : nullptr;

@@ -56,10 +56,11 @@ LinearSolution solve_at_lag(const Problem& p, double lag_s) {
   for (std::size_t k = 0; k < components; ++k) {
     const Component c = p.components[k];
     const Eigen::Index offset_column = p.offset_column[k];
+    LinearCursor reference(p.reference.time_s, p.reference.force(c));  // the samples' times increase
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t i = p.samples[j];
       const auto row = static_cast<Eigen::Index>(k * n + j);
-      const double s = interpolate_linear(p.reference.time_s, p.reference.force(c), p.measured.time_s[i] - lag_s);
+      const double s = reference.at(p.measured.time_s[i] - lag_s);
       const double m = p.measured.force(c)[i];
       const double wi = p.weight(c, i);
       shifted(row) = s;

@@ -16,6 +16,23 @@ double interpolate_linear(std::span<const double> times_s, std::span<const doubl
   return values[j - 1] + w * (values[j] - values[j - 1]);
 }
 
+LinearCursor::LinearCursor(std::span<const double> times_s, std::span<const double> values)
+    : times_s_(times_s), values_(values) {
+  if (times_s.empty() || times_s.size() != values.size())
+    throw std::invalid_argument("interpolate_linear: times and values differ in size or are empty");
+}
+
+double LinearCursor::at(double t_s) {
+  if (t_s <= times_s_.front()) return values_.front();
+  if (t_s >= times_s_.back()) return values_.back();
+  // upper_ becomes upper_bound(t_s): the first time > t_s, which lies in [1, size - 1] here
+  if (times_s_[upper_ - 1] > t_s) upper_ = 1;  // went back: walk again from the start
+  while (times_s_[upper_] <= t_s) ++upper_;
+  const std::size_t j = upper_;
+  const double w = (t_s - times_s_[j - 1]) / (times_s_[j] - times_s_[j - 1]);
+  return values_[j - 1] + w * (values_[j] - values_[j - 1]);
+}
+
 namespace {
 
 std::vector<double> resample_series(std::span<const double> times_s, const std::vector<double>& values,
