@@ -19,7 +19,7 @@ double interpolate_linear(std::span<const double> times_s, std::span<const doubl
 LinearCursor::LinearCursor(std::span<const double> times_s, std::span<const double> values)
     : times_s_(times_s), values_(values) {
   if (times_s.empty() || times_s.size() != values.size())
-    throw std::invalid_argument("interpolate_linear: times and values differ in size or are empty");
+    throw std::invalid_argument("LinearCursor: times and values differ in size or are empty");
 }
 
 double LinearCursor::at(double t_s) {
