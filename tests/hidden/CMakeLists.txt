@@ -5,8 +5,10 @@
 # - label `hidden`: scenes/small-dig.yaml (170 grains of 30-60 mm). There the pile-to-pile
 #   scatter (payload 2.7-4.2 kg across seeds) swamps the hidden effects, and the tests fail
 #   (docs/analysis.md, "Tests that hide an effect").
-# - label `hidden_fine`: scenes/small-dig-fine.yaml (about 600 grains of 20-40 mm), each run
-#   about six times the cost.
+# - label `hidden_fine`: scenes/small-dig-fine.yaml (about 620 grains of 20-40 mm), each run
+#   about six times the cost (about 20 min for all but the paper's case). Session 11: the null
+#   case passes, the gain and the offset are fitted within tolerance, but the gain ties with a
+#   spurious lag and the friction is not found, so the others still fail (docs/analysis.md).
 # Both also carry `long`: left out of CI.
 function(add_hidden_tests prefix scene label)
   set(target ${prefix}_effect_tests)
