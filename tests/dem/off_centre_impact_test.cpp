@@ -4,7 +4,7 @@
 // dashpot must be tuned to m_n for beta_d to be the damping ratio of that mode
 // (docs/contact-law.md). Tuned to m instead, the end rebounds as if damped at
 // beta_d sqrt(m / m_n): 0.56 for 0.3, and the explicit step of that over-damped
-// mode is what made grains wedged on the bin floor chatter without end.
+// mode is what made a grain wedged on the bin floor chatter for seconds (pile seed 11).
 #include <gtest/gtest.h>
 
 #include <cmath>
