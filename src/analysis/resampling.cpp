@@ -26,7 +26,8 @@ double LinearCursor::at(double t_s) {
   if (t_s <= times_s_.front()) return values_.front();
   if (t_s >= times_s_.back()) return values_.back();
   // upper_ becomes upper_bound(t_s): the first time > t_s, which lies in [1, size - 1] here
-  if (times_s_[upper_ - 1] > t_s) upper_ = 1;  // went back: walk again from the start
+  if (times_s_[upper_ - 1] > t_s)  // went back: search, as interpolate_linear does
+    upper_ = static_cast<std::size_t>(std::upper_bound(times_s_.begin(), times_s_.end(), t_s) - times_s_.begin());
   while (times_s_[upper_] <= t_s) ++upper_;
   const std::size_t j = upper_;
   const double w = (t_s - times_s_[j - 1]) / (times_s_[j] - times_s_[j - 1]);

@@ -1,5 +1,7 @@
 #include "app/run_scene.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <omp.h>
 
 #include <chrono>
@@ -168,7 +170,7 @@ RunResult run_scene(const RunOptions& options) {
   const RenderOutputSettings& render_settings = settings.render;
   std::optional<scene::CsvTrajectory> csv;
   if (trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*trajectory.csv_file);
-  const std::uint64_t scene_hash = dem::text_hash(cfg.canonical_text());
+  const std::uint64_t scene_hash = app::scene_hash(cfg);
   std::vector<render::ForceSample> measured_forces;  // read now: bad data stops the run before any work
   if (!options.measured.empty()) measured_forces = measured_plot_samples(options.measured);
 
@@ -407,19 +409,24 @@ RunResult run_scene(const RunOptions& options) {
 bool run_complete_for(const RunOptions& options) {
   const std::filesystem::path& dir = options.out_dir;
   if (!std::filesystem::exists(dir / kRunRequestFile) || !std::filesystem::exists(dir / "forces.csv")) return false;
-  std::ifstream json(dir / "run.json");
-  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
-  if (text.find("\"complete\": true") == std::string::npos) return false;  // written last, by save_outputs(true)
+  YAML::Node run;  // run.json: JSON is a subset of YAML
+  try {
+    run = YAML::LoadFile((dir / "run.json").string());
+  } catch (const YAML::Exception&) {
+    return false;  // missing or cut short: not a finished run
+  }
+  if (!run.IsMap() || !run["complete"] || !run["complete"].as<bool>(false)) return false;  // written last
   std::filesystem::path scene_file;
   const std::vector<std::string> overrides = read_run_request(dir, scene_file);
   if (scene_file != std::filesystem::absolute(options.scene) || overrides != options.overrides) return false;
   // the same request is not the same run if the scene file was edited since, or the engine
   // changed what it makes of it (the pile's key holds the pile recipe, bumped with the engine)
   const scene::Config cfg = scene::Config::load(scene_file, overrides);
-  const RunSettings settings = read_run_settings(cfg);
-  return text.find("\"scene_hash\": \"" + scene::hex_key(dem::text_hash(cfg.canonical_text())) + "\"") !=
-             std::string::npos &&
-         text.find("\"key\": \"" + scene::hex_key(settings.pile.key) + "\"") != std::string::npos;
+  const YAML::Node pile = run["pile"];
+  return run["scene_hash"] && run["scene_hash"].as<std::string>("") == scene::hex_key(scene_hash(cfg)) &&
+         pile.IsMap() && pile["key"] && pile["key"].as<std::string>("") == scene::hex_key(read_run_settings(cfg).pile.key);
 }
+
+std::uint64_t scene_hash(const scene::Config& cfg) { return dem::text_hash(cfg.canonical_text()); }
 
 }  // namespace app

@@ -4,9 +4,12 @@
 // and ends with the same files as an uninterrupted one.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "scene/config.h"
 
 namespace app {
 
@@ -34,7 +37,11 @@ struct RunResult {
 RunResult run_scene(const RunOptions& options);
 
 // Whether options.out_dir holds a finished run of exactly this request (the same
-// scene file and overrides): such a run need not be made again.
+// scene file and overrides, the scene as it is now, a pile of this engine's recipe):
+// such a run need not be made again.
 bool run_complete_for(const RunOptions& options);
+
+// The hash of the resolved scene (overrides applied) that run.json records as scene_hash.
+std::uint64_t scene_hash(const scene::Config& cfg);
 
 }  // namespace app

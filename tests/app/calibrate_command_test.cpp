@@ -110,15 +110,22 @@ TEST_F(CalibrateCommand, TheSceneSimulatorReusesACompleteRunDirectory) {
   // what `bucketdem run` leaves in a finished run: its request, and run.json saying complete
   // with the hash of the scene it ran and the key of its pile
   const scene::Config cfg = scene::Config::load(scene_path, overrides);
-  const std::string scene_hash = scene::hex_key(dem::text_hash(cfg.canonical_text()));
+  const std::string scene_hash = scene::hex_key(app::scene_hash(cfg));
   const std::string pile_key = scene::hex_key(app::read_run_settings(cfg).pile.key);
   const auto write_run = [&](bool complete, const std::string& hash, const std::string& pile) {
     analysis::testing::write_run_dir(run_dir, made);
     app::write_run_request(run_dir, scene_path, overrides);
     std::ifstream in(run_dir / "run.json");
     std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    json.insert(json.find('{') + 1, std::string("\n  \"complete\": ") + (complete ? "true" : "false") +
-                                        ",\n  \"scene_hash\": \"" + hash + "\",\n  \"pile\": {\"key\": \"" + pile + "\"},");
+    // the surrogate's run.json has a scene_hash and a pile without key: set them
+    const auto replace = [&](const std::string& from, const std::string& to) {
+      const size_t at = json.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      json.replace(at, from.size(), to);
+    };
+    replace("\"scene_hash\": \"abc123\"", "\"scene_hash\": \"" + hash + "\"");
+    replace("\"pile\": {", "\"pile\": {\"key\": \"" + pile + "\", ");
+    json.insert(json.find('{') + 1, std::string("\n  \"complete\": ") + (complete ? "true," : "false,"));
     std::ofstream(run_dir / "run.json") << json;
   };
   app::RunOptions request;
