@@ -461,6 +461,31 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
           t.fit.score_rms() <= (1.0 + options.ambiguity_rms_fraction) * consistent.front().fit.score_rms())
         ties.push_back(&t);
     const bool decided_by_unit_weight = consistent.size() < acceptable.size();
+    // A tie is tested by fitting the tied candidates together (an encompassing test): when
+    // one keeps its significance there and every rival falls below min_significance, the
+    // rivals were proxies of it (a lag mimics a gain on a rising force) and it is chosen.
+    // Two that scale the forces alike (a gain and a denser soil) share the evidence in the
+    // joint fit, neither stays significant, and the tie stands.
+    std::optional<std::string> tie_decided;
+    if (ties.size() > 1 && options.resolve_ties_jointly) {
+      std::vector<std::string> joint = selected_terms;
+      for (const Trial* t : ties) joint.push_back(t->term);
+      const ModelFit together = fit_with_pile_scatter(a, context, joint);
+      std::vector<std::size_t> survivors;
+      std::ostringstream joint_text;
+      for (std::size_t k = 0; k < ties.size(); ++k) {
+        const double z = new_parameter_significance(together, ties[k]->effect);
+        joint_text << (k ? ", " : "") << ties[k]->effect << " " << fmt(z, 2) << " sigma";
+        if (z > options.min_significance) survivors.push_back(k);
+      }
+      d.messages.push_back("the tied candidates fitted together: " + joint_text.str());
+      if (survivors.size() == 1) {
+        const Trial* chosen = ties[survivors.front()];
+        ties = {chosen};
+        tie_decided = "a joint fit with its rivals, where only it stays beyond " + fmt(options.min_significance) +
+                      " sigma (" + joint_text.str() + ")";
+      }
+    }
     if (ties.size() > 1) {
       Ambiguity amb;
       std::ostringstream msg;
@@ -485,7 +510,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       d.ambiguity = amb;
       break;
     }
-    const Trial& best = consistent.front();
+    const Trial& best = *ties.front();
     NamedEffect n;
     n.effect = best.effect;
     n.kind = find_effect(best.effect)->kind;
@@ -498,6 +523,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       unit_weight_check(best.effect, best.fit, &why);
       n.decided_by = "the measured bulk unit weight (" + why + ")";
     }
+    if (tie_decided) n.decided_by += (n.decided_by.empty() ? "" : "; ") + *tie_decided;
     d.effects.push_back(n);
     selected.push_back(best.effect);
     selected_terms.push_back(best.term);

@@ -23,8 +23,10 @@
 //      ambiguity_delta_bic (2) of the best are a tie: a side measurement decides
 //      it when one exists (density changes the pile's bulk unit weight by
 //      rho/rho0, the instrumental effects leave it alone), otherwise the
-//      diagnosis says which candidates tie and what measurement would separate
-//      them, and names none.
+//      diagnosis fits the tied candidates together: one that stays significant there while
+//      every rival falls below min_significance is chosen (the rivals were its proxies);
+//      otherwise it says which candidates tie and what measurement would separate them,
+//      and names none.
 //   5. confirmation: the selected physical values are simulated once more (a
 //      full run at the fitted values) and the extended model's forces come from
 //      that run; its error per phase and component is compared with the baseline's.
@@ -53,6 +55,10 @@ struct DiagnosisOptions {
   // (measured on the surrogate: density vs gain 3.707 vs 3.695 N), so closer than
   // that is a tie (distinct candidates differed by >= 3 % in the tests)
   double ambiguity_rms_fraction = 0.02;
+  // a tie is fitted jointly; the one candidate that stays beyond min_significance there is
+  // chosen (the others were its proxies). false: every tie is reported as ambiguous (the rule
+  // until session 12)
+  bool resolve_ties_jointly = true;
   // a candidate joins only if it also lowers the fitted RMS by this fraction: an
   // effect that improves the fit by less is not worth a model change, and residual
   // structure of that size comes from contact-time alignment and chaos

@@ -318,6 +318,31 @@ TEST(Diagnosis, GainAndDensityAreAmbiguousUntilTheUnitWeightIsKnown) {
   EXPECT_EQ(gain.diagnosis.effects.front().effect, "sensor_gain");
 }
 
+// A proxy: with the tie rule widened so that every acceptable candidate ties with the best,
+// a hidden load-cell gain ties with the lag and the offset that mimic parts of it. Fitted
+// together, only the gain stays significant, and it is named; without the joint fit the
+// diagnosis can only report the tie (what the fine small dig's gain of 1.34 met: a spurious
+// lag of 0.12 s had the larger BIC gain, docs/analysis.md).
+TEST(Diagnosis, ATieIsDecidedByFittingTheTiedCandidatesTogether) {
+  Case c;
+  c.instrumental.push_back(parse_effect_assignment("sensor_gain=1.12"));
+  c.candidates = {"sensor_gain", "time_lag", "sensor_offset"};
+  DiagnosisOptions wide;
+  wide.ambiguity_rms_fraction = 10.0;  // every acceptable candidate is a tie
+  const Outcome joint = run_case(c, wide);
+  SCOPED_TRACE(diagnosis_summary(joint.diagnosis));
+  EXPECT_FALSE(joint.diagnosis.ambiguity.has_value());
+  ASSERT_FALSE(joint.diagnosis.effects.empty());
+  EXPECT_EQ(joint.diagnosis.effects.front().effect, "sensor_gain");
+  EXPECT_NE(joint.diagnosis.effects.front().decided_by.find("joint fit"), std::string::npos);
+
+  wide.resolve_ties_jointly = false;
+  const Outcome plain = run_case(c, wide);
+  SCOPED_TRACE(diagnosis_summary(plain.diagnosis));
+  ASSERT_TRUE(plain.diagnosis.ambiguity.has_value()) << "the widened rule must make a tie for the test to mean anything";
+  EXPECT_GE(plain.diagnosis.ambiguity->effects.size(), 2u);
+}
+
 // The measured pile is 25 % looser than every simulated one (the real small dig's truth pile
 // was 2.5 sigma loose), and the hidden effect is a load-cell offset, which claims nothing
 // about the unit weight: the offset is named, and the disagreement is reported, not held
