@@ -53,6 +53,11 @@ struct AlignedComparison {
   // the replicate runs: a DEM record has sharp transients of its own (grain impacts),
   // which a Gaussian-noise rate would take for spikes
   double replicate_spike_rate = 0.0;
+  // measured transients that no replicate shows at that time and that are larger than every
+  // replicate's random one, summed over the components (model_transients.h); with the
+  // largest such replicate transient of any component
+  std::size_t spikes_beyond_model = 0;
+  double largest_model_transient_N = 0.0;
   bool aligned_by_path = false;    // every replicate was put on the measured clock by its path
 };
 

@@ -225,13 +225,19 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   const double spike_threshold = expected_false + 4.0 * std::sqrt(expected_false) + 1.0;
   std::optional<NamedEffect> spikes;
   std::optional<NamedEffect> time_lag;
-  if (static_cast<double>(a.spikes_removed) > spike_threshold) {
+  // or two or more of them larger than any of the model's random transients, at times where
+  // no replicate has one (model_transients.h: about 4 % by chance with six replicates)
+  const bool many = static_cast<double>(a.spikes_removed) > spike_threshold;
+  const bool beyond_model = a.spikes_beyond_model >= options.min_spikes_beyond_model;
+  if (many || beyond_model) {
     NamedEffect s;
     s.effect = "spikes";
     s.parameters.push_back({"spikes", static_cast<double>(a.spikes_removed), std::sqrt(expected_false), 0.0, "", false});
     s.decided_by = "the Hampel filter replaced " + std::to_string(a.spikes_removed) + " samples, where noise alone would "
                    "touch about " + fmt(noise_expected, 2) + " and the model's own transients about " +
-                   fmt(model_expected, 2);
+                   fmt(model_expected, 2) + "; " + std::to_string(a.spikes_beyond_model) +
+                   " of them larger than the replicates' largest random transient (" +
+                   fmt(a.largest_model_transient_N, 3) + " N) where no replicate has one";
     spikes = s;
   }
 

@@ -3,7 +3,9 @@
 //   1. significance: the measurement against the baseline band (comparison.h).
 //      Within the scatter and the noise -> "no significant discrepancy".
 //   2. spikes: named when the Hampel filter replaced more samples than Gaussian
-//      noise explains (expected 5e-4 per sample; named above expected + 4 sqrt + 1).
+//      noise or the model's own transients explain (named above expected + 4 sqrt + 1),
+//      or when two or more are larger than any random transient of the replicates, at
+//      times where none has one (model_transients.h).
 //      time_lag: measurement and runs are zeroed at their force contact, so a lag
 //      between the force and trajectory channels shows as a shifted trajectory
 //      (approach and start of the push, where the motion is prescribed); the
@@ -70,6 +72,9 @@ struct DiagnosisOptions {
   // a few per cent only (the shipped rig measurement: 1.1 % for a 6-sigma offset)
   double min_cell_standout = 2.0;
   double min_significance = 3.0;  // sigma
+  // spikes are also named when this many measured transients are larger than every random
+  // transient of the replicates, at times where none has one (model_transients.h)
+  std::size_t min_spikes_beyond_model = 2;
   // weighted least squares, each sample by 1/(one more pile's variance + noise^2) from the
   // replicates (sample_weights.h), each parameter's sigma inflated by the chaos's correlation
   // seen through its own sensitivity; false: every sample the same, one n_eff for all (the

@@ -379,6 +379,24 @@ TEST(Diagnosis, SpikesAreNamedAndRemoved) {
   EXPECT_EQ(o.diagnosis.effects.size(), 1u) << "after removal the forces agree: nothing else is named";
 }
 
+// Two spikes, too few for the count of replaced samples to stand out of what noise makes,
+// but larger than anything the model's own runs show at those times: named. With that rule
+// off they are not (so the rule, not the count, names them).
+TEST(Diagnosis, TwoSpikesBeyondTheModelsOwnTransientsAreNamed) {
+  Case c;
+  c.spikes = 2;
+  const Outcome o = run_case(c);
+  SCOPED_TRACE(diagnosis_summary(o.diagnosis));
+  EXPECT_EQ(o.aligned.spikes_beyond_model, 2u);
+  ASSERT_NE(named(o.diagnosis, "spikes"), nullptr);
+  DiagnosisOptions count_only;
+  count_only.min_spikes_beyond_model = 1000;
+  const Outcome counted = run_case(c, count_only);
+  EXPECT_EQ(named(counted.diagnosis, "spikes"), nullptr) << diagnosis_summary(counted.diagnosis);
+  // and the null case's record (noise only) has none beyond the model
+  EXPECT_EQ(run_case({}).aligned.spikes_beyond_model, 0u);
+}
+
 TEST(Diagnosis, WithoutASimulatorPhysicalCandidatesAreSkippedWithAMessage) {
   Case c;
   c.truth.friction_deg = 45.0;
