@@ -153,16 +153,22 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
     sims.push_back(std::move(run.record));
   }
   // the measured transients against the replicates' own, on the measured clock
-  for (Component c : measured.record.components()) {
-    HampelOptions hampel = options.preprocess.hampel;
-    hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
-    const std::vector<Transient> measured_transients = transients(pre.record.time_s, measured.record.force(c), hampel);
-    std::vector<std::vector<Transient>> replicate_transients;
-    for (const Record& s : sims)
-      if (s.has(c)) replicate_transients.push_back(transients(s.time_s, s.force(c), hampel));
-    const ModelTransients beyond = transients_beyond_model(measured_transients, replicate_transients, hampel.min_scale_N);
-    out.spikes_beyond_model += beyond.beyond_model;
-    out.largest_model_transient_N = std::max(out.largest_model_transient_N, beyond.largest_random_transient_N);
+  {
+    std::vector<std::vector<Transient>> measured_transients;
+    std::vector<std::vector<std::vector<Transient>>> replicate_transients;
+    std::vector<double> noise;
+    for (Component c : measured.record.components()) {
+      HampelOptions hampel = options.preprocess.hampel;
+      hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
+      measured_transients.push_back(transients(pre.record.time_s, measured.record.force(c), hampel));
+      replicate_transients.emplace_back();
+      for (const Record& s : sims)
+        if (s.has(c)) replicate_transients.back().push_back(transients(s.time_s, s.force(c), hampel));
+      noise.push_back(hampel.min_scale_N);
+    }
+    const ModelTransients beyond = transients_beyond_model(measured_transients, replicate_transients, noise);
+    out.spikes_beyond_model = beyond.beyond_model;
+    out.largest_model_transient_N = beyond.largest_random_transient_N;
   }
   std::vector<const Record*> all{&pre.record};
   for (const Record& s : sims) all.push_back(&s);

@@ -53,9 +53,8 @@ struct AlignedComparison {
   // the replicate runs: a DEM record has sharp transients of its own (grain impacts),
   // which a Gaussian-noise rate would take for spikes
   double replicate_spike_rate = 0.0;
-  // measured transients that no replicate shows at that time and that are larger than every
-  // replicate's random one, summed over the components (model_transients.h); with the
-  // largest such replicate transient of any component
+  // measured transient events that no replicate shows at that time and that are larger than
+  // every random event of the replicates in any component (model_transients.h); that size
   std::size_t spikes_beyond_model = 0;
   double largest_model_transient_N = 0.0;
   bool aligned_by_path = false;    // every replicate was put on the measured clock by its path

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace analysis {
 
@@ -9,7 +10,16 @@ std::vector<Transient> transients(std::span<const double> times_s, std::span<con
                                   const HampelOptions& options) {
   const HampelResult filtered = hampel_filter(values, options);
   std::vector<Transient> out;
-  for (std::size_t i : filtered.replaced) out.push_back({times_s[i], values[i] - filtered.values[i]});
+  std::size_t last = 0;
+  for (std::size_t i : filtered.replaced) {
+    const double size = values[i] - filtered.values[i];
+    if (!out.empty() && i == last + 1) {  // the same event
+      if (std::abs(size) > std::abs(out.back().size_N)) out.back() = {times_s[i], size};
+    } else {
+      out.push_back({times_s[i], size});
+    }
+    last = i;
+  }
   return out;
 }
 
@@ -22,24 +32,28 @@ bool near_any(const Transient& t, std::span<const Transient> others, double coin
 
 }  // namespace
 
-ModelTransients transients_beyond_model(std::span<const Transient> measured,
-                                        std::span<const std::vector<Transient>> replicates, double noise_sigma_N,
-                                        double coincidence_s) {
+ModelTransients transients_beyond_model(std::span<const std::vector<Transient>> measured,
+                                        std::span<const std::vector<std::vector<Transient>>> replicates,
+                                        std::span<const double> noise_sigma_N, double coincidence_s) {
+  if (measured.size() != replicates.size() || measured.size() != noise_sigma_N.size())
+    throw std::invalid_argument("transients_beyond_model: one list per force component");
   constexpr double kNoiseSigmas = 5.0;  // Gaussian noise beyond it: 6e-7 of the samples
   ModelTransients out;
-  for (std::size_t k = 0; k < replicates.size(); ++k)
-    for (const Transient& t : replicates[k]) {
-      bool coincides = false;
-      for (std::size_t j = 0; j < replicates.size() && !coincides; ++j)
-        coincides = j != k && near_any(t, replicates[j], coincidence_s);
-      if (!coincides) out.largest_random_transient_N = std::max(out.largest_random_transient_N, std::abs(t.size_N));
+  for (const std::vector<std::vector<Transient>>& runs : replicates)
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      for (const Transient& t : runs[k]) {
+        bool coincides = false;
+        for (std::size_t j = 0; j < runs.size() && !coincides; ++j)
+          coincides = j != k && near_any(t, runs[j], coincidence_s);
+        if (!coincides) out.largest_random_transient_N = std::max(out.largest_random_transient_N, std::abs(t.size_N));
+      }
+  for (std::size_t c = 0; c < measured.size(); ++c)
+    for (const Transient& t : measured[c]) {
+      bool shown = false;
+      for (const std::vector<Transient>& r : replicates[c]) shown = shown || near_any(t, r, coincidence_s);
+      const double least = std::max(out.largest_random_transient_N, kNoiseSigmas * noise_sigma_N[c]);
+      if (!shown && std::abs(t.size_N) > least) ++out.beyond_model;
     }
-  for (const Transient& t : measured) {
-    bool shown = false;
-    for (const std::vector<Transient>& r : replicates) shown = shown || near_any(t, r, coincidence_s);
-    const double least = std::max(out.largest_random_transient_N, kNoiseSigmas * noise_sigma_N);
-    if (!shown && std::abs(t.size_N) > least) ++out.beyond_model;
-  }
   return out;
 }
 
