@@ -7,6 +7,7 @@
 
 #include "analysis/resampling.h"
 #include "analysis/pile_scatter.h"
+#include "analysis/response_scatter.h"
 #include "analysis/sample_weights.h"
 
 namespace analysis {
@@ -311,11 +312,27 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   std::vector<std::string> names = input.candidates;
   if (names.empty())
     for (const EffectInfo& e : effect_catalogue()) names.push_back(e.name);
-  std::map<std::string, PhysicalResponse> responses;
-  std::optional<Record> reference;  // the baseline re-simulated with the reference seed
+  std::map<std::string, PhysicalResponse> responses;  // the mean over the probe piles
+  PileResponses pile_responses;                        // each pile's, with two or more piles
+  const std::vector<std::vector<std::string>> piles =
+      input.probe_piles.empty() ? std::vector<std::vector<std::string>>{{}} : input.probe_piles;
+  std::vector<Record> references;  // the baseline re-simulated on each probe pile
   auto simulate = [&](const std::vector<std::string>& overrides) {
     ++d.runs_spent;
     return on_grid(align_simulation(a.measured, input.simulator(overrides), input.alignment).record, a.measured.time_s);
+  };
+  auto on_pile = [&](std::size_t pile, std::vector<std::string> overrides) {
+    overrides.insert(overrides.begin(), piles[pile].begin(), piles[pile].end());
+    return overrides;
+  };
+  auto simulate_references = [&] {
+    for (std::size_t p = references.size(); p < piles.size(); ++p) references.push_back(simulate(on_pile(p, {})));
+  };
+  // a model's fit: sigmas at least the pile scatter, widened by the physical responses' own
+  auto fit_terms = [&](const std::vector<std::string>& terms) {
+    ModelFit fit = fit_with_pile_scatter(a, context, terms);
+    add_response_scatter(fit, context, terms, pile_responses);
+    return fit;
   };
   for (const std::string& name : names) {
     const EffectInfo* info = find_effect(name);
@@ -333,17 +350,22 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       } else {
         const int runs_before = d.runs_spent;
         try {
-          if (!reference) reference = simulate({});
-          PhysicalResponse response;
-          response.effect = name;
-          response.baseline = model_value(*info, input.scene_values);
-          Record zero = force_difference(*reference, *reference);
-          response.add(response.baseline, zero);
+          simulate_references();
+          std::vector<PhysicalResponse> per_pile;
           const double key_value = scene_key_value(*info, input.scene_values);
-          for (double probe : probe_values_for(*info, response.baseline))
-            response.add(probe, force_difference(simulate({scene_override(*info, probe, key_value)}), *reference));
-          responses[name] = std::move(response);
+          for (std::size_t p = 0; p < piles.size(); ++p) {
+            PhysicalResponse response;
+            response.effect = name;
+            response.baseline = model_value(*info, input.scene_values);
+            response.add(response.baseline, force_difference(references[p], references[p]));
+            for (double probe : probe_values_for(*info, response.baseline))
+              response.add(probe, force_difference(simulate(on_pile(p, {scene_override(*info, probe, key_value)})),
+                                                   references[p]));
+            per_pile.push_back(std::move(response));
+          }
+          responses[name] = mean_response(per_pile);
           context.responses[name] = &responses[name];
+          if (per_pile.size() >= 2) pile_responses[name] = std::move(per_pile);
         } catch (const std::exception& e) {
           result.status = std::string("skipped: the simulation failed: ") + e.what();
         }
@@ -356,13 +378,13 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       }
     }
     result.term = name;
-    result.fit = fit_with_pile_scatter(a, context, {name});
+    result.fit = fit_terms({name});
     result.delta_bic = delta_bic(*d.baseline_fit, *result.fit);
     if (name == "sensor_offset")
       for (Component c : a.measured.components()) {
         if (!centre.has(c)) continue;
         const std::string one = name + "." + std::string(component_column(c));
-        ModelFit fit = fit_with_pile_scatter(a, context, {one});
+        ModelFit fit = fit_terms({one});
         const double gain = delta_bic(*d.baseline_fit, fit);
         if (gain > result.delta_bic) result.term = one, result.fit = std::move(fit), result.delta_bic = gain;
       }
@@ -411,7 +433,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       const std::string term = c.term.empty() ? c.effect : c.term;
       std::vector<std::string> model = selected_terms;
       model.push_back(term);
-      ModelFit fit = step == 0 ? *c.fit : fit_with_pile_scatter(a, context, model);
+      ModelFit fit = step == 0 ? *c.fit : fit_terms(model);
       const double delta = delta_bic(current, fit);
       const double significance = new_parameter_significance(fit, c.effect);
       const double rms_drop = current.score_rms() > 0.0 ? 1.0 - fit.score_rms() / current.score_rms() : 0.0;
@@ -476,7 +498,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     if (ties.size() > 1 && options.resolve_ties_jointly) {
       std::vector<std::string> joint = selected_terms;
       for (const Trial* t : ties) joint.push_back(t->term);
-      const ModelFit together = fit_with_pile_scatter(a, context, joint);
+      const ModelFit together = fit_terms(joint);
       std::vector<std::size_t> survivors;
       std::ostringstream joint_text;
       for (std::size_t k = 0; k < ties.size(); ++k) {
@@ -555,12 +577,15 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       d.extended_overrides.push_back(scene_override(e, parameter(current, s)->value, scene_key_value(e, input.scene_values)));
     }
     if (options.confirm && input.simulator) {
-      const Record run = simulate(d.extended_overrides);
+      // on every probe pile, the mean difference from its reference added to the centre
       Record reference_run = centre;
-      const Record delta = force_difference(run, *reference);
-      for (Component c : centre.components())
-        if (delta.has(c))
-          for (std::size_t i = 0; i < centre.size(); ++i) reference_run.force(c)[i] += delta.force(c)[i];
+      const double share = 1.0 / static_cast<double>(piles.size());
+      for (std::size_t p = 0; p < piles.size(); ++p) {
+        const Record delta = force_difference(simulate(on_pile(p, d.extended_overrides)), references[p]);
+        for (Component c : centre.components())
+          if (delta.has(c))
+            for (std::size_t i = 0; i < centre.size(); ++i) reference_run.force(c)[i] += share * delta.force(c)[i];
+      }
       // the selected instrumental terms, refitted on the confirmed forces
       std::vector<std::string> instrumental;
       for (std::size_t k = 0; k < selected.size(); ++k)

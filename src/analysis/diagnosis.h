@@ -12,8 +12,9 @@
 //      replicates' own shifts are its scatter; named beyond min_significance sigma.
 //   3. screening: each candidate alone. Instrumental ones are fitted to the
 //      baseline centre directly; a physical one is simulated at its probe values
-//      with the reference seed (physical_response.h), its response interpolated
-//      and its parameter fitted. Score: BIC on effective samples (effect_model_fit.h);
+//      on each probe pile (physical_response.h), its response averaged over the
+//      piles and interpolated, and its parameter fitted; the sigma adds how far the
+//      fit moves with the pile the response was learnt on (response_scatter.h). Score: BIC on effective samples (effect_model_fit.h);
 //      weighted fits (the default, sample_weights.h) take the likelihood gain from the
 //      new parameters' Wald statistic, their sigmas at least the pile scatter (pile_scatter.h).
 //      sensor_offset is tried on all cells and on each cell alone.
@@ -99,6 +100,10 @@ struct DiagnosisInput {
   // within this and the lab's uncertainty together
   double simulated_bulk_unit_weight_scatter_kN_m3 = 0.0;
   Simulator simulator;                           // empty: physical candidates are skipped
+  // the piles a physical candidate is probed on, each as overrides added to every run of it
+  // (e.g. {"seed=2"}); their responses are averaged (response_scatter.h). Empty: one pile,
+  // the simulator's own
+  std::vector<std::vector<std::string>> probe_piles;
   std::vector<std::string> candidates;           // empty: the whole catalogue
   // the physical parameters' values in the baseline scene (default: catalogue baseline)
   std::vector<std::pair<std::string, double>> scene_values;

@@ -51,7 +51,8 @@ ModelTransients transients_beyond_model(std::span<const std::vector<Transient>> 
     for (const Transient& t : measured[c]) {
       bool shown = false;
       for (const std::vector<Transient>& r : replicates[c]) shown = shown || near_any(t, r, coincidence_s);
-      const double least = std::max(out.largest_random_transient_N, kNoiseSigmas * noise_sigma_N[c]);
+      // the measured sizes carry the noise: beyond the largest random one by more than it makes
+    const double least = out.largest_random_transient_N + kNoiseSigmas * noise_sigma_N[c];
       if (!shown && std::abs(t.size_N) > least) ++out.beyond_model;
     }
   return out;

@@ -14,7 +14,9 @@
 //   shows; one beyond 5 sigma of it happens 6e-7 times per sample.
 // A transient is an event: neighbouring replaced samples are one, of its largest size. A
 // measured event that no replicate shows at its time and that is larger than every random
-// event of the replicates and than 5 noise sigmas is "beyond the model". If the measurement
+// event of the replicates by more than 5 noise sigmas (the measured sizes carry the noise:
+// twelve 25 N impacts in the measurement and in every run are no spikes) is "beyond the
+// model". If the measurement
 // is one more pile, its two largest random events both exceed those of R replicates with
 // probability about 2/((R+1)(R+2)) (4 % for six): two or more beyond the model name spikes.
 // (Counted per component, against that component's largest, the small dig's null record

@@ -78,4 +78,24 @@ Record PhysicalResponse::delta_at(double theta) const {
   return out;
 }
 
+PhysicalResponse mean_response(std::span<const PhysicalResponse> piles) {
+  if (piles.empty()) throw std::invalid_argument("mean response of no piles");
+  PhysicalResponse mean = piles.front();
+  const double share = 1.0 / static_cast<double>(piles.size());
+  for (Record& d : mean.deltas)
+    for (std::vector<double>& f : d.force_N)
+      for (double& v : f) v *= share;
+  for (const PhysicalResponse& p : piles.subspan(1)) {
+    if (p.values != mean.values) throw std::invalid_argument("mean response: piles probed at different values");
+    for (std::size_t k = 0; k < p.deltas.size(); ++k)
+      for (std::size_t c = 0; c < 3; ++c) {
+        std::vector<double>& f = mean.deltas[k].force_N[c];
+        const std::vector<double>& g = p.deltas[k].force_N[c];
+        if (f.size() != g.size()) throw std::invalid_argument("mean response: piles on different grids");
+        for (std::size_t i = 0; i < f.size(); ++i) f[i] += share * g[i];
+      }
+  }
+  return mean;
+}
+
 }  // namespace analysis

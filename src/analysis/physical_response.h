@@ -40,4 +40,11 @@ Record on_grid(const Record& record, std::span<const double> grid_s);
 // delta = run - reference, forces only (same grid)
 Record force_difference(const Record& run, const Record& reference);
 
+// The mean of responses learnt on several piles (the same values, each delta averaged):
+// on one pile the difference a parameter makes is mostly the chaos it sets off (the fine
+// small dig, penetration fx for 25 deg of bucket friction instead of 35: +66, +30, -54 N on
+// piles 1-3), the systematic part shows in the mean. Throws std::invalid_argument for none
+// or for responses at different values.
+PhysicalResponse mean_response(std::span<const PhysicalResponse> piles);
+
 }  // namespace analysis

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -28,7 +29,8 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem diagnose --measured M.csv --runs RUN_DIR [RUN_DIR ...] [--scene S]
                           [--candidates A,B,...] [--max-effects N] [--out DIR] [--json FILE]
-                          [--runs-dir DIR] [--cache DIR] [--threads N] [--unweighted]
+                          [--runs-dir DIR] [--cache DIR] [--threads N] [--probe-piles N]
+                          [--unweighted]
 
 Names the cause of a disagreement between a measurement and the simulation, from the
 catalogue of effects (docs/analysis.md). The baseline runs (replicates with different
@@ -36,7 +38,8 @@ pile seeds) give the scatter band; if the measurement lies within it and the noi
 the verdict is "no significant discrepancy". Otherwise each candidate is fitted:
 instrumental ones (sensor_offset, sensor_gain, time_lag) directly on the baseline,
 physical ones (particle_size, interface_friction, rolling_resistance, density,
-bucket_geometry, bin_width) by re-simulating the scene at two probe values each.
+bucket_geometry, bin_width) by re-simulating the scene at two probe values each, on
+the piles of the first --probe-piles baseline runs (the responses averaged).
 Candidates are ranked by BIC on the effective sample count, two effects are found by
 forward selection, ties (e.g. sensor_gain vs density) are reported with the
 measurement that would separate them, and spikes are named when the Hampel filter
@@ -55,6 +58,10 @@ removed more samples than noise explains.
                      reuse each other's runs
   --cache DIR        the pile cache of the re-simulations (default output/cache)
   --threads N        threads of each re-simulation (default: all)
+  --probe-piles N    probe each physical candidate on the piles (seeds) of the first N
+                     baseline runs and average the responses (default 3, at most the
+                     runs given): on one pile the difference a parameter makes is mostly
+                     the chaos it sets off. Costs N references + 2 N runs per candidate
   --unweighted       every sample counts the same in the fits (before session 5). By
                      default each sample is weighted by 1 / (the runs' scatter there + the
                      noise), so that a quiet phase (the bucket in the air) pins an offset
@@ -62,7 +69,8 @@ removed more samples than noise explains.
 
 Without --scene, physical candidates are listed as skipped (they need re-simulation).
 With it, each re-simulation is a `bucketdem run` of the scene with the first baseline
-run's overrides and seed plus the candidate's, in RUNS_DIR/run-HASH/ (reused if complete).
+run's overrides, a probe pile's seed and the candidate's, in RUNS_DIR/run-HASH/ (reused
+if complete).
 
 Exit codes: 0 diagnosis written (see its verdict), 2 bad command line, 3 bad input
 file (the message names the file, row and column).
@@ -92,6 +100,7 @@ int diagnose_command(const Args& raw) {
   const std::string runs_dir_text = o.text("--runs-dir", "");
   const std::string cache_dir = o.text("--cache", "output/cache");
   const int threads = static_cast<int>(o.integer("--threads", 0, 0, 1024));
+  const long long probe_piles = o.integer("--probe-piles", 3, 1, 100);
   const bool weighted = !o.flag("--unweighted");
   if (!o.finish()) return kExitUsage;
   if (measured_path.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --measured M.csv\n"), kExitUsage;
@@ -109,16 +118,21 @@ int diagnose_command(const Args& raw) {
     const analysis::MeasuredData measured = analysis::load_measured(measured_path);
     std::vector<analysis::Record> records;
     std::vector<double> unit_weights;  // the runs' piles
-    std::vector<std::string> baseline_overrides;  // the first run's, its seed included
+    std::vector<std::string> baseline_overrides;  // the first run's, its seed left out
+    std::vector<std::vector<std::string>> pile_seeds;  // "seed=N" of the first probe_piles runs
+    auto is_seed = [](const std::string& o) { return o.rfind("seed=", 0) == 0; };
     for (const std::string& r : runs) {
       analysis::SimulationRun run = analysis::load_run(r);
+      const auto seed_override = std::find_if(run.metadata.overrides.begin(), run.metadata.overrides.end(), is_seed);
       if (records.empty()) {
         baseline_overrides = run.metadata.overrides;
-        // its seed, unless an override already sets it (it would be listed twice)
-        const bool seeded = std::any_of(baseline_overrides.begin(), baseline_overrides.end(),
-                                        [](const std::string& o) { return o.rfind("seed=", 0) == 0; });
-        if (run.metadata.seed && !seeded) baseline_overrides.push_back("seed=" + std::to_string(*run.metadata.seed));
+        std::erase_if(baseline_overrides, is_seed);
       }
+      // a run's seed: its override, else the one run.json records; a run without one is skipped as a probe pile
+      std::optional<std::string> seed;
+      if (seed_override != run.metadata.overrides.end()) seed = *seed_override;
+      else if (run.metadata.seed) seed = "seed=" + std::to_string(*run.metadata.seed);
+      if (seed && static_cast<long long>(pile_seeds.size()) < probe_piles) pile_seeds.push_back({*seed});
       if (run.metadata.pile.bulk_unit_weight_kN_m3) unit_weights.push_back(*run.metadata.pile.bulk_unit_weight_kN_m3);
       records.push_back(std::move(run.record));
     }
@@ -132,6 +146,7 @@ int diagnose_command(const Args& raw) {
       input.simulated_bulk_unit_weight_scatter_kN_m3 = spread.one_more;
     }
     input.candidates = candidates;
+    input.probe_piles = pile_seeds;
     // physical candidates: the scene re-run with the first baseline run's overrides and
     // seed plus the candidate's; each run in its own folder, reused when complete
     if (!scene.empty()) input.scene_values = scene_effect_values(scene, baseline_overrides);

@@ -1,0 +1,39 @@
+#include "analysis/response_scatter.h"
+
+#include <cmath>
+
+namespace analysis {
+
+std::vector<std::pair<std::string, double>> response_scatter(const ModelContext& context,
+                                                             const std::vector<std::string>& effects,
+                                                             const PileResponses& piles) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& effect : effects) {
+    const auto it = piles.find(effect);
+    if (it == piles.end() || it->second.size() < 2) continue;
+    std::vector<double> values;
+    for (const PhysicalResponse& one : it->second) {
+      ModelContext single = context;
+      single.responses[effect] = &one;
+      single.chaos = nullptr;  // only the values are used
+      for (const ParameterEstimate& p : fit_effect_model(single, effects).parameters)
+        if (p.name == effect) values.push_back(p.value);
+    }
+    if (values.size() < 2) continue;
+    const double k = static_cast<double>(values.size());
+    double mean = 0.0, square = 0.0;
+    for (double v : values) mean += v / k;
+    for (double v : values) square += (v - mean) * (v - mean);
+    out.emplace_back(effect, std::sqrt((1.0 + 1.0 / k) * square / (k - 1.0)));
+  }
+  return out;
+}
+
+void add_response_scatter(ModelFit& fit, const ModelContext& context, const std::vector<std::string>& effects,
+                          const PileResponses& piles) {
+  for (const auto& [name, scatter] : response_scatter(context, effects, piles))
+    for (ParameterEstimate& p : fit.parameters)
+      if (p.name == name) p.sigma = std::hypot(p.sigma, scatter);
+}
+
+}  // namespace analysis

@@ -1,0 +1,37 @@
+// How far a physical parameter's fit moves with the pile its response was learnt on.
+//
+// A physical candidate's response is probed on K piles and the model uses their mean
+// (physical_response.h: mean_response). The measurement's own pile responds in its own way
+// too: on the fine small dig, 25 deg of bucket friction instead of 35 changed the
+// penetration's fx by +66, +30 and -54 N on three piles, where the friction's systematic part
+// is a fraction of that. One pile's response fitted a hidden 21.8 deg as 29.2 +- 2.7 deg:
+// the sigma counted the chaos of the measurement, not that of the response.
+//
+// So the fit is repeated with each pile's response alone in place of the mean; the spread
+// of those K values is how far one pile's response moves the estimate, and since the
+// measurement's pile strays from the mean as one more pile does, sqrt(1 + 1/K) times their
+// standard deviation is added (in quadrature) to the parameter's sigma. Needs K >= 2.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/effect_model_fit.h"
+#include "analysis/physical_response.h"
+
+namespace analysis {
+
+using PileResponses = std::map<std::string, std::vector<PhysicalResponse>>;  // per effect, one per pile
+
+// the response scatter of each physical parameter of fit_effect_model(context, effects)
+// that has responses on two or more piles, by name
+std::vector<std::pair<std::string, double>> response_scatter(const ModelContext& context,
+                                                             const std::vector<std::string>& effects,
+                                                             const PileResponses& piles);
+
+// fit's parameters with their sigmas widened by that scatter, in quadrature
+void add_response_scatter(ModelFit& fit, const ModelContext& context, const std::vector<std::string>& effects,
+                          const PileResponses& piles);
+
+}  // namespace analysis
