@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "analysis/prediction_band.h"
+
 namespace analysis {
 
 std::vector<std::pair<std::string, double>> response_scatter(const ModelContext& context,
@@ -24,7 +26,10 @@ std::vector<std::pair<std::string, double>> response_scatter(const ModelContext&
     double mean = 0.0, square = 0.0;
     for (double v : values) mean += v / k;
     for (double v : values) square += (v - mean) * (v - mean);
-    out.emplace_back(effect, std::sqrt((1.0 + 1.0 / k) * square / (k - 1.0)));
+    // the half-width of the band that holds one more pile's value as often as +-2 sigma hold
+    // a Gaussian draw, over 2: a sigma whose 2-sigma interval means what it says with K piles
+    const double factor = 0.5 * prediction_factor(values.size(), gaussian_coverage(2.0));
+    out.emplace_back(effect, factor * std::sqrt(square / (k - 1.0)));
   }
   return out;
 }

@@ -8,9 +8,13 @@
 // the sigma counted the chaos of the measurement, not that of the response.
 //
 // So the fit is repeated with each pile's response alone in place of the mean; the spread
-// of those K values is how far one pile's response moves the estimate, and since the
-// measurement's pile strays from the mean as one more pile does, sqrt(1 + 1/K) times their
-// standard deviation is added (in quadrature) to the parameter's sigma. Needs K >= 2.
+// of those K values is how far one pile's response moves the estimate. The measurement's
+// pile strays from the mean as one more pile does: the band that holds one more pile's
+// value as often as +-2 sigma hold a Gaussian draw is t(K-1) sqrt(1 + 1/K) std wide each
+// side (prediction_band.h), and half of it is added (in quadrature) to the parameter's
+// sigma: 2.6 std for three piles. (sqrt(1 + 1/K) std alone covered a hidden value in 31 of
+// 40 trials within 2 sigma, as Student's t with 2 degrees of freedom predicts: test
+// ResponseScatter.*.) Needs K >= 2.
 #pragma once
 
 #include <map>

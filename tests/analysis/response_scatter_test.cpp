@@ -1,0 +1,95 @@
+// A physical response learnt on a few piles, each pile responding in its own way: the mean
+// response and the spread of the fits made with each pile's alone (response_scatter.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "analysis/physical_response.h"
+#include "analysis/response_scatter.h"
+
+namespace analysis {
+namespace {
+
+constexpr std::size_t kSamples = 300;
+constexpr double kBaseline_deg = 35.0;
+
+// the force a friction change of (theta - 35 deg) makes on a pile whose response is
+// (1 + strength) times the typical one: a push of 2 N/deg, linear in theta
+Record delta(double theta, double strength) {
+  Record r;
+  for (std::size_t i = 0; i < kSamples; ++i) {
+    const double t = 0.01 * static_cast<double>(i);
+    r.time_s.push_back(t);
+    r.force_N[0].push_back(-2.0 * (1.0 + strength) * (theta - kBaseline_deg) * t);
+    r.force_N[1].push_back(0.8 * (1.0 + strength) * (theta - kBaseline_deg) * t);
+  }
+  return r;
+}
+
+PhysicalResponse probed(double strength) {
+  PhysicalResponse r;
+  r.effect = "interface_friction";
+  r.baseline = kBaseline_deg;
+  for (double theta : {25.0, 35.0, 45.0}) r.add(theta, delta(theta, strength));
+  return r;
+}
+
+TEST(MeanResponse, AveragesThePilesDeltasAtEachValue) {
+  const std::vector<PhysicalResponse> piles{probed(-0.4), probed(0.1), probed(0.6)};
+  const PhysicalResponse mean = mean_response(piles);
+  ASSERT_EQ(mean.values, piles.front().values);
+  const Record at = mean.delta_at(25.0), expected = delta(25.0, 0.1);
+  for (std::size_t i = 0; i < kSamples; ++i) EXPECT_NEAR(at.force_N[0][i], expected.force_N[0][i], 1e-12);
+  PhysicalResponse other = probed(0.0);
+  other.add(30.0, delta(30.0, 0.0));
+  const std::vector<PhysicalResponse> mismatched{probed(0.0), other};
+  EXPECT_THROW(mean_response(mismatched), std::invalid_argument);
+}
+
+// Each trial: three probe piles and a measured pile, their response strengths ~ N(0, 0.4),
+// the measurement a friction of 22 deg plus 0.5 N of noise. The fit's own sigma sees the
+// noise only; with the response scatter the sigma covers the hidden value as a sigma should.
+TEST(ResponseScatter, TheSigmaCoversHowFarTheMeasuredPilesResponseStrays) {
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  constexpr int kTrials = 40;
+  constexpr double kHidden_deg = 22.0;
+  int covered_plain = 0, covered = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    PileResponses piles;
+    for (int k = 0; k < 3; ++k) piles["interface_friction"].push_back(probed(0.4 * unit(rng)));
+    const PhysicalResponse mean = mean_response(piles["interface_friction"]);
+    Record measured = delta(kHidden_deg, 0.4 * unit(rng)), centre = delta(kBaseline_deg, 0.0);
+    for (std::vector<double>& f : measured.force_N)
+      for (double& v : f) v += 0.5 * unit(rng);
+    ModelContext context{&measured, &centre, {{"interface_friction", &mean}}, 0.05, 41};
+    ModelFit fit = fit_effect_model(context, {"interface_friction"});
+    const ParameterEstimate plain = fit.parameters.front();
+    add_response_scatter(fit, context, {"interface_friction"}, piles);
+    const ParameterEstimate& widened = fit.parameters.front();
+    EXPECT_DOUBLE_EQ(widened.value, plain.value);
+    EXPECT_GT(widened.sigma, plain.sigma);
+    covered_plain += std::abs(plain.value - kHidden_deg) < 2.0 * plain.sigma;
+    covered += std::abs(widened.value - kHidden_deg) < 2.0 * widened.sigma;
+  }
+  EXPECT_GE(covered, 34) << "of 40 within 2 sigma (95 % expected)";
+  EXPECT_LT(covered_plain, 20) << "the fit's own sigma sees only the noise";
+}
+
+TEST(ResponseScatter, PilesThatRespondAlikeAddNothingAndOnePileIsLeftAlone) {
+  Record measured = delta(28.0, 0.0), centre = delta(kBaseline_deg, 0.0);
+  PileResponses same;
+  same["interface_friction"] = {probed(0.2), probed(0.2), probed(0.2)};
+  const PhysicalResponse mean = mean_response(same["interface_friction"]);
+  const ModelContext context{&measured, &centre, {{"interface_friction", &mean}}, 0.05, 41};
+  const auto scatter = response_scatter(context, {"interface_friction"}, same);
+  ASSERT_EQ(scatter.size(), 1u);
+  EXPECT_NEAR(scatter.front().second, 0.0, 1e-6);
+  PileResponses one;
+  one["interface_friction"] = {probed(0.2)};
+  EXPECT_TRUE(response_scatter(context, {"interface_friction"}, one).empty());
+}
+
+}  // namespace
+}  // namespace analysis
