@@ -9,7 +9,8 @@ namespace app {
 
 analysis::Simulator cached_scene_simulator(const std::filesystem::path& scene, std::vector<std::string> base_overrides,
                                            const std::filesystem::path& runs_dir,
-                                           const std::filesystem::path& cache_dir, int threads, bool progress) {
+                                           const std::filesystem::path& cache_dir, int threads, bool progress,
+                                           std::vector<std::filesystem::path> known_runs) {
   return [=](const std::vector<std::string>& overrides) {
     RunOptions r;
     r.scene = scene;
@@ -20,6 +21,11 @@ analysis::Simulator cached_scene_simulator(const std::filesystem::path& scene, s
     r.progress = progress;
     std::string joined;
     for (const std::string& o : r.overrides) joined += o + "\n";
+    for (const std::filesystem::path& known : known_runs) {  // a baseline replicate is a probe pile's reference
+      RunOptions k = r;
+      k.out_dir = known;
+      if (run_complete_for(k)) return analysis::load_run(known).record;
+    }
     r.out_dir = runs_dir / ("run-" + scene::hex_key(dem::text_hash(scene.string() + "\n" + joined)));
     if (!run_complete_for(r)) run_scene(r);  // a finished run of this very request is reused
     return analysis::load_run(r.out_dir).record;

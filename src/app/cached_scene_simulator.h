@@ -15,9 +15,11 @@ namespace app {
 
 // Each call throws what run_scene throws (scene::InputError, dem::SimulationError,
 // scene::OutputError) and what loading the run throws.
+// known_runs: run directories made elsewhere (e.g. the baseline replicates); one that holds
+// a finished run of exactly the request (run_complete_for) is used instead of a new run.
 analysis::Simulator cached_scene_simulator(const std::filesystem::path& scene, std::vector<std::string> base_overrides,
                                            const std::filesystem::path& runs_dir,
                                            const std::filesystem::path& cache_dir = "output/cache", int threads = 0,
-                                           bool progress = true);
+                                           bool progress = true, std::vector<std::filesystem::path> known_runs = {});
 
 }  // namespace app

@@ -61,7 +61,9 @@ removed more samples than noise explains.
   --probe-piles N    probe each physical candidate on the piles (seeds) of the first N
                      baseline runs and average the responses (default 3, at most the
                      runs given): on one pile the difference a parameter makes is mostly
-                     the chaos it sets off. Costs N references + 2 N runs per candidate
+                     the chaos it sets off. Costs N references (none for a baseline run
+                     made from this very scene and seed: it is used) + 2 N runs per
+                     candidate + N confirmations
   --unweighted       every sample counts the same in the fits (before session 5). By
                      default each sample is weighted by 1 / (the runs' scatter there + the
                      noise), so that a quiet phase (the bucket in the air) pins an offset
@@ -70,7 +72,7 @@ removed more samples than noise explains.
 Without --scene, physical candidates are listed as skipped (they need re-simulation).
 With it, each re-simulation is a `bucketdem run` of the scene with the first baseline
 run's overrides, a probe pile's seed and the candidate's, in RUNS_DIR/run-HASH/ (reused
-if complete).
+if complete; a baseline run that is exactly the request stands for it).
 
 Exit codes: 0 diagnosis written (see its verdict), 2 bad command line, 3 bad input
 file (the message names the file, row and column).
@@ -152,7 +154,8 @@ int diagnose_command(const Args& raw) {
     if (!scene.empty()) input.scene_values = scene_effect_values(scene, baseline_overrides);
     if (!scene.empty())
       input.simulator = cached_scene_simulator(scene, baseline_overrides,
-                                               runs_dir_text.empty() ? out_dir / "runs" : std::filesystem::path(runs_dir_text), cache_dir, threads);
+                                               runs_dir_text.empty() ? out_dir / "runs" : std::filesystem::path(runs_dir_text), cache_dir, threads,
+                                               true, std::vector<std::filesystem::path>(runs.begin(), runs.end()));
     analysis::DiagnosisOptions options;
     options.max_effects = static_cast<std::size_t>(max_effects);
     options.weighted = weighted;
