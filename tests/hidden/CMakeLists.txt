@@ -6,9 +6,10 @@
 #   scatter (payload 2.7-4.2 kg across seeds) swamps the hidden effects, and the tests fail
 #   (docs/analysis.md, "Tests that hide an effect").
 # - label `hidden_fine`: scenes/small-dig-fine.yaml (about 620 grains of 20-40 mm), each run
-#   about six times the cost (about 20 min for all but the paper's case). Session 11: the null
-#   case passes, the gain and the offset are fitted within tolerance, but the gain ties with a
-#   spurious lag and the friction is not found, so the others still fail (docs/analysis.md).
+#   about six times the cost (about 20 min for all but the paper's case). Session 12: the null
+#   and the instrumental cases pass; the friction of the physical and pair cases is not
+#   distinguishable from 35 deg on one record of this dig (29.1 +- 3.4 deg for 21.8), so those
+#   fail (docs/analysis.md, "Session 12").
 # Both also carry `long`: left out of CI.
 function(add_hidden_tests prefix scene label)
   set(target ${prefix}_effect_tests)
