@@ -24,7 +24,7 @@ function(add_hidden_tests prefix scene label)
   add_test(NAME ${prefix}.baseline COMMAND ${target} --gtest_filter=HiddenEffect.BaselineReplicates)
   set_tests_properties(${prefix}.baseline PROPERTIES FIXTURES_SETUP ${prefix}_baseline LABELS "${label};long"
     ENVIRONMENT "${env}" TIMEOUT 3600)
-  foreach(name IN ITEMS null instrumental physical pair)
+  foreach(name IN ITEMS null instrumental physical pair gain_and_offset)
     add_test(NAME ${prefix}.${name} COMMAND ${target} --gtest_filter=HiddenEffect.${name}_*)
     set_tests_properties(${prefix}.${name} PROPERTIES FIXTURES_REQUIRED ${prefix}_baseline
       RESOURCE_LOCK ${prefix}_runs LABELS "${label};long" ENVIRONMENT "${env}" TIMEOUT 3600)

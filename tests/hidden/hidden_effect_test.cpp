@@ -180,6 +180,28 @@ TEST(HiddenEffect, pair_FrictionAndOffsetAreBothFound) {
   EXPECT_LT(fz.extended_N, (1.0 - kMinGain) * fz.baseline_N);
 }
 
+// Two instrumental effects at once, on the truth's plain pile: a load-cell gain (the
+// instrumental test's range) and a vertical offset (the pair test's range), drawn from their
+// own seeds. Forward selection must name both and fit both. The error: the vertical record,
+// where both act, at least kMinGain lower; the horizontal one no higher (the gain's share of
+// it is within the truth pile's own chaos, scaled by the gain: the fine small dig's
+// penetration fx differs from pile to pile by 50 N rms, measured, docs/analysis.md).
+TEST(HiddenEffect, gain_and_offset_BothAreFoundAndFitted) {
+  const double gain = secret_draw(0x9a17, kGainRange[0], kGainRange[1]);
+  const double offset = secret_draw(0x0ff7, kOffsetRange[0], kOffsetRange[1]);
+  const YAML::Node d = synthesize_and_diagnose(
+      "gain_and_offset", {assignment("sensor_gain", gain), assignment("sensor_offset.fz", offset)}, "truth-plain");
+  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+  const std::vector<std::string> names = named_effects(d);
+  EXPECT_TRUE(contains(names, "sensor_gain")) << "hidden: sensor_gain " << gain;
+  EXPECT_TRUE(contains(names, "sensor_offset")) << "hidden: sensor_offset.fz " << offset;
+  EXPECT_NEAR(fitted(d, "sensor_gain"), gain, kGainTolerance) << "hidden gain " << gain;
+  EXPECT_NEAR(fitted(d, "sensor_offset", "sensor_offset.fz"), offset, kOffsetTolerance_N) << "hidden offset " << offset;
+  const WholeError fz = whole_error(d, "vertical"), fx = whole_error(d, "horizontal");
+  EXPECT_LT(fz.extended_N, (1.0 - kMinGain) * fz.baseline_N);
+  EXPECT_LE(fx.extended_N, fx.baseline_N);
+}
+
 // The paper's case: the real gravel is finer than the model's (factor drawn in [0.6, 0.75]
 // of the model's sizes); the cause must be particle_size, the gain in the vertical force
 // while the bucket penetrates.
