@@ -30,9 +30,10 @@
 //      every rival falls below min_significance is chosen (the rivals were its proxies);
 //      otherwise it says which candidates tie and what measurement would separate them,
 //      and names none.
-//   5. confirmation: the selected physical values are simulated once more (a
-//      full run at the fitted values) and the extended model's forces come from
-//      that run; its error per phase and component is compared with the baseline's.
+//   5. confirmation: the selected physical values are simulated once more on each
+//      probe pile (full runs at the fitted values) and the extended model's forces
+//      are the centre plus their mean difference from the piles' references; its
+//      error per phase and component is compared with the baseline's.
 //   Nothing explains what stands out -> "unexplained residual".
 #pragma once
 
