@@ -2,7 +2,7 @@
 """Writes assets/bucket_curved_teeth.obj: the `bucket_geometry` alternative of the
 effect catalogue (docs/analysis.md) -- the paper's bucket with the curvature and the
 teeth it ignored: a floor, a back curved as a half circle of radius 0.07 m in six flat
-segments, a short top lip, two side plates and four teeth. Every part is a convex prism
+segments, a short top lip, two side plates (each in two halves) and four teeth. Every part is a convex prism
 (a convex polygon in the x-z plane extruded across y), 6 mm thick; same frame as
 assets/bucket.obj (docs/bucket.md): origin at the cutting edge, x forward, z up, metres.
 
@@ -72,8 +72,13 @@ def main():
     cx = sum(p[0] for p in side) / len(side)
     cz = sum(p[1] for p in side) / len(side)
     side.sort(key=lambda p: math.atan2(p[1] - cz, p[0] - cx))
-    parts.append(("side_left", side, HALF_IN, HALF_IN + T))
-    parts.append(("side_right", side, -HALF_IN - T, -HALF_IN))
+    # the 22-point profile would make a 44-vertex part, and the contact kernels take at most 32
+    # (dem::kMaxShapeVertices): each side is two convex halves either side of a chord
+    half = len(side) // 2
+    pieces = {"lower": side[:half + 1], "upper": side[half:] + side[:1]}
+    for y0, y1, which in ((HALF_IN, HALF_IN + T, "left"), (-HALF_IN - T, -HALF_IN, "right")):
+        for piece, polygon in pieces.items():
+            parts.append((f"side_{which}_{piece}", polygon, y0, y1))
     # four teeth: wedges 0.03 m ahead of the cutting edge, 0.02 m wide, on the floor's line
     for k, y in enumerate((-0.111, -0.037, 0.037, 0.111)):
         wedge = [(-0.02, 0.0), (-0.02, -T), (0.03, -0.004), (0.03, -0.002)]

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "dem/gjk.h"
 #include "dem/minkowski_search.h"
@@ -15,7 +16,6 @@
 namespace dem {
 namespace {
 
-constexpr int kMaxVertices = 32;
 constexpr int kMaxOuterIterations = 32;
 
 // gap(n) = min_B x.n - max_A x.n with the supporting vertices and heights
@@ -220,8 +220,8 @@ void check(const PlacedConvex& body) {
   if (body.shape == nullptr) throw std::invalid_argument("find_common_plane: body without shape");
   if (body.world_vertices.size() != body.shape->vertices().size())
     throw std::invalid_argument("find_common_plane: world_vertices do not match the shape");
-  if (body.world_vertices.size() > kMaxVertices)
-    throw std::length_error("find_common_plane: shapes are limited to 32 vertices");
+  if (body.world_vertices.size() > kMaxShapeVertices)
+    throw std::length_error("find_common_plane: shapes are limited to " + std::to_string(kMaxShapeVertices) + " vertices");
 }
 
 GjkSimplex cached_link(const PlaneCache& cache, const PlacedConvex& a, const PlacedConvex& b) {

@@ -7,6 +7,7 @@
 // penetration depth and n the direction that attains it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -14,6 +15,11 @@
 #include "dem/types.h"
 
 namespace dem {
+
+// The most vertices a shape may have: the contact kernels keep per-vertex bit masks and
+// distance tables of this size. Shapes are checked where they are read (prototypes, tool
+// meshes), so that a scene fails on loading, not in the middle of a run.
+constexpr std::size_t kMaxShapeVertices = 32;
 
 // A convex body placed in the world: body-frame topology plus world vertices.
 // world_vertices[i] == pose.to_world(scale * shape->vertices()[i]).

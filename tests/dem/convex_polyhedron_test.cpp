@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "dem/common_plane.h"
+#include "dem/particle_shape.h"
 #include "test_shapes.h"
 
 namespace dem {
@@ -104,6 +106,25 @@ TEST(ConvexPolyhedron, ValidationRejectsBadFacesWithClearErrors) {
     if (p == Vec3(1, 1, 1)) p = Vec3(0.5, 0.5, 0.5);
   EXPECT_THROW(ConvexPolyhedron(dented, cube.faces()), GeometryError);
   EXPECT_THROW(ConvexPolyhedron::hull(std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}), GeometryError);
+}
+
+// A particle prototype with more hull vertices than the contact kernels take is refused when
+// it is made (the prototype library reports it with the file's line), not mid-run
+TEST(ParticleShape, APrototypeWithTooManyVerticesIsRefused) {
+  std::vector<Vec3> prism;  // a 17-gon prism: 34 hull vertices
+  for (int z = 0; z < 2; ++z)
+    for (int k = 0; k < 17; ++k) {
+      const double a = 2.0 * 3.141592653589793 * k / 17.0;
+      prism.emplace_back(std::cos(a), std::sin(a), 0.5 * z);
+    }
+  try {
+    make_particle_shape("coin", prism, 1.0);
+    ADD_FAILURE() << "a 34-vertex prototype was accepted";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("34 vertices"), std::string::npos) << e.what();
+  }
+  prism.resize(kMaxShapeVertices);  // 17 + 15 vertices: 32, taken
+  EXPECT_NO_THROW(make_particle_shape("coin", prism, 1.0));
 }
 
 }  // namespace

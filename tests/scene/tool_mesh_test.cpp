@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
 
+#include "dem/common_plane.h"
 #include "scene/input_error.h"
 #include "temp_dir.h"
 
@@ -140,6 +144,34 @@ TEST(ToolMesh, StlSolidIsOnePart) {
   EXPECT_NEAR(parts[0].shape.mass_properties().volume_m3, 1.0 / 6.0, 1e-12);
 }
 
+// A convex part with more vertices than the contact kernels take (dem::kMaxShapeVertices) is
+// refused on loading, with the part named: before, the curved bucket's 44-vertex side plates
+// loaded and the run aborted ("find_common_plane: shapes are limited to 32 vertices") at the
+// first grain that touched one.
+TEST(ToolMesh, APartWithTooManyVerticesIsRefusedOnLoading) {
+  TempDir dir;
+  constexpr int kSides = 17;  // a 17-gon prism: 34 vertices
+  std::ostringstream obj;
+  obj << "o round_plate\n";
+  for (int z = 0; z < 2; ++z)
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * 3.141592653589793 * k / kSides;
+      obj << "v " << 0.1 * std::cos(a) << " " << 0.1 * std::sin(a) << " " << 0.006 * z << "\n";
+    }
+  obj << "f";  // the bottom, counter-clockwise seen from below
+  for (int k = kSides; k >= 1; --k) obj << " " << k;
+  obj << "\nf";
+  for (int k = 1; k <= kSides; ++k) obj << " " << kSides + k;
+  obj << "\n";
+  for (int k = 0; k < kSides; ++k) {
+    const int a = k + 1, b = (k + 1) % kSides + 1;
+    obj << "f " << a << " " << b << " " << b + kSides << " " << a + kSides << "\n";
+  }
+  const std::string message = error_loading(dir.write("round.obj", obj.str()));
+  EXPECT_NE(message.find("part 'round_plate' has 34 vertices; contact detection handles at most 32"), std::string::npos)
+      << message;
+}
+
 TEST(ToolMesh, MissingOrUnreadableFile) {
   TempDir dir;
   EXPECT_NE(error_loading(dir.path() / "nothing.obj").find("nothing.obj: cannot open the mesh file"),
@@ -155,13 +187,14 @@ TEST(ToolMesh, MissingOrUnreadableFile) {
 TEST(ToolMesh, CurvedBucketWithTeethLoadsAsConvexParts) {
   const auto parts = scene::load_tool_mesh(std::filesystem::path(BUCKETDEM_SOURCE_DIR) / "assets" /
                                            "bucket_curved_teeth.obj");
-  ASSERT_EQ(parts.size(), 14u);  // floor, six back segments, lip, two sides, four teeth
+  ASSERT_EQ(parts.size(), 16u);  // floor, six back segments, lip, two sides in two halves each, four teeth
   Box all = bounds(parts.front().shape);
   for (const auto& p : parts) {
     const Box b = bounds(p.shape);
     all.lo = all.lo.cwiseMin(b.lo);
     all.hi = all.hi.cwiseMax(b.hi);
     EXPECT_GT(p.shape.mass_properties().volume_m3, 0.0) << p.name;
+    EXPECT_LE(p.shape.vertices().size(), dem::kMaxShapeVertices) << p.name;
   }
   EXPECT_NEAR(all.size().y(), 0.31, kTol_m);
   EXPECT_NEAR(bounds(part_named(parts, "tooth_1").shape).hi.x(), 0.03, kTol_m);
