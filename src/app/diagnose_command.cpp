@@ -41,9 +41,11 @@ physical ones (particle_size, interface_friction, rolling_resistance, density,
 bucket_geometry, bin_width) by re-simulating the scene at two probe values each, on
 the piles of the first --probe-piles baseline runs (the responses averaged).
 Candidates are ranked by BIC on the effective sample count, two effects are found by
-forward selection, ties (e.g. sensor_gain vs density) are reported with the
-measurement that would separate them, and spikes are named when the Hampel filter
-removed more samples than noise explains.
+forward selection, ties are fitted jointly (one that stays significant there while its
+rivals do not is chosen; otherwise, e.g. sensor_gain vs density, the tie is reported
+with the measurement that would separate them), and spikes are named when the Hampel
+filter removed more samples than noise and the runs' own transients explain, or two or
+more larger than any random transient of the runs, at times where none has one.
 
   --measured M.csv   the measured record (M.meta.yaml beside it)
   --runs DIR ...     the baseline runs (`bucketdem run` output directories)
