@@ -3,8 +3,7 @@
 # position: bucketdem takes the convex hull, moves it to its principal frame and
 # scales it to unit volume. A particle of size d then has volume d^3 (m^3): d is
 # the side of the cube of equal volume, which for the cube is its sieve size.
-# Edit freely: add shapes, change vertices (a hull of at most 32 vertices: the contact
-# kernels' limit); `weight` sets relative numbers.
+# Edit freely: add shapes, change vertices; `weight` sets relative numbers.
 prototypes:
   - name: cube
     weight: 1
