@@ -117,6 +117,28 @@ std::vector<double> common_grid(std::span<const Record* const> records, double s
   return grid;
 }
 
+namespace {
+
+// The measured record's transients against the replicates' own (model_transients.h), all on
+// the measured clock, each filter floored at the measurement's noise
+ModelTransients measured_transients_beyond(const Record& raw, const PreprocessResult& pre, std::span<const Record> sims,
+                                           HampelOptions hampel) {
+  std::vector<std::vector<Transient>> measured_transients;
+  std::vector<std::vector<std::vector<Transient>>> replicate_transients;
+  std::vector<double> noise;
+  for (Component c : raw.components()) {
+    hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
+    measured_transients.push_back(transients(pre.record.time_s, raw.force(c), hampel));
+    replicate_transients.emplace_back();
+    for (const Record& s : sims)
+      if (s.has(c)) replicate_transients.back().push_back(transients(s.time_s, s.force(c), hampel));
+    noise.push_back(hampel.min_scale_N);
+  }
+  return transients_beyond_model(measured_transients, replicate_transients, noise);
+}
+
+}  // namespace
+
 AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<const Record> simulations,
                                        const AlignmentOptions& options) {
   if (simulations.empty()) throw std::invalid_argument("comparison: no simulation runs");
@@ -152,24 +174,9 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
     out.aligned_by_path = out.aligned_by_path && run.by_path;
     sims.push_back(std::move(run.record));
   }
-  // the measured transients against the replicates' own, on the measured clock
-  {
-    std::vector<std::vector<Transient>> measured_transients;
-    std::vector<std::vector<std::vector<Transient>>> replicate_transients;
-    std::vector<double> noise;
-    for (Component c : measured.record.components()) {
-      HampelOptions hampel = options.preprocess.hampel;
-      hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
-      measured_transients.push_back(transients(pre.record.time_s, measured.record.force(c), hampel));
-      replicate_transients.emplace_back();
-      for (const Record& s : sims)
-        if (s.has(c)) replicate_transients.back().push_back(transients(s.time_s, s.force(c), hampel));
-      noise.push_back(hampel.min_scale_N);
-    }
-    const ModelTransients beyond = transients_beyond_model(measured_transients, replicate_transients, noise);
-    out.spikes_beyond_model = beyond.beyond_model;
-    out.largest_model_transient_N = beyond.largest_random_transient_N;
-  }
+  const ModelTransients beyond = measured_transients_beyond(measured.record, pre, sims, options.preprocess.hampel);
+  out.spikes_beyond_model = beyond.beyond_model;
+  out.largest_model_transient_N = beyond.largest_random_transient_N;
   std::vector<const Record*> all{&pre.record};
   for (const Record& s : sims) all.push_back(&s);
   const double step_s = median_time_step_s(sims.front());
