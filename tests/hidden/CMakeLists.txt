@@ -10,8 +10,11 @@
 #   and the instrumental cases pass; the friction of the physical and pair cases is not
 #   distinguishable from 35 deg on one record of this dig (29.1 +- 3.4 deg for 21.8), so those
 #   fail (docs/analysis.md, "Session 12").
-# Both also carry `long`: left out of CI.
-function(add_hidden_tests prefix scene label)
+# Both also carry `long` (left out of CI), except the small dig's baselines and null case,
+# which pass and cost about 90 s of one core: in CI a real-simulation record with no hidden
+# effect must come out as "no significant discrepancy".
+# in_ci: the test names (baseline, null, ...) of this scene that run in CI
+function(add_hidden_tests prefix scene label in_ci)
   set(target ${prefix}_effect_tests)
   add_executable(${target} hidden_effect_test.cpp)
   target_link_libraries(${target} PRIVATE GTest::gtest_main yaml-cpp bucketdem_warnings)
@@ -21,18 +24,25 @@ function(add_hidden_tests prefix scene label)
   add_dependencies(${target} bucketdem)
 
   set(env OMP_WAIT_POLICY=PASSIVE)
+  foreach(name IN ITEMS baseline null instrumental physical pair gain_and_offset)
+    if(name IN_LIST in_ci)
+      set(labels_${name} "${label}")
+    else()
+      set(labels_${name} "${label};long")
+    endif()
+  endforeach()
   add_test(NAME ${prefix}.baseline COMMAND ${target} --gtest_filter=HiddenEffect.BaselineReplicates)
-  set_tests_properties(${prefix}.baseline PROPERTIES FIXTURES_SETUP ${prefix}_baseline LABELS "${label};long"
+  set_tests_properties(${prefix}.baseline PROPERTIES FIXTURES_SETUP ${prefix}_baseline LABELS "${labels_baseline}"
     ENVIRONMENT "${env}" TIMEOUT 3600)
   foreach(name IN ITEMS null instrumental physical pair gain_and_offset)
     add_test(NAME ${prefix}.${name} COMMAND ${target} --gtest_filter=HiddenEffect.${name}_*)
     set_tests_properties(${prefix}.${name} PROPERTIES FIXTURES_REQUIRED ${prefix}_baseline
-      RESOURCE_LOCK ${prefix}_runs LABELS "${label};long" ENVIRONMENT "${env}" TIMEOUT 3600)
+      RESOURCE_LOCK ${prefix}_runs LABELS "${labels_${name}}" ENVIRONMENT "${env}" TIMEOUT 3600)
   endforeach()
   add_test(NAME ${prefix}.paper_case COMMAND ${target} --gtest_filter=HiddenEffect.paper_case_*)
   set_tests_properties(${prefix}.paper_case PROPERTIES FIXTURES_REQUIRED ${prefix}_baseline
     RESOURCE_LOCK ${prefix}_runs LABELS "${label};long" ENVIRONMENT "${env}" TIMEOUT 7200)
 endfunction()
 
-add_hidden_tests(hidden small-dig.yaml hidden)
-add_hidden_tests(hidden_fine small-dig-fine.yaml hidden_fine)
+add_hidden_tests(hidden small-dig.yaml hidden "baseline;null")
+add_hidden_tests(hidden_fine small-dig-fine.yaml hidden_fine "")
