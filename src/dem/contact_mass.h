@@ -19,7 +19,19 @@ struct ContactBody {
   Vec3 inverse_inertia_1_kg_m2 = Vec3::Zero();    // 1/I about the principal axes; 0: kinematic
 };
 
-// direction: unit
-double effective_mass_kg(const ContactBody& a, const ContactBody& b, const Vec3& direction);
+namespace detail {
+inline double inverse_mass_along(const ContactBody& body, const Vec3& direction) {
+  // (r x u) in the principal frame, where I^-1 is diagonal
+  const Vec3 arm = body.orientation.conjugate() * body.lever_m.cross(direction);
+  return body.inverse_mass_1_kg + arm.cwiseProduct(arm).dot(body.inverse_inertia_1_kg_m2);
+}
+}  // namespace detail
+
+// direction: unit. Inline, so that the bodies, built just before the call, stay in registers:
+// out of line, reading them back from the stack stalled on store forwarding (perf on the
+// 17 000 bed, 2 threads: 5.5 % of the time in this sum, most of it on one load)
+inline double effective_mass_kg(const ContactBody& a, const ContactBody& b, const Vec3& direction) {
+  return 1.0 / (detail::inverse_mass_along(a, direction) + detail::inverse_mass_along(b, direction));
+}
 
 }  // namespace dem

@@ -49,6 +49,14 @@ ContactBody contact_body(const Particles& p, size_t i, const Vec3& point_m) {
   return {1.0 / p.mass_kg[i], point_m - p.position_m[i], p.orientation[i], p.inertia_kg_m2[i].cwiseInverse()};
 }
 
+// A pair that stops touching forgets its springs. Most candidate pairs do not touch (60 % on
+// the bench's bed) and were reset long ago: every touching step sets last_normal to a unit
+// normal, so a zero one means nothing to reset, and the store (a cache line written back per
+// pair and step: 1.5 % of the step on the 17 000 bed) is skipped.
+void reset_history(ContactHistory& history) {
+  if (history.last_normal != Vec3::Zero()) history = ContactHistory{};
+}
+
 ContactForce pair_force(const ContactParameters& params, double mu, const ContactGeometry& g, const PairMotion& m,
                         double dt_s, ContactHistory& history) {
   const NormalSpring spring = normal_spring(params, g, m.size_ref_m);
@@ -222,9 +230,8 @@ void compute_contact_forces(const Model& model, State& state) {
     ContactForce& f = w.particle_force[static_cast<size_t>(k)];
     w.particle_touching[static_cast<size_t>(k)] = g.touching ? 1 : 0;
     if (!g.touching) {
-      pair.history = ContactHistory{};
-      f = ContactForce{};
-      continue;
+      reset_history(pair.history);
+      continue;  // its force slot is not read: accumulate_forces skips pairs not touching
     }
     const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
     const Vec3& point = g.plane_point_m;
@@ -250,9 +257,8 @@ void compute_contact_forces(const Model& model, State& state) {
     const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
     ContactForce& f = w.part_force[static_cast<size_t>(k)];
     if (!g.touching) {
-      pair.history = ContactHistory{};
-      f = ContactForce{};
-      continue;
+      reset_history(pair.history);
+      continue;  // its force slot is not read: accumulate_forces skips pairs not touching
     }
     const size_t a = static_cast<size_t>(pair.particle);
     const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
