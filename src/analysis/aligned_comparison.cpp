@@ -117,28 +117,6 @@ std::vector<double> common_grid(std::span<const Record* const> records, double s
   return grid;
 }
 
-namespace {
-
-// The measured record's transients against the replicates' own (model_transients.h), all on
-// the measured clock, each filter floored at the measurement's noise
-ModelTransients measured_transients_beyond(const Record& raw, const PreprocessResult& pre, std::span<const Record> sims,
-                                           HampelOptions hampel) {
-  std::vector<std::vector<Transient>> measured_transients;
-  std::vector<std::vector<std::vector<Transient>>> replicate_transients;
-  std::vector<double> noise;
-  for (Component c : raw.components()) {
-    hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
-    measured_transients.push_back(transients(pre.record.time_s, raw.force(c), hampel));
-    replicate_transients.emplace_back();
-    for (const Record& s : sims)
-      if (s.has(c)) replicate_transients.back().push_back(transients(s.time_s, s.force(c), hampel));
-    noise.push_back(hampel.min_scale_N);
-  }
-  return transients_beyond_model(measured_transients, replicate_transients, noise);
-}
-
-}  // namespace
-
 AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<const Record> simulations,
                                        const AlignmentOptions& options) {
   if (simulations.empty()) throw std::invalid_argument("comparison: no simulation runs");
@@ -149,17 +127,6 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
   if (!pre.log.steps.empty() && pre.log.steps.front().name == "spike removal")
     out.spikes_removed = pre.log.steps.front().samples_affected;
   out.raw_samples = measured.record.size() * measured.record.components().size();
-  std::size_t replicate_replaced = 0, replicate_samples = 0;
-  for (const Record& s : simulations)
-    for (Component c : measured.record.components()) {
-      if (!s.has(c)) continue;
-      HampelOptions hampel = options.preprocess.hampel;
-      hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
-      replicate_replaced += hampel_filter(s.force(c), hampel).replaced.size();
-      replicate_samples += s.size();
-    }
-  if (replicate_samples > 0)
-    out.replicate_spike_rate = static_cast<double>(replicate_replaced) / static_cast<double>(replicate_samples);
   const PhaseSegmentation full_phases = find_phases(pre.record, options.phases);
 
   std::vector<Record> sims;
@@ -174,7 +141,31 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
     out.aligned_by_path = out.aligned_by_path && run.by_path;
     sims.push_back(std::move(run.record));
   }
-  const ModelTransients beyond = measured_transients_beyond(measured.record, pre, sims, options.preprocess.hampel);
+  // the replicates' own transients, each filter floored at the measurement's noise: their
+  // share of replaced samples, and their events against the measured ones (model_transients.h),
+  // on the measured clock
+  std::size_t replicate_replaced = 0, replicate_samples = 0;
+  std::vector<std::vector<Transient>> measured_transients;
+  std::vector<std::vector<std::vector<Transient>>> replicate_transients;
+  std::vector<double> noise;
+  for (Component c : measured.record.components()) {
+    HampelOptions hampel = options.preprocess.hampel;
+    hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
+    const std::vector<double>& raw = measured.record.force(c);
+    measured_transients.push_back(transients(pre.record.time_s, raw, hampel_filter(raw, hampel)));
+    replicate_transients.emplace_back();
+    for (const Record& s : sims) {
+      if (!s.has(c)) continue;
+      const HampelResult filtered = hampel_filter(s.force(c), hampel);
+      replicate_replaced += filtered.replaced.size();
+      replicate_samples += s.size();
+      replicate_transients.back().push_back(transients(s.time_s, s.force(c), filtered));
+    }
+    noise.push_back(hampel.min_scale_N);
+  }
+  if (replicate_samples > 0)
+    out.replicate_spike_rate = static_cast<double>(replicate_replaced) / static_cast<double>(replicate_samples);
+  const ModelTransients beyond = transients_beyond_model(measured_transients, replicate_transients, noise);
   out.spikes_beyond_model = beyond.beyond_model;
   out.largest_model_transient_N = beyond.largest_random_transient_N;
   std::vector<const Record*> all{&pre.record};

@@ -7,8 +7,7 @@
 namespace analysis {
 
 std::vector<Transient> transients(std::span<const double> times_s, std::span<const double> values,
-                                  const HampelOptions& options) {
-  const HampelResult filtered = hampel_filter(values, options);
+                                  const HampelResult& filtered) {
   std::vector<Transient> out;
   std::size_t last = 0;
   for (std::size_t i : filtered.replaced) {

@@ -37,9 +37,10 @@ struct Transient {
   double size_N = 0.0;  // the sample minus its window's median (the largest of the event)
 };
 
-// the events the filter replaces (neighbouring samples are one event), with their times
+// the events a Hampel filter replaced in values (neighbouring samples are one event), with
+// their times; filtered: hampel_filter(values, ...)
 std::vector<Transient> transients(std::span<const double> times_s, std::span<const double> values,
-                                  const HampelOptions& options);
+                                  const HampelResult& filtered);
 
 struct ModelTransients {
   std::size_t beyond_model = 0;             // measured events the replicates do not explain

@@ -224,6 +224,16 @@ void check(const PlacedConvex& body) {
     throw std::length_error("find_common_plane: shapes are limited to " + std::to_string(kMaxShapeVertices) + " vertices");
 }
 
+}  // namespace
+
+void check_vertex_limit(const ConvexPolyhedron& shape) {
+  if (shape.vertices().size() > kMaxShapeVertices)
+    throw GeometryError(std::to_string(shape.vertices().size()) + " vertices; contact detection handles at most " +
+                        std::to_string(kMaxShapeVertices));
+}
+
+namespace {
+
 GjkSimplex cached_link(const PlaneCache& cache, const PlacedConvex& a, const PlacedConvex& b) {
   GjkSimplex s;
   const int na = static_cast<int>(a.world_vertices.size()), nb = static_cast<int>(b.world_vertices.size());

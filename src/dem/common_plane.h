@@ -21,6 +21,10 @@ namespace dem {
 // meshes), so that a scene fails on loading, not in the middle of a run.
 constexpr std::size_t kMaxShapeVertices = 32;
 
+// Throws GeometryError ("N vertices; contact detection handles at most 32") for a shape
+// with more than kMaxShapeVertices vertices.
+void check_vertex_limit(const ConvexPolyhedron& shape);
+
 // A convex body placed in the world: body-frame topology plus world vertices.
 // world_vertices[i] == pose.to_world(scale * shape->vertices()[i]).
 struct PlacedConvex {

@@ -1,16 +1,12 @@
 #include "dem/particle_shape.h"
 
-#include <string>
-
 #include "dem/common_plane.h"
 
 namespace dem {
 
 ParticleShape make_particle_shape(std::string name, std::span<const Vec3> points, double weight) {
   const ConvexPolyhedron hull = ConvexPolyhedron::hull(points);
-  if (hull.vertices().size() > kMaxShapeVertices)
-    throw GeometryError("its hull has " + std::to_string(hull.vertices().size()) + " vertices; contact detection handles at most " +
-                        std::to_string(kMaxShapeVertices));
+  check_vertex_limit(hull);
   const PrincipalShape principal = to_principal_frame(hull);
   ParticleShape out;
   out.name = std::move(name);

@@ -111,9 +111,11 @@ dem::ConvexPolyhedron convex_part(const RawPart& part, const fs::path& file) {
   } catch (const dem::GeometryError& e) {
     throw InputError(where + " has no volume: " + e.what());
   }
-  if (hull.vertices().size() > dem::kMaxShapeVertices)
-    throw InputError(where + " has " + std::to_string(hull.vertices().size()) + " vertices; contact detection handles at most " +
-                     std::to_string(dem::kMaxShapeVertices) + " per part (split it into convex objects of fewer vertices)");
+  try {
+    dem::check_vertex_limit(hull);
+  } catch (const dem::GeometryError& e) {
+    throw InputError(where + " has " + e.what() + " per part (split it into convex objects of fewer vertices)");
+  }
   const double hull_volume_m3 = hull.mass_properties().volume_m3;
   double extent_m = 0.0;
   for (const Vec3& v : part.vertices)

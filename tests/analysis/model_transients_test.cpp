@@ -61,7 +61,7 @@ TEST(ModelTransients, NeighbouringReplacedSamplesAreOneEventOfTheirLargestSize) 
   v[60] -= 8.0, v[61] -= 11.0;  // a knock over two samples
   HampelOptions options;
   options.min_scale_N = kNoise_N;
-  const Events found = transients(t, v, options);
+  const Events found = transients(t, v, hampel_filter(v, options));
   ASSERT_EQ(found.size(), 2u);
   EXPECT_DOUBLE_EQ(found[0].time_s, 0.61);
   EXPECT_NEAR(found[0].size_N, -11.0, 1e-12);
