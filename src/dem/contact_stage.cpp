@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "dem/neighbour_search.h"
 #include "dem/separation_bound.h"
 #include "dem/steady_face.h"
@@ -66,6 +68,18 @@ ContactForce pair_force(const ContactParameters& params, double mu, const Contac
                                    m.angular_velocity_b_rad_s - m.angular_velocity_a_rad_s, m.rotational_inertia_kg_m2,
                                    0.5 * m.size_ref_m, dt_s, history);
   return f;
+}
+
+// The running sum of the pairs' expected costs, for weighted_block: a pair that
+// touched at the last step runs the whole query and the contact law again, most
+// others are skipped or settled by their bounding spheres. (A weight of 8 levels
+// the two threads' detection times on the bench's bed within 2 %.)
+constexpr std::int64_t kTouchingPairWeight = 8;
+template <class Touching>
+void running_cost(size_t n, Touching touched, std::vector<std::int64_t>& prefix) {
+  prefix.resize(n + 1);
+  prefix[0] = 0;
+  for (size_t k = 0; k < n; ++k) prefix[k + 1] = prefix[k] + (touched(k) ? kTouchingPairWeight : 1);
 }
 
 }  // namespace
@@ -165,8 +179,16 @@ void detect_contacts(const Model& model, State& state) {
   if (w.pair_steady.size() != pairs.size()) w.pair_steady.assign(pairs.size(), SteadyRecord{});
   if (w.part_pair_steady.size() != part_pairs.size()) w.part_pair_steady.assign(part_pairs.size(), SteadyRecord{});
   const int np = static_cast<int>(pairs.size());
-#pragma omp parallel for schedule(dynamic, 512) if (np >= kMinParallelItems)
-  for (int k = 0; k < np; ++k) {
+  const bool touching_known = w.particle_touching.size() == pairs.size();
+  running_cost(pairs.size(), [&](size_t k) { return touching_known && w.particle_touching[k] != 0; },
+               w.pair_cost_prefix);
+  const bool part_touching_known = w.part_contact.size() == part_pairs.size();
+  running_cost(part_pairs.size(), [&](size_t k) { return part_touching_known && w.part_contact[k].touching; },
+               w.part_pair_cost_prefix);
+#pragma omp parallel if (np >= kMinParallelItems)
+  {
+  const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
+  for (int k = first; k < last; ++k) {
     ParticlePair& pair = pairs[static_cast<size_t>(k)];
     const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
     std::int64_t& clear_until = w.pair_clear_until[static_cast<size_t>(k)];
@@ -196,10 +218,13 @@ void detect_contacts(const Model& model, State& state) {
                       ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
                       : kNoClearance;
   }
+  }
   w.part_contact.resize(part_pairs.size());
   const int nq = static_cast<int>(part_pairs.size());
-#pragma omp parallel for schedule(dynamic, 256) if (nq >= kMinParallelItems)
-  for (int k = 0; k < nq; ++k) {
+#pragma omp parallel if (nq >= kMinParallelItems)
+  {
+  const auto [first, last] = weighted_block(w.part_pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
+  for (int k = first; k < last; ++k) {
     PartPair& pair = part_pairs[static_cast<size_t>(k)];
     const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(pair.body)] + pair.part);
     const std::int64_t travelled = w.travel[static_cast<size_t>(pair.particle)] + w.part_travel[q];
@@ -212,6 +237,7 @@ void detect_contacts(const Model& model, State& state) {
         find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
     update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);
   }
+  }
 }
 
 void compute_contact_forces(const Model& model, State& state) {
@@ -223,8 +249,16 @@ void compute_contact_forces(const Model& model, State& state) {
   const ContactParameters& pp = model.parameters(kParticleMaterial, kParticleMaterial);
   const double pp_mu = pp.friction_coefficient();
   const int np = static_cast<int>(pairs.size());
-#pragma omp parallel for schedule(dynamic, 512) if (np >= kMinParallelItems)
-  for (int k = 0; k < np; ++k) {
+  // the blocks of detect_contacts: each thread's pairs are in its cache already
+  // (even blocks if the forces are computed without it)
+  auto& part_pairs = state.neighbours.part_pairs;
+  if (w.pair_cost_prefix.size() != pairs.size() + 1) running_cost(pairs.size(), [](size_t) { return false; }, w.pair_cost_prefix);
+  if (w.part_pair_cost_prefix.size() != part_pairs.size() + 1)
+    running_cost(part_pairs.size(), [](size_t) { return false; }, w.part_pair_cost_prefix);
+#pragma omp parallel if (np >= kMinParallelItems)
+  {
+  const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
+  for (int k = first; k < last; ++k) {
     ParticlePair& pair = pairs[static_cast<size_t>(k)];
     const ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
     ContactForce& f = w.particle_force[static_cast<size_t>(k)];
@@ -246,13 +280,15 @@ void compute_contact_forces(const Model& model, State& state) {
                             std::min(p.size_m[a], p.size_m[b])};
     f = pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history);
   }
-  auto& part_pairs = state.neighbours.part_pairs;
+  }
   w.part_force.resize(part_pairs.size());
   std::vector<double> mu(static_cast<size_t>(model.material_count));
   for (int m = 0; m < model.material_count; ++m) mu[static_cast<size_t>(m)] = model.parameters(kParticleMaterial, m).friction_coefficient();
   const int nq = static_cast<int>(part_pairs.size());
-#pragma omp parallel for schedule(dynamic, 256) if (nq >= kMinParallelItems)
-  for (int k = 0; k < nq; ++k) {
+#pragma omp parallel if (nq >= kMinParallelItems)
+  {
+  const auto [first, last] = weighted_block(w.part_pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
+  for (int k = first; k < last; ++k) {
     PartPair& pair = part_pairs[static_cast<size_t>(k)];
     const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
     ContactForce& f = w.part_force[static_cast<size_t>(k)];
@@ -275,6 +311,7 @@ void compute_contact_forces(const Model& model, State& state) {
                             p.size_m[a]};
     f = pair_force(model.parameters(kParticleMaterial, material), mu[static_cast<size_t>(material)], g, motion,
                    model.dt_s, pair.history);
+  }
   }
 }
 
@@ -331,22 +368,37 @@ void accumulate_forces(const Model&, State& state) {
 
 SteadyFaceCount count_steady_faces(const State& state) {
   const Workspace& w = state.work;
-  SteadyFaceCount c;
   const auto& pairs = state.neighbours.particle_pairs;
-  for (size_t k = 0; k < pairs.size() && k < w.particle_contact.size(); ++k) {
-    if (!w.particle_contact[k].touching) continue;
-    ++c.touching;
-    const std::int64_t travelled = w.travel[static_cast<size_t>(pairs[k].a)] + w.travel[static_cast<size_t>(pairs[k].b)];
-    if (k < w.pair_steady.size() && travelled <= w.pair_steady[k].until) ++c.steady;
-  }
   const auto& part_pairs = state.neighbours.part_pairs;
-  for (size_t k = 0; k < part_pairs.size() && k < w.part_contact.size(); ++k) {
-    if (!w.part_contact[k].touching) continue;
-    ++c.touching;
-    const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(part_pairs[k].body)] + part_pairs[k].part);
-    const std::int64_t travelled = w.travel[static_cast<size_t>(part_pairs[k].particle)] + w.part_travel[q];
-    if (k < w.part_pair_steady.size() && travelled <= w.part_pair_steady[k].until) ++c.steady;
+  std::int64_t touching = 0, steady = 0;
+  // each thread counts the pairs of its own block (as the step gives them out): a
+  // serial count drew every pair into one core's cache, and the next step, on 2
+  // threads, 6 % slower (session 13)
+  const bool blocks = w.pair_cost_prefix.size() == pairs.size() + 1 && w.part_pair_cost_prefix.size() == part_pairs.size() + 1;
+#pragma omp parallel reduction(+ : touching, steady) if (blocks && pairs.size() >= kMinParallelItems)
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    const auto [first, last] = blocks ? weighted_block(w.pair_cost_prefix, t, threads)
+                                      : std::pair<int, int>{0, static_cast<int>(pairs.size())};
+    for (size_t k = static_cast<size_t>(first); k < static_cast<size_t>(last) && k < w.particle_contact.size(); ++k) {
+      if (!w.particle_contact[k].touching) continue;
+      ++touching;
+      const std::int64_t travelled = w.travel[static_cast<size_t>(pairs[k].a)] + w.travel[static_cast<size_t>(pairs[k].b)];
+      if (k < w.pair_steady.size() && travelled <= w.pair_steady[k].until) ++steady;
+    }
+    const auto [part_first, part_last] = blocks ? weighted_block(w.part_pair_cost_prefix, t, threads)
+                                                : std::pair<int, int>{0, static_cast<int>(part_pairs.size())};
+    for (size_t k = static_cast<size_t>(part_first); k < static_cast<size_t>(part_last) && k < w.part_contact.size(); ++k) {
+      if (!w.part_contact[k].touching) continue;
+      ++touching;
+      const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(part_pairs[k].body)] + part_pairs[k].part);
+      const std::int64_t travelled = w.travel[static_cast<size_t>(part_pairs[k].particle)] + w.part_travel[q];
+      if (k < w.part_pair_steady.size() && travelled <= w.part_pair_steady[k].until) ++steady;
+    }
   }
+  SteadyFaceCount c;
+  c.touching = static_cast<decltype(c.touching)>(touching);
+  c.steady = static_cast<decltype(c.steady)>(steady);
   return c;
 }
 

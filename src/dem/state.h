@@ -109,6 +109,8 @@ struct Workspace {
   // pair and per particle-part pair; the parts' odometers, per part (part_begin order)
   std::vector<SteadyRecord> pair_steady, part_pair_steady;
   std::vector<std::int64_t> part_travel;
+  // running sums of the pairs' expected costs: each thread's block of pairs (parallel.h)
+  std::vector<std::int64_t> pair_cost_prefix, part_pair_cost_prefix;
   // time per stage (s), accumulated
   double neighbour_s = 0, detection_s = 0, force_s = 0, integration_s = 0;
 };
