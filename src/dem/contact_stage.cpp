@@ -187,56 +187,56 @@ void detect_contacts(const Model& model, State& state) {
                w.part_pair_cost_prefix);
 #pragma omp parallel if (np >= kMinParallelItems)
   {
-  const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
-  for (int k = first; k < last; ++k) {
-    ParticlePair& pair = pairs[static_cast<size_t>(k)];
-    const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
-    std::int64_t& clear_until = w.pair_clear_until[static_cast<size_t>(k)];
-    const std::int64_t travelled = w.travel[a] + w.travel[b];
-    // still apart by the last test's bound: the test would give the same answer
-    // and leave the cache alone, so the last result stands (separation_bound.h)
-    if (travelled < clear_until) continue;
-    ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
-    const Vec3& xa = state.particles.position_m[a];
-    const Vec3& xb = state.particles.position_m[b];
-    const Vec3 d = xb - xa;
-    const double reach = particle_radius_m(model, state, a) + particle_radius_m(model, state, b);
-    const double scale_m = xa.norm() + xb.norm() + reach;
-    if (d.squaredNorm() > reach * reach) {  // bounding spheres apart: nothing to search
-      g = ContactGeometry{};
-      clear_until = travelled + clearance_units(std::sqrt(d.squaredNorm()) - reach, scale_m);
-      w.pair_steady[static_cast<size_t>(k)].until = kNoClearance;
-      continue;
+    const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
+    for (int k = first; k < last; ++k) {
+      ParticlePair& pair = pairs[static_cast<size_t>(k)];
+      const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
+      std::int64_t& clear_until = w.pair_clear_until[static_cast<size_t>(k)];
+      const std::int64_t travelled = w.travel[a] + w.travel[b];
+      // still apart by the last test's bound: the test would give the same answer
+      // and leave the cache alone, so the last result stands (separation_bound.h)
+      if (travelled < clear_until) continue;
+      ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
+      const Vec3& xa = state.particles.position_m[a];
+      const Vec3& xb = state.particles.position_m[b];
+      const Vec3 d = xb - xa;
+      const double reach = particle_radius_m(model, state, a) + particle_radius_m(model, state, b);
+      const double scale_m = xa.norm() + xb.norm() + reach;
+      if (d.squaredNorm() > reach * reach) {  // bounding spheres apart: nothing to search
+        g = ContactGeometry{};
+        clear_until = travelled + clearance_units(std::sqrt(d.squaredNorm()) - reach, scale_m);
+        w.pair_steady[static_cast<size_t>(k)].until = kNoClearance;
+        continue;
+      }
+      // the face search of a steady contact is skipped while its face's budget lasts (steady_face.h)
+      SteadyFace steady = steady_face_request(w.pair_steady[static_cast<size_t>(k)], travelled);
+      g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane,
+                            0.0, &steady);
+      update_steady_record(steady, travelled, scale_m, w.pair_steady[static_cast<size_t>(k)]);
+      // (the gap along n moves by at most |n| times the travel: |n| is 1 but for round-off)
+      clear_until = g.separated_by_cached_plane
+                        ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
+                        : kNoClearance;
     }
-    // the face search of a steady contact is skipped while its face's budget lasts (steady_face.h)
-    SteadyFace steady = steady_face_request(w.pair_steady[static_cast<size_t>(k)], travelled);
-    g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane, 0.0,
-                          &steady);
-    update_steady_record(steady, travelled, scale_m, w.pair_steady[static_cast<size_t>(k)]);
-    // (the gap along n moves by at most |n| times the travel: |n| is 1 but for round-off)
-    clear_until = g.separated_by_cached_plane
-                      ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
-                      : kNoClearance;
-  }
   }
   w.part_contact.resize(part_pairs.size());
   const int nq = static_cast<int>(part_pairs.size());
 #pragma omp parallel if (nq >= kMinParallelItems)
   {
-  const auto [first, last] = weighted_block(w.part_pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
-  for (int k = first; k < last; ++k) {
-    PartPair& pair = part_pairs[static_cast<size_t>(k)];
-    const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(pair.body)] + pair.part);
-    const std::int64_t travelled = w.travel[static_cast<size_t>(pair.particle)] + w.part_travel[q];
-    const PlacedConvex part = placed_part(model, state, pair.body, pair.part);
-    const double scale_m = state.particles.position_m[static_cast<size_t>(pair.particle)].norm() +
-                           particle_radius_m(model, state, static_cast<size_t>(pair.particle)) +
-                           part.pose.position_m.norm() + part.shape->bounding_radius_m();
-    SteadyFace steady = steady_face_request(w.part_pair_steady[static_cast<size_t>(k)], travelled);
-    w.part_contact[static_cast<size_t>(k)] =
-        find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
-    update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);
-  }
+    const auto [first, last] = weighted_block(w.part_pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
+    for (int k = first; k < last; ++k) {
+      PartPair& pair = part_pairs[static_cast<size_t>(k)];
+      const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(pair.body)] + pair.part);
+      const std::int64_t travelled = w.travel[static_cast<size_t>(pair.particle)] + w.part_travel[q];
+      const PlacedConvex part = placed_part(model, state, pair.body, pair.part);
+      const double scale_m = state.particles.position_m[static_cast<size_t>(pair.particle)].norm() +
+                             particle_radius_m(model, state, static_cast<size_t>(pair.particle)) +
+                             part.pose.position_m.norm() + part.shape->bounding_radius_m();
+      SteadyFace steady = steady_face_request(w.part_pair_steady[static_cast<size_t>(k)], travelled);
+      w.part_contact[static_cast<size_t>(k)] =
+          find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
+      update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);
+    }
   }
 }
 
@@ -252,34 +252,35 @@ void compute_contact_forces(const Model& model, State& state) {
   // the blocks of detect_contacts: each thread's pairs are in its cache already
   // (even blocks if the forces are computed without it)
   auto& part_pairs = state.neighbours.part_pairs;
-  if (w.pair_cost_prefix.size() != pairs.size() + 1) running_cost(pairs.size(), [](size_t) { return false; }, w.pair_cost_prefix);
+  const auto unknown = [](size_t) { return false; };
+  if (w.pair_cost_prefix.size() != pairs.size() + 1) running_cost(pairs.size(), unknown, w.pair_cost_prefix);
   if (w.part_pair_cost_prefix.size() != part_pairs.size() + 1)
-    running_cost(part_pairs.size(), [](size_t) { return false; }, w.part_pair_cost_prefix);
+    running_cost(part_pairs.size(), unknown, w.part_pair_cost_prefix);
 #pragma omp parallel if (np >= kMinParallelItems)
   {
-  const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
-  for (int k = first; k < last; ++k) {
-    ParticlePair& pair = pairs[static_cast<size_t>(k)];
-    const ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
-    ContactForce& f = w.particle_force[static_cast<size_t>(k)];
-    w.particle_touching[static_cast<size_t>(k)] = g.touching ? 1 : 0;
-    if (!g.touching) {
-      reset_history(pair.history);
-      continue;  // its force slot is not read: accumulate_forces skips pairs not touching
+    const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
+    for (int k = first; k < last; ++k) {
+      ParticlePair& pair = pairs[static_cast<size_t>(k)];
+      const ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
+      ContactForce& f = w.particle_force[static_cast<size_t>(k)];
+      w.particle_touching[static_cast<size_t>(k)] = g.touching ? 1 : 0;
+      if (!g.touching) {
+        reset_history(pair.history);
+        continue;  // its force slot is not read: accumulate_forces skips pairs not touching
+      }
+      const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
+      const Vec3& point = g.plane_point_m;
+      const double ia = p.inertia_kg_m2[a].minCoeff(), ib = p.inertia_kg_m2[b].minCoeff();
+      const PairMotion motion{p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]),
+                              p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(point - p.position_m[b]),
+                              w.angular_velocity_rad_s[a],
+                              w.angular_velocity_rad_s[b],
+                              contact_body(p, a, point),
+                              contact_body(p, b, point),
+                              ia * ib / (ia + ib),
+                              std::min(p.size_m[a], p.size_m[b])};
+      f = pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history);
     }
-    const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
-    const Vec3& point = g.plane_point_m;
-    const double ia = p.inertia_kg_m2[a].minCoeff(), ib = p.inertia_kg_m2[b].minCoeff();
-    const PairMotion motion{p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]),
-                            p.velocity_m_s[b] + w.angular_velocity_rad_s[b].cross(point - p.position_m[b]),
-                            w.angular_velocity_rad_s[a],
-                            w.angular_velocity_rad_s[b],
-                            contact_body(p, a, point),
-                            contact_body(p, b, point),
-                            ia * ib / (ia + ib),
-                            std::min(p.size_m[a], p.size_m[b])};
-    f = pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history);
-  }
   }
   w.part_force.resize(part_pairs.size());
   std::vector<double> mu(static_cast<size_t>(model.material_count));
@@ -287,31 +288,31 @@ void compute_contact_forces(const Model& model, State& state) {
   const int nq = static_cast<int>(part_pairs.size());
 #pragma omp parallel if (nq >= kMinParallelItems)
   {
-  const auto [first, last] = weighted_block(w.part_pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
-  for (int k = first; k < last; ++k) {
-    PartPair& pair = part_pairs[static_cast<size_t>(k)];
-    const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
-    ContactForce& f = w.part_force[static_cast<size_t>(k)];
-    if (!g.touching) {
-      reset_history(pair.history);
-      continue;  // its force slot is not read: accumulate_forces skips pairs not touching
+    const auto [first, last] = weighted_block(w.part_pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
+    for (int k = first; k < last; ++k) {
+      PartPair& pair = part_pairs[static_cast<size_t>(k)];
+      const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
+      ContactForce& f = w.part_force[static_cast<size_t>(k)];
+      if (!g.touching) {
+        reset_history(pair.history);
+        continue;  // its force slot is not read: accumulate_forces skips pairs not touching
+      }
+      const size_t a = static_cast<size_t>(pair.particle);
+      const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
+      const Vec3& point = g.plane_point_m;
+      const int material = model.bodies[static_cast<size_t>(pair.body)].parts[static_cast<size_t>(pair.part)].material;
+      // a kinematic body is infinitely heavy: the particle's mass and inertia alone
+      const PairMotion motion{p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]),
+                              body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m),
+                              w.angular_velocity_rad_s[a],
+                              body.angular_velocity_rad_s,
+                              contact_body(p, a, point),
+                              ContactBody{},  // kinematic: infinitely heavy
+                              p.inertia_kg_m2[a].minCoeff(),
+                              p.size_m[a]};
+      f = pair_force(model.parameters(kParticleMaterial, material), mu[static_cast<size_t>(material)], g, motion,
+                     model.dt_s, pair.history);
     }
-    const size_t a = static_cast<size_t>(pair.particle);
-    const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
-    const Vec3& point = g.plane_point_m;
-    const int material = model.bodies[static_cast<size_t>(pair.body)].parts[static_cast<size_t>(pair.part)].material;
-    // a kinematic body is infinitely heavy: the particle's mass and inertia alone
-    const PairMotion motion{p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]),
-                            body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m),
-                            w.angular_velocity_rad_s[a],
-                            body.angular_velocity_rad_s,
-                            contact_body(p, a, point),
-                            ContactBody{},  // kinematic: infinitely heavy
-                            p.inertia_kg_m2[a].minCoeff(),
-                            p.size_m[a]};
-    f = pair_force(model.parameters(kParticleMaterial, material), mu[static_cast<size_t>(material)], g, motion,
-                   model.dt_s, pair.history);
-  }
   }
 }
 
@@ -374,21 +375,25 @@ SteadyFaceCount count_steady_faces(const State& state) {
   // each thread counts the pairs of its own block (as the step gives them out): a
   // serial count drew every pair into one core's cache, and the next step, on 2
   // threads, 6 % slower (session 13)
-  const bool blocks = w.pair_cost_prefix.size() == pairs.size() + 1 && w.part_pair_cost_prefix.size() == part_pairs.size() + 1;
+  const bool blocks =
+      w.pair_cost_prefix.size() == pairs.size() + 1 && w.part_pair_cost_prefix.size() == part_pairs.size() + 1;
 #pragma omp parallel reduction(+ : touching, steady) if (blocks && pairs.size() >= kMinParallelItems)
   {
     const int t = omp_get_thread_num(), threads = omp_get_num_threads();
     const auto [first, last] = blocks ? weighted_block(w.pair_cost_prefix, t, threads)
                                       : std::pair<int, int>{0, static_cast<int>(pairs.size())};
-    for (size_t k = static_cast<size_t>(first); k < static_cast<size_t>(last) && k < w.particle_contact.size(); ++k) {
+    const size_t end = std::min(static_cast<size_t>(last), w.particle_contact.size());
+    for (size_t k = static_cast<size_t>(first); k < end; ++k) {
       if (!w.particle_contact[k].touching) continue;
       ++touching;
-      const std::int64_t travelled = w.travel[static_cast<size_t>(pairs[k].a)] + w.travel[static_cast<size_t>(pairs[k].b)];
+      const std::int64_t travelled =
+          w.travel[static_cast<size_t>(pairs[k].a)] + w.travel[static_cast<size_t>(pairs[k].b)];
       if (k < w.pair_steady.size() && travelled <= w.pair_steady[k].until) ++steady;
     }
     const auto [part_first, part_last] = blocks ? weighted_block(w.part_pair_cost_prefix, t, threads)
                                                 : std::pair<int, int>{0, static_cast<int>(part_pairs.size())};
-    for (size_t k = static_cast<size_t>(part_first); k < static_cast<size_t>(part_last) && k < w.part_contact.size(); ++k) {
+    const size_t part_end = std::min(static_cast<size_t>(part_last), w.part_contact.size());
+    for (size_t k = static_cast<size_t>(part_first); k < part_end; ++k) {
       if (!w.part_contact[k].touching) continue;
       ++touching;
       const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(part_pairs[k].body)] + part_pairs[k].part);
