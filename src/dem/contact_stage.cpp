@@ -70,17 +70,20 @@ ContactForce pair_force(const ContactParameters& params, double mu, const Contac
   return f;
 }
 
-// The running sum of the pairs' expected costs, for weighted_block: a pair that
-// touched at the last step runs the whole query and the contact law again, most
-// others are skipped or settled by their bounding spheres. (A weight of 8 levels
-// the two threads' detection times on the bench's bed within 2 %.)
-constexpr std::int64_t kTouchingPairWeight = 8;
-template <class Touching>
-void running_cost(size_t n, Touching touched, std::vector<std::int64_t>& prefix) {
+// The running sum of the items' expected costs (cost(k) for item k), for weighted_block.
+template <class Cost>
+void running_cost(size_t n, Cost cost, std::vector<std::int64_t>& prefix) {
   prefix.resize(n + 1);
   prefix[0] = 0;
-  for (size_t k = 0; k < n; ++k) prefix[k + 1] = prefix[k] + (touched(k) ? kTouchingPairWeight : 1);
+  for (size_t k = 0; k < n; ++k) prefix[k + 1] = prefix[k] + cost(k);
 }
+// A particle pair that touched at the last step runs the whole query and the contact
+// law again; most others are skipped or settled by their bounding spheres. (8 levels
+// the two threads' detection times on the bench's bed within 2 %.) Every particle-part
+// pair runs the query, touching or not: they cost alike (measured: weighting the
+// touching ones 8 left the bench's threads at 0.36 and 0.52 s; even, 4 % faster).
+constexpr std::int64_t kTouchingPairCost = 8;
+std::int64_t even_cost(size_t) { return 1; }
 
 }  // namespace
 
@@ -180,11 +183,11 @@ void detect_contacts(const Model& model, State& state) {
   if (w.part_pair_steady.size() != part_pairs.size()) w.part_pair_steady.assign(part_pairs.size(), SteadyRecord{});
   const int np = static_cast<int>(pairs.size());
   const bool touching_known = w.particle_touching.size() == pairs.size();
-  running_cost(pairs.size(), [&](size_t k) { return touching_known && w.particle_touching[k] != 0; },
-               w.pair_cost_prefix);
-  const bool part_touching_known = w.part_contact.size() == part_pairs.size();
-  running_cost(part_pairs.size(), [&](size_t k) { return part_touching_known && w.part_contact[k].touching; },
-               w.part_pair_cost_prefix);
+  running_cost(
+      pairs.size(),
+      [&](size_t k) -> std::int64_t { return touching_known && w.particle_touching[k] != 0 ? kTouchingPairCost : 1; },
+      w.pair_cost_prefix);
+  running_cost(part_pairs.size(), even_cost, w.part_pair_cost_prefix);
 #pragma omp parallel if (np >= kMinParallelItems)
   {
     const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
@@ -252,10 +255,9 @@ void compute_contact_forces(const Model& model, State& state) {
   // the blocks of detect_contacts: each thread's pairs are in its cache already
   // (even blocks if the forces are computed without it)
   auto& part_pairs = state.neighbours.part_pairs;
-  const auto unknown = [](size_t) { return false; };
-  if (w.pair_cost_prefix.size() != pairs.size() + 1) running_cost(pairs.size(), unknown, w.pair_cost_prefix);
+  if (w.pair_cost_prefix.size() != pairs.size() + 1) running_cost(pairs.size(), even_cost, w.pair_cost_prefix);
   if (w.part_pair_cost_prefix.size() != part_pairs.size() + 1)
-    running_cost(part_pairs.size(), unknown, w.part_pair_cost_prefix);
+    running_cost(part_pairs.size(), even_cost, w.part_pair_cost_prefix);
 #pragma omp parallel if (np >= kMinParallelItems)
   {
     const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
