@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "dem/convex_cut.h"
+
 namespace dem {
 namespace {
 
@@ -331,6 +333,34 @@ bool add_wedges(const PlacedConvex& a, std::uint64_t slab_a, const WorldFaces& p
   return true;
 }
 
+// A ∩ B as A cut by B's slab planes, widened by tol_m like the clipping's (the slab
+// planes of B and the slab bound A ∩ B, and B's slab planes imply the slab's lower
+// side: the faces at B's lowest vertex are among them). B's plane that faces A most
+// squarely goes first: it leaves the cap of A that the others trim, so they cut few
+// faces. Returns false, leaving mom alone, if the cut gave up (convex_cut.h).
+bool add_cut(const PlacedConvex& a, const WorldFaces& pb, const SlabFaces& sb, const Vec3& n, double tol_m,
+             Moments& mom) {
+  if (sb.count == 0) return false;
+  int first = 0;
+  for (int k = 1; k < sb.count; ++k)
+    if (pb.normal[sb.index[k]].dot(n) < pb.normal[sb.index[first]].dot(n)) first = k;
+  ConvexCut body(a);
+  for (int k = -1; k < sb.count; ++k) {
+    if (k == first) continue;
+    const int g = sb.index[k < 0 ? first : k];
+    const ConvexCut::Result r = body.cut(pb.normal[g], pb.offset_m[g] + tol_m);
+    if (r == ConvexCut::Result::kEmpty) return true;  // no volume
+    if (r != ConvexCut::Result::kCut) return false;
+  }
+  Vec3 polygon[ConvexCut::kMaxFaceSize];
+  for (int f = 0; f < body.face_slots(); ++f) {
+    const int size = body.face_size(f);
+    for (int q = 0; q < size; ++q) polygon[q] = body.face_vertex(f, q);
+    if (size >= 3) add_fan(polygon, size, mom);
+  }
+  return true;
+}
+
 }  // namespace
 
 // The closed forms (cap, wedges) are exact but round differently from the clipping
@@ -359,6 +389,8 @@ bool overlap_integrals(const PlacedConvex& a, const WorldFaces& pa, const Placed
     else if (add_wedges(a, sa.vertices, pa, b, sb.vertices, pb, tol_m, mom))
       out.method = OverlapMethod::wedges;
   }
+  if (allow_cap && out.method == OverlapMethod::clipping && add_cut(a, pb, sb, n, tol_m, mom))
+    out.method = OverlapMethod::cut;
   if (out.method == OverlapMethod::clipping) {
     add_clipped_faces(a, sa, nullptr, pb, sb, tol_m, mom);
     add_clipped_faces(b, sb, &pb, pa, sa, tol_m, mom);

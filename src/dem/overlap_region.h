@@ -18,8 +18,10 @@ namespace dem {
 // tol_m) can belong to A ∩ B, so only those are clipped.
 // Returns false if A ∩ B has no volume to round-off.
 // fa, fb: the world face planes of a and b.
-// how A ∩ B was found: polygon clipping, or one of the closed forms
-enum class OverlapMethod { clipping, cap, wedges };
+// how A ∩ B was found: one of the closed forms (cap, wedges); else A cut by B's planes
+// (convex_cut.h), or, where that cut tangles on round-off, both bodies' faces clipped
+// against each other's planes
+enum class OverlapMethod { clipping, cap, wedges, cut };
 struct OverlapIntegrals {
   double volume_m3 = 0.0;             // volume of A ∩ B
   Vec3 centroid_m = Vec3::Zero();     // its centroid
@@ -30,9 +32,9 @@ struct OverlapIntegrals {
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, OverlapIntegrals& out);
 
-// The same; allow_cap = false always clips polygons (the closed forms are not
-// tried: the cap of a vertex, an edge or a face pressed through one face, and the
-// tetrahedron of two edges pressed across each other): the tests' reference.
+// The same; allow_cap = false always clips both bodies' faces (neither the closed
+// forms are tried, the cap of a vertex, an edge or a face pressed through one face and
+// the tetrahedron of two edges pressed across each other, nor the cut): the tests' reference.
 bool overlap_integrals(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b, const WorldFaces& fb,
                        const Vec3& n, double top_a_m, double bottom_b_m, double tol_m, bool allow_cap,
                        OverlapIntegrals& out);

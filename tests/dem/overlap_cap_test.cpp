@@ -1,6 +1,7 @@
-// The closed forms of A ∩ B (overlap_region.cpp) against the polygon clipping they replace, on
-// random touching pairs of the prototypes: the cap of a vertex, edge or face pressed through a
-// face, and the tetrahedron of two edges pressed across each other.
+// The closed forms of A ∩ B (overlap_region.cpp) and the cut of A by B's planes against the
+// polygon clipping they replace, on random touching pairs of the prototypes: the cap of a
+// vertex, edge or face pressed through a face, the tetrahedron of two edges pressed across
+// each other, and A cut by B's planes (convex_cut.h) for the rest.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,7 +38,7 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
   const std::vector<ParticleShape> protos = test::six_prototypes();
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  int touching = 0, capped = 0, wedged = 0;
+  int touching = 0, capped = 0, wedged = 0, cut = 0;
   double worst_volume = 0.0, worst_point = 0.0, worst_area = 0.0, worst_area_centre = 0.0;
   for (int trial = 0; trial < 3000; ++trial) {
     Body a, b;
@@ -64,7 +65,7 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
       EXPECT_EQ(fast.volume_m3, clipped.volume_m3);
       continue;
     }
-    ++(fast.method == OverlapMethod::cap ? capped : wedged);
+    ++(fast.method == OverlapMethod::cap ? capped : fast.method == OverlapMethod::wedges ? wedged : cut);
     // the clipping counts points within tol outside a plane as inside: a volume
     // change of about tol times the overlap's surface, relative ~tol / depth
     const double depth = -g.gap_m;
@@ -78,12 +79,13 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
     worst_area_centre =
         std::max(worst_area_centre, (fast.area_centre_m - clipped.area_centre_m).norm() / width / (tol / depth));
   }
-  std::printf("%d touching pairs, %d by the direct cap, %d by two wedges; worst: volume %.2g tol/depth, area "
-              "%.2g tol/depth, point %.2g, area centre %.2g width tol/depth\n",
-              touching, capped, wedged, worst_volume, worst_area, worst_point, worst_area_centre);
+  std::printf("%d touching pairs, %d by the direct cap, %d by two wedges, %d by the cut; worst: volume %.2g "
+              "tol/depth, area %.2g tol/depth, point %.2g, area centre %.2g width tol/depth\n",
+              touching, capped, wedged, cut, worst_volume, worst_area, worst_point, worst_area_centre);
   EXPECT_GT(touching, 2000);
   EXPECT_GT(capped, 400);  // vertex-face and edge-face contacts are common
   EXPECT_GT(wedged, 100);  // and edge-edge ones
+  EXPECT_GT(cut, 100);     // the rest, some of them
   EXPECT_LT(worst_volume, 10.0);
   EXPECT_LT(worst_area, 10.0);
   EXPECT_LT(worst_point, 100.0);
