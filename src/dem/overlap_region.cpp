@@ -223,53 +223,62 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
     const int i = std::countr_zero(bits);
     d[i] = y.normal[gc].dot(p[i]) - y.offset_m[gc];
   }
-  // where edge (s in S, w outside) crosses it; the same bits from either face
-  auto crossing = [&](int s, int w) { return Vec3(p[s] + (d[s] / (d[s] - d[w])) * (p[w] - p[s])); };
+  // where the edges leaving S (s in S, w outside) cross f, each computed and checked once
+  constexpr int kMaxEdges = 96;  // 3 V - 6 for V <= 32 vertices
+  constexpr int kMaxCut = 32;
+  if (topo.edges.size() > kMaxEdges) return false;
+  Vec3 at[kMaxEdges];
+  int crossed = 0;
+  for (size_t e = 0; e < topo.edges.size(); ++e) {
+    const ShapeTopology::Edge& edge = topo.edges[e];
+    const bool lo_in = (in_slab >> edge.lo) & 1, hi_in = (in_slab >> edge.hi) & 1;
+    if (lo_in == hi_in) continue;
+    const int s = lo_in ? edge.lo : edge.hi, w = lo_in ? edge.hi : edge.lo;
+    at[e] = p[s] + (d[s] / (d[s] - d[w])) * (p[w] - p[s]);
+    for (int k = 0; k < ys.count; ++k)
+      if (k != cut && !(y.normal[ys.index[k]].dot(at[e]) - y.offset_m[ys.index[k]] < -tol_m)) return false;
+    if (++crossed > kMaxCut) return false;
+  }
   // x's faces at S, cut by f. Each enters S once and leaves once (or lies in S):
   // the base edge of face F runs from its leaving crossing back to its entering
   // one, so the base visits the entering crossings with F's successor the face
   // that enters S over the edge F leaves by.
-  constexpr int kMaxCut = 32;
-  int enter_s[kMaxCut], enter_w[kMaxCut], leave_s[kMaxCut], leave_w[kMaxCut];
-  Vec3 enter_at[kMaxCut];
-  int crossed = 0;
+  int leave_edge[WorldFaces::kMax];  // per face at S: the edge it leaves S by
+  int first_enter = -1;              // the edge the first face (by index) enters S by
   Moments cap = mom;
   Vec3 polygon[kMaxPolygon];
   for (size_t f = 0; f < topo.face_vertex_mask.size(); ++f) {
     if ((topo.face_vertex_mask[f] & in_slab) == 0) continue;
     const int* face = topo.face_vertex.data() + topo.face_begin[f];
+    const int* face_edge = topo.face_edge.data() + topo.face_begin[f];
     const int size = topo.face_begin[f + 1] - topo.face_begin[f];
     int m = 0, enters = 0, leaves = 0;
+    leave_edge[f] = -1;
     for (int q = 0; q < size; ++q) {
       const int i = face[q], j = face[q + 1 == size ? 0 : q + 1];
       const bool i_in = (in_slab >> i) & 1, j_in = (in_slab >> j) & 1;
       if (i_in) polygon[m++] = p[i];
       if (i_in == j_in) continue;
-      const int s_vertex = i_in ? i : j, w_vertex = i_in ? j : i;
-      const Vec3 at = crossing(s_vertex, w_vertex);
-      for (int k = 0; k < ys.count; ++k)
-        if (k != cut && !(y.normal[ys.index[k]].dot(at) - y.offset_m[ys.index[k]] < -tol_m)) return false;
-      polygon[m++] = at;
-      if (crossed == kMaxCut) return false;
+      polygon[m++] = at[face_edge[q]];
       if (i_in) {
-        leave_s[crossed] = s_vertex, leave_w[crossed] = w_vertex, ++leaves;
+        leave_edge[f] = face_edge[q], ++leaves;
       } else {
-        enter_s[crossed] = s_vertex, enter_w[crossed] = w_vertex, enter_at[crossed] = at, ++enters;
+        if (first_enter < 0) first_enter = face_edge[q];
+        ++enters;
       }
     }
     if (enters != leaves || enters > 1) return false;  // not a convex face: cannot happen
-    if (enters == 1) ++crossed;
     add_fan(polygon, m, cap);
   }
-  if (crossed < 3) return false;
+  if (crossed < 3 || first_enter < 0) return false;
   Vec3 base[kMaxCut];
-  for (int k = 0, n = 0; n < crossed; ++n) {
-    base[n] = enter_at[k];
-    int next = 0;
-    while (next < crossed && !(enter_s[next] == leave_s[k] && enter_w[next] == leave_w[k])) ++next;
+  for (int n = 0, e = first_enter; n < crossed; ++n) {
+    base[n] = at[e];
+    // the next: where the face entering S over e leaves it (face_lo_hi runs lo -> hi)
+    const ShapeTopology::Edge& edge = topo.edges[static_cast<size_t>(e)];
+    e = leave_edge[((in_slab >> edge.lo) & 1) != 0 ? edge.face_hi_lo : edge.face_lo_hi];
     // one ring through every cut face, back at the first one last: anything else cannot happen
-    if (next == crossed || (next == 0) != (n + 1 == crossed)) return false;
-    k = next;
+    if (e < 0 || (e == first_enter) != (n + 1 == crossed)) return false;
   }
   add_fan(base, crossed, cap);
   mom = cap;

@@ -24,6 +24,7 @@ ShapeTopology make_shape_topology(const std::vector<std::vector<int>>& faces, in
         t.edges.push_back({lo, hi, -1, -1});
         s = static_cast<int>(t.edges.size());
       }
+      t.face_edge.push_back(s - 1);
       ShapeTopology::Edge& e = t.edges[static_cast<std::size_t>(s - 1)];
       (i < j ? e.face_lo_hi : e.face_hi_lo) = static_cast<int>(f);
     }

@@ -23,6 +23,9 @@ struct ShapeTopology {
   std::vector<std::uint64_t> vertex_neighbour_mask;
   // the faces' vertex lists, flat: face f is face_vertex[face_begin[f] .. face_begin[f + 1])
   std::vector<int> face_begin, face_vertex;
+  // parallel to face_vertex: the index in `edges` of the edge from that vertex to the
+  // next one of its face
+  std::vector<int> face_edge;
   // every edge once, in the order of first appearance when the faces are read in
   // index order and each along its winding (the order the searches met them in
   // before: ties between equal candidates go the same way)

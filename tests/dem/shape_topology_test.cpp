@@ -31,6 +31,15 @@ void check_topology(const ConvexPolyhedron& s, const std::string& name) {
     const std::vector<int> flat(t.face_vertex.begin() + t.face_begin[f], t.face_vertex.begin() + t.face_begin[f + 1]);
     EXPECT_EQ(flat, faces[f]) << name << " face " << f;
   }
+  // each face corner names the edge to the next corner
+  ASSERT_EQ(t.face_edge.size(), t.face_vertex.size()) << name;
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (size_t k = 0; k < faces[f].size(); ++k) {
+      const int i = faces[f][k], j = faces[f][(k + 1) % faces[f].size()];
+      const ShapeTopology::Edge& e = t.edges[static_cast<size_t>(t.face_edge[static_cast<size_t>(t.face_begin[f]) + k])];
+      EXPECT_EQ(e.lo, std::min(i, j)) << name << " face " << f;
+      EXPECT_EQ(e.hi, std::max(i, j)) << name << " face " << f;
+    }
   // every edge once, with its two faces: lo -> hi in one winding, hi -> lo in the other
   EXPECT_EQ(t.edges.size(), s.edges().size()) << name;
   std::set<std::pair<int, int>> seen;
