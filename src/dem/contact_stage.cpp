@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include "dem/block_queue.h"
 #include "dem/neighbour_search.h"
 #include "dem/separation_bound.h"
 #include "dem/steady_face.h"
@@ -188,57 +189,63 @@ void detect_contacts(const Model& model, State& state) {
       [&](size_t k) -> std::int64_t { return touching_known && w.particle_touching[k] != 0 ? kTouchingPairCost : 1; },
       w.pair_cost_prefix);
   running_cost(part_pairs.size(), even_cost, w.part_pair_cost_prefix);
+  BlockQueue queue(w.pair_cost_prefix, omp_get_max_threads());
 #pragma omp parallel if (np >= kMinParallelItems)
   {
-    const auto [first, last] = weighted_block(w.pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
-    for (int k = first; k < last; ++k) {
-      ParticlePair& pair = pairs[static_cast<size_t>(k)];
-      const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
-      std::int64_t& clear_until = w.pair_clear_until[static_cast<size_t>(k)];
-      const std::int64_t travelled = w.travel[a] + w.travel[b];
-      // still apart by the last test's bound: the test would give the same answer
-      // and leave the cache alone, so the last result stands (separation_bound.h)
-      if (travelled < clear_until) continue;
-      ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
-      const Vec3& xa = state.particles.position_m[a];
-      const Vec3& xb = state.particles.position_m[b];
-      const Vec3 d = xb - xa;
-      const double reach = particle_radius_m(model, state, a) + particle_radius_m(model, state, b);
-      const double scale_m = xa.norm() + xb.norm() + reach;
-      if (d.squaredNorm() > reach * reach) {  // bounding spheres apart: nothing to search
-        g = ContactGeometry{};
-        clear_until = travelled + clearance_units(std::sqrt(d.squaredNorm()) - reach, scale_m);
-        w.pair_steady[static_cast<size_t>(k)].until = kNoClearance;
-        continue;
+    const int thread = omp_get_thread_num();
+    for (int first = 0, last = 0; queue.next(thread, first, last);) {
+      for (int k = first; k < last; ++k) {
+        ParticlePair& pair = pairs[static_cast<size_t>(k)];
+        const size_t a = static_cast<size_t>(pair.a), b = static_cast<size_t>(pair.b);
+        std::int64_t& clear_until = w.pair_clear_until[static_cast<size_t>(k)];
+        const std::int64_t travelled = w.travel[a] + w.travel[b];
+        // still apart by the last test's bound: the test would give the same answer
+        // and leave the cache alone, so the last result stands (separation_bound.h)
+        if (travelled < clear_until) continue;
+        ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
+        const Vec3& xa = state.particles.position_m[a];
+        const Vec3& xb = state.particles.position_m[b];
+        const Vec3 d = xb - xa;
+        const double reach = particle_radius_m(model, state, a) + particle_radius_m(model, state, b);
+        const double scale_m = xa.norm() + xb.norm() + reach;
+        if (d.squaredNorm() > reach * reach) {  // bounding spheres apart: nothing to search
+          g = ContactGeometry{};
+          clear_until = travelled + clearance_units(std::sqrt(d.squaredNorm()) - reach, scale_m);
+          w.pair_steady[static_cast<size_t>(k)].until = kNoClearance;
+          continue;
+        }
+        // the face search of a steady contact is skipped while its face's budget lasts (steady_face.h)
+        SteadyFace steady = steady_face_request(w.pair_steady[static_cast<size_t>(k)], travelled);
+        g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane,
+                              0.0, &steady);
+        update_steady_record(steady, travelled, scale_m, w.pair_steady[static_cast<size_t>(k)]);
+        // (the gap along n moves by at most |n| times the travel: |n| is 1 but for round-off)
+        clear_until = g.separated_by_cached_plane
+                          ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
+                          : kNoClearance;
       }
-      // the face search of a steady contact is skipped while its face's budget lasts (steady_face.h)
-      SteadyFace steady = steady_face_request(w.pair_steady[static_cast<size_t>(k)], travelled);
-      g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane,
-                            0.0, &steady);
-      update_steady_record(steady, travelled, scale_m, w.pair_steady[static_cast<size_t>(k)]);
-      // (the gap along n moves by at most |n| times the travel: |n| is 1 but for round-off)
-      clear_until = g.separated_by_cached_plane
-                        ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
-                        : kNoClearance;
     }
   }
   w.part_contact.resize(part_pairs.size());
   const int nq = static_cast<int>(part_pairs.size());
+  BlockQueue part_queue(w.part_pair_cost_prefix, omp_get_max_threads());
 #pragma omp parallel if (nq >= kMinParallelItems)
   {
-    const auto [first, last] = weighted_block(w.part_pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
-    for (int k = first; k < last; ++k) {
-      PartPair& pair = part_pairs[static_cast<size_t>(k)];
-      const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(pair.body)] + pair.part);
-      const std::int64_t travelled = w.travel[static_cast<size_t>(pair.particle)] + w.part_travel[q];
-      const PlacedConvex part = placed_part(model, state, pair.body, pair.part);
-      const double scale_m = state.particles.position_m[static_cast<size_t>(pair.particle)].norm() +
-                             particle_radius_m(model, state, static_cast<size_t>(pair.particle)) +
-                             part.pose.position_m.norm() + part.shape->bounding_radius_m();
-      SteadyFace steady = steady_face_request(w.part_pair_steady[static_cast<size_t>(k)], travelled);
-      w.part_contact[static_cast<size_t>(k)] =
-          find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
-      update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);
+    const int thread = omp_get_thread_num();
+    for (int first = 0, last = 0; part_queue.next(thread, first, last);) {
+      for (int k = first; k < last; ++k) {
+        PartPair& pair = part_pairs[static_cast<size_t>(k)];
+        const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(pair.body)] + pair.part);
+        const std::int64_t travelled = w.travel[static_cast<size_t>(pair.particle)] + w.part_travel[q];
+        const PlacedConvex part = placed_part(model, state, pair.body, pair.part);
+        const double scale_m = state.particles.position_m[static_cast<size_t>(pair.particle)].norm() +
+                               particle_radius_m(model, state, static_cast<size_t>(pair.particle)) +
+                               part.pose.position_m.norm() + part.shape->bounding_radius_m();
+        SteadyFace steady = steady_face_request(w.part_pair_steady[static_cast<size_t>(k)], travelled);
+        w.part_contact[static_cast<size_t>(k)] =
+            find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
+        update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);
+      }
     }
   }
 }
