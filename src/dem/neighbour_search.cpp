@@ -127,53 +127,64 @@ void build_particle_pairs(const Model& model, State& state, const std::vector<do
                           std::vector<int>& from) {
   const auto& x = state.particles.position_m;
   const int n = static_cast<int>(x.size());
+  const auto& old = state.neighbours.particle_pairs;
   std::vector<ParticlePair> fresh;
   if (n > 1) {
     double max_radius = 0.0;
     for (double r : radius) max_radius = std::max(max_radius, r);
     const Grid grid = build_grid(x, 2.0 * max_radius + model.skin_m);
-    // one pass: each thread lists the pairs of one contiguous block of particles
+    // Each thread lists the candidates (a, b) of one contiguous block of particles
     // (schedule(static) gives the blocks out in thread order), so the blocks joined in
-    // thread order are the list sorted by (a, b), whatever the thread count. (It was a
-    // counting pass and a filling pass: every distance tested twice.)
-    std::vector<std::vector<ParticlePair>> blocks;
+    // thread order are the list sorted by (a, b), whatever the thread count; then each
+    // thread writes its block's pairs into the list, with what the surviving pairs
+    // remember (both lists sorted by (a, b): a merge from where its first pair would be
+    // in the old list). The pairs are 120 bytes, their candidates 8: the list is written
+    // once, by both threads (it was built per thread and joined, then merged, on one
+    // thread: 30 ms a rebuild on the bench's 17 000 particles, on 1 thread or 2).
+    std::vector<std::vector<std::pair<int, int>>> blocks;
+    std::vector<size_t> offset;
 #pragma omp parallel if (n >= kMinParallelItems)
     {
 #pragma omp single
-      blocks.resize(static_cast<size_t>(omp_get_num_threads()));
-      std::vector<ParticlePair>& mine = blocks[static_cast<size_t>(omp_get_thread_num())];
+      {
+        blocks.resize(static_cast<size_t>(omp_get_num_threads()));
+        offset.assign(blocks.size() + 1, 0);
+      }
+      const size_t t = static_cast<size_t>(omp_get_thread_num());
+      std::vector<std::pair<int, int>>& mine = blocks[t];
       // room for 8 candidates per particle (the bench's bed has 4.5, a pile about 11)
       mine.reserve(8 * static_cast<size_t>(n) / blocks.size());
 #pragma omp for schedule(static)
       for (int i = 0; i < n; ++i) {
         const size_t first = mine.size();
-        for_each_candidate(grid, x, radius, model.skin_m, i, [&](int j) { mine.push_back(ParticlePair{i, j, {}, {}}); });
-        std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end(),
-                  [](const ParticlePair& p, const ParticlePair& q) { return p.b < q.b; });
+        for_each_candidate(grid, x, radius, model.skin_m, i, [&](int j) { mine.emplace_back(i, j); });
+        std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end());
+      }
+#pragma omp single
+      {
+        for (size_t b = 0; b < blocks.size(); ++b) offset[b + 1] = offset[b] + blocks[b].size();
+        fresh.resize(offset.back());
+        from.assign(fresh.size(), -1);
+      }
+      const size_t base = offset[t];
+      size_t k = static_cast<size_t>(
+          std::lower_bound(old.begin(), old.end(), mine.empty() ? std::pair(n, n) : mine.front(),
+                           [](const ParticlePair& p, const std::pair<int, int>& c) { return std::pair(p.a, p.b) < c; }) -
+          old.begin());
+      for (size_t m = 0; m < mine.size(); ++m) {
+        ParticlePair& p = fresh[base + m];
+        p.a = mine[m].first;
+        p.b = mine[m].second;
+        while (k < old.size() && (old[k].a < p.a || (old[k].a == p.a && old[k].b < p.b))) ++k;
+        if (k < old.size() && old[k].a == p.a && old[k].b == p.b) {
+          p.plane = old[k].plane;
+          p.history = old[k].history;
+          from[base + m] = static_cast<int>(k);
+        }
       }
     }
-    if (blocks.size() == 1) {
-      fresh = std::move(blocks[0]);
-    } else {
-      size_t total = 0;
-      for (const auto& b : blocks) total += b.size();
-      fresh.reserve(total);
-      for (const auto& b : blocks) fresh.insert(fresh.end(), b.begin(), b.end());
-    }
   }
-  // carry what the surviving pairs remember (both lists sorted by (a, b))
-  const auto& old = state.neighbours.particle_pairs;
-  from.assign(fresh.size(), -1);
-  size_t k = 0;
-  for (size_t q = 0; q < fresh.size(); ++q) {
-    ParticlePair& p = fresh[q];
-    while (k < old.size() && (old[k].a < p.a || (old[k].a == p.a && old[k].b < p.b))) ++k;
-    if (k < old.size() && old[k].a == p.a && old[k].b == p.b) {
-      p.plane = old[k].plane;
-      p.history = old[k].history;
-      from[q] = static_cast<int>(k);
-    }
-  }
+  if (n <= 1) from.clear();
   state.neighbours.particle_pairs = std::move(fresh);
 }
 
