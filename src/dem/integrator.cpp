@@ -11,22 +11,26 @@ namespace {
 // the body turns by angle pi_k / I_k * h about its k axis, so in the body frame the
 // angular momentum turns the other way. Written out (one sincos of the half angle,
 // the two components that change) rather than through Eigen's AngleAxis, which
-// builds a rotation matrix and a quaternion with two sincos per call.
-void rotate_about_axis(int k, double h, const Vec3& inertia, Vec3& body_momentum, Quat& q) {
+// builds a rotation matrix and a quaternion with two sincos per call; the axis a
+// template argument, so that the quaternion product with (ch, sh e_k) touches only
+// the components it changes (the same sums as the full product, less its terms in 0).
+template <int k>
+void rotate_about_axis(double h, const Vec3& inertia, Vec3& body_momentum, Quat& q) {
   const double angle = body_momentum[k] / inertia[k] * h;
   double sh = 0.0, ch = 1.0;  // of the half angle
   small_angle_sincos(0.5 * angle, sh, ch);
   const double c = ch * ch - sh * sh, s = 2.0 * sh * ch;  // of the angle
-  const int i = (k + 1) % 3, j = (k + 2) % 3;  // the plane turned, right-handed about k
+  constexpr int i = (k + 1) % 3, j = (k + 2) % 3;  // the plane turned, right-handed about k
   const double pi = body_momentum[i], pj = body_momentum[j];
   body_momentum[i] = c * pi + s * pj;
   body_momentum[j] = c * pj - s * pi;
-  // q * (ch, sh e_k)
-  const double w = q.w();
-  Vec3 v = q.vec();
-  const Vec3 e = sh * Vec3::Unit(k);
-  q.w() = w * ch - v.dot(e);
-  q.vec() = ch * v + w * e + v.cross(e);
+  // q * (ch, sh e_k): w ch - sh v_k, and ch v + sh w e_k + sh v x e_k, where
+  // v x e_k = v_j e_i - v_i e_j
+  const double w = q.w(), vk = q.vec()[k], vi = q.vec()[i], vj = q.vec()[j];
+  q.w() = w * ch - vk * sh;
+  q.vec()[k] = ch * vk + w * sh;
+  q.vec()[i] = ch * vi + vj * sh;
+  q.vec()[j] = ch * vj - vi * sh;
 }
 
 double damped(double force, double velocity, double alpha) {
@@ -39,11 +43,11 @@ double damped(double force, double velocity, double alpha) {
 void rotate_free_body(Quat& q, const Vec3& angular_momentum_world, const Vec3& inertia, double dt) {
   Vec3 pi = q.conjugate() * angular_momentum_world;
   // symmetric Strang splitting 1-2-3-2-1: second order, symplectic, time-reversible
-  rotate_about_axis(0, 0.5 * dt, inertia, pi, q);
-  rotate_about_axis(1, 0.5 * dt, inertia, pi, q);
-  rotate_about_axis(2, dt, inertia, pi, q);
-  rotate_about_axis(1, 0.5 * dt, inertia, pi, q);
-  rotate_about_axis(0, 0.5 * dt, inertia, pi, q);
+  rotate_about_axis<0>(0.5 * dt, inertia, pi, q);
+  rotate_about_axis<1>(0.5 * dt, inertia, pi, q);
+  rotate_about_axis<2>(dt, inertia, pi, q);
+  rotate_about_axis<1>(0.5 * dt, inertia, pi, q);
+  rotate_about_axis<0>(0.5 * dt, inertia, pi, q);
   q.normalize();
 }
 
