@@ -176,6 +176,55 @@ void drop_far_faces(SlabFaces& faces, const WorldFaces& planes, const PlacedConv
   faces.count = kept;
 }
 
+// The cap of add_cap when S is one vertex s: the pyramid from s over the base through
+// the crossings of the edges at s, taken in the order of the faces around s (the
+// vertex's ring, shape_topology.h). With s as the apex of the cone sums the sides add
+// no volume (s lies in their planes), only their area facing +n; the base adds the rest.
+// d: the signed distances to the cutting plane ys.index[cut] of s and its neighbours.
+// Same conditions as add_cap; the sums of the same solid, in another order.
+bool add_vertex_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, const SlabFaces& ys, int cut,
+                    const double* d, double tol_m, Moments& mom) {
+  const auto p = x.world_vertices;
+  const ShapeTopology& topo = x.shape->topology();
+  const int s = std::countr_zero(in_slab);
+  const int* ring = topo.vertex_ring.data() + topo.vertex_ring_begin[static_cast<size_t>(s)];
+  const int m = topo.vertex_ring_begin[static_cast<size_t>(s) + 1] - topo.vertex_ring_begin[static_cast<size_t>(s)];
+  constexpr int kMaxRing = 32;
+  if (m < 3 || m > kMaxRing) return false;
+  Vec3 u[kMaxRing];  // crossing - s
+  for (int k = 0; k < m; ++k) {
+    const int w = ring[k];
+    u[k] = (d[s] / (d[s] - d[w])) * (p[w] - p[s]);
+    const Vec3 at = p[s] + u[k];
+    for (int q = 0; q < ys.count; ++q)
+      if (q != cut && !(y.normal[ys.index[q]].dot(at) - y.offset_m[ys.index[q]] < -tol_m)) return false;
+  }
+  mom.have_apex = true;
+  mom.apex_m = p[s];
+  // the sides (u_k, s, u_k+1): no volume from the apex in their plane
+  for (int k = 0; k < m; ++k) {
+    const Vec3& a = u[k];
+    const Vec3& b = u[k + 1 == m ? 0 : k + 1];
+    const double up2 = b.cross(a).dot(mom.up);
+    if (up2 > 0.0) {
+      mom.area2_m2 += up2;
+      mom.area_moment_m3 += up2 * (a + b);
+    }
+  }
+  // the base u_0, u_1, ..., counter-clockwise seen from below it
+  for (int k = 1; k + 1 < m; ++k) {
+    const double v6 = u[0].dot(u[k].cross(u[k + 1]));
+    mom.volume6_m3 += v6;
+    mom.moment_m4 += v6 * (u[0] + u[k] + u[k + 1]);
+    const double up2 = (u[k] - u[0]).cross(u[k + 1] - u[0]).dot(mom.up);
+    if (up2 > 0.0) {
+      mom.area2_m2 += up2;
+      mom.area_moment_m3 += up2 * (u[0] + u[k] + u[k + 1]);
+    }
+  }
+  return true;
+}
+
 // The common cases of a vertex, an edge or a face of one body pressed through a
 // face of the other, without clipping polygons against each other. Let S be
 // the vertices of body x in the slab. If every vertex of S is strictly inside
@@ -223,6 +272,7 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
     const int i = std::countr_zero(bits);
     d[i] = y.normal[gc].dot(p[i]) - y.offset_m[gc];
   }
+  if ((in_slab & (in_slab - 1)) == 0 && !mom.have_apex) return add_vertex_cap(x, in_slab, y, ys, cut, d, tol_m, mom);
   // where the edges leaving S (s in S, w outside) cross f, each computed and checked once
   constexpr int kMaxEdges = 96;  // 3 V - 6 for V <= 32 vertices
   constexpr int kMaxCut = 32;

@@ -37,6 +37,28 @@ ShapeTopology make_shape_topology(const std::vector<std::vector<int>>& faces, in
     t.vertex_neighbour_mask[static_cast<std::size_t>(e.lo)] |= std::uint64_t{1} << e.hi;
     t.vertex_neighbour_mask[static_cast<std::size_t>(e.hi)] |= std::uint64_t{1} << e.lo;
   }
+  // the rings: at s, each face gives the step prev -> next of its winding; the ring
+  // follows next(face) = prev(the next face)
+  std::vector<std::vector<std::pair<int, int>>> steps(static_cast<std::size_t>(vertex_count));
+  for (const auto& face : faces)
+    for (std::size_t k = 0; k < face.size(); ++k)
+      steps[static_cast<std::size_t>(face[k])].push_back(
+          {face[(k + face.size() - 1) % face.size()], face[(k + 1) % face.size()]});
+  t.vertex_ring_begin.push_back(0);
+  for (const auto& at : steps) {
+    if (!at.empty()) {
+      std::pair<int, int> step = at.front();
+      for (std::size_t k = 0; k < at.size(); ++k) {
+        t.vertex_ring.push_back(step.first);
+        for (const auto& other : at)
+          if (other.first == step.second) {
+            step = other;
+            break;
+          }
+      }
+    }
+    t.vertex_ring_begin.push_back(static_cast<int>(t.vertex_ring.size()));
+  }
   return t;
 }
 

@@ -26,6 +26,12 @@ struct ShapeTopology {
   // parallel to face_vertex: the index in `edges` of the edge from that vertex to the
   // next one of its face
   std::vector<int> face_edge;
+  // per vertex s, its neighbours in the order of the faces around s: vertex_ring
+  // [vertex_ring_begin[s] .. vertex_ring_begin[s + 1]), w_0, w_1, ..., where the face
+  // holding s, w_k and w_k+1 runs w_k -> s -> w_k+1 along its winding (the ring turns
+  // clockwise seen from outside). A plane that cuts s off alone crosses the edges
+  // (s, w_k) in this order counter-clockwise seen from the cut-off part's far side.
+  std::vector<int> vertex_ring_begin, vertex_ring;
   // every edge once, in the order of first appearance when the faces are read in
   // index order and each along its winding (the order the searches met them in
   // before: ties between equal candidates go the same way)

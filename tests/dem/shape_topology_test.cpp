@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <set>
 #include <utility>
 
@@ -40,6 +41,26 @@ void check_topology(const ConvexPolyhedron& s, const std::string& name) {
       EXPECT_EQ(e.lo, std::min(i, j)) << name << " face " << f;
       EXPECT_EQ(e.hi, std::max(i, j)) << name << " face " << f;
     }
+  // each vertex's ring: its neighbours, each once, consecutive ones w_k -> s -> w_k+1 along
+  // the winding of one face
+  ASSERT_EQ(t.vertex_ring_begin.size(), s.vertices().size() + 1) << name;
+  for (size_t v = 0; v < s.vertices().size(); ++v) {
+    const int begin = t.vertex_ring_begin[v], size = t.vertex_ring_begin[v + 1] - begin;
+    std::uint64_t ring = 0;
+    for (int k = 0; k < size; ++k) ring |= std::uint64_t{1} << t.vertex_ring[static_cast<size_t>(begin + k)];
+    EXPECT_EQ(ring, t.vertex_neighbour_mask[v]) << name << " vertex " << v;
+    EXPECT_EQ(size, std::popcount(t.vertex_neighbour_mask[v])) << name << " vertex " << v;
+    for (int k = 0; k < size; ++k) {
+      const int w0 = t.vertex_ring[static_cast<size_t>(begin + k)];
+      const int w1 = t.vertex_ring[static_cast<size_t>(begin + (k + 1) % size)];
+      bool found = false;
+      for (const auto& face : faces)
+        for (size_t q = 0; q < face.size(); ++q)
+          found = found || (face[q] == w0 && face[(q + 1) % face.size()] == static_cast<int>(v) &&
+                            face[(q + 2) % face.size()] == w1);
+      EXPECT_TRUE(found) << name << " vertex " << v << ": no face runs " << w0 << " -> " << v << " -> " << w1;
+    }
+  }
   // every edge once, with its two faces: lo -> hi in one winding, hi -> lo in the other
   EXPECT_EQ(t.edges.size(), s.edges().size()) << name;
   std::set<std::pair<int, int>> seen;
