@@ -349,9 +349,11 @@ const ShapeTopology::Edge* slab_edge(const PlacedConvex& x, std::uint64_t in_sla
 // T is a tetrahedron whose four vertices lie strictly (by more than tol_m) inside
 // every other face plane of A and of B, T lies in A and in B (both convex), so
 // A ∩ B = T. Its vertices: the line of A's edge cut by B's two planes and the line
-// of B's edge cut by A's two. Returns false, leaving mom alone, otherwise.
+// of B's edge cut by A's two. Returns false, leaving mom alone, otherwise (mom must be
+// empty: the sums start at a vertex of T).
 bool add_wedges(const PlacedConvex& a, std::uint64_t slab_a, const WorldFaces& pa, const PlacedConvex& b,
                 std::uint64_t slab_b, const WorldFaces& pb, double tol_m, Moments& mom) {
+  if (mom.have_apex) return false;  // the sums below start from empty ones
   const ShapeTopology::Edge* ea = slab_edge(a, slab_a);
   if (ea == nullptr) return false;
   const ShapeTopology::Edge* eb = slab_edge(b, slab_b);
@@ -381,13 +383,23 @@ bool add_wedges(const PlacedConvex& a, std::uint64_t slab_a, const WorldFaces& p
   };
   if (!inside_others(pa, ea->face_lo_hi, ea->face_hi_lo) || !inside_others(pb, eb->face_lo_hi, eb->face_hi_lo))
     return false;
-  // the face of T in plane k: the three other vertices, counter-clockwise seen along n[k]
+  // T's sums directly, with its vertex 0 as the apex: the cone over its face 0 is T
+  // itself, the other faces hold the apex; the area facing +n from the faces whose
+  // outward normal (n[k]) says so
+  mom.have_apex = true;
+  mom.apex_m = v[0];
+  const Vec3 q[4] = {Vec3::Zero(), v[1] - v[0], v[2] - v[0], v[3] - v[0]};
+  const double v6 = std::abs(q[1].dot(q[2].cross(q[3])));
+  mom.volume6_m3 += v6;
+  mom.moment_m4 += v6 * (q[1] + q[2] + q[3]);
   for (int k = 0; k < 4; ++k) {
-    Vec3 tri[3];
-    for (int q = 0, m = 0; q < 4; ++q)
-      if (q != k) tri[m++] = v[q];
-    if ((tri[1] - tri[0]).cross(tri[2] - tri[0]).dot(n[k]) < 0.0) std::swap(tri[1], tri[2]);
-    add_fan(tri, 3, mom);
+    if (!(n[k].dot(mom.up) > 0.0)) continue;
+    const Vec3& t0 = q[k == 0 ? 1 : 0];
+    const Vec3& t1 = q[k <= 1 ? 2 : 1];
+    const Vec3& t2 = q[k <= 2 ? 3 : 2];
+    const double up2 = std::abs((t1 - t0).cross(t2 - t0).dot(mom.up));
+    mom.area2_m2 += up2;
+    mom.area_moment_m3 += up2 * (t0 + t1 + t2);
   }
   return true;
 }
