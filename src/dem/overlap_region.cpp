@@ -225,6 +225,82 @@ bool add_vertex_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFac
   return true;
 }
 
+// The neighbours of s in the order of its ring (shape_topology.h), starting after
+// `after` (itself left out: one fewer than s's degree); returns their count
+int ring_after(const ShapeTopology& topo, int s, int after, int* out) {
+  const int* ring = topo.vertex_ring.data() + topo.vertex_ring_begin[static_cast<size_t>(s)];
+  const int m = topo.vertex_ring_begin[static_cast<size_t>(s) + 1] - topo.vertex_ring_begin[static_cast<size_t>(s)];
+  int at = 0;
+  while (at < m && ring[at] != after) ++at;
+  for (int k = 1; k < m; ++k) out[k - 1] = ring[(at + k) % m];
+  return m - 1;
+}
+
+// The cap of add_cap when S is an edge s1 s2 (s1 < s2), with s1 as the apex of the cone
+// sums: the faces at s1 (those around it and the two along the edge) add no volume,
+// only their area facing +n; the faces around s2 alone and the base add the rest. The
+// base runs through the crossings of the edges at s1, in the order of s1's ring from
+// s2 on, then those at s2, in the order of s2's ring from s1 on (each face at S closes
+// its polygon with a base edge, walked the other way by the base). Same conditions and
+// arguments as add_vertex_cap.
+bool add_edge_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, const SlabFaces& ys, int cut,
+                  const double* d, double tol_m, Moments& mom) {
+  const auto p = x.world_vertices;
+  const ShapeTopology& topo = x.shape->topology();
+  const int s1 = std::countr_zero(in_slab), s2 = std::countr_zero(in_slab & (in_slab - 1));
+  constexpr int kMaxRing = 32;
+  int r1[kMaxRing], r2[kMaxRing];
+  const int m1 = ring_after(topo, s1, s2, r1), m2 = ring_after(topo, s2, s1, r2);
+  if (m1 < 2 || m2 < 2) return false;
+  auto inside_others = [&](const Vec3& at) {
+    for (int q = 0; q < ys.count; ++q)
+      if (q != cut && !(y.normal[ys.index[q]].dot(at) - y.offset_m[ys.index[q]] < -tol_m)) return false;
+    return true;
+  };
+  // the crossings, relative to s1
+  const Vec3 e = p[s2] - p[s1];
+  Vec3 base[2 * kMaxRing];
+  for (int k = 0; k < m1; ++k) {
+    const int w = r1[k];
+    base[k] = (d[s1] / (d[s1] - d[w])) * (p[w] - p[s1]);
+    if (!inside_others(p[s1] + base[k])) return false;
+  }
+  for (int k = 0; k < m2; ++k) {
+    const int w = r2[k];
+    const Vec3 along = (d[s2] / (d[s2] - d[w])) * (p[w] - p[s2]);
+    if (!inside_others(p[s2] + along)) return false;
+    base[m1 + k] = e + along;
+  }
+  const Vec3* u1 = base;
+  const Vec3* u2 = base + m1;
+  const int m = m1 + m2;
+  mom.have_apex = true;
+  mom.apex_m = p[s1];
+  // triangles a, b, c (counter-clockwise seen from outside, relative to s1)
+  auto add_area = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double up2 = (b - a).cross(c - a).dot(mom.up);
+    if (up2 > 0.0) {
+      mom.area2_m2 += up2;
+      mom.area_moment_m3 += up2 * (a + b + c);
+    }
+  };
+  auto add_cone = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double v6 = a.dot(b.cross(c));
+    mom.volume6_m3 += v6;
+    mom.moment_m4 += v6 * (a + b + c);
+    add_area(a, b, c);
+  };
+  const Vec3 o = Vec3::Zero();  // s1
+  for (int k = 0; k + 1 < m1; ++k) add_area(u1[k], o, u1[k + 1]);   // around s1: X1_k -> s1 -> X1_k+1
+  for (int k = 0; k + 1 < m2; ++k) add_cone(u2[k], e, u2[k + 1]);   // around s2: X2_k -> s2 -> X2_k+1
+  add_area(u1[m1 - 1], o, e);  // along the edge: X1_last -> s1 -> s2 -> X2_0
+  add_area(u1[m1 - 1], e, u2[0]);
+  add_area(u2[m2 - 1], e, o);  // and X2_last -> s2 -> s1 -> X1_0
+  add_area(u2[m2 - 1], o, u1[0]);
+  for (int k = 1; k + 1 < m; ++k) add_cone(base[0], base[k], base[k + 1]);
+  return true;
+}
+
 // The common cases of a vertex, an edge or a face of one body pressed through a
 // face of the other, without clipping polygons against each other. Let S be
 // the vertices of body x in the slab. If every vertex of S is strictly inside
@@ -272,7 +348,12 @@ bool add_cap(const PlacedConvex& x, std::uint64_t in_slab, const WorldFaces& y, 
     const int i = std::countr_zero(bits);
     d[i] = y.normal[gc].dot(p[i]) - y.offset_m[gc];
   }
-  if ((in_slab & (in_slab - 1)) == 0 && !mom.have_apex) return add_vertex_cap(x, in_slab, y, ys, cut, d, tol_m, mom);
+  if (!mom.have_apex) {
+    if ((in_slab & (in_slab - 1)) == 0) return add_vertex_cap(x, in_slab, y, ys, cut, d, tol_m, mom);
+    const int s = std::countr_zero(in_slab);
+    if (std::popcount(in_slab) == 2 && (topo.vertex_neighbour_mask[static_cast<size_t>(s)] & in_slab) != 0)
+      return add_edge_cap(x, in_slab, y, ys, cut, d, tol_m, mom);
+  }
   // where the edges leaving S (s in S, w outside) cross f, each computed and checked once
   constexpr int kMaxEdges = 96;  // 3 V - 6 for V <= 32 vertices
   constexpr int kMaxCut = 32;
