@@ -45,6 +45,7 @@ ConvexCut::Result ConvexCut::cut(const Vec3& normal, double offset_m) {
 
   // the crossings of this cut, by edge (lo < hi): each is met by the two faces of its edge
   constexpr int kMaxCrossings = 32;
+  int entering_at[kMaxVertices];  // per crossing of this cut, the cut face that enters there
   int crossing_lo[kMaxCrossings], crossing_hi[kMaxCrossings], crossing_id[kMaxCrossings];
   int crossings = 0;
   auto crossing = [&](int i, int j) {
@@ -54,6 +55,7 @@ ConvexCut::Result ConvexCut::cut(const Vec3& normal, double offset_m) {
     if (vertex_count_ == kMaxVertices || crossings == kMaxCrossings) return -1;
     position_[vertex_count_] = position_[lo] + (d[lo] / (d[lo] - d[hi])) * (position_[hi] - position_[lo]);
     crossing_lo[crossings] = lo, crossing_hi[crossings] = hi, crossing_id[crossings] = vertex_count_;
+    entering_at[vertex_count_] = -1;
     ++crossings;
     return vertex_count_++;
   };
@@ -88,12 +90,11 @@ ConvexCut::Result ConvexCut::cut(const Vec3& normal, double offset_m) {
     }
     if (enters != 1 || leaves != 1) return Result::kTangled;
     if (m > kMaxFaceSize) return Result::kOverflow;
+    entering_at[enter[cut_faces]] = cut_faces;
+    face_mask_[f] = (face_mask_[f] & ~outside) | std::uint64_t{1} << enter[cut_faces] | std::uint64_t{1} << leave[cut_faces];
     ++cut_faces;
     size_[f] = m;
     std::copy_n(kept, m, corner_[f]);
-    std::uint64_t mask = 0;
-    for (int q = 0; q < m; ++q) mask |= std::uint64_t{1} << kept[q];
-    face_mask_[f] = mask;
   }
   // the new face: each cut face's new edge walked backwards, from where the face enters
   // the kept side to where it leaves; where one face leaves, the next one enters
@@ -103,10 +104,10 @@ ConvexCut::Result ConvexCut::cut(const Vec3& normal, double offset_m) {
   int k = 0;
   for (int n = 0; n < cut_faces; ++n) {
     corner_[g][n] = enter[k];
-    int next = 0;
-    while (next < cut_faces && enter[next] != leave[k]) ++next;
+    const int next = entering_at[leave[k]];
     // one ring through every cut face, back at the first one last: anything else is round-off
-    if (next == cut_faces || (next == 0) != (n + 1 == cut_faces)) return Result::kTangled;
+    if (next < 0 || next >= cut_faces || enter[next] != leave[k] || (next == 0) != (n + 1 == cut_faces))
+      return Result::kTangled;
     k = next;
   }
   size_[g] = cut_faces;
