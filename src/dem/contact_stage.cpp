@@ -295,32 +295,35 @@ void compute_contact_forces(const Model& model, State& state) {
   std::vector<double> mu(static_cast<size_t>(model.material_count));
   for (int m = 0; m < model.material_count; ++m) mu[static_cast<size_t>(m)] = model.parameters(kParticleMaterial, m).friction_coefficient();
   const int nq = static_cast<int>(part_pairs.size());
+  BlockQueue part_queue(w.part_pair_cost_prefix, omp_get_max_threads());
 #pragma omp parallel if (nq >= kMinParallelItems)
   {
-    const auto [first, last] = weighted_block(w.part_pair_cost_prefix, omp_get_thread_num(), omp_get_num_threads());
-    for (int k = first; k < last; ++k) {
-      PartPair& pair = part_pairs[static_cast<size_t>(k)];
-      const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
-      ContactForce& f = w.part_force[static_cast<size_t>(k)];
-      if (!g.touching) {
-        reset_history(pair.history);
-        continue;  // its force slot is not read: accumulate_forces skips pairs not touching
+    const int thread = omp_get_thread_num();
+    for (int first = 0, last = 0; part_queue.next(thread, first, last);) {
+      for (int k = first; k < last; ++k) {
+        PartPair& pair = part_pairs[static_cast<size_t>(k)];
+        const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
+        ContactForce& f = w.part_force[static_cast<size_t>(k)];
+        if (!g.touching) {
+          reset_history(pair.history);
+          continue;  // its force slot is not read: accumulate_forces skips pairs not touching
+        }
+        const size_t a = static_cast<size_t>(pair.particle);
+        const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
+        const Vec3& point = g.plane_point_m;
+        const int material = model.bodies[static_cast<size_t>(pair.body)].parts[static_cast<size_t>(pair.part)].material;
+        // a kinematic body is infinitely heavy: the particle's mass and inertia alone
+        const PairMotion motion{p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]),
+                                body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m),
+                                w.angular_velocity_rad_s[a],
+                                body.angular_velocity_rad_s,
+                                contact_body(p, a, point),
+                                ContactBody{},  // kinematic: infinitely heavy
+                                p.inertia_kg_m2[a].minCoeff(),
+                                p.size_m[a]};
+        f = pair_force(model.parameters(kParticleMaterial, material), mu[static_cast<size_t>(material)], g, motion,
+                       model.dt_s, pair.history);
       }
-      const size_t a = static_cast<size_t>(pair.particle);
-      const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
-      const Vec3& point = g.plane_point_m;
-      const int material = model.bodies[static_cast<size_t>(pair.body)].parts[static_cast<size_t>(pair.part)].material;
-      // a kinematic body is infinitely heavy: the particle's mass and inertia alone
-      const PairMotion motion{p.velocity_m_s[a] + w.angular_velocity_rad_s[a].cross(point - p.position_m[a]),
-                              body.velocity_m_s + body.angular_velocity_rad_s.cross(point - body.pose.position_m),
-                              w.angular_velocity_rad_s[a],
-                              body.angular_velocity_rad_s,
-                              contact_body(p, a, point),
-                              ContactBody{},  // kinematic: infinitely heavy
-                              p.inertia_kg_m2[a].minCoeff(),
-                              p.size_m[a]};
-      f = pair_force(model.parameters(kParticleMaterial, material), mu[static_cast<size_t>(material)], g, motion,
-                     model.dt_s, pair.history);
     }
   }
 }
