@@ -271,7 +271,7 @@ void compute_contact_forces(const Model& model, State& state) {
     for (int k = first; k < last; ++k) {
       ParticlePair& pair = pairs[static_cast<size_t>(k)];
       const ContactGeometry& g = w.particle_contact[static_cast<size_t>(k)];
-      ContactForce& f = w.particle_force[static_cast<size_t>(k)];
+      PairLoad& load = w.particle_force[static_cast<size_t>(k)];
       w.particle_touching[static_cast<size_t>(k)] = g.touching ? 1 : 0;
       if (!g.touching) {
         reset_history(pair.history);
@@ -288,10 +288,14 @@ void compute_contact_forces(const Model& model, State& state) {
                               contact_body(p, b, point),
                               ia * ib / (ia + ib),
                               std::min(p.size_m[a], p.size_m[b])};
-      f = pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history);
+      const ContactForce f = pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history);
+      load.force_on_b_N = f.force_on_b_N;
+      load.torque_on_a_N_m = (point - p.position_m[a]).cross(-f.force_on_b_N) - f.torque_on_b_N_m;
+      load.torque_on_b_N_m = (point - p.position_m[b]).cross(f.force_on_b_N) + f.torque_on_b_N_m;
     }
   }
   w.part_force.resize(part_pairs.size());
+  w.part_touching.resize(part_pairs.size());
   std::vector<double> mu(static_cast<size_t>(model.material_count));
   for (int m = 0; m < model.material_count; ++m) mu[static_cast<size_t>(m)] = model.parameters(kParticleMaterial, m).friction_coefficient();
   const int nq = static_cast<int>(part_pairs.size());
@@ -303,7 +307,8 @@ void compute_contact_forces(const Model& model, State& state) {
       for (int k = first; k < last; ++k) {
         PartPair& pair = part_pairs[static_cast<size_t>(k)];
         const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)];
-        ContactForce& f = w.part_force[static_cast<size_t>(k)];
+        PairLoad& load = w.part_force[static_cast<size_t>(k)];
+        w.part_touching[static_cast<size_t>(k)] = g.touching ? 1 : 0;
         if (!g.touching) {
           reset_history(pair.history);
           continue;  // its force slot is not read: accumulate_forces skips pairs not touching
@@ -321,8 +326,11 @@ void compute_contact_forces(const Model& model, State& state) {
                                 ContactBody{},  // kinematic: infinitely heavy
                                 p.inertia_kg_m2[a].minCoeff(),
                                 p.size_m[a]};
-        f = pair_force(model.parameters(kParticleMaterial, material), mu[static_cast<size_t>(material)], g, motion,
-                       model.dt_s, pair.history);
+        const ContactForce f = pair_force(model.parameters(kParticleMaterial, material),
+                                          mu[static_cast<size_t>(material)], g, motion, model.dt_s, pair.history);
+        load.force_on_b_N = f.force_on_b_N;
+        load.torque_on_a_N_m = (point - p.position_m[a]).cross(-f.force_on_b_N) - f.torque_on_b_N_m;
+        load.torque_on_b_N_m = (point - body.pose.position_m).cross(f.force_on_b_N) + f.torque_on_b_N_m;
       }
     }
   }
@@ -340,17 +348,20 @@ void accumulate_forces(const Model&, State& state) {
       const int slot = w.adjacency[static_cast<size_t>(e)];
       const size_t pair = static_cast<size_t>(slot / 2);
       if (w.particle_touching[pair] == 0) continue;
-      const double sign = slot % 2 == 1 ? 1.0 : -1.0;
-      const Vec3 f = sign * w.particle_force[pair].force_on_b_N;
-      force += f;
-      torque += (w.particle_contact[pair].plane_point_m - p.position_m[k]).cross(f) + sign * w.particle_force[pair].torque_on_b_N_m;
+      const PairLoad& load = w.particle_force[pair];
+      if (slot % 2 == 1) {
+        force += load.force_on_b_N;
+        torque += load.torque_on_b_N_m;
+      } else {
+        force += -load.force_on_b_N;
+        torque += load.torque_on_a_N_m;
+      }
     }
     for (int e = w.part_adjacency_begin[k]; e < w.part_adjacency_begin[k + 1]; ++e) {
       const size_t pair = static_cast<size_t>(w.part_adjacency[static_cast<size_t>(e)]);
-      if (!w.part_contact[pair].touching) continue;
-      const Vec3 f = -w.part_force[pair].force_on_b_N;
-      force += f;
-      torque += (w.part_contact[pair].plane_point_m - p.position_m[k]).cross(f) - w.part_force[pair].torque_on_b_N_m;
+      if (w.part_touching[pair] == 0) continue;
+      force += -w.part_force[pair].force_on_b_N;
+      torque += w.part_force[pair].torque_on_a_N_m;
     }
     p.force_N[k] = force;
     p.torque_N_m[k] = torque;
@@ -362,12 +373,10 @@ void accumulate_forces(const Model&, State& state) {
   }
   const auto& part_pairs = state.neighbours.part_pairs;
   for (size_t k = 0; k < part_pairs.size(); ++k) {
-    if (!w.part_contact[k].touching) continue;
+    if (w.part_touching[k] == 0) continue;
     BodyState& body = state.bodies[static_cast<size_t>(part_pairs[k].body)];
-    const Vec3& f = w.part_force[k].force_on_b_N;
-    body.part_force_N[static_cast<size_t>(part_pairs[k].part)] += f;
-    body.part_torque_N_m[static_cast<size_t>(part_pairs[k].part)] +=
-        (w.part_contact[k].plane_point_m - body.pose.position_m).cross(f) + w.part_force[k].torque_on_b_N_m;
+    body.part_force_N[static_cast<size_t>(part_pairs[k].part)] += w.part_force[k].force_on_b_N;
+    body.part_torque_N_m[static_cast<size_t>(part_pairs[k].part)] += w.part_force[k].torque_on_b_N_m;
   }
   for (BodyState& body : state.bodies) {
     body.force_N.setZero();

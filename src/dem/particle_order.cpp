@@ -162,6 +162,7 @@ void reorder_particles(State& state, const std::vector<int>& order) {
   permute(w.part_pair_steady, by_part);
   permute(w.part_contact, by_part);
   permute(w.part_force, by_part);
+  permute(w.part_touching, by_part);
   // the force sums' adjacency belongs to the old names: rebuilt by the next list update
   w.adjacency_begin.clear();
   w.adjacency.clear();

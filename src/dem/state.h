@@ -77,6 +77,17 @@ struct NeighbourLists {
   std::int64_t builds = 0;
 };
 
+// What a touching pair puts on its two bodies: the force on B (A gets the opposite) and
+// each body's torque about its own centre (the force's moment plus the patch couple).
+// Worked out by the forces stage, pair by pair, so that the sums per particle read one
+// record per pair (they read the contact point from the geometry, 136 bytes a pair,
+// and worked the moments out twice).
+struct PairLoad {
+  Vec3 force_on_b_N = Vec3::Zero();
+  Vec3 torque_on_a_N_m = Vec3::Zero();  // about A's centre
+  Vec3 torque_on_b_N_m = Vec3::Zero();  // about B's centre (for a part: its body's pose position)
+};
+
 // Values recomputed from the rest of the State at every step; never saved.
 struct Workspace {
   std::vector<int> vertex_begin;           // particle i's world vertices start here
@@ -91,12 +102,13 @@ struct Workspace {
   std::vector<std::vector<double>> part_world_face_offsets_m;
   // per-pair results of contact detection and forces
   std::vector<ContactGeometry> particle_contact;
-  std::vector<ContactForce> particle_force;
+  std::vector<PairLoad> particle_force;
   // particle_contact[k].touching, packed: the force sum of each particle reads it for
   // every neighbour, touching or not, and the geometry is 17 times larger
   std::vector<std::uint8_t> particle_touching;
   std::vector<ContactGeometry> part_contact;
-  std::vector<ContactForce> part_force;
+  std::vector<PairLoad> part_force;  // A: the particle, B: the part
+  std::vector<std::uint8_t> part_touching;  // part_contact[k].touching, packed
   // adjacency: for particle i, entries [adjacency_begin[i], adjacency_begin[i+1]) of
   // adjacency (pair index * 2 + side, side 0 = a, 1 = b) in increasing pair order
   std::vector<int> adjacency_begin, adjacency;
