@@ -101,6 +101,58 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
   worst.expect_below(10.0, 100.0);
 }
 
+// The bucket's plates are thin against the grains (a few mm against 20-40 mm): a grain
+// on a plate's edge, or through it, meets several of its faces. Random grains, in random
+// poses, pushed into a thin plate from random directions, by up to the plate's thickness.
+TEST(OverlapCap, GrainsOnThinPlatesAgreeWithClipping) {
+  const std::vector<ParticleShape> protos = test::six_prototypes();
+  const ConvexPolyhedron plate = test::box(Vec3(0.03, 0.02, 0.002));
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int touching = 0, fast_ways = 0;
+  Discrepancy worst;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Body a{&protos[rng() % protos.size()].shape, {Vec3::Zero(), test::random_rotation(rng)}, 0.01 + 0.02 * u(rng), {}};
+    Body b{&plate, {Vec3(0.02 * (2 * u(rng) - 1), 0.015 * (2 * u(rng) - 1), 0.0), test::random_rotation(rng)}, 1.0, {}};
+    a.place();
+    b.place();
+    // A from a random direction to first contact with B, then in by up to 4 mm
+    const Vec3 dir = test::random_rotation(rng) * Vec3::UnitZ();
+    double lo = 0.0, hi = 0.2;
+    for (int k = 0; k < 50; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      a.pose.position_m = b.pose.position_m + mid * dir;
+      a.place();
+      PlaneCache cold;
+      (find_common_plane(a.placed(), b.placed(), cold, 0.0).touching ? lo : hi) = mid;
+    }
+    a.pose.position_m = b.pose.position_m + (hi - 0.004 * u(rng)) * dir;
+    a.place();
+    PlaneCache cache;
+    const ContactGeometry g = find_common_plane(a.placed(), b.placed(), cache, 0.0);
+    if (!g.touching) continue;
+    ++touching;
+    double top_a = 0.0, bottom_b = 0.0;
+    support_vertex(a.world, g.normal, top_a);
+    support_vertex(b.world, -g.normal, bottom_b);
+    bottom_b = -bottom_b;
+    const WorldFaces fa(a.placed()), fb(b.placed());
+    const double tol = 1e-9 * std::min(a.scale, 0.002);
+    OverlapIntegrals fast, clipped;
+    const bool has_fast = overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, true, fast);
+    const bool has_clipped =
+        overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, false, clipped);
+    ASSERT_EQ(has_fast, has_clipped) << "trial " << trial;
+    if (!has_fast || fast.method == OverlapMethod::clipping) continue;
+    ++fast_ways;
+    worst.add(fast, clipped, -g.gap_m, tol);
+  }
+  std::printf("%d touching, %d by the closed forms or the cut\n", touching, fast_ways);
+  EXPECT_GT(touching, 2000);
+  EXPECT_GT(fast_ways, 2000);
+  worst.expect_below(10.0, 100.0);
+}
+
 // Random poses hardly ever hold an edge parallel to a face, yet grains at rest lie on
 // their edges (a quarter of the bench's caps are edge caps): each trial lays a random
 // edge of a random prototype nearly flat (tilted by up to 1e-3 rad) on a plate, in a

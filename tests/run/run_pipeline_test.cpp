@@ -127,12 +127,19 @@ TEST(RunPipeline, ReducedDigPushesToTheLimitAndWeighsItsPayload) {
   const Table t = read_csv(o.out_dir / "forces.csv");
   ASSERT_GT(t.rows.size(), 100u);
 
-  // nothing touches: no force at all
+  // nothing has touched yet: no force at all. (The rows are means over their 0.01 s and
+  // `contacts` is counted at their end, so a row without contacts after one without may
+  // still hold a grain's bounce in between: in the hold, one grain rattling on the bucket
+  // touches it at some steps and not at others. Before the first contact, found step by
+  // step, the rows' whole intervals are free of contacts.)
+  int before_contact = 0;
   for (size_t r = 0; r < t.rows.size(); ++r)
-    if (t.at(r, "contacts") == 0 && (r == 0 || t.at(r - 1, "contacts") == 0)) {
+    if (t.at(r, "time_s") < 0.0) {
+      ++before_contact;
       EXPECT_EQ(t.at(r, "fx_N"), 0.0) << "row " << r;
       EXPECT_EQ(t.at(r, "fz_N"), 0.0) << "row " << r;
     }
+  EXPECT_GT(before_contact, 5);  // the approach
   // the push: the horizontal force rises to the limit, and the switch comes with it
   size_t first_rotate = t.rows.size();
   for (size_t r = 0; r < t.rows.size(); ++r)
