@@ -19,19 +19,24 @@ namespace {
 
 using test::Body;
 
-// A ∩ B along n (A to B) by the closed forms and by the clipping alone; false if
-// either finds no volume
-bool overlap_both_ways(const Body& a, const Body& b, const Vec3& n, double tol_m, OverlapIntegrals& fast,
-                       OverlapIntegrals& clipped) {
+// whether each way found a volume
+struct Found {
+  bool fast = false, clipped = false;
+  bool both() const { return fast && clipped; }
+};
+
+// A ∩ B along n (A to B) by the closed forms (or the cut) and by the clipping alone
+Found overlap_both_ways(const Body& a, const Body& b, const Vec3& n, double tol_m, OverlapIntegrals& fast,
+                        OverlapIntegrals& clipped) {
   double top_a = 0.0, bottom_b = 0.0;
   support_vertex(a.world, n, top_a);
   support_vertex(b.world, -n, bottom_b);
   bottom_b = -bottom_b;
   const WorldFaces fa(a.placed()), fb(b.placed());
-  const bool has_fast = overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol_m, true, fast);
-  const bool has_clipped =
-      overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol_m, false, clipped);
-  return has_fast && has_clipped;
+  Found found;
+  found.fast = overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol_m, true, fast);
+  found.clipped = overlap_integrals(a.placed(), fa, b.placed(), fb, n, top_a, bottom_b, tol_m, false, clipped);
+  return found;
 }
 
 // The worst differences of the fast integrals from the clipping's. The clipping
@@ -71,18 +76,11 @@ TEST(OverlapCap, AgreesWithClippingOnRandomPairs) {
     const ContactGeometry g = find_common_plane(a.placed(), b.placed(), cache, 0.0);
     if (!g.touching) continue;
     ++touching;
-    double top_a = 0.0, bottom_b = 0.0;
-    support_vertex(a.world, g.normal, top_a);
-    support_vertex(b.world, -g.normal, bottom_b);
-    bottom_b = -bottom_b;
-    const WorldFaces fa(a.placed()), fb(b.placed());
     const double tol = 1e-9 * std::min(a.scale, b.scale);
     OverlapIntegrals fast, clipped;
-    const bool has_fast = overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, true, fast);
-    const bool has_clipped =
-        overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, false, clipped);
-    ASSERT_EQ(has_fast, has_clipped) << "trial " << trial;
-    if (!has_fast) continue;
+    const Found found = overlap_both_ways(a, b, g.normal, tol, fast, clipped);
+    ASSERT_EQ(found.fast, found.clipped) << "trial " << trial;
+    if (!found.fast) continue;
     ASSERT_EQ(clipped.method, OverlapMethod::clipping);
     if (fast.method == OverlapMethod::clipping) {
       // the clipping ran in both
@@ -118,32 +116,18 @@ TEST(OverlapCap, GrainsOnThinPlatesAgreeWithClipping) {
     b.place();
     // A from a random direction to first contact with B, then in by up to 4 mm
     const Vec3 dir = test::random_rotation(rng) * Vec3::UnitZ();
-    double lo = 0.0, hi = 0.2;
-    for (int k = 0; k < 50; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      a.pose.position_m = b.pose.position_m + mid * dir;
-      a.place();
-      PlaneCache cold;
-      (find_common_plane(a.placed(), b.placed(), cold, 0.0).touching ? lo : hi) = mid;
-    }
-    a.pose.position_m = b.pose.position_m + (hi - 0.004 * u(rng)) * dir;
+    const double contact_m = test::move_to_first_contact(b, a, dir, 0.2);
+    a.pose.position_m = b.pose.position_m + (contact_m - 0.004 * u(rng)) * dir;
     a.place();
     PlaneCache cache;
     const ContactGeometry g = find_common_plane(a.placed(), b.placed(), cache, 0.0);
     if (!g.touching) continue;
     ++touching;
-    double top_a = 0.0, bottom_b = 0.0;
-    support_vertex(a.world, g.normal, top_a);
-    support_vertex(b.world, -g.normal, bottom_b);
-    bottom_b = -bottom_b;
-    const WorldFaces fa(a.placed()), fb(b.placed());
     const double tol = 1e-9 * std::min(a.scale, 0.002);
     OverlapIntegrals fast, clipped;
-    const bool has_fast = overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, true, fast);
-    const bool has_clipped =
-        overlap_integrals(a.placed(), fa, b.placed(), fb, g.normal, top_a, bottom_b, tol, false, clipped);
-    ASSERT_EQ(has_fast, has_clipped) << "trial " << trial;
-    if (!has_fast || fast.method == OverlapMethod::clipping) continue;
+    const Found found = overlap_both_ways(a, b, g.normal, tol, fast, clipped);
+    ASSERT_EQ(found.fast, found.clipped) << "trial " << trial;
+    if (!found.fast || fast.method == OverlapMethod::clipping) continue;
     ++fast_ways;
     worst.add(fast, clipped, -g.gap_m, tol);
   }
@@ -201,8 +185,8 @@ TEST(OverlapCap, EdgesLyingOnAPlateAgreeWithClipping) {
     // in the plate's plane), so that what is left, measured in tol, is the caps' own error
     const double tol = 1e-9 * scale, reference_tol = 1e-13 * scale;
     OverlapIntegrals fast, clipped, unused;
-    ASSERT_TRUE(overlap_both_ways(a, b, -Vec3::UnitZ(), tol, fast, unused)) << "trial " << trial;
-    ASSERT_TRUE(overlap_both_ways(a, b, -Vec3::UnitZ(), reference_tol, unused, clipped)) << "trial " << trial;
+    ASSERT_TRUE(overlap_both_ways(a, b, -Vec3::UnitZ(), tol, fast, unused).both()) << "trial " << trial;
+    ASSERT_TRUE(overlap_both_ways(a, b, -Vec3::UnitZ(), reference_tol, unused, clipped).both()) << "trial " << trial;
     if (fast.method != OverlapMethod::cap) continue;
     ++capped;
     worst.add(fast, clipped, depth, tol);
@@ -232,7 +216,7 @@ TEST(OverlapCap, CornerOfACubeInAPlateMatchesTheClosedForm) {
     const Vec3 n = -Vec3::UnitZ();  // from the cube (A) into the plate (B)
     const double tol = 1e-9 * half;
     OverlapIntegrals fast, clipped;
-    ASSERT_TRUE(overlap_both_ways(a, b, n, tol, fast, clipped)) << h;
+    ASSERT_TRUE(overlap_both_ways(a, b, n, tol, fast, clipped).both()) << h;
     const double volume = std::pow(std::sqrt(3.0) * h, 3) / 6.0;
     const double area = std::sqrt(3.0) / 4.0 * 6.0 * h * h;
     const Vec3 corner(0.01, 0.02, -h);
@@ -265,7 +249,7 @@ TEST(OverlapCap, EdgeOfACubeInAPlateMatchesTheClosedForm) {
     b.place();
     const double tol = 1e-9 * half;
     OverlapIntegrals fast, clipped;
-    ASSERT_TRUE(overlap_both_ways(a, b, -Vec3::UnitZ(), tol, fast, clipped)) << h;
+    ASSERT_TRUE(overlap_both_ways(a, b, -Vec3::UnitZ(), tol, fast, clipped).both()) << h;
     EXPECT_EQ(fast.method, OverlapMethod::cap) << h;
     const double volume = 2.0 * half * h * h, area = 2.0 * h * 2.0 * half;
     EXPECT_NEAR(fast.volume_m3, volume, 1e-9 * volume) << h;
@@ -295,7 +279,7 @@ TEST(OverlapCap, TwoEdgesCrossedAtRightAnglesMatchTheClosedForm) {
     b.place();
     const double tol = 1e-9 * half;
     OverlapIntegrals fast, clipped;
-    ASSERT_TRUE(overlap_both_ways(a, b, Vec3::UnitZ(), tol, fast, clipped)) << h;
+    ASSERT_TRUE(overlap_both_ways(a, b, Vec3::UnitZ(), tol, fast, clipped).both()) << h;
     EXPECT_EQ(fast.method, OverlapMethod::wedges) << h;
     const double volume = 2.0 * h * h * h / 3.0, area = 2.0 * h * h;
     EXPECT_NEAR(fast.volume_m3, volume, 1e-9 * volume) << h;
