@@ -71,6 +71,12 @@ ContactForce pair_force(const ContactParameters& params, double mu, const Contac
   return f;
 }
 
+// What a contact at `point` puts on its bodies, centred at centre_a and centre_b
+PairLoad pair_load(const ContactForce& f, const Vec3& point, const Vec3& centre_a, const Vec3& centre_b) {
+  return {f.force_on_b_N, (point - centre_a).cross(-f.force_on_b_N) - f.torque_on_b_N_m,
+          (point - centre_b).cross(f.force_on_b_N) + f.torque_on_b_N_m};
+}
+
 // The running sum of the items' expected costs (cost(k) for item k), for weighted_block.
 template <class Cost>
 void running_cost(size_t n, Cost cost, std::vector<std::int64_t>& prefix) {
@@ -288,10 +294,8 @@ void compute_contact_forces(const Model& model, State& state) {
                               contact_body(p, b, point),
                               ia * ib / (ia + ib),
                               std::min(p.size_m[a], p.size_m[b])};
-      const ContactForce f = pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history);
-      load.force_on_b_N = f.force_on_b_N;
-      load.torque_on_a_N_m = (point - p.position_m[a]).cross(-f.force_on_b_N) - f.torque_on_b_N_m;
-      load.torque_on_b_N_m = (point - p.position_m[b]).cross(f.force_on_b_N) + f.torque_on_b_N_m;
+      load = pair_load(pair_force(pp, pp_mu, g, motion, model.dt_s, pair.history), point, p.position_m[a],
+                       p.position_m[b]);
     }
   }
   w.part_force.resize(part_pairs.size());
@@ -328,9 +332,7 @@ void compute_contact_forces(const Model& model, State& state) {
                                 p.size_m[a]};
         const ContactForce f = pair_force(model.parameters(kParticleMaterial, material),
                                           mu[static_cast<size_t>(material)], g, motion, model.dt_s, pair.history);
-        load.force_on_b_N = f.force_on_b_N;
-        load.torque_on_a_N_m = (point - p.position_m[a]).cross(-f.force_on_b_N) - f.torque_on_b_N_m;
-        load.torque_on_b_N_m = (point - body.pose.position_m).cross(f.force_on_b_N) + f.torque_on_b_N_m;
+        load = pair_load(f, point, p.position_m[a], body.pose.position_m);
       }
     }
   }
