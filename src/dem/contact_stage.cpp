@@ -154,11 +154,13 @@ void update_world_geometry(const Model& model, State& state) {
       const ConvexPolyhedron& shape = model.bodies[b].parts[q].shape;
       const auto& verts = shape.vertices();
       // a part without previous vertices (new, or loaded) has moved by "a kilometre"
-      double moved2_m2 = out.size() == verts.size() ? 0.0 : INFINITY;
+      // (and its fresh slots hold nothing to measure from)
+      const bool placed_before = out.size() == verts.size();
+      double moved2_m2 = placed_before ? 0.0 : INFINITY;
       out.resize(verts.size());
       for (size_t v = 0; v < verts.size(); ++v) {
         const Vec3 x = state.bodies[b].pose.to_world(verts[v]);
-        moved2_m2 = std::max(moved2_m2, (x - out[v]).squaredNorm());
+        if (placed_before) moved2_m2 = std::max(moved2_m2, (x - out[v]).squaredNorm());
         out[v] = x;
       }
       w.part_travel[slot] += travel_units(std::sqrt(moved2_m2));
