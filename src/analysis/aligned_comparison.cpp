@@ -117,17 +117,105 @@ std::vector<double> common_grid(std::span<const Record* const> records, double s
   return grid;
 }
 
+namespace {
+
+// The events of one measured record (raw forces on its aligned clock) and of every
+// replicate, each filter floored at that record's noise (model_transients.h); the share of
+// the replicates' samples their filters replace
+struct RecordTransients {
+  std::size_t beyond_model = 0;
+  double largest_model_transient_N = 0.0;
+  double replicate_spike_rate = 0.0;
+};
+RecordTransients record_transients(const Record& raw, std::span<const double> times_s, const PerComponent& noise_sigma_N,
+                                   std::span<const Record> sims, const HampelOptions& base) {
+  std::size_t replicate_replaced = 0, replicate_samples = 0;
+  std::vector<std::vector<Transient>> measured_transients;
+  std::vector<std::vector<std::vector<Transient>>> replicate_transients;
+  std::vector<double> noise;
+  for (Component c : raw.components()) {
+    HampelOptions hampel = base;
+    hampel.min_scale_N = noise_sigma_N[static_cast<std::size_t>(c)];
+    const std::vector<double>& values = raw.force(c);
+    measured_transients.push_back(transients(times_s, values, hampel_filter(values, hampel)));
+    replicate_transients.emplace_back();
+    for (const Record& s : sims) {
+      if (!s.has(c)) continue;
+      const HampelResult filtered = hampel_filter(s.force(c), hampel);
+      replicate_replaced += filtered.replaced.size();
+      replicate_samples += s.size();
+      replicate_transients.back().push_back(transients(s.time_s, s.force(c), filtered));
+    }
+    noise.push_back(hampel.min_scale_N);
+  }
+  RecordTransients out;
+  if (replicate_samples > 0)
+    out.replicate_spike_rate = static_cast<double>(replicate_replaced) / static_cast<double>(replicate_samples);
+  const ModelTransients beyond = transients_beyond_model(measured_transients, replicate_transients, noise);
+  out.beyond_model = beyond.beyond_model;
+  out.largest_model_transient_N = beyond.largest_random_transient_N;
+  return out;
+}
+
+// Record k of a series on the first record's clock: by the bucket's path when both have one
+// and they overlay within the tolerance (a series of digs on one prescribed path), else each
+// at its own force contact, as preprocessing left it
+Record on_reference_clock(const Record& reference, const Record& record, const AlignmentOptions& options,
+                          std::string& note) {
+  note = "kept at its own force contact";
+  if (!options.align_by_path) return record;
+  const std::optional<PathShift> path = best_path_shift(reference, record, 0.0);
+  if (!path) return record;
+  std::ostringstream text;
+  if (path->rms_m > options.path_tolerance_m) {
+    text << note << " (the paths differ by " << path->rms_m * 1e3 << " mm rms)";
+    note = text.str();
+    return record;
+  }
+  Record out = record;
+  for (double& t : out.time_s) t -= path->shift_s;
+  text << "put on the first record's clock by the bucket's path: shifted by " << -path->shift_s << " s";
+  note = text.str();
+  return out;
+}
+
+}  // namespace
+
 AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<const Record> simulations,
                                        const AlignmentOptions& options) {
+  return align_for_comparison(std::span<const MeasuredData>(&measured, 1), simulations, options);
+}
+
+AlignedComparison align_for_comparison(std::span<const MeasuredData> series, std::span<const Record> simulations,
+                                       const AlignmentOptions& options) {
+  if (series.empty()) throw std::invalid_argument("comparison: no measured record");
   if (simulations.empty()) throw std::invalid_argument("comparison: no simulation runs");
   AlignedComparison out;
-  PreprocessResult pre = preprocess(measured.record, options.preprocess);
+  out.measured_records = series.size();
+  std::vector<PreprocessResult> pres;
+  for (const MeasuredData& m : series) {
+    pres.push_back(preprocess(m.record, options.preprocess));
+    const PreprocessLog& log = pres.back().log;
+    if (!log.steps.empty() && log.steps.front().name == "spike removal")
+      out.spikes_removed += log.steps.front().samples_affected;
+    out.raw_samples += m.record.size() * m.record.components().size();
+  }
+  const PreprocessResult& pre = pres.front();
   out.log = pre.log;
-  out.noise_sigma_N = pre.noise_sigma_N;
-  if (!pre.log.steps.empty() && pre.log.steps.front().name == "spike removal")
-    out.spikes_removed = pre.log.steps.front().samples_affected;
-  out.raw_samples = measured.record.size() * measured.record.components().size();
+  // the mean of K records: its noise is theirs over sqrt(K)
+  const auto records = static_cast<double>(series.size());
+  for (std::size_t ci = 0; ci < 3; ++ci) {
+    double square = 0.0;
+    for (const PreprocessResult& p : pres) square += p.noise_sigma_N[ci] * p.noise_sigma_N[ci] / records;
+    out.noise_sigma_N[ci] = std::sqrt(square / records);
+  }
   const PhaseSegmentation full_phases = find_phases(pre.record, options.phases);
+  std::vector<Record> on_clock{pre.record};
+  for (std::size_t k = 1; k < pres.size(); ++k) {
+    std::string note;
+    on_clock.push_back(on_reference_clock(pre.record, pres[k].record, options, note));
+    out.notes.push_back("measured record " + std::to_string(k + 1) + ": " + note);
+  }
 
   std::vector<Record> sims;
   out.aligned_by_path = options.realign_simulations && options.align_by_path;
@@ -141,43 +229,45 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
     out.aligned_by_path = out.aligned_by_path && run.by_path;
     sims.push_back(std::move(run.record));
   }
-  // the replicates' own transients, each filter floored at the measurement's noise: their
-  // share of replaced samples, and their events against the measured ones (model_transients.h),
-  // on the measured clock
-  std::size_t replicate_replaced = 0, replicate_samples = 0;
-  std::vector<std::vector<Transient>> measured_transients;
-  std::vector<std::vector<std::vector<Transient>>> replicate_transients;
-  std::vector<double> noise;
-  for (Component c : measured.record.components()) {
-    HampelOptions hampel = options.preprocess.hampel;
-    hampel.min_scale_N = pre.noise_sigma_N[static_cast<std::size_t>(c)];
-    const std::vector<double>& raw = measured.record.force(c);
-    measured_transients.push_back(transients(pre.record.time_s, raw, hampel_filter(raw, hampel)));
-    replicate_transients.emplace_back();
-    for (const Record& s : sims) {
-      if (!s.has(c)) continue;
-      const HampelResult filtered = hampel_filter(s.force(c), hampel);
-      replicate_replaced += filtered.replaced.size();
-      replicate_samples += s.size();
-      replicate_transients.back().push_back(transients(s.time_s, s.force(c), filtered));
+  // spikes beyond the model: the median over the records of each one's count. A rig's
+  // spikes are in every record of it, while a pile's chance transient (about 4 % of records
+  // with six replicates) would, counted in any of K records, name spikes K times as often
+  std::vector<std::size_t> beyond;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const RecordTransients t = record_transients(series[k].record, on_clock[k].time_s, pres[k].noise_sigma_N, sims,
+                                                 options.preprocess.hampel);
+    beyond.push_back(t.beyond_model);
+    if (k == 0) {
+      out.replicate_spike_rate = t.replicate_spike_rate;
+      out.largest_model_transient_N = t.largest_model_transient_N;
     }
-    noise.push_back(hampel.min_scale_N);
   }
-  if (replicate_samples > 0)
-    out.replicate_spike_rate = static_cast<double>(replicate_replaced) / static_cast<double>(replicate_samples);
-  const ModelTransients beyond = transients_beyond_model(measured_transients, replicate_transients, noise);
-  out.spikes_beyond_model = beyond.beyond_model;
-  out.largest_model_transient_N = beyond.largest_random_transient_N;
-  std::vector<const Record*> all{&pre.record};
+  std::nth_element(beyond.begin(), beyond.begin() + static_cast<std::ptrdiff_t>(beyond.size() / 2), beyond.end());
+  out.spikes_beyond_model = beyond[beyond.size() / 2];
+  std::vector<const Record*> all;
+  for (const Record& m : on_clock) all.push_back(&m);
   for (const Record& s : sims) all.push_back(&s);
   const double step_s = median_time_step_s(sims.front());
   const std::vector<double> grid = common_grid(all, step_s);
   if (grid.size() < 20)
     throw std::invalid_argument("comparison: the measurement and the runs share only " + std::to_string(grid.size()) +
                                 " samples of time");
-  out.measured = resample_linear(pre.record, grid);
+  // the records' mean, force by force; the first record's trajectory
+  out.measured = resample_linear(on_clock.front(), grid);
+  for (std::size_t k = 1; k < on_clock.size(); ++k) {
+    const Record r = resample_linear(on_clock[k], grid);
+    for (Component c : out.measured.components()) {
+      if (!r.has(c))
+        throw std::invalid_argument("comparison: measured record " + std::to_string(k + 1) + " lacks the " +
+                                    std::string(component_name(c)) + " force that the first one has");
+      for (std::size_t i = 0; i < grid.size(); ++i) out.measured.force(c)[i] += r.force(c)[i];
+    }
+  }
+  for (Component c : out.measured.components())
+    for (double& f : out.measured.force(c)) f /= records;
   for (const Record& s : sims) out.replicates.push_back(resample_linear(s, grid));
-  out.band = out.replicates.size() >= 2 ? band_from_replicates(out.replicates, BandKind::prediction, options.band_sigmas)
+  out.band = out.replicates.size() >= 2 ? band_from_replicates(out.replicates, BandKind::prediction, options.band_sigmas,
+                                                               out.measured_records)
                                         : band_from_single(out.replicates.front());
   out.phases = phases_on_times(full_phases, pre.record.time_s, grid);
   std::ostringstream text;
@@ -185,10 +275,14 @@ AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<c
        << grid.back() << " s; band from " << out.replicates.size() << " replicate run(s)"
        << " (";
   if (out.replicates.size() >= 2)
-    text << "mean +- " << prediction_factor(out.replicates.size(), gaussian_coverage(options.band_sigmas))
-         << " std: holds the next pile as often as +-" << options.band_sigmas << " sigma hold a Gaussian draw)";
+    text << "mean +- "
+         << prediction_factor(out.replicates.size(), gaussian_coverage(options.band_sigmas), out.measured_records)
+         << " std: holds the next " << (out.measured_records > 1 ? "mean of " + std::to_string(out.measured_records) + " piles" : std::string("pile"))
+         << " as often as +-" << options.band_sigmas << " sigma hold a Gaussian draw)";
   else
     text << "zero width: give replicate runs)";
+  if (out.measured_records > 1)
+    text << "; the measurement is the mean of " << out.measured_records << " records";
   out.notes.push_back(text.str());
   return out;
 }

@@ -11,6 +11,13 @@
 //   3. all are resampled onto a grid at the simulations' step, covering only the
 //      times every record has (nothing is extrapolated);
 //   4. the replicates form the scatter band (mean +- 2 std; one run: zero width).
+//
+// A series of K records of the rig (the same dig repeated, each on a pile of its own) is
+// compared as one: each record preprocessed alone, records 2..K put on the first one's
+// clock by the bucket's path, then averaged. Their mean strays from the replicates' mean
+// by the chaos of K piles averaged, variance (1/K + 1/n) s^2 instead of (1 + 1/n) s^2, so
+// the band, the weights and every sigma built on "one more pile" use that (measured_records):
+// the systematic part of an effect stays whole while the piles' scatter falls as 1/sqrt(K).
 #pragma once
 
 #include <span>
@@ -40,21 +47,23 @@ struct AlignmentOptions {
 };
 
 struct AlignedComparison {
-  Record measured;                 // preprocessed, on the grid
+  Record measured;                 // preprocessed, on the grid (the mean of the records of a series)
+  std::size_t measured_records = 1;  // K: records averaged into `measured`, each on its own pile
   std::vector<Record> replicates;  // on the grid
   ScatterBand band;
   PhaseSegmentation phases;        // on the grid
   PerComponent noise_sigma_N{};
   PreprocessLog log;
   std::vector<std::string> notes;  // what the alignment did, for the report
-  std::size_t spikes_removed = 0;  // samples the Hampel filter replaced
-  std::size_t raw_samples = 0;     // samples x components the filter looked at
+  std::size_t spikes_removed = 0;  // samples the Hampel filter replaced (in all the records)
+  std::size_t raw_samples = 0;     // samples x components the filter looked at (all records)
   // the share of samples the same filter (at the measurement's noise floor) replaces in
   // the replicate runs: a DEM record has sharp transients of its own (grain impacts),
   // which a Gaussian-noise rate would take for spikes
   double replicate_spike_rate = 0.0;
   // measured transient events that no replicate shows at that time and that are larger than
-  // every random event of the replicates in any component (model_transients.h); that size
+  // every random event of the replicates in any component (model_transients.h; of a series,
+  // the median over its records); that size
   std::size_t spikes_beyond_model = 0;
   double largest_model_transient_N = 0.0;
   bool aligned_by_path = false;    // every replicate was put on the measured clock by its path
@@ -84,6 +93,10 @@ std::vector<double> common_grid(std::span<const Record* const> records, double s
 
 // Throws std::invalid_argument when the records share too little time.
 AlignedComparison align_for_comparison(const MeasuredData& measured, std::span<const Record> simulations,
+                                       const AlignmentOptions& options = {});
+// A series of records (above); throws std::invalid_argument for none, or when a record
+// lacks a force component that the first one has.
+AlignedComparison align_for_comparison(std::span<const MeasuredData> series, std::span<const Record> simulations,
                                        const AlignmentOptions& options = {});
 
 }  // namespace analysis

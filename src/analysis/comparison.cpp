@@ -15,11 +15,11 @@ Record ScatterBand::centre_record() const {
   return r;
 }
 
-ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind kind, double k) {
+ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind kind, double k, std::size_t new_draws) {
   if (replicates.empty()) throw std::invalid_argument("band: no replicate records");
   if (kind != BandKind::min_max && replicates.size() < 2)
     throw std::invalid_argument("band: mean +- k std needs at least two replicates");
-  const double std_factor = kind == BandKind::prediction ? prediction_factor(replicates.size(), gaussian_coverage(k)) : k;
+  const double std_factor = kind == BandKind::prediction ? prediction_factor(replicates.size(), gaussian_coverage(k), new_draws) : k;
   std::vector<Component> components = replicates.front().components();
   for (const Record& r : replicates) {
     const std::vector<Component> both = common_components(replicates.front(), r);

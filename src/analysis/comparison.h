@@ -46,10 +46,11 @@ enum class BandKind { mean_std, prediction, min_max };
 // half-width = k x sample std (needs >= 2 replicates); prediction: centre = mean,
 // half-width = the width that holds the next realisation as often as +-k sigma hold a
 // Gaussian draw (prediction_band.h: t quantile x sqrt(1 + 1/n) x std; 5.23 std for
-// k = 2 and 3 replicates, 2.86 for 6, -> 2 for many); min_max: centre = mid-range,
-// half-width = half the range (k unused).
+// k = 2 and 3 replicates, 2.86 for 6, -> 2 for many; with new_draws > 1, the width that
+// holds the mean of that many more realisations); min_max: centre = mid-range, half-width =
+// half the range (k unused).
 ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind kind = BandKind::prediction,
-                                 double k = 2.0);
+                                 double k = 2.0, std::size_t new_draws = 1);
 // A single run: zero width (only the measurement noise is tolerated).
 ScatterBand band_from_single(const Record& simulated);
 

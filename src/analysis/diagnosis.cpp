@@ -7,6 +7,7 @@
 
 #include "analysis/resampling.h"
 #include "analysis/pile_scatter.h"
+#include "analysis/prediction_band.h"
 #include "analysis/response_scatter.h"
 #include "analysis/sample_weights.h"
 
@@ -260,7 +261,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       for (double s : shifts) var += (s - mean) * (s - mean);
       var = shifts.size() > 1 ? var / static_cast<double>(shifts.size() - 1) : 0.0;
       const double resolution = 0.1 * median_time_step_s(a.measured);  // the contact detector's ~1/10 sample
-      const double sigma = std::sqrt(var * (1.0 + 1.0 / static_cast<double>(shifts.size())) + resolution * resolution);
+      const double sigma =
+          std::sqrt(var * new_draws_variance_factor(shifts.size(), a.measured_records) + resolution * resolution);
       // forces delayed by L against the trajectory: after zeroing on the forces the
       // trajectory runs L early, x_meas(t) = x_sim(t + L), a shift of -L
       const ParameterEstimate lag{"time_lag", -(*measured_shift - mean), sigma, 0.0, "s", false};
@@ -313,6 +315,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   if (names.empty())
     for (const EffectInfo& e : effect_catalogue()) names.push_back(e.name);
   std::map<std::string, PhysicalResponse> responses;  // the mean over the probe piles
+  PileResponses learnt;                                // each pile's
   PileResponses pile_responses;                        // each pile's, with two or more piles
   const std::vector<std::vector<std::string>> piles =
       input.probe_piles.empty() ? std::vector<std::vector<std::string>>{{}} : input.probe_piles;
@@ -331,7 +334,41 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   // a model's fit: sigmas at least the pile scatter, widened by the physical responses' own
   auto fit_terms = [&](const std::vector<std::string>& terms) {
     ModelFit fit = fit_with_pile_scatter(a, context, terms);
-    add_response_scatter(fit, context, terms, pile_responses);
+    add_response_scatter(fit, context, terms, pile_responses, a.measured_records);
+    return fit;
+  };
+  // A physical parameter fitted (within `terms`) at the edge of its probes: probed one step
+  // further out on every pile and the terms fitted again (physical_response.h:
+  // next_probe_outward), at most options.max_probe_extensions times per candidate, in the
+  // screening or, when another effect hid it there, in the forward selection
+  std::map<std::string, std::size_t> extensions;
+  auto extended_fit = [&](const std::string& name, const std::vector<std::string>& terms, ModelFit fit, int* runs) {
+    const EffectInfo* info = find_effect(name);
+    while (info && info->kind == EffectKind::physical && learnt.contains(name) &&
+           extensions[name] < options.max_probe_extensions) {
+      const ParameterEstimate* p = parameter(fit, name);
+      if (!p || p->significance() < options.extension_significance) break;
+      std::vector<PhysicalResponse>& per_pile = learnt[name];
+      const std::optional<double> next = next_probe_outward(per_pile.front().values, p->value, info->min, info->max);
+      if (!next) break;
+      ++extensions[name];
+      const int runs_before = d.runs_spent;
+      try {
+        const double key_value = scene_key_value(*info, input.scene_values);
+        for (std::size_t k = 0; k < piles.size(); ++k)
+          per_pile[k].add(*next, force_difference(simulate(on_pile(k, {scene_override(*info, *next, key_value)})),
+                                                  references[k]));
+      } catch (const std::exception& e) {
+        d.messages.push_back(name + ": the probe at " + fmt(*next, 4) + " failed (" + e.what() + "); kept the fit");
+        break;
+      }
+      if (runs) *runs += d.runs_spent - runs_before;
+      d.messages.push_back(name + " fitted at " + fmt(p->value, 4) + ", at the edge of its probes: probed at " +
+                           fmt(*next, 4) + " too");
+      responses[name] = mean_response(per_pile);
+      if (per_pile.size() >= 2) pile_responses[name] = per_pile;
+      fit = fit_terms(terms);
+    }
     return fit;
   };
   for (const std::string& name : names) {
@@ -365,7 +402,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
           }
           responses[name] = mean_response(per_pile);
           context.responses[name] = &responses[name];
-          if (per_pile.size() >= 2) pile_responses[name] = std::move(per_pile);
+          if (per_pile.size() >= 2) pile_responses[name] = per_pile;
+          learnt[name] = std::move(per_pile);
         } catch (const std::exception& e) {
           result.status = std::string("skipped: the simulation failed: ") + e.what();
         }
@@ -378,7 +416,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       }
     }
     result.term = name;
-    result.fit = fit_terms({name});
+    result.fit = extended_fit(name, {name}, fit_terms({name}), &result.runs);
     result.delta_bic = delta_bic(*d.baseline_fit, *result.fit);
     if (name == "sensor_offset")
       for (Component c : a.measured.components()) {
@@ -433,7 +471,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       const std::string term = c.term.empty() ? c.effect : c.term;
       std::vector<std::string> model = selected_terms;
       model.push_back(term);
-      ModelFit fit = step == 0 ? *c.fit : fit_terms(model);
+      ModelFit fit = step == 0 ? *c.fit : extended_fit(c.effect, model, fit_terms(model), nullptr);
       const double delta = delta_bic(current, fit);
       const double significance = new_parameter_significance(fit, c.effect);
       const double rms_drop = current.score_rms() > 0.0 ? 1.0 - fit.score_rms() / current.score_rms() : 0.0;

@@ -89,6 +89,11 @@ struct DiagnosisOptions {
   double unit_weight_relative_sigma = 0.03;
   bool skip_unimplemented = true;  // physical keys `bucketdem run` does not read yet
   bool confirm = true;             // full re-run at the fitted physical values
+  // a physical fit at the edge of its probes (at least extension_significance sigma from the
+  // model's value) is probed one step further out on every probe pile, at most this often
+  // (physical_response.h: next_probe_outward); each costs one run per probe pile
+  std::size_t max_probe_extensions = 1;
+  double extension_significance = 2.0;
   SignificanceOptions significance;
 };
 

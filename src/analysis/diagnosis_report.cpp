@@ -109,6 +109,7 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
   for (const std::string& r : in.run_dirs) runs.push(r);
   scene::JsonValue j = scene::JsonValue::object();
   j.set("measured", in.measured_file)
+      .set("measured_records", in.aligned ? static_cast<double>(in.aligned->measured_records) : 1.0)
       .set("baseline_runs", runs)
       .set("verdict", d.verdict)
       .set("effects", effects)
@@ -129,6 +130,10 @@ std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector
   std::ostringstream md;
   md << "# Diagnosis: " << in.measured_file << "\n\n**Verdict: " << d.verdict << "** (simulation runs spent: "
      << d.runs_spent << ")\n\n";
+  if (in.aligned && in.aligned->measured_records > 1)
+    md << "The measurement is the mean of a series of " << in.aligned->measured_records
+       << " records (each on its own pile, on the first one's clock): the band, the weights and the sigmas count "
+          "the chaos of that many piles averaged.\n\n";
   for (const NamedEffect& n : d.effects) {
     md << "- **" << n.effect << "**";
     for (const ParameterEstimate& p : n.parameters) md << ": " << parameter_text(p);

@@ -14,7 +14,7 @@
 namespace analysis {
 
 struct DiagnosisReportInput {
-  std::string measured_file;
+  std::string measured_file;  // or the files of a series, joined by ", "
   std::vector<std::string> run_dirs;
   const AlignedComparison* aligned = nullptr;
   const Diagnosis* diagnosis = nullptr;

@@ -1,5 +1,7 @@
 #include "analysis/measured_data.h"
 
+#include <stdexcept>
+
 namespace analysis {
 
 MeasuredData validate_measured(MeasuredCsv csv, const MeasuredMetadata& metadata, const RecordCheckOptions& options) {
@@ -32,6 +34,22 @@ MeasuredData load_measured(const std::filesystem::path& csv_path, const std::fil
   const MeasuredMetadata metadata =
       read_measured_metadata(metadata_path.empty() ? metadata_path_for(csv_path) : metadata_path);
   return validate_measured(read_measured_csv(csv_path), metadata, options);
+}
+
+MeasuredMetadata series_metadata(std::span<const MeasuredData> series) {
+  if (series.empty()) throw std::invalid_argument("measured series: no records");
+  MeasuredMetadata out = series.front().metadata;
+  auto mean = [&](std::optional<double> MeasuredMetadata::*field) -> std::optional<double> {
+    double sum = 0.0;
+    for (const MeasuredData& m : series) {
+      if (!(m.metadata.*field)) return std::nullopt;
+      sum += *(m.metadata.*field);
+    }
+    return sum / static_cast<double>(series.size());
+  };
+  out.bulk_unit_weight_kN_m3 = mean(&MeasuredMetadata::bulk_unit_weight_kN_m3);
+  out.slope_angle_deg = mean(&MeasuredMetadata::slope_angle_deg);
+  return out;
 }
 
 }  // namespace analysis

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,11 @@ MeasuredData validate_measured(MeasuredCsv csv, const MeasuredMetadata& metadata
 // Reads M.csv and its metadata (default: metadata_path_for(csv_path)).
 MeasuredData load_measured(const std::filesystem::path& csv_path, const std::filesystem::path& metadata_path = {},
                            const RecordCheckOptions& options = {});
+
+// The metadata of a series of records of one dig (each on its own pile): the first
+// record's, with the mean of the measured pile figures (slope, bulk unit weight), each only
+// when every record has it (a mean of some of the piles is not the mean of the piles dug).
+// Throws std::invalid_argument for an empty series.
+MeasuredMetadata series_metadata(std::span<const MeasuredData> series);
 
 }  // namespace analysis

@@ -98,4 +98,13 @@ PhysicalResponse mean_response(std::span<const PhysicalResponse> piles) {
   return mean;
 }
 
+std::optional<double> next_probe_outward(std::span<const double> known, double fitted, double min, double max) {
+  if (known.size() < 2) return std::nullopt;
+  const double lo = known[0], lo_step = known[1] - known[0];
+  const double hi = known[known.size() - 1], hi_step = hi - known[known.size() - 2];
+  if (fitted < lo + 0.5 * lo_step && lo > min) return std::max(min, lo - lo_step);
+  if (fitted > hi - 0.5 * hi_step && hi < max) return std::min(max, hi + hi_step);
+  return std::nullopt;
+}
+
 }  // namespace analysis

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -46,5 +47,15 @@ Record force_difference(const Record& run, const Record& reference);
 // piles 1-3), the systematic part shows in the mean. Throws std::invalid_argument for none
 // or for responses at different values.
 PhysicalResponse mean_response(std::span<const PhysicalResponse> piles);
+
+// Where to probe next when a fit lands at the edge of what was learnt. The response beyond
+// the outermost probes is an extrapolation of the quadratic through the last three values,
+// and on chaotic runs that curve is mostly noise: on the small dig (six records of a hidden
+// 15 deg bucket friction) the probes at 25 and 45 deg extrapolated to a third of the real
+// response at 15, and the fit stopped at 26.5 deg. So when the fitted value lies in the outer
+// half of the last interval at either end (or beyond it), one more probe a step of that
+// interval further out, clamped to [min, max]; nullopt when the fit lies inside, or when that
+// end already sits at the limit. known: the sorted values learnt, two or more.
+std::optional<double> next_probe_outward(std::span<const double> known, double fitted, double min, double max);
 
 }  // namespace analysis

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "analysis/comparison.h"
+#include "analysis/prediction_band.h"
 
 namespace analysis {
 
@@ -28,7 +29,7 @@ std::vector<std::pair<std::string, double>> pile_scatter(const AlignedComparison
     }
   }
   const double nd = static_cast<double>(n);
-  const double scale = std::sqrt((1.0 + 1.0 / nd) / (1.0 + 1.0 / (nd - 1.0)));
+  const double scale = std::sqrt(new_draws_variance_factor(n, a.measured_records) / (1.0 + 1.0 / (nd - 1.0)));
   std::vector<std::pair<std::string, double>> out;
   for (const std::string& name : order) out.emplace_back(name, scale * std::sqrt(squares[name] / nd));
   return out;

@@ -10,7 +10,8 @@
 // the same model is fitted to it: those values scatter as the estimate would if the
 // measurement were one more pile with no effect. Their RMS about the baseline value,
 // scaled from "one of n against n - 1" to "one more against n" by
-// sqrt((1 + 1/n) / (1 + 1/(n - 1))), is the pile scatter; a parameter's sigma becomes the
+// sqrt((1 + 1/n) / (1 + 1/(n - 1))) (to "the mean of K more against n", a measurement of K
+// records, by sqrt((1/K + 1/n) / (1 + 1/(n - 1)))), is the pile scatter; a parameter's sigma becomes the
 // larger of its fit's and that. Needs 3 or more replicates (else left alone). No runs are
 // spent: the physical responses are those already simulated.
 #pragma once

@@ -13,16 +13,23 @@ double gaussian_coverage(double k_sigmas) {
   return std::erf(k_sigmas / std::sqrt(2.0));
 }
 
-double prediction_factor(std::size_t replicates, double coverage) {
+double new_draws_variance_factor(std::size_t replicates, std::size_t new_draws) {
+  if (replicates == 0 || new_draws == 0)
+    throw std::invalid_argument("band: needs at least one replicate and one new draw");
+  return 1.0 / static_cast<double>(new_draws) + 1.0 / static_cast<double>(replicates);
+}
+
+double prediction_factor(std::size_t replicates, double coverage, std::size_t new_draws) {
   if (replicates < 2)
     throw std::invalid_argument("band: a prediction band needs at least two replicates, got " +
                                 std::to_string(replicates));
   if (!(coverage > 0.0 && coverage < 1.0)) throw std::invalid_argument("band: coverage must lie in (0, 1)");
   const auto n = static_cast<double>(replicates);
-  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), n - 1.0) * std::sqrt(1.0 + 1.0 / n);
+  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), n - 1.0) *
+         std::sqrt(new_draws_variance_factor(replicates, new_draws));
 }
 
-ReplicateSpread replicate_spread(const std::vector<double>& values) {
+ReplicateSpread replicate_spread(const std::vector<double>& values, std::size_t new_draws) {
   ReplicateSpread out;
   if (values.empty()) return out;
   const auto n = static_cast<double>(values.size());
@@ -30,7 +37,7 @@ ReplicateSpread replicate_spread(const std::vector<double>& values) {
   if (values.size() < 2) return out;
   double ss = 0.0;
   for (double v : values) ss += (v - out.mean) * (v - out.mean);
-  out.one_more = std::sqrt(ss / (n - 1.0) * (1.0 + 1.0 / n));
+  out.next_sigma = std::sqrt(ss / (n - 1.0) * new_draws_variance_factor(values.size(), new_draws));
   return out;
 }
 

@@ -16,17 +16,25 @@ namespace analysis {
 // p: the share of Gaussian draws within +-k sigma: k = 2 -> 0.9545
 double gaussian_coverage(double k_sigmas);
 
-// f above for n >= 2 replicates and coverage p in (0, 1); f -> k as n grows when p is
-// gaussian_coverage(k). Throws std::invalid_argument otherwise.
-double prediction_factor(std::size_t replicates, double coverage);
+// The variance of the mean of `new_draws` more draws about the mean of n replicates, in units
+// of one draw's variance: 1/new_draws + 1/n (1 + 1/n for one measurement; a series of K
+// records of the rig, each on its own pile, averages its piles' chaos down as 1/K).
+// Throws std::invalid_argument for n or new_draws of 0.
+double new_draws_variance_factor(std::size_t replicates, std::size_t new_draws);
 
-// The replicates' mean and the standard deviation of one more draw about it, s sqrt(1 + 1/n)
-// (s the sample std; 0 for fewer than two values): a side figure of a pile, such as its bulk
-// unit weight, compared with a measurement.
+// f above for n >= 2 replicates and coverage p in (0, 1), with sqrt(1 + 1/n) replaced by
+// sqrt(new_draws_variance_factor) when the band is to hold the mean of new_draws more draws;
+// f -> k as n grows when p is gaussian_coverage(k) and new_draws is 1. Throws
+// std::invalid_argument otherwise.
+double prediction_factor(std::size_t replicates, double coverage, std::size_t new_draws = 1);
+
+// The replicates' mean and the standard deviation about it of the mean of new_draws more
+// draws, s sqrt(1/new_draws + 1/n) (s the sample std; 0 for fewer than two values): a side
+// figure of a pile, such as its bulk unit weight, compared with a measurement.
 struct ReplicateSpread {
   double mean = 0.0;
-  double one_more = 0.0;
+  double next_sigma = 0.0;
 };
-ReplicateSpread replicate_spread(const std::vector<double>& values);
+ReplicateSpread replicate_spread(const std::vector<double>& values, std::size_t new_draws = 1);
 
 }  // namespace analysis

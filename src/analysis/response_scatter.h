@@ -12,7 +12,9 @@
 // pile strays from the mean as one more pile does: the band that holds one more pile's
 // value as often as +-2 sigma hold a Gaussian draw is t(K-1) sqrt(1 + 1/K) std wide each
 // side (prediction_band.h), and half of it is added (in quadrature) to the parameter's
-// sigma: 2.6 std for three piles. (sqrt(1 + 1/K) std alone covered a hidden value in 31 of
+// sigma: 2.6 std for three piles. A measurement that is the mean of M records on M piles
+// strays as that mean does: sqrt(1/M + 1/K) in place of sqrt(1 + 1/K) (measured_piles).
+// (sqrt(1 + 1/K) std alone covered a hidden value in 31 of
 // 40 trials within 2 sigma, as Student's t with 2 degrees of freedom predicts: test
 // ResponseScatter.*.) Needs K >= 2.
 #pragma once
@@ -32,10 +34,11 @@ using PileResponses = std::map<std::string, std::vector<PhysicalResponse>>;  // 
 // that has responses on two or more piles, by name
 std::vector<std::pair<std::string, double>> response_scatter(const ModelContext& context,
                                                              const std::vector<std::string>& effects,
-                                                             const PileResponses& piles);
+                                                             const PileResponses& piles,
+                                                             std::size_t measured_piles = 1);
 
 // fit's parameters with their sigmas widened by that scatter, in quadrature
 void add_response_scatter(ModelFit& fit, const ModelContext& context, const std::vector<std::string>& effects,
-                          const PileResponses& piles);
+                          const PileResponses& piles, std::size_t measured_piles = 1);
 
 }  // namespace analysis

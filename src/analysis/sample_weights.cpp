@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/prediction_band.h"
+
 namespace analysis {
 
 SampleWeights sample_weights(const AlignedComparison& a, const SampleWeightOptions& options) {
@@ -40,7 +42,7 @@ ChaosProfile chaos_profile(const AlignedComparison& a) {
   const std::size_t replicates = a.replicates.size();
   if (replicates < 2) return out;
   const auto n = static_cast<double>(replicates);
-  const double scale = (1.0 + 1.0 / n) / (n - 1.0);
+  const double scale = new_draws_variance_factor(replicates, a.measured_records) / (n - 1.0);
   const std::size_t samples = a.measured.size();
   for (Component c : a.measured.components()) {
     const auto ci = static_cast<std::size_t>(c);

@@ -1,7 +1,8 @@
 // Weights for least-squares fits of a measurement against runs: w_i = 1 / var_i, var_i
 // the variance of one more pile about the replicates' mean at sample i plus the
 // measurement's noise, var_i = (1 + 1/n) s_i^2 + sigma_n^2 (s_i the replicates' sample
-// std). The chaos of a dig is anything but uniform: the runs agree to the bit while the
+// std; 1/K + 1/n when the measurement is the mean of K records on K piles, and sigma_n that
+// mean's noise). The chaos of a dig is anything but uniform: the runs agree to the bit while the
 // bucket is in the air and differ by tens of N while it cuts, so an unweighted fit lets
 // the cut hide an offset that the approach shows plainly.
 //
@@ -24,7 +25,8 @@ struct SampleWeightOptions {
 
 SampleWeights sample_weights(const AlignedComparison& aligned, const SampleWeightOptions& options = {});
 
-// The chaos of one more pile about the replicates' mean, per component and sample: its
+// The chaos of one more pile (or of the mean of the measured records' K piles) about the
+// replicates' mean, per component and sample: its
 // variance (plus the noise's) and its covariance with the previous sample.
 struct ChaosProfile {
   std::array<std::vector<double>, 3> variance, lag1_covariance;

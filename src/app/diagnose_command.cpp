@@ -27,7 +27,7 @@
 namespace app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: bucketdem diagnose --measured M.csv --runs RUN_DIR [RUN_DIR ...] [--scene S]
+constexpr const char* kHelp = R"(usage: bucketdem diagnose --measured M.csv [M2.csv ...] --runs RUN_DIR [RUN_DIR ...] [--scene S]
                           [--candidates A,B,...] [--max-effects N] [--out DIR] [--json FILE]
                           [--runs-dir DIR] [--cache DIR] [--threads N] [--probe-piles N]
                           [--unweighted]
@@ -47,7 +47,11 @@ with the measurement that would separate them), and spikes are named when the Ha
 filter removed more samples than noise and the runs' own transients explain, or two or
 more larger than any random transient of the runs, at times where none has one.
 
-  --measured M.csv   the measured record (M.meta.yaml beside it)
+  --measured M.csv ...  the measured record (M.meta.yaml beside it), or a series of records
+                     of the same dig, each on its own pile: they are compared as their mean
+                     (records 2.. put on the first one's clock by the bucket's path), whose
+                     pile scatter is that of one pile over sqrt(K), so an effect K times
+                     smaller in variance stands out (the bulk unit weight: their mean)
   --runs DIR ...     the baseline runs (`bucketdem run` output directories)
   --scene S          the scene the runs were made from: needed for physical candidates
                      (re-simulation) and for the extended scene file
@@ -93,9 +97,9 @@ std::vector<std::string> split_list(const std::string& text) {
 int diagnose_command(const Args& raw) {
   Args args = raw;
   const std::vector<std::string> runs = take_list(args, "--runs");
+  const std::vector<std::string> measured_paths = take_list(args, "--measured");
   Options o(args, kHelp);
   if (o.help()) return kExitOk;
-  const std::string measured_path = o.text("--measured", "");
   const std::string scene = o.text("--scene", "");
   const std::string candidates_text = o.text("--candidates", "");
   const long long max_effects = o.integer("--max-effects", 2, 1, 5);
@@ -107,7 +111,7 @@ int diagnose_command(const Args& raw) {
   const long long probe_piles = o.integer("--probe-piles", 3, 1, 100);
   const bool weighted = !o.flag("--unweighted");
   if (!o.finish()) return kExitUsage;
-  if (measured_path.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --measured M.csv\n"), kExitUsage;
+  if (measured_paths.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --measured M.csv\n"), kExitUsage;
   if (runs.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --runs RUN_DIR [...]\n"), kExitUsage;
   const std::vector<std::string> candidates = split_list(candidates_text);
   for (const std::string& c : candidates)
@@ -116,10 +120,11 @@ int diagnose_command(const Args& raw) {
   if (!scene.empty() && !std::filesystem::exists(scene))
     return std::fprintf(stderr, "bucketdem: --scene %s: no such file\n", scene.c_str()), kExitBadInput;
   const std::filesystem::path out_dir =
-      out_text.empty() ? std::filesystem::path("output/diagnose") / std::filesystem::path(measured_path).stem()
+      out_text.empty() ? std::filesystem::path("output/diagnose") / std::filesystem::path(measured_paths.front()).stem()
                        : std::filesystem::path(out_text);
   return with_exit_codes("diagnose", [&] {
-    const analysis::MeasuredData measured = analysis::load_measured(measured_path);
+    std::vector<analysis::MeasuredData> series;
+    for (const std::string& m : measured_paths) series.push_back(analysis::load_measured(m));
     std::vector<analysis::Record> records;
     std::vector<double> unit_weights;  // the runs' piles
     std::vector<std::string> baseline_overrides;  // the first run's, its seed left out
@@ -140,14 +145,14 @@ int diagnose_command(const Args& raw) {
       if (run.metadata.pile.bulk_unit_weight_kN_m3) unit_weights.push_back(*run.metadata.pile.bulk_unit_weight_kN_m3);
       records.push_back(std::move(run.record));
     }
-    const analysis::AlignedComparison aligned = analysis::align_for_comparison(measured, records);
+    const analysis::AlignedComparison aligned = analysis::align_for_comparison(series, records);
     analysis::DiagnosisInput input;
     input.aligned = &aligned;
-    input.metadata = measured.metadata;
+    input.metadata = analysis::series_metadata(series);
     if (!unit_weights.empty()) {
-      const analysis::ReplicateSpread spread = analysis::replicate_spread(unit_weights);
+      const analysis::ReplicateSpread spread = analysis::replicate_spread(unit_weights, series.size());
       input.simulated_bulk_unit_weight_kN_m3 = spread.mean;
-      input.simulated_bulk_unit_weight_scatter_kN_m3 = spread.one_more;
+      input.simulated_bulk_unit_weight_scatter_kN_m3 = spread.next_sigma;
     }
     input.candidates = candidates;
     input.probe_piles = pile_seeds;
@@ -164,7 +169,9 @@ int diagnose_command(const Args& raw) {
     analysis::Diagnosis d = analysis::diagnose(input, options);
 
     std::filesystem::create_directories(out_dir);
-    analysis::DiagnosisReportInput report{measured_path, runs, &aligned, &d};
+    std::string measured_text;
+    for (const std::string& m : measured_paths) measured_text += (measured_text.empty() ? "" : ", ") + m;
+    analysis::DiagnosisReportInput report{measured_text, runs, &aligned, &d};
     const std::vector<std::string> plots = analysis::write_diagnosis_plots(report, out_dir);
     scene::write_file_atomically(out_dir / "report.md", analysis::diagnosis_markdown(report, plots));
     const std::string json = analysis::diagnosis_json(report).dump(2) + "\n";

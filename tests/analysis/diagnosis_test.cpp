@@ -108,7 +108,7 @@ Outcome run_case(const Case& c, DiagnosisOptions options = {}) {
   in.aligned = &out.aligned;
   in.metadata = data.metadata;
   in.simulated_bulk_unit_weight_kN_m3 = unit_weight.mean;
-  in.simulated_bulk_unit_weight_scatter_kN_m3 = unit_weight.one_more;
+  in.simulated_bulk_unit_weight_scatter_kN_m3 = unit_weight.next_sigma;
   in.candidates = c.candidates;
   in.simulator = [](const std::vector<std::string>& overrides) {
     return testing::surrogate_run(testing::parameters_from_overrides(overrides), 1);  // the reference seed

@@ -11,9 +11,10 @@
 namespace analysis {
 namespace {
 
-// the share of trials in which one more Gaussian draw lies within centre +- half-width of a
-// band made from n draws by band_from_replicates (records of one sample)
-double coverage_of_next_draw(std::size_t n, BandKind kind, int trials, std::mt19937_64& rng) {
+// the share of trials in which one more Gaussian draw (the mean of new_draws more) lies within
+// centre +- half-width of a band made from n draws by band_from_replicates (records of one sample)
+double coverage_of_next_draw(std::size_t n, BandKind kind, int trials, std::mt19937_64& rng,
+                             std::size_t new_draws = 1) {
   std::normal_distribution<double> pile(100.0, 7.0);  // N: any mean and scatter
   int inside = 0;
   for (int t = 0; t < trials; ++t) {
@@ -23,8 +24,10 @@ double coverage_of_next_draw(std::size_t n, BandKind kind, int trials, std::mt19
       r.force_N[0] = {pile(rng)};
       r.force_N[1] = {0.0};
     }
-    const ScatterBand band = band_from_replicates(replicates, kind, 2.0);
-    inside += std::abs(pile(rng) - band.centre_N[0][0]) <= band.half_width_N[0][0];
+    const ScatterBand band = band_from_replicates(replicates, kind, 2.0, new_draws);
+    double next = 0.0;
+    for (std::size_t k = 0; k < new_draws; ++k) next += pile(rng) / static_cast<double>(new_draws);
+    inside += std::abs(next - band.centre_N[0][0]) <= band.half_width_N[0][0];
   }
   return static_cast<double>(inside) / trials;
 }
@@ -41,6 +44,22 @@ TEST(PredictionBand, HoldsTheNextRealisationAsOftenAsTwoSigmaHoldAGaussianDraw) 
     const double plain = coverage_of_next_draw(n, BandKind::mean_std, kTrials, rng);
     EXPECT_LT(plain, target - 0.02) << n << " replicates";
   }
+}
+
+// a series of K measured records: their mean is held as often, by a narrower band; the
+// one-draw band would hold it far more often (it is too wide for a mean)
+TEST(PredictionBand, HoldsTheMeanOfSeveralNewDrawsAsOftenAsTwoSigmaHoldAGaussianDraw) {
+  std::mt19937_64 rng(2027);
+  constexpr int kTrials = 40000;
+  const double target = gaussian_coverage(2.0);
+  for (std::size_t n : {3u, 6u})
+    for (std::size_t k : {2u, 6u}) {
+      EXPECT_NEAR(coverage_of_next_draw(n, BandKind::prediction, kTrials, rng, k), target, 0.005)
+          << n << " replicates, mean of " << k;
+      EXPECT_LT(prediction_factor(n, target, k), prediction_factor(n, target));
+    }
+  EXPECT_DOUBLE_EQ(new_draws_variance_factor(6, 6), 1.0 / 3.0);
+  EXPECT_THROW(new_draws_variance_factor(6, 0), std::invalid_argument);
 }
 
 TEST(PredictionBand, FactorFallsToTheGaussianWidthWithManyReplicates) {
@@ -61,10 +80,12 @@ TEST(PredictionBand, RefusesWhatItCannotEstimate) {
 TEST(PredictionBand, ReplicateSpreadIsTheStdOfOneMoreDraw) {
   const ReplicateSpread s = replicate_spread({1.0, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(s.mean, 2.0);
-  EXPECT_DOUBLE_EQ(s.one_more, std::sqrt(4.0 / 3.0));
+  EXPECT_DOUBLE_EQ(s.next_sigma, std::sqrt(4.0 / 3.0));
   EXPECT_DOUBLE_EQ(replicate_spread({5.0}).mean, 5.0);
-  EXPECT_EQ(replicate_spread({5.0}).one_more, 0.0);
+  EXPECT_EQ(replicate_spread({5.0}).next_sigma, 0.0);
   EXPECT_EQ(replicate_spread({}).mean, 0.0);
+  // the mean of three more draws: sqrt(1/3 + 1/3)
+  EXPECT_DOUBLE_EQ(replicate_spread({1.0, 2.0, 3.0}, 3).next_sigma, std::sqrt(2.0 / 3.0));
 }
 
 }  // namespace
