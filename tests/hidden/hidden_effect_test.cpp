@@ -172,6 +172,38 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+// a hidden load-cell gain: named with the spikes, fitted within the tolerance, fx's error lower
+void expect_gain_found(const YAML::Node& d, double gain) {
+  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+  const std::vector<std::string> names = named_effects(d);
+  EXPECT_TRUE(contains(names, "sensor_gain")) << "hidden: sensor_gain " << gain;
+  EXPECT_TRUE(contains(names, "spikes"));
+  EXPECT_NEAR(fitted(d, "sensor_gain"), gain, kGainTolerance) << "hidden gain " << gain;
+  const WholeError fx = whole_error(d, "horizontal");
+  EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
+}
+
+// a hidden bucket friction with a vertical offset: both named and fitted within their
+// tolerances, fz's error lower
+void expect_friction_and_offset_found(const YAML::Node& d, double friction, double offset) {
+  const std::vector<std::string> names = named_effects(d);
+  EXPECT_TRUE(contains(names, "interface_friction")) << "hidden: interface_friction " << friction;
+  EXPECT_TRUE(contains(names, "sensor_offset")) << "hidden: sensor_offset.fz " << offset;
+  EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg);
+  EXPECT_NEAR(fitted(d, "sensor_offset", "sensor_offset.fz"), offset, kOffsetTolerance_N);
+  const WholeError fz = whole_error(d, "vertical");
+  EXPECT_LT(fz.extended_N, (1.0 - kMinGain) * fz.baseline_N);
+}
+
+// a hidden bucket friction: named, fitted within the tolerance, fx's error lower
+void expect_friction_found(const YAML::Node& d, double friction) {
+  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+  EXPECT_TRUE(contains(named_effects(d), "interface_friction")) << "hidden: interface_friction " << friction;
+  EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg) << "hidden friction " << friction;
+  const WholeError fx = whole_error(d, "horizontal");
+  EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
+}
+
 TEST(HiddenEffect, BaselineReplicates) { make_baselines(1, kReplicates); }
 
 // the series' baselines beyond the single-record tests' six
@@ -187,28 +219,15 @@ TEST(HiddenEffect, null_NoEffectIsNoSignificantDiscrepancy) {
 // A load-cell gain, drawn in [1.15, 1.35] (a mis-set calibration factor), with two spikes.
 TEST(HiddenEffect, instrumental_SensorGainIsFoundAndFitted) {
   const double gain = secret_draw(0x6a1e, kGainRange[0], kGainRange[1]);
-  const YAML::Node d = synthesize_and_diagnose("instrumental", {assignment("sensor_gain", gain)}, "truth-plain");
-  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
-  const std::vector<std::string> names = named_effects(d);
-  EXPECT_TRUE(contains(names, "sensor_gain")) << "hidden: sensor_gain";
-  EXPECT_TRUE(contains(names, "spikes"));
-  EXPECT_NEAR(fitted(d, "sensor_gain"), gain, kGainTolerance) << "hidden gain " << gain;
-  const WholeError fx = whole_error(d, "horizontal");
-  EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
+  expect_gain_found(synthesize_and_diagnose("instrumental", {assignment("sensor_gain", gain)}, "truth-plain"), gain);
 }
 
 // Bucket-soil friction below the particles' 35 deg, drawn in [15, 22] deg: a physical
 // effect, found by re-simulation and confirmed by a full run at the fitted value.
 TEST(HiddenEffect, physical_InterfaceFrictionIsFoundAndFitted) {
   const double friction = secret_draw(0xf51c, kFrictionRange[0], kFrictionRange[1]);
-  const YAML::Node d = synthesize_and_diagnose("physical", {assignment("interface_friction", friction)},
-                                               "truth-friction");
-  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
-  EXPECT_TRUE(contains(named_effects(d), "interface_friction")) << "hidden: interface_friction";
-  EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg)
-      << "hidden friction " << friction;
-  const WholeError fx = whole_error(d, "horizontal");
-  EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
+  expect_friction_found(
+      synthesize_and_diagnose("physical", {assignment("interface_friction", friction)}, "truth-friction"), friction);
 }
 
 // Two at once: the friction of the physical test and a vertical load-cell offset drawn
@@ -219,13 +238,7 @@ TEST(HiddenEffect, pair_FrictionAndOffsetAreBothFound) {
   const YAML::Node d = synthesize_and_diagnose(
       "pair", {assignment("interface_friction", friction), assignment("sensor_offset.fz", offset)},
       "truth-friction");
-  const std::vector<std::string> names = named_effects(d);
-  EXPECT_TRUE(contains(names, "interface_friction"));
-  EXPECT_TRUE(contains(names, "sensor_offset"));
-  EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg);
-  EXPECT_NEAR(fitted(d, "sensor_offset", "sensor_offset.fz"), offset, kOffsetTolerance_N);
-  const WholeError fz = whole_error(d, "vertical");
-  EXPECT_LT(fz.extended_N, (1.0 - kMinGain) * fz.baseline_N);
+  expect_friction_and_offset_found(d, friction, offset);
 }
 
 // Two instrumental effects at once, on the truth's plain pile: a load-cell gain (the
@@ -283,15 +296,9 @@ TEST(HiddenEffect, series_null_NoEffectIsNoSignificantDiscrepancy) {
 // fails: label long.
 TEST(HiddenEffect, series_instrumental_SensorGainIsFoundInASeries) {
   const double gain = secret_draw(0x6a1f, kGainRange[0], kGainRange[1]);
-  const YAML::Node d =
-      synthesize_series_and_diagnose("series_instrumental", {assignment("sensor_gain", gain)}, "truth-series-plain");
-  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
-  const std::vector<std::string> names = named_effects(d);
-  EXPECT_TRUE(contains(names, "sensor_gain")) << "hidden: sensor_gain " << gain;
-  EXPECT_TRUE(contains(names, "spikes"));
-  EXPECT_NEAR(fitted(d, "sensor_gain"), gain, kGainTolerance) << "hidden gain " << gain;
-  const WholeError fx = whole_error(d, "horizontal");
-  EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
+  expect_gain_found(
+      synthesize_series_and_diagnose("series_instrumental", {assignment("sensor_gain", gain)}, "truth-series-plain"),
+      gain);
 }
 
 // A bucket friction drawn in [12, 16] deg, hidden in each record of the series: found by
@@ -299,13 +306,10 @@ TEST(HiddenEffect, series_instrumental_SensorGainIsFoundInASeries) {
 // single-record test's 5 deg, and the horizontal force's error lowered.
 TEST(HiddenEffect, series_physical_InterfaceFrictionIsFoundInASeriesOfRecords) {
   const double friction = secret_draw(0x5e71, kSeriesFrictionRange[0], kSeriesFrictionRange[1]);
-  const YAML::Node d = synthesize_series_and_diagnose("series_physical", {assignment("interface_friction", friction)},
-                                                      "truth-series-friction");
-  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
-  EXPECT_TRUE(contains(named_effects(d), "interface_friction")) << "hidden: interface_friction " << friction;
-  EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg) << "hidden friction " << friction;
-  const WholeError fx = whole_error(d, "horizontal");
-  EXPECT_LT(fx.extended_N, (1.0 - kMinGain) * fx.baseline_N);
+  expect_friction_found(synthesize_series_and_diagnose("series_physical",
+                                                      {assignment("interface_friction", friction)},
+                                                      "truth-series-friction"),
+                        friction);
 }
 
 // Two at once in the series: that friction and a vertical load-cell offset (the pair test's range).
@@ -315,13 +319,7 @@ TEST(HiddenEffect, series_pair_FrictionAndOffsetAreBothFoundInASeries) {
   const YAML::Node d = synthesize_series_and_diagnose(
       "series_pair", {assignment("interface_friction", friction), assignment("sensor_offset.fz", offset)},
       "truth-series-friction");
-  const std::vector<std::string> names = named_effects(d);
-  EXPECT_TRUE(contains(names, "interface_friction")) << "hidden: interface_friction " << friction;
-  EXPECT_TRUE(contains(names, "sensor_offset")) << "hidden: sensor_offset.fz " << offset;
-  EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg);
-  EXPECT_NEAR(fitted(d, "sensor_offset", "sensor_offset.fz"), offset, kOffsetTolerance_N);
-  const WholeError fz = whole_error(d, "vertical");
-  EXPECT_LT(fz.extended_N, (1.0 - kMinGain) * fz.baseline_N);
+  expect_friction_and_offset_found(d, friction, offset);
 }
 
 }  // namespace
