@@ -88,6 +88,7 @@ scene::JsonValue comparison_json(const ComparisonReportInput& in) {
                           .set("reason", cc.reason));
   scene::JsonValue j = scene::JsonValue::object();
   j.set("measured", in.measured_file)
+      .set("measured_records", static_cast<std::int64_t>(a.measured_records))
       .set("runs", runs)
       .set("replicates", static_cast<std::int64_t>(a.band.replicates))
       .set("samples", static_cast<std::int64_t>(a.measured.size()))
@@ -107,7 +108,12 @@ std::string comparison_markdown(const ComparisonReportInput& in, const std::vect
   md << "# Comparison: " << in.measured_file << "\n\n";
   md << "Simulation runs (" << in.run_dirs.size() << "):";
   for (const std::string& r : in.run_dirs) md << " `" << r << "`";
-  md << "\n\n**Verdict:** "
+  md << "\n\n";
+  if (a.measured_records > 1)
+    md << "The measurement is the mean of a series of " << a.measured_records
+       << " records (each on its own pile, on the first one's clock); the band holds the mean of that many "
+          "piles.\n\n";
+  md << "**Verdict:** "
      << (c.any_significant ? "the simulation differs from the measurement beyond its scatter and the noise"
                            : "no significant discrepancy: the measurement lies within the simulation's scatter and "
                              "the noise")

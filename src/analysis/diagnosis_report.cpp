@@ -109,7 +109,7 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
   for (const std::string& r : in.run_dirs) runs.push(r);
   scene::JsonValue j = scene::JsonValue::object();
   j.set("measured", in.measured_file)
-      .set("measured_records", in.aligned ? static_cast<double>(in.aligned->measured_records) : 1.0)
+      .set("measured_records", static_cast<std::int64_t>(in.aligned ? in.aligned->measured_records : 1))
       .set("baseline_runs", runs)
       .set("verdict", d.verdict)
       .set("effects", effects)

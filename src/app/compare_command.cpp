@@ -18,7 +18,8 @@
 namespace app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: bucketdem compare --measured M.csv RUN_DIR [RUN_DIR ...] [--out DIR] [--json]
+constexpr const char* kHelp = R"(usage: bucketdem compare --measured M.csv [--measured M2.csv ...] RUN_DIR [RUN_DIR ...]
+                         [--out DIR] [--json]
 
 Compares a measured load-cell record with simulation runs of the same dig. The
 measurement is validated (docs/measured-data.md) and preprocessed (spikes removed,
@@ -30,7 +31,10 @@ penetration, rotate and lift, separated) and force component: RMSE, bias, peak
 ratio, peak timing, the final vertical force (payload), and whether the difference
 stands out of the band and the measurement noise.
 
-  --measured M.csv  the measured record; its metadata M.meta.yaml beside it
+  --measured M.csv  the measured record; its metadata M.meta.yaml beside it. Given more
+                    than once: a series of records of the same dig, each on its own pile,
+                    compared as their mean (records 2.. on the first one's clock by the
+                    path), with the band of a mean of that many piles (docs/analysis.md)
   RUN_DIR           one or more `bucketdem run` output directories (forces.csv, run.json)
   --out DIR         where report.md, report.json and force_fx.png, force_fz.png, ...
                     go (default output/compare/<name of M>)
@@ -44,25 +48,30 @@ command line, 3 bad input file (the message names the file, row and column).
 
 int compare_command(const Args& raw) {
   Args args = raw;
-  const std::vector<std::string> runs = take_positionals(args, {"--measured", "--out"});
+  const std::vector<std::string> measured_paths = take_repeated(args, "--measured");
+  const std::vector<std::string> runs = take_positionals(args, {"--out"});
   Options o(args, kHelp);
   if (o.help()) return kExitOk;
-  const std::string measured_path = o.text("--measured", "");
   const std::string out_text = o.text("--out", "");
   const bool json = o.flag("--json");
   if (!o.finish()) return kExitUsage;
-  if (measured_path.empty()) return std::fprintf(stderr, "bucketdem: compare needs --measured M.csv\n"), kExitUsage;
+  if (measured_paths.empty()) return std::fprintf(stderr, "bucketdem: compare needs --measured M.csv\n"), kExitUsage;
   if (runs.empty()) return std::fprintf(stderr, "bucketdem: compare needs at least one RUN_DIR\n"), kExitUsage;
   const std::filesystem::path out_dir =
-      out_text.empty() ? std::filesystem::path("output/compare") / std::filesystem::path(measured_path).stem()
+      out_text.empty() ? std::filesystem::path("output/compare") / std::filesystem::path(measured_paths.front()).stem()
                        : std::filesystem::path(out_text);
   return with_exit_codes("compare", [&] {
-    const analysis::MeasuredData measured = analysis::load_measured(measured_path);
+    std::vector<analysis::MeasuredData> series;
+    std::string measured_text;
+    for (const std::string& m : measured_paths) {
+      series.push_back(analysis::load_measured(m));
+      measured_text += (measured_text.empty() ? "" : ", ") + m;
+    }
     std::vector<analysis::Record> records;
     for (const std::string& r : runs) records.push_back(analysis::load_run(r).record);
-    const analysis::AlignedComparison aligned = analysis::align_for_comparison(measured, records);
+    const analysis::AlignedComparison aligned = analysis::align_for_comparison(series, records);
     analysis::ComparisonReportInput input;
-    input.measured_file = measured_path;
+    input.measured_file = measured_text;
     input.run_dirs = runs;
     input.aligned = &aligned;
     const analysis::Comparison comparison =
@@ -72,7 +81,7 @@ int compare_command(const Args& raw) {
     if (json) {
       std::printf("%s\n", analysis::comparison_json(input).dump(2).c_str());
     } else {
-      std::printf("compare: %s against %zu run(s): %s\n", measured_path.c_str(), runs.size(),
+      std::printf("compare: %s against %zu run(s): %s\n", measured_text.c_str(), runs.size(),
                   comparison.any_significant ? "differences beyond the scatter and the noise"
                                              : "no significant discrepancy");
       for (const analysis::ComponentComparison& c : comparison.components)

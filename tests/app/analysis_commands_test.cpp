@@ -60,6 +60,24 @@ TEST_F(AnalysisCommands, SynthesizeCompareDiagnoseFindTheHiddenGain) {
   EXPECT_TRUE(std::filesystem::exists(dir_ / "diag" / "diagnosis_fz.png"));
 }
 
+// A series: two records of two truth piles with the same gain, compared and diagnosed as one
+TEST_F(AnalysisCommands, ASeriesOfRecordsIsComparedAndDiagnosedAsItsMean) {
+  analysis::testing::write_run_dir(dir_ / "truth2", analysis::testing::surrogate_simulation_run({}, 4243));
+  ASSERT_EQ(run("synthesize --from " + path("truth") + " --effect sensor_gain=1.12 --seed 5 --out " + path("a.csv")).code, 0);
+  ASSERT_EQ(run("synthesize --from " + path("truth2") + " --effect sensor_gain=1.12 --seed 6 --out " + path("b.csv")).code, 0);
+  const Result c =
+      run("compare --measured " + path("a.csv") + " --measured " + path("b.csv") + runs_ + " --out " + path("report"));
+  ASSERT_EQ(c.code, 0) << c.output;
+  std::ifstream report(dir_ / "report" / "report.json");
+  const std::string json((std::istreambuf_iterator<char>(report)), {});
+  EXPECT_NE(json.find("\"measured_records\": 2"), std::string::npos) << json.substr(0, 400);
+  const Result d = run("diagnose --measured " + path("a.csv") + " " + path("b.csv") + " --runs" + runs_ + " --out " +
+                       path("diag") + " --json -");
+  ASSERT_EQ(d.code, 0) << d.output;
+  EXPECT_NE(d.output.find("\"measured_records\": 2"), std::string::npos) << d.output;
+  EXPECT_NE(d.output.find("\"effect\": \"sensor_gain\""), std::string::npos) << d.output;
+}
+
 TEST_F(AnalysisCommands, NullMeasurementHasNoSignificantDiscrepancy) {
   ASSERT_EQ(run("synthesize --from " + path("truth") + " --seed 6 --out " + path("m.csv")).code, 0);
   const Result d = run("diagnose --measured " + path("m.csv") + " --runs" + runs_ + " --out " + path("diag"));
