@@ -10,7 +10,7 @@
 // The series_* tests do what one record of this dig cannot (docs/analysis.md, "A series of
 // records"): a lab's series of ten digs of the same rig, each on its own pile (truth seeds
 // 11-20), diagnosed together against ten baselines (seeds 1-10), the physical candidates
-// probed on six of them.
+// probed on five of them.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -57,7 +57,9 @@ constexpr double kMinGain = 0.10;  // the extended model's whole-record RMSE at 
 // chaos is 13 N): 10 deg is fitted as 16.6
 constexpr int kSeriesRecords = 10;
 constexpr int kSeriesReplicates = 10;
-constexpr int kSeriesProbePiles = 6;
+// five, not six, to keep CI under 20 min (measured on the test's series: six piles 17.1 +- 3.5
+// deg, five 17.5 +- 3.2, four 18.7 +- 3.6 for the hidden 15.9; each pile costs 4 runs)
+constexpr int kSeriesProbePiles = 5;
 constexpr double kSeriesFrictionRange[2] = {12.0, 16.0};  // deg
 
 std::string path(const fs::path& p) { return p.string(); }
