@@ -229,7 +229,7 @@ AlignedComparison align_for_comparison(std::span<const MeasuredData> series, std
     out.aligned_by_path = out.aligned_by_path && run.by_path;
     sims.push_back(std::move(run.record));
   }
-  // spikes beyond the model: the median over the records of each one's count. A rig's
+  // spikes beyond the model: the (lower) median over the records of each one's count. A rig's
   // spikes are in every record of it, while a pile's chance transient (about 4 % of records
   // with six replicates) would, counted in any of K records, name spikes K times as often
   std::vector<std::size_t> beyond;
@@ -242,8 +242,9 @@ AlignedComparison align_for_comparison(std::span<const MeasuredData> series, std
       out.largest_model_transient_N = t.largest_model_transient_N;
     }
   }
-  std::nth_element(beyond.begin(), beyond.begin() + static_cast<std::ptrdiff_t>(beyond.size() / 2), beyond.end());
-  out.spikes_beyond_model = beyond[beyond.size() / 2];
+  const std::size_t median = (beyond.size() - 1) / 2;  // of two records the smaller
+  std::nth_element(beyond.begin(), beyond.begin() + static_cast<std::ptrdiff_t>(median), beyond.end());
+  out.spikes_beyond_model = beyond[median];
   std::vector<const Record*> all;
   for (const Record& m : on_clock) all.push_back(&m);
   for (const Record& s : sims) all.push_back(&s);

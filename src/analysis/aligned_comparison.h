@@ -63,7 +63,7 @@ struct AlignedComparison {
   double replicate_spike_rate = 0.0;
   // measured transient events that no replicate shows at that time and that are larger than
   // every random event of the replicates in any component (model_transients.h; of a series,
-  // the median over its records); that size
+  // the lower median over its records); that size
   std::size_t spikes_beyond_model = 0;
   double largest_model_transient_N = 0.0;
   bool aligned_by_path = false;    // every replicate was put on the measured clock by its path
