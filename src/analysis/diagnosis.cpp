@@ -315,8 +315,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   if (names.empty())
     for (const EffectInfo& e : effect_catalogue()) names.push_back(e.name);
   std::map<std::string, PhysicalResponse> responses;  // the mean over the probe piles
-  PileResponses learnt;                                // each pile's
-  PileResponses pile_responses;                        // each pile's, with two or more piles
+  PileResponses learnt;  // each pile's (response_scatter leaves an effect of one pile alone)
   const std::vector<std::vector<std::string>> piles =
       input.probe_piles.empty() ? std::vector<std::vector<std::string>>{{}} : input.probe_piles;
   std::vector<Record> references;  // the baseline re-simulated on each probe pile
@@ -334,7 +333,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   // a model's fit: sigmas at least the pile scatter, widened by the physical responses' own
   auto fit_terms = [&](const std::vector<std::string>& terms) {
     ModelFit fit = fit_with_pile_scatter(a, context, terms);
-    add_response_scatter(fit, context, terms, pile_responses, a.measured_records);
+    add_response_scatter(fit, context, terms, learnt, a.measured_records);
     return fit;
   };
   // A physical parameter fitted (within `terms`) at the edge of its probes: probed one step
@@ -366,7 +365,6 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       d.messages.push_back(name + " fitted at " + fmt(p->value, 4) + ", at the edge of its probes: probed at " +
                            fmt(*next, 4) + " too");
       responses[name] = mean_response(per_pile);
-      if (per_pile.size() >= 2) pile_responses[name] = per_pile;
       fit = fit_terms(terms);
     }
     return fit;
@@ -402,7 +400,6 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
           }
           responses[name] = mean_response(per_pile);
           context.responses[name] = &responses[name];
-          if (per_pile.size() >= 2) pile_responses[name] = per_pile;
           learnt[name] = std::move(per_pile);
         } catch (const std::exception& e) {
           result.status = std::string("skipped: the simulation failed: ") + e.what();

@@ -49,6 +49,13 @@ inline std::vector<std::string> take_positionals(Args& args, const std::set<std:
   return positionals;
 }
 
+// "a, b, c": the files of a measured series, for reports and messages
+inline std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text;
+}
+
 // a finite number, or false with a message on stderr naming the option
 inline bool parse_number(const std::string& option, const std::string& text, double& value) {
   const char* end = text.data() + text.size();

@@ -62,11 +62,8 @@ int compare_command(const Args& raw) {
                        : std::filesystem::path(out_text);
   return with_exit_codes("compare", [&] {
     std::vector<analysis::MeasuredData> series;
-    std::string measured_text;
-    for (const std::string& m : measured_paths) {
-      series.push_back(analysis::load_measured(m));
-      measured_text += (measured_text.empty() ? "" : ", ") + m;
-    }
+    for (const std::string& m : measured_paths) series.push_back(analysis::load_measured(m));
+    const std::string measured_text = joined(measured_paths);
     std::vector<analysis::Record> records;
     for (const std::string& r : runs) records.push_back(analysis::load_run(r).record);
     const analysis::AlignedComparison aligned = analysis::align_for_comparison(series, records);

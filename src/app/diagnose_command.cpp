@@ -169,9 +169,7 @@ int diagnose_command(const Args& raw) {
     analysis::Diagnosis d = analysis::diagnose(input, options);
 
     std::filesystem::create_directories(out_dir);
-    std::string measured_text;
-    for (const std::string& m : measured_paths) measured_text += (measured_text.empty() ? "" : ", ") + m;
-    analysis::DiagnosisReportInput report{measured_text, runs, &aligned, &d};
+    analysis::DiagnosisReportInput report{joined(measured_paths), runs, &aligned, &d};
     const std::vector<std::string> plots = analysis::write_diagnosis_plots(report, out_dir);
     scene::write_file_atomically(out_dir / "report.md", analysis::diagnosis_markdown(report, plots));
     const std::string json = analysis::diagnosis_json(report).dump(2) + "\n";
