@@ -33,6 +33,25 @@ void rotate_about_axis(double h, const Vec3& inertia, Vec3& body_momentum, Quat&
   q.vec()[j] = ch * vj - vi * sh;
 }
 
+// The free rotation of `lanes` bodies at once, sub-rotation by sub-rotation: each
+// body's five sub-rotations are a chain of dependent divisions and polynomials
+// (latency-bound, one body at a time), and the bodies' chains are independent, so
+// that turned together they overlap in the core. Each body's operations are
+// those of rotate_free_body, in its order: the same bits.
+template <int lanes>
+void rotate_free_bodies(Quat* const (&q)[lanes], const Vec3* const (&angular_momentum_world)[lanes],
+                        const Vec3* const (&inertia)[lanes], double dt) {
+  Vec3 pi[lanes];
+  for (int l = 0; l < lanes; ++l) pi[l] = q[l]->conjugate() * *angular_momentum_world[l];
+  // symmetric Strang splitting 1-2-3-2-1: second order, symplectic, time-reversible
+  for (int l = 0; l < lanes; ++l) rotate_about_axis<0>(0.5 * dt, *inertia[l], pi[l], *q[l]);
+  for (int l = 0; l < lanes; ++l) rotate_about_axis<1>(0.5 * dt, *inertia[l], pi[l], *q[l]);
+  for (int l = 0; l < lanes; ++l) rotate_about_axis<2>(dt, *inertia[l], pi[l], *q[l]);
+  for (int l = 0; l < lanes; ++l) rotate_about_axis<1>(0.5 * dt, *inertia[l], pi[l], *q[l]);
+  for (int l = 0; l < lanes; ++l) rotate_about_axis<0>(0.5 * dt, *inertia[l], pi[l], *q[l]);
+  for (int l = 0; l < lanes; ++l) q[l]->normalize();
+}
+
 double damped(double force, double velocity, double alpha) {
   // Cundall's local damping: a fraction of the force opposing the motion
   return force - alpha * std::abs(force) * (velocity > 0.0 ? 1.0 : velocity < 0.0 ? -1.0 : 0.0);
@@ -41,14 +60,7 @@ double damped(double force, double velocity, double alpha) {
 }  // namespace
 
 void rotate_free_body(Quat& q, const Vec3& angular_momentum_world, const Vec3& inertia, double dt) {
-  Vec3 pi = q.conjugate() * angular_momentum_world;
-  // symmetric Strang splitting 1-2-3-2-1: second order, symplectic, time-reversible
-  rotate_about_axis<0>(0.5 * dt, inertia, pi, q);
-  rotate_about_axis<1>(0.5 * dt, inertia, pi, q);
-  rotate_about_axis<2>(dt, inertia, pi, q);
-  rotate_about_axis<1>(0.5 * dt, inertia, pi, q);
-  rotate_about_axis<0>(0.5 * dt, inertia, pi, q);
-  q.normalize();
+  rotate_free_bodies<1>({&q}, {&angular_momentum_world}, {&inertia}, dt);
 }
 
 void integrate_particles(const Model& model, State& state) {
@@ -57,9 +69,7 @@ void integrate_particles(const Model& model, State& state) {
   const double dt = model.dt_s;
   const double alpha = model.global_damping;
   const int n = static_cast<int>(p.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
-  for (int i = 0; i < n; ++i) {
-    const size_t k = static_cast<size_t>(i);
+  const auto kick = [&](size_t k) {
     Vec3 force = p.force_N[k] + p.mass_kg[k] * model.gravity_m_s2;
     Vec3 torque = p.torque_N_m[k];
     if (alpha > 0.0) {
@@ -72,6 +82,26 @@ void integrate_particles(const Model& model, State& state) {
     p.velocity_m_s[k] += (dt / p.mass_kg[k]) * force;
     p.position_m[k] += dt * p.velocity_m_s[k];
     p.angular_momentum_kg_m2_s[k] += dt * torque;
+  };
+  // the particles kLanes at a time (rotate_free_bodies), the last ones alone
+  constexpr int kLanes = 8;
+  const int groups = n / kLanes;
+#pragma omp parallel for schedule(static) if (n >= kMinParallelItems)
+  for (int c = 0; c < groups; ++c) {
+    const size_t k = kLanes * static_cast<size_t>(c);
+    Quat* q[kLanes];
+    const Vec3* l[kLanes];
+    const Vec3* inertia[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+      kick(k + j);
+      q[j] = &p.orientation[k + j];
+      l[j] = &p.angular_momentum_kg_m2_s[k + j];
+      inertia[j] = &p.inertia_kg_m2[k + j];
+    }
+    rotate_free_bodies<kLanes>(q, l, inertia, dt);
+  }
+  for (size_t k = kLanes * static_cast<size_t>(groups); k < static_cast<size_t>(n); ++k) {
+    kick(k);
     rotate_free_body(p.orientation[k], p.angular_momentum_kg_m2_s[k], p.inertia_kg_m2[k], dt);
   }
 }

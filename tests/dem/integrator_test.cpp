@@ -86,6 +86,36 @@ TEST(Integrator, AngularMomentumIsConservedThroughStep) {
   EXPECT_NEAR(s.particles.orientation[0].norm(), 1.0, 1e-14);
 }
 
+
+// integrate_particles turns the particles several at a time (their chains overlap in the
+// core) and the remainder one by one: every particle must come out as rotate_free_body
+// alone turns it, to the bit, whichever group it falls in (19: two groups of 8 and 3 left)
+TEST(Integrator, ParticlesTurnedInGroupsMatchTheFreeBodyOneByOne) {
+  Model m;
+  m.shapes = test::six_prototypes();
+  m.gravity_m_s2.setZero();
+  State s;
+  const int n = 19;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 axis = Vec3(1.0, 0.3 * i, -0.2 * i).normalized();
+    add_particle(m, s, i % 6, 0.010 + 0.0005 * i, Pose{Vec3(0.05 * i, 0, 0), Quat(Eigen::AngleAxisd(0.4 * i, axis))},
+                 Vec3::Zero());
+    // omega dt from 1e-4 to past the small-angle polynomial's range (1/32 rad a half step)
+    s.particles.angular_momentum_kg_m2_s[static_cast<size_t>(i)] =
+        s.particles.inertia_kg_m2[static_cast<size_t>(i)].cwiseProduct(Vec3(1.0, -0.7, 0.4)) * (0.8 + 60.0 * i * i) /
+        m.dt_s * 1e-4;
+  }
+  std::vector<Quat> expected = s.particles.orientation;
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    rotate_free_body(expected[k], s.particles.angular_momentum_kg_m2_s[k], s.particles.inertia_kg_m2[k], m.dt_s);
+  }
+  integrate_particles(m, s);
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    EXPECT_EQ(s.particles.orientation[k].coeffs(), expected[k].coeffs()) << "particle " << i;
+  }
+}
 TEST(Integrator, GlobalDampingOpposesMotion) {
   Model m;
   m.shapes = test::six_prototypes();
