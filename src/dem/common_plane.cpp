@@ -295,8 +295,8 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
   out.touching = p.gap_m < 0.0;
   cache.normal = p.normal;
   cache.valid = true;
-  const GapEval g = eval_of(a, b, p);
   if (out.touching) {
+    const GapEval& g = eval_of(a, b, p);
     if (!overlap) {
       overlap.emplace();
       if (!overlap_integrals(a, fa, b, fb, p.normal, g.top_a_m, g.bottom_b_m, 1e-9 * length_m, *overlap)) {
@@ -314,8 +314,9 @@ void store_link(const GjkSimplex& s, PlaneCache& cache) {
     out.plane_point_m = c + (mid_m - c.dot(p.normal)) * p.normal;
     out.area_centre_m = area + (mid_m - area.dot(p.normal)) * p.normal;
   } else if (p.exact_link) {
-    out.plane_point_m = p.link_mid_m;
+    out.plane_point_m = p.link_mid_m;  // (GJK's link: no support scan needed)
   } else {
+    const GapEval& g = eval_of(a, b, p);
     out.plane_point_m = 0.5 * (a.world_vertices[g.ia] + b.world_vertices[g.ib]);
   }
   return out;
