@@ -255,8 +255,9 @@ AlignedComparison align_for_comparison(std::span<const MeasuredData> series, std
                                 " samples of time");
   // the records' mean, force by force; the first record's trajectory
   out.measured = resample_linear(on_clock.front(), grid);
+  if (on_clock.size() > 1) out.measured_series.push_back(out.measured);
   for (std::size_t k = 1; k < on_clock.size(); ++k) {
-    const Record r = resample_linear(on_clock[k], grid);
+    const Record& r = out.measured_series.emplace_back(resample_linear(on_clock[k], grid));
     for (Component c : out.measured.components()) {
       if (!r.has(c))
         throw std::invalid_argument("comparison: measured record " + std::to_string(k + 1) + " lacks the " +

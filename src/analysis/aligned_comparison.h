@@ -49,6 +49,7 @@ struct AlignmentOptions {
 struct AlignedComparison {
   Record measured;                 // preprocessed, on the grid (the mean of the records of a series)
   std::size_t measured_records = 1;  // K: records averaged into `measured`, each on its own pile
+  std::vector<Record> measured_series;  // of a series (K >= 2): each record, preprocessed, on the grid
   std::vector<Record> replicates;  // on the grid
   ScatterBand band;
   PhaseSegmentation phases;        // on the grid

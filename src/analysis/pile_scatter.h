@@ -14,6 +14,15 @@
 // records, by sqrt((1/K + 1/n) / (1 + 1/(n - 1)))), is the pile scatter; a parameter's sigma becomes the
 // larger of its fit's and that. Needs 3 or more replicates (else left alone). No runs are
 // spent: the physical responses are those already simulated.
+//
+// A series of K >= 3 records (aligned_comparison.h: measured_series) holds K more piles: each
+// record against the mean of the others shows their scatter with the rig's effects cancelled
+// (a gain, an offset or a lag common to the records), so for the parameters of instrumental
+// effects the records' leave-one-out values count with the replicates', per pile (n + K
+// piles). Measured on the small dig: ten truth piles lag ten baselines by 0.096 s, a lag the
+// baselines' scatter alone put at 4 sigma (every record alone: 0-0.3 s); pooled, 2.6 sigma.
+// A physical parameter is read through the response at the model's value, which the
+// records' effect has moved away from: it keeps the replicates' scatter alone.
 #pragma once
 
 #include <string>

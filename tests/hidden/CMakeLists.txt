@@ -6,9 +6,9 @@
 #   scatter (payload 2.7-4.2 kg across seeds) swamps the hidden effects in one record, and the
 #   single-record tests but the null case fail (docs/analysis.md, "Tests that hide an effect").
 #   The series_* tests (since session 15) diagnose ten records of ten piles together against
-#   ten baselines, where a bucket friction of 12-16 deg is found, alone and with an offset;
-#   a load-cell gain is fitted right but tied with a spurious lag (series_instrumental fails,
-#   `long`; docs/analysis.md, "A series of records").
+#   ten baselines, where a bucket friction of 12-16 deg is found, alone and with an offset,
+#   and a load-cell gain (session 16: once the records' own scatter counts, a lag no longer
+#   ties with it; docs/analysis.md, "A series of records").
 # - label `hidden_fine`: scenes/small-dig-fine.yaml (about 620 grains of 20-40 mm), each run
 #   about six times the cost (about 20 min for all but the paper's case). Session 12: the null
 #   and the instrumental cases pass; the friction of the physical and pair cases is not
@@ -61,6 +61,6 @@ function(add_hidden_tests prefix scene label in_ci with_series)
   endforeach()
 endfunction()
 
-add_hidden_tests(hidden small-dig.yaml hidden "baseline;null;series_baseline;series_null;series_physical;series_pair" ON)
+add_hidden_tests(hidden small-dig.yaml hidden "baseline;null;series_baseline;series_null;series_instrumental;series_physical;series_pair" ON)
 # the fine scene's series would cost about six times as much and has not been run
 add_hidden_tests(hidden_fine small-dig-fine.yaml hidden_fine "" OFF)

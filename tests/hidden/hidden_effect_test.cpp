@@ -292,10 +292,11 @@ TEST(HiddenEffect, series_null_NoEffectIsNoSignificantDiscrepancy) {
 
 // A load-cell gain (the single-record test's range) with two spikes in each record, on the
 // plain truth piles: on one record of this dig the truth pile's own payload reads as a gain
-// (1.32 +- 0.20 fitted for 1.34, not named). Session 15: the series fits the gain within the
-// tolerance (1.296 +- 0.073) but ties it with a time lag of 0.096 +- 0.018 s that nothing hid
-// (both stay beyond 3 sigma fitted together), so nothing is extended and the error check
-// fails: label long.
+// (1.32 +- 0.20 fitted for 1.34, not named). Session 15: the series fitted the gain within the
+// tolerance (1.296 +- 0.073) but tied it with a time lag of 0.096 +- 0.018 s that nothing hid.
+// These ten truth piles do lag the ten baselines by about that (every record fitted alone:
+// 0-0.3 s), more than the baselines' own scatter said; since session 16 the records' scatter
+// counts too (pile_scatter.h): the lag is 0.096 +- 0.037 s, the gain named alone.
 TEST(HiddenEffect, series_instrumental_SensorGainIsFoundInASeries) {
   const double gain = secret_draw(0x6a1f, kGainRange[0], kGainRange[1]);
   expect_gain_found(
