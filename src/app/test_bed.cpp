@@ -125,7 +125,8 @@ MemoryUse memory_use(const dem::State& s) {
                       bytes(w.part_contact) + bytes(w.part_force) +
                       bytes(w.adjacency_begin) + bytes(w.adjacency) + bytes(w.part_adjacency_begin) + bytes(w.part_adjacency) +
                       bytes(w.face_begin) + bytes(w.world_face_normals) + bytes(w.world_face_offsets_m) +
-                      bytes(w.travel) + bytes(w.pair_clear_until) + bytes(w.pair_steady) + bytes(w.part_pair_steady) +
+                      bytes(w.travel) + bytes(w.pair_clear_until) + bytes(w.part_pair_clear_until) + bytes(w.pair_steady) +
+                      bytes(w.part_pair_steady) +
                       bytes(w.part_travel);
   return m;
 }

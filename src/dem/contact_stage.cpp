@@ -111,6 +111,7 @@ void update_world_geometry(const Model& model, State& state) {
     // no previous vertices to measure the motion from: no pair may be skipped
     w.travel.assign(p.size(), 0);
     w.pair_clear_until.clear();
+    w.part_pair_clear_until.clear();
     w.pair_steady.clear();
     w.part_pair_steady.clear();
   }
@@ -182,6 +183,7 @@ void detect_contacts(const Model& model, State& state) {
   // thresholds of another list (rebuilt, or loaded from a checkpoint): test every pair
   if (w.pair_clear_until.size() != pairs.size() || w.clearance_builds != state.neighbours.builds) {
     w.pair_clear_until.assign(pairs.size(), kNoClearance);
+    w.part_pair_clear_until.clear();
     w.pair_steady.clear();
     w.part_pair_steady.clear();
     w.clearance_builds = state.neighbours.builds;
@@ -190,6 +192,7 @@ void detect_contacts(const Model& model, State& state) {
   auto& part_pairs = state.neighbours.part_pairs;
   if (w.pair_steady.size() != pairs.size()) w.pair_steady.assign(pairs.size(), SteadyRecord{});
   if (w.part_pair_steady.size() != part_pairs.size()) w.part_pair_steady.assign(part_pairs.size(), SteadyRecord{});
+  if (w.part_pair_clear_until.size() != part_pairs.size()) w.part_pair_clear_until.assign(part_pairs.size(), kNoClearance);
   const int np = static_cast<int>(pairs.size());
   const bool touching_known = w.particle_touching.size() == pairs.size();
   running_cost(
@@ -245,14 +248,20 @@ void detect_contacts(const Model& model, State& state) {
         PartPair& pair = part_pairs[static_cast<size_t>(k)];
         const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(pair.body)] + pair.part);
         const std::int64_t travelled = w.travel[static_cast<size_t>(pair.particle)] + w.part_travel[q];
+        // apart by the last test's bound: its result stands, as for the particle pairs
+        std::int64_t& clear_until = w.part_pair_clear_until[static_cast<size_t>(k)];
+        if (travelled < clear_until) continue;
         const PlacedConvex part = placed_part(model, state, pair.body, pair.part);
         const double scale_m = state.particles.position_m[static_cast<size_t>(pair.particle)].norm() +
                                particle_radius_m(model, state, static_cast<size_t>(pair.particle)) +
                                part.pose.position_m.norm() + part.shape->bounding_radius_m();
         SteadyFace steady = steady_face_request(w.part_pair_steady[static_cast<size_t>(k)], travelled);
-        w.part_contact[static_cast<size_t>(k)] =
+        const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)] =
             find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
         update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);
+        clear_until = g.separated_by_cached_plane
+                          ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
+                          : kNoClearance;
       }
     }
   }

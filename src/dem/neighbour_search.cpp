@@ -304,6 +304,9 @@ bool update_neighbour_lists(const Model& model, State& state) {
   carry(w.particle_contact, from_pairs, old_pairs, records_valid, ContactGeometry{});
   carry(w.pair_steady, from_pairs, old_pairs, records_valid, SteadyRecord{});
   carry(w.part_pair_steady, from_parts, old_parts, records_valid, SteadyRecord{});
+  // a skipped particle-part pair keeps its last result: both go with it
+  carry(w.part_pair_clear_until, from_parts, old_parts, records_valid, kNoClearance);
+  carry(w.part_contact, from_parts, old_parts, records_valid, ContactGeometry{});
   NeighbourLists& nl = state.neighbours;
   nl.reference_position_m = state.particles.position_m;
   nl.reference_body_pose.clear();

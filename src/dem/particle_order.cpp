@@ -160,6 +160,7 @@ void reorder_particles(State& state, const std::vector<int>& order) {
   });
   permute(parts, by_part);
   permute(w.part_pair_steady, by_part);
+  permute(w.part_pair_clear_until, by_part);
   permute(w.part_contact, by_part);
   permute(w.part_force, by_part);
   permute(w.part_touching, by_part);

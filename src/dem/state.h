@@ -116,6 +116,7 @@ struct Workspace {
   // the exact skip of separated particle pairs (separation_bound.h)
   std::vector<std::int64_t> travel;            // per particle: odometer of its largest vertex displacement
   std::vector<std::int64_t> pair_clear_until;  // per particle pair: not tested while travel[a] + travel[b] < this
+  std::vector<std::int64_t> part_pair_clear_until;  // per particle-part pair: travel[particle] + part_travel[part]
   std::int64_t clearance_builds = -1;          // the neighbour-list build those thresholds belong to
   // the exact skip of the face search of steady contacts (steady_face.h), per particle
   // pair and per particle-part pair; the parts' odometers, per part (part_begin order)

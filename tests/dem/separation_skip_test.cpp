@@ -1,4 +1,5 @@
-// The exact skip of separated pairs (dem/separation_bound.h): a run with it must
+// The exact skip of separated pairs (dem/separation_bound.h), particle pairs and (since
+// session 16) particle-part pairs: a run with it must
 // be bit-identical to a run that tests every pair at every step, and it must
 // actually skip. Clearing the thresholds before a step makes that step test
 // every pair, which is the run without the skip.
@@ -19,6 +20,7 @@ namespace {
 
 void step_without_skip(const Model& m, State& s) {
   s.work.pair_clear_until.clear();
+  s.work.part_pair_clear_until.clear();
   step(m, s);
 }
 
@@ -31,6 +33,47 @@ int armed_pairs(const State& s) {
         s.work.pair_clear_until[k])
       ++n;
   return n;
+}
+
+// particle-part pairs the next step will not test
+int armed_part_pairs(const State& s) {
+  int n = 0;
+  const auto& pairs = s.neighbours.part_pairs;
+  for (size_t k = 0; k < pairs.size() && k < s.work.part_pair_clear_until.size(); ++k) {
+    const size_t q = static_cast<size_t>(s.work.part_begin[static_cast<size_t>(pairs[k].body)] + pairs[k].part);
+    if (s.work.travel[static_cast<size_t>(pairs[k].particle)] + s.work.part_travel[q] < s.work.part_pair_clear_until[k])
+      ++n;
+  }
+  return n;
+}
+
+// A spinning particle falls towards the floor plate from 1.5 mm: the contact must start
+// at the same step as when the pair is tested at every step, every bit the same.
+TEST(SeparationSkip, ParticleApproachingAPlateIsDetectedAtTheSameStep) {
+  Model m = test::model_with_floor();
+  m.gravity_m_s2.setZero();
+  m.dt_s = 2e-5;
+  State s;
+  init_bodies(m, s);
+  const double size = 0.012;  // m
+  const double r = m.shapes[4].shape.bounding_radius_m() * size;
+  add_particle(m, s, 4, size, Pose{Vec3(0.01, 0, r + 0.0015), Quat(Eigen::AngleAxisd(0.5, Vec3(1, 1, 0).normalized()))},
+               Vec3(0, 0, -0.2));
+  s.particles.angular_momentum_kg_m2_s[0] = s.particles.inertia_kg_m2[0].cwiseProduct(Vec3(3.0, 0, 10.0));  // rad/s
+  State full = s;
+  int touch_skip = -1, touch_full = -1, skipped_steps = 0;
+  for (int i = 0; i < 20000 && (touch_skip < 0 || touch_full < 0 || i < touch_full + 200); ++i) {
+    skipped_steps += armed_part_pairs(s) > 0 ? 1 : 0;
+    step(m, s);
+    step_without_skip(m, full);
+    ASSERT_EQ(state_hash(s), state_hash(full)) << "step " << i;
+    ASSERT_EQ(s.neighbours.part_pairs.size(), 1u);
+    if (touch_skip < 0 && s.work.part_contact[0].touching) touch_skip = i;
+    if (touch_full < 0 && full.work.part_contact[0].touching) touch_full = i;
+  }
+  ASSERT_GE(touch_full, 0) << "the particle never met the plate: the test would prove nothing";
+  EXPECT_EQ(touch_skip, touch_full);
+  EXPECT_GT(skipped_steps, 10);  // the skip did happen while the particle fell
 }
 
 // A spinning elongated particle drifts towards a tilted cube from a gap of
@@ -70,9 +113,10 @@ TEST(SeparationSkip, PourIsBitIdenticalToTestingEveryPair) {
   const Model& m = pour.model;
   State& s = pour.state;
   State full = s;
-  long skipped = 0, touching = 0;
+  long skipped = 0, skipped_parts = 0, touching = 0;
   for (int i = 0; i < 3000; ++i) {
     skipped += armed_pairs(s);
+    skipped_parts += armed_part_pairs(s);
     step(m, s);
     step_without_skip(m, full);
     if (i % 100 == 99) {
@@ -83,6 +127,7 @@ TEST(SeparationSkip, PourIsBitIdenticalToTestingEveryPair) {
   EXPECT_EQ(state_hash(s), state_hash(full));
   EXPECT_GT(touching, 1000);   // the pour made contacts
   EXPECT_GT(skipped, 10000);   // and skipped many separated pairs
+  EXPECT_GT(skipped_parts, 1000);  // and particle-floor pairs
 }
 
 TEST(SeparationSkip, OdometerUnitsAreConservative) {
