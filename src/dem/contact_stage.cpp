@@ -86,9 +86,10 @@ void running_cost(size_t n, Cost cost, std::vector<std::int64_t>& prefix) {
 }
 // A particle pair that touched at the last step runs the whole query and the contact
 // law again; most others are skipped or settled by their bounding spheres. (8 levels
-// the two threads' detection times on the bench's bed within 2 %.) Every particle-part
-// pair runs the query, touching or not: they cost alike (measured: weighting the
-// touching ones 8 left the bench's threads at 0.36 and 0.52 s; even, 4 % faster).
+// the two threads' detection times on the bench's bed within 2 %.) The particle-part
+// pairs count alike (measured before their separation skip: weighting the touching ones
+// 8 left the bench's threads at 0.36 and 0.52 s; even, 4 % faster); the queue evens out
+// the skipped ones.
 constexpr std::int64_t kTouchingPairCost = 8;
 std::int64_t even_cost(size_t) { return 1; }
 
