@@ -47,41 +47,67 @@ int armed_part_pairs(const State& s) {
   return n;
 }
 
-// A spinning particle falls towards the floor plate from 1.5 mm: the contact must start
-// at the same step as when the pair is tested at every step, every bit the same.
-TEST(SeparationSkip, ParticleApproachingAPlateIsDetectedAtTheSameStep) {
+// the floor of test::model_with_floor, no gravity, a small step (s)
+Model weightless_floor() {
   Model m = test::model_with_floor();
   m.gravity_m_s2.setZero();
   m.dt_s = 2e-5;
+  return m;
+}
+
+// The approach of one pair (a particle pair, or with `plate` a particle and a part), run
+// with the skip and, from a copy, testing every pair at every step, until both have
+// touched and 200 steps more: the step at which each touched first, and how many steps
+// the skip had the pair armed. Every bit must agree at every step.
+struct Approach {
+  int touch_skip = -1, touch_full = -1, skipped_steps = 0;
+};
+Approach approach(const Model& m, State s, bool plate) {
+  State full = s;
+  const auto touching = [plate](const State& x) {
+    const auto& c = plate ? x.work.part_contact : x.work.particle_contact;
+    return c.size() == 1 && c[0].touching;
+  };
+  Approach r;
+  for (int i = 0; i < 20000 && (r.touch_skip < 0 || r.touch_full < 0 || i < r.touch_full + 200); ++i) {
+    r.skipped_steps += (plate ? armed_part_pairs(s) : armed_pairs(s)) > 0 ? 1 : 0;
+    step(m, s);
+    step_without_skip(m, full);
+    EXPECT_EQ(state_hash(s), state_hash(full)) << "step " << i;
+    EXPECT_EQ(plate ? s.neighbours.part_pairs.size() : s.neighbours.particle_pairs.size(), 1u) << "step " << i;
+    if (::testing::Test::HasFailure()) break;
+    if (r.touch_skip < 0 && touching(s)) r.touch_skip = i;
+    if (r.touch_full < 0 && touching(full)) r.touch_full = i;
+  }
+  return r;
+}
+
+// the pair met (else the test proves nothing), at the same step with and without the skip,
+// and the skip did happen while it approached
+void expect_first_contact_at_the_same_step(const Approach& r) {
+  ASSERT_GE(r.touch_full, 0) << "the bodies never met";
+  EXPECT_EQ(r.touch_skip, r.touch_full);
+  EXPECT_GT(r.skipped_steps, 10);
+}
+
+// A spinning particle falls towards the floor plate from 1.5 mm: the contact must start
+// at the same step as when the pair is tested at every step, every bit the same.
+TEST(SeparationSkip, ParticleApproachingAPlateIsDetectedAtTheSameStep) {
+  const Model m = weightless_floor();
   State s;
   init_bodies(m, s);
   const double size = 0.012;  // m
-  const double r = m.shapes[4].shape.bounding_radius_m() * size;
-  add_particle(m, s, 4, size, Pose{Vec3(0.01, 0, r + 0.0015), Quat(Eigen::AngleAxisd(0.5, Vec3(1, 1, 0).normalized()))},
+  const double radius_m = m.shapes[4].shape.bounding_radius_m() * size;
+  add_particle(m, s, 4, size, Pose{Vec3(0.01, 0, radius_m + 0.0015), Quat(Eigen::AngleAxisd(0.5, Vec3(1, 1, 0).normalized()))},
                Vec3(0, 0, -0.2));
   s.particles.angular_momentum_kg_m2_s[0] = s.particles.inertia_kg_m2[0].cwiseProduct(Vec3(3.0, 0, 10.0));  // rad/s
-  State full = s;
-  int touch_skip = -1, touch_full = -1, skipped_steps = 0;
-  for (int i = 0; i < 20000 && (touch_skip < 0 || touch_full < 0 || i < touch_full + 200); ++i) {
-    skipped_steps += armed_part_pairs(s) > 0 ? 1 : 0;
-    step(m, s);
-    step_without_skip(m, full);
-    ASSERT_EQ(state_hash(s), state_hash(full)) << "step " << i;
-    ASSERT_EQ(s.neighbours.part_pairs.size(), 1u);
-    if (touch_skip < 0 && s.work.part_contact[0].touching) touch_skip = i;
-    if (touch_full < 0 && full.work.part_contact[0].touching) touch_full = i;
-  }
-  ASSERT_GE(touch_full, 0) << "the particle never met the plate: the test would prove nothing";
-  EXPECT_EQ(touch_skip, touch_full);
-  EXPECT_GT(skipped_steps, 10);  // the skip did happen while the particle fell
+  expect_first_contact_at_the_same_step(approach(m, s, true));
 }
 
 // A spinning elongated particle drifts towards a tilted cube from a gap of
 // 1.5 mm: the contact must start at the same step, and every bit must agree.
 TEST(SeparationSkip, ApproachingPairIsDetectedAtTheSameStep) {
-  Model m = test::model_with_floor();
-  m.gravity_m_s2.setZero();
-  m.dt_s = 2e-5;
+  const Model m = weightless_floor();
   State s;
   init_bodies(m, s);
   const double size = 0.012;  // m
@@ -90,20 +116,7 @@ TEST(SeparationSkip, ApproachingPairIsDetectedAtTheSameStep) {
   // the parallelepiped's bounding sphere 1.5 mm clear of the cube's, within the 2 mm skin
   add_particle(m, s, 4, size, Pose{Vec3(r0 + r4 + 0.0015, 0.001, 0.05), Quat::Identity()}, Vec3(-0.3, 0, 0));
   s.particles.angular_momentum_kg_m2_s[1] = s.particles.inertia_kg_m2[1].cwiseProduct(Vec3(0, 0, 20.0));  // rad/s
-  State full = s;
-  int touch_skip = -1, touch_full = -1, skipped_steps = 0;
-  for (int i = 0; i < 20000 && (touch_skip < 0 || touch_full < 0 || i < touch_full + 200); ++i) {
-    skipped_steps += armed_pairs(s) > 0 ? 1 : 0;
-    step(m, s);
-    step_without_skip(m, full);
-    ASSERT_EQ(state_hash(s), state_hash(full)) << "step " << i;
-    ASSERT_EQ(s.neighbours.particle_pairs.size(), 1u);
-    if (touch_skip < 0 && s.work.particle_contact[0].touching) touch_skip = i;
-    if (touch_full < 0 && full.work.particle_contact[0].touching) touch_full = i;
-  }
-  ASSERT_GE(touch_full, 0) << "the particles never met: the test would prove nothing";
-  EXPECT_EQ(touch_skip, touch_full);
-  EXPECT_GT(skipped_steps, 10);  // the skip did happen while the pair approached
+  expect_first_contact_at_the_same_step(approach(m, s, false));
 }
 
 // A small pour: particles fall from a lattice, meet, bounce and rest. Every pair
