@@ -22,7 +22,9 @@
 // piles). Measured on the small dig: ten truth piles lag ten baselines by 0.096 s, a lag the
 // baselines' scatter alone put at 4 sigma (every record alone: 0-0.3 s); pooled, 2.6 sigma.
 // A physical parameter is read through the response at the model's value, which the
-// records' effect has moved away from: it keeps the replicates' scatter alone.
+// records' effect has moved away from: it keeps the replicates' scatter alone. A rig whose
+// effect drifts from record to record (an offset that wanders) widens the scatter: the mean
+// effect is then named with the larger sigma, the conservative side.
 #pragma once
 
 #include <string>
