@@ -130,10 +130,15 @@ std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector
   std::ostringstream md;
   md << "# Diagnosis: " << in.measured_file << "\n\n**Verdict: " << d.verdict << "** (simulation runs spent: "
      << d.runs_spent << ")\n\n";
-  if (in.aligned && in.aligned->measured_records > 1)
+  if (in.aligned && in.aligned->measured_records > 1) {
     md << "The measurement is the mean of a series of " << in.aligned->measured_records
        << " records (each on its own pile, on the first one's clock): the band, the weights and the sigmas count "
-          "the chaos of that many piles averaged.\n\n";
+          "the chaos of that many piles averaged";
+    if (in.aligned->measured_series.size() >= 3)
+      md << "; the sigmas of the instrumental effects also count the records' own scatter (each record against "
+            "the others, where the rig's effects cancel; docs/analysis.md, \"A series of records\")";
+    md << ".\n\n";
+  }
   for (const NamedEffect& n : d.effects) {
     md << "- **" << n.effect << "**";
     for (const ParameterEstimate& p : n.parameters) md << ": " << parameter_text(p);
