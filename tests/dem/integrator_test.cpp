@@ -86,7 +86,6 @@ TEST(Integrator, AngularMomentumIsConservedThroughStep) {
   EXPECT_NEAR(s.particles.orientation[0].norm(), 1.0, 1e-14);
 }
 
-
 // integrate_particles turns the particles several at a time (their chains overlap in the
 // core) and the remainder one by one: every particle must come out as rotate_free_body
 // alone turns it, to the bit, whichever group it falls in (19: two groups of 8 and 3 left)
@@ -116,6 +115,7 @@ TEST(Integrator, ParticlesTurnedInGroupsMatchTheFreeBodyOneByOne) {
     EXPECT_EQ(s.particles.orientation[k].coeffs(), expected[k].coeffs()) << "particle " << i;
   }
 }
+
 TEST(Integrator, GlobalDampingOpposesMotion) {
   Model m;
   m.shapes = test::six_prototypes();
