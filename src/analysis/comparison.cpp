@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "analysis/prediction_band.h"
+#include "analysis/robust_statistics.h"
 
 namespace analysis {
 
@@ -30,6 +31,8 @@ ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind ki
   ScatterBand band;
   band.time_s = replicates.front().time_s;
   band.replicates = replicates.size();
+  band.members.assign(replicates.begin(), replicates.end());
+  band.new_draws = new_draws;
   const std::size_t n = band.time_s.size();
   const auto count = static_cast<double>(replicates.size());
   for (Component c : components) {
@@ -78,8 +81,30 @@ const ComponentComparison* Comparison::find(std::optional<Phase> phase, Componen
 
 namespace {
 
-ComponentComparison judge(const Record& measured, const ScatterBand& band, Component c, std::size_t begin,
-                          std::size_t end, double noise_sigma_N, const SignificanceOptions& options) {
+// the mean of each record's force c over [begin, end)
+std::vector<double> phase_means(std::span<const Record> records, Component c, std::size_t begin, std::size_t end) {
+  std::vector<double> means;
+  for (const Record& r : records) {
+    double sum = 0.0;
+    for (std::size_t i = begin; i < end; ++i) sum += r.force(c)[i];
+    means.push_back(sum / static_cast<double>(end - begin));
+  }
+  return means;
+}
+
+// T of the phase-mean rule over [begin, end) (comparison.h); 0 with fewer than two members
+double phase_mean_tolerance_N(const ScatterBand& band, std::span<const Record> measured_series, Component c,
+                              std::size_t begin, std::size_t end, double noise_width_N, double cell_coverage) {
+  if (band.members.size() < 2) return 0.0;
+  const double scatter_N =
+      mean_difference_half_width(phase_means(band.members, c, begin, end),
+                                 phase_means(measured_series, c, begin, end), band.new_draws, cell_coverage);
+  return std::sqrt(scatter_N * scatter_N + noise_width_N * noise_width_N);
+}
+
+ComponentComparison judge(const Record& measured, std::span<const Record> measured_series, const ScatterBand& band,
+                          Component c, std::size_t begin, std::size_t end, double noise_sigma_N, double cell_coverage,
+                          const SignificanceOptions& options) {
   ComponentComparison out;
   out.component = c;
   out.samples = end - begin;
@@ -99,7 +124,10 @@ ComponentComparison judge(const Record& measured, const ScatterBand& band, Compo
   out.mean_residual_N = residual_sum / n;
   out.mean_tolerance_N = tolerance_sum / n;
   out.outside_fraction = static_cast<double>(outside) / n;
-  const bool offset = std::abs(out.mean_residual_N) > out.mean_tolerance_N;
+  if (options.mean_family_sigmas > 0.0)
+    out.phase_mean_tolerance_N = phase_mean_tolerance_N(band, measured_series, c, begin, end, noise_width_N, cell_coverage);
+  const bool offset = std::abs(out.mean_residual_N) > out.mean_tolerance_N ||
+                      (out.phase_mean_tolerance_N > 0.0 && std::abs(out.mean_residual_N) > out.phase_mean_tolerance_N);
   const bool shape = out.outside_fraction > options.max_outside_fraction;
   out.significant = offset || shape;
   out.reason = offset && shape ? "offset and shape" : offset ? "offset" : shape ? "shape" : "";
@@ -109,14 +137,28 @@ ComponentComparison judge(const Record& measured, const ScatterBand& band, Compo
 }  // namespace
 
 Comparison compare(const Record& measured, const ScatterBand& band, const PhaseSegmentation& phases,
-                   const PerComponent& noise_sigma_N, const SignificanceOptions& options) {
+                   const PerComponent& noise_sigma_N, const SignificanceOptions& options,
+                   std::span<const Record> measured_series) {
   const Record centre = band.centre_record();
   Comparison result;
   result.metrics = compute_metrics(measured, centre, phases);
   const std::vector<Component> components = common_components(measured, centre);
+  auto check_samples = [&](std::span<const Record> records, const char* what) {
+    for (const Record& r : records)
+      for (Component c : components)
+        if (r.force(c).size() != band.time_s.size())
+          throw std::invalid_argument(std::string("comparison: ") + what + " lacks samples of the " +
+                                      std::string(component_name(c)) + " force");
+  };
+  check_samples(band.members, "a replicate of the band");
+  check_samples(measured_series, "a record of the measured series");
+  const double cells = static_cast<double>(components.size() * (phases.intervals.size() + 1));
+  const double cell_coverage =
+      options.mean_family_sigmas > 0.0 ? 1.0 - (1.0 - gaussian_coverage(options.mean_family_sigmas)) / cells : 0.0;
   auto add = [&](std::optional<Phase> phase, std::size_t begin, std::size_t end) {
     for (Component c : components) {
-      ComponentComparison cc = judge(measured, band, c, begin, end, noise_sigma_N[static_cast<std::size_t>(c)], options);
+      ComponentComparison cc =
+          judge(measured, measured_series, band, c, begin, end, noise_sigma_N[static_cast<std::size_t>(c)], cell_coverage, options);
       cc.phase = phase;
       result.any_significant = result.any_significant || cc.significant;
       result.components.push_back(std::move(cc));

@@ -12,6 +12,15 @@
 //   - offset:  |mean(r)| > mean(tau): the phase-mean difference lies outside the
 //              average tolerance. Deliberately conservative: a per-sample width
 //              is compared with a mean, so a flagged offset is well outside the scatter.
+//              Or, with >= 2 replicates, |mean(r)| > T: the phase mean against the
+//              scatter of the replicates' own phase means s_m (a mean over several
+//              chaos correlation times scatters less than a sample: ~sqrt(7) less over
+//              a 1 s penetration, session 16), T = sqrt((f s_m)^2 + (k_n sigma_n)^2)
+//              with f s_m the half-width for a difference of means (prediction_band.h:
+//              mean_difference_half_width; a series of >= 3 records brings its own scatter,
+//              Welch) at coverage 1 - (1 - p) / m: m the cells judged (components x
+//              (phases + whole record)), so that all m together pass a null measurement
+//              with probability >= p (Bonferroni; p from mean_family_sigmas).
 //   - shape:   the fraction of samples with |r_i| > tau_i exceeds
 //              max_outside_fraction (0.25; a 2-sigma band leaves ~5% outside when
 //              the measurement is just another realisation, min..max of 3 replicates ~50%:
@@ -35,6 +44,10 @@ struct ScatterBand {
   std::array<std::vector<double>, 3> centre_N;      // indexed by Component; empty if absent
   std::array<std::vector<double>, 3> half_width_N;  // >= 0
   std::size_t replicates = 0;
+  // the replicate records on the band's times (empty for a single run or a band given
+  // directly) and how many more draws the band holds the mean of: the phase-mean rule
+  std::vector<Record> members;
+  std::size_t new_draws = 1;
 
   // the centre as a record (forces only), for metrics
   Record centre_record() const;
@@ -57,6 +70,9 @@ ScatterBand band_from_single(const Record& simulated);
 struct SignificanceOptions {
   double noise_sigmas = 2.0;         // k_n
   double max_outside_fraction = 0.25;
+  // the phase-mean rule's family coverage in Gaussian sigmas (2: all cells together pass a
+  // null measurement 95 % of the time); 0 switches the rule off (the gate before session 17)
+  double mean_family_sigmas = 2.0;
 };
 
 struct ComponentComparison {
@@ -65,6 +81,7 @@ struct ComponentComparison {
   std::size_t samples = 0;
   double mean_residual_N = 0.0;   // mean(meas - centre)
   double mean_tolerance_N = 0.0;  // mean(tau)
+  double phase_mean_tolerance_N = 0.0;  // T; 0: not judged (fewer than two replicates)
   double outside_fraction = 0.0;
   bool significant = false;
   std::string reason;  // "offset", "shape", "offset and shape" or ""
@@ -78,7 +95,11 @@ struct Comparison {
 };
 
 // measured on the band's times (1e-9 s); noise_sigma_N per component, e.g. from preprocess().
+// measured_series: the records whose mean `measured` is, on the same times (a series); from
+// three on, their own scatter is the measurement's in the phase-mean rule (Welch), otherwise
+// the runs' stands for it.
 Comparison compare(const Record& measured, const ScatterBand& band, const PhaseSegmentation& phases,
-                   const PerComponent& noise_sigma_N, const SignificanceOptions& options = {});
+                   const PerComponent& noise_sigma_N, const SignificanceOptions& options = {},
+                   std::span<const Record> measured_series = {});
 
 }  // namespace analysis

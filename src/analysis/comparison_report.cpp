@@ -83,6 +83,7 @@ scene::JsonValue comparison_json(const ComparisonReportInput& in) {
                           .set("samples", static_cast<std::int64_t>(cc.samples))
                           .set("mean_residual_N", cc.mean_residual_N)
                           .set("mean_tolerance_N", cc.mean_tolerance_N)
+                          .set("phase_mean_tolerance_N", cc.phase_mean_tolerance_N)
                           .set("outside_fraction", cc.outside_fraction)
                           .set("significant", cc.significant)
                           .set("reason", cc.reason));
@@ -129,8 +130,8 @@ std::string comparison_markdown(const ComparisonReportInput& in, const std::vect
        << " | " << p.end - p.begin << " |\n";
   md << "\n## Metrics (simulated = the band's centre)\n\n"
         "| phase | component | RMSE (N) | bias sim-meas (N) | peak meas (N) | peak sim (N) | peak ratio | peak shift (s) "
-        "| mean meas-sim (N) | tolerance (N) | outside | significant |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| mean meas-sim (N) | tolerance (N) | phase-mean tolerance (N) | outside | significant |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto rows = [&](const PhaseMetrics& pm) {
     for (const ComponentMetrics& m : pm.components) {
       const ComponentComparison* cc = c.find(pm.phase, m.component);
@@ -139,6 +140,7 @@ std::string comparison_markdown(const ComparisonReportInput& in, const std::vect
          << format_number(m.peak_simulated_N, 4) << " | " << format_number(m.peak_ratio, 3) << " | "
          << format_number(m.peak_shift_s, 3) << " | " << (cc ? format_number(cc->mean_residual_N, 3) : "") << " | "
          << (cc ? format_number(cc->mean_tolerance_N, 3) : "") << " | "
+         << (cc && cc->phase_mean_tolerance_N > 0.0 ? format_number(cc->phase_mean_tolerance_N, 3) : "") << " | "
          << (cc ? format_number(100.0 * cc->outside_fraction, 3) + " %" : "") << " | "
          << (cc && cc->significant ? "**yes** (" + cc->reason + ")" : "no") << " |\n";
     }
@@ -152,7 +154,11 @@ std::string comparison_markdown(const ComparisonReportInput& in, const std::vect
   md << "A difference is significant when the phase-mean residual exceeds the mean tolerance tau = sqrt(h^2 + ("
      << format_number(in.significance.noise_sigmas) << " sigma_n)^2) (offset), or more than "
      << format_number(100.0 * in.significance.max_outside_fraction) << " % of the samples lie outside tau (shape); h "
-        "is the band's half-width, sigma_n the measurement noise (docs/measured-data.md).\n\n## Plots\n\n";
+        "is the band's half-width, sigma_n the measurement noise. With two or more runs the phase mean is also "
+        "judged against the scatter of the runs' own phase means (phase-mean tolerance; all the cells together "
+        "pass a measurement within the scatter as often as +-"
+     << format_number(in.significance.mean_family_sigmas)
+     << " sigma hold a Gaussian draw; docs/measured-data.md).\n\n## Plots\n\n";
   for (const std::string& f : plot_files) md << "![" << f << "](" << f << ")\n\n";
   return md.str();
 }

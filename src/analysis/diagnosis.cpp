@@ -217,7 +217,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     return options.weighted ? wald_delta_bic(current, candidate) : rss_delta_bic(current, candidate);
   };
   const Record centre = a.band.centre_record();
-  d.baseline_comparison = compare(a.measured, a.band, a.phases, a.noise_sigma_N, options.significance);
+  d.baseline_comparison = compare(a.measured, a.band, a.phases, a.noise_sigma_N, options.significance, a.measured_series);
 
   // spikes: more replaced samples than the filter touches in Gaussian noise, or in the
   // model's own records (their transients are no instrument's fault)
@@ -299,7 +299,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     for (Component c : kAllComponents)
       if (!band.half_width_N[static_cast<std::size_t>(c)].empty() && extended.force(c).empty())
         band.centre_N[static_cast<std::size_t>(c)] = a.band.centre_N[static_cast<std::size_t>(c)];
-    d.extended_comparison = compare(a.measured, band, a.phases, a.noise_sigma_N, options.significance);
+    d.extended_comparison = compare(a.measured, band, a.phases, a.noise_sigma_N, options.significance, a.measured_series);
   };
   if (spikes) d.effects.push_back(*spikes);
 

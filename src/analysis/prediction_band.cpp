@@ -41,4 +41,39 @@ ReplicateSpread replicate_spread(const std::vector<double>& values, std::size_t 
   return out;
 }
 
+namespace {
+
+struct MeanAndVariance {
+  double mean = 0.0;
+  double variance = 0.0;  // sample variance, n - 1 in the denominator
+};
+
+MeanAndVariance mean_and_variance(std::span<const double> values) {
+  MeanAndVariance out;
+  const auto n = static_cast<double>(values.size());
+  for (double v : values) out.mean += v / n;
+  for (double v : values) out.variance += (v - out.mean) * (v - out.mean) / (n - 1.0);
+  return out;
+}
+
+}  // namespace
+
+double mean_difference_half_width(std::span<const double> replicates, std::span<const double> new_values,
+                                  std::size_t new_draws, double coverage) {
+  if (replicates.size() < 2)
+    throw std::invalid_argument("band: a difference of means needs at least two replicates, got " +
+                                std::to_string(replicates.size()));
+  if (!(coverage > 0.0 && coverage < 1.0)) throw std::invalid_argument("band: coverage must lie in (0, 1)");
+  const MeanAndVariance r = mean_and_variance(replicates);
+  const auto n = static_cast<double>(replicates.size());
+  if (new_values.size() < 3)
+    return prediction_factor(replicates.size(), coverage, new_draws) * std::sqrt(r.variance);
+  const MeanAndVariance m = mean_and_variance(new_values);
+  const auto k = static_cast<double>(new_values.size());
+  const double a = r.variance / n, b = m.variance / k;
+  if (a + b == 0.0) return 0.0;
+  const double dof = (a + b) * (a + b) / (a * a / (n - 1.0) + b * b / (k - 1.0));
+  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), dof) * std::sqrt(a + b);
+}
+
 }  // namespace analysis

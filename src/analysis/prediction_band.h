@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace analysis {
@@ -36,5 +37,15 @@ struct ReplicateSpread {
   double next_sigma = 0.0;
 };
 ReplicateSpread replicate_spread(const std::vector<double>& values, std::size_t new_draws = 1);
+
+// The half-width that holds mean(new draws) - mean(replicates) with probability `coverage`
+// when both come from piles of the same mean (a null test of a difference of means, such as
+// a series' phase mean against the runs'). With at least three new values their own sample
+// std is their scatter (Welch's t with Welch-Satterthwaite degrees of freedom: a rig's piles
+// may scatter otherwise than the model's); with fewer, the replicates' std stands for the
+// scatter of the mean of `new_draws` draws (Student t with n - 1 degrees of freedom: the
+// prediction_factor above times the replicates' std). Needs n >= 2 replicates.
+double mean_difference_half_width(std::span<const double> replicates, std::span<const double> new_values,
+                                  std::size_t new_draws, double coverage);
 
 }  // namespace analysis

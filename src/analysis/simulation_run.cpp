@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <limits>
+
 #include "analysis/measured_csv.h"
 #include "analysis/record_checks.h"
 
@@ -76,8 +78,11 @@ SimulationRun load_run(const std::filesystem::path& run_dir) {
   csv_options.known_extra_columns = simulation_extra_columns();
   MeasuredCsv csv = read_measured_csv(run_dir / "forces.csv", csv_options);
   // the same row checks as a measurement, without the size-of-force unit checks: a
-  // short or gentle run may stay below the 2 N a real dig always exceeds
+  // short or gentle run may stay below the 2 N a real dig always exceeds, and a run's
+  // forces are in N by construction, however large (a grain wedged under the blade of
+  // small-dig-through gave 2.04 kN, beyond the 2 kN that flags kN written as N)
   RecordCheckOptions checks;
+  checks.max_plausible_force_N = std::numeric_limits<double>::infinity();
   checks.min_plausible_peak_force_N = 0.0;
   checks.min_plausible_motion_m = 0.0;
   checks.check_pitch_units = false;

@@ -72,7 +72,8 @@ int compare_command(const Args& raw) {
     input.run_dirs = runs;
     input.aligned = &aligned;
     const analysis::Comparison comparison =
-        analysis::compare(aligned.measured, aligned.band, aligned.phases, aligned.noise_sigma_N, input.significance);
+        analysis::compare(aligned.measured, aligned.band, aligned.phases, aligned.noise_sigma_N, input.significance,
+                          aligned.measured_series);
     input.comparison = &comparison;
     analysis::write_comparison_report(input, out_dir);
     if (json) {
@@ -83,11 +84,11 @@ int compare_command(const Args& raw) {
                                              : "no significant discrepancy");
       for (const analysis::ComponentComparison& c : comparison.components)
         if (c.significant)
-          std::printf("  %s, %s: mean measured - simulated %.3g N against a tolerance of %.3g N, %.0f%% of samples "
-                      "outside (%s)\n",
+          std::printf("  %s, %s: mean measured - simulated %.3g N against a tolerance of %.3g N (phase mean: %.3g N), "
+                      "%.0f%% of samples outside (%s)\n",
                       c.phase ? std::string(analysis::phase_name(*c.phase)).c_str() : "whole record",
                       std::string(analysis::component_name(c.component)).c_str(), c.mean_residual_N,
-                      c.mean_tolerance_N, 100.0 * c.outside_fraction, c.reason.c_str());
+                      c.mean_tolerance_N, c.phase_mean_tolerance_N, 100.0 * c.outside_fraction, c.reason.c_str());
       std::printf("  report: %s\n", (out_dir / "report.md").string().c_str());
     }
     return kExitOk;

@@ -88,5 +88,55 @@ TEST(PredictionBand, ReplicateSpreadIsTheStdOfOneMoreDraw) {
   EXPECT_DOUBLE_EQ(replicate_spread({1.0, 2.0, 3.0}, 3).next_sigma, std::sqrt(2.0 / 3.0));
 }
 
+// the share of trials in which mean(K new draws) - mean(n replicates) lies within the half-width,
+// the new draws with their own scatter; `own_scatter` false: the half-width is not told it
+double coverage_of_a_difference_of_means(std::size_t n, double replicate_sigma, std::size_t k, double new_sigma,
+                                         bool own_scatter, double coverage, int trials, std::mt19937_64& rng) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  int inside = 0;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> replicates(n), records(k);
+    for (double& v : replicates) v = 40.0 + replicate_sigma * unit(rng);
+    for (double& v : records) v = 40.0 + new_sigma * unit(rng);
+    double difference = 0.0;
+    for (double v : records) difference += v / static_cast<double>(k);
+    for (double v : replicates) difference -= v / static_cast<double>(n);
+    const double h =
+        mean_difference_half_width(replicates, own_scatter ? std::span<const double>(records) : std::span<const double>(),
+                                   k, coverage);
+    inside += std::abs(difference) <= h;
+  }
+  return static_cast<double>(inside) / trials;
+}
+
+// a series' phase mean against the runs': the records' own scatter (Welch) holds the difference
+// as often as asked, whether the rig's piles scatter less than the model's (the paper's case on
+// small-dig-through: 77 against 231 N), as much, or more
+TEST(MeanDifference, HoldsTheDifferenceOfMeansAsOftenAsAskedWithTheRecordsOwnScatter) {
+  std::mt19937_64 rng(2028);
+  constexpr int kTrials = 40000;  // binomial std of the share: 0.001 at 0.95, 0.0003 at 0.997
+  for (double coverage : {0.95, 0.997})
+    for (double new_sigma : {1.0, 3.0, 6.0}) {
+      const double held = coverage_of_a_difference_of_means(10, 3.0, 10, new_sigma, true, coverage, kTrials, rng);
+      // Welch-Satterthwaite is an approximation: within 0.006 of the asked coverage at 0.95,
+      // 0.002 at 0.997 (5-7 binomial std)
+      EXPECT_NEAR(held, coverage, coverage < 0.99 ? 0.006 : 0.002) << "records' sigma " << new_sigma;
+    }
+  // records that scatter a third as much as the runs: the runs' scatter standing for theirs
+  // misses less than half as often as asked (0.985 measured): too wide a gate, and the paper's
+  // case on a series was not seen (session 16)
+  EXPECT_GT(coverage_of_a_difference_of_means(10, 3.0, 10, 1.0, false, 0.95, kTrials, rng), 0.975);
+}
+
+// fewer than three records: the runs' scatter stands for theirs, the prediction band's factor
+TEST(MeanDifference, WithoutTheRecordsScatterIsThePredictionFactorTimesTheRunsStd) {
+  const std::vector<double> runs = {1.0, 2.0, 3.0};  // sample std 1
+  const std::vector<double> two_records = {10.0, 30.0};
+  EXPECT_DOUBLE_EQ(mean_difference_half_width(runs, {}, 1, 0.95), prediction_factor(3, 0.95, 1));
+  EXPECT_DOUBLE_EQ(mean_difference_half_width(runs, two_records, 2, 0.95), prediction_factor(3, 0.95, 2));
+  EXPECT_THROW(mean_difference_half_width(std::vector<double>{1.0}, {}, 1, 0.95), std::invalid_argument);
+  EXPECT_THROW(mean_difference_half_width(runs, {}, 1, 1.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace analysis

@@ -46,6 +46,17 @@ TEST(SimulationRun, ReadsForcesWithExtraColumnsAndRunJson) {
   std::filesystem::remove_all(dir);
 }
 
+// a run's forces are N by construction: a wedged grain's 2.5 kN is not kN written as N (the
+// unit check a measurement gets)
+TEST(SimulationRun, ReadsARunWhoseForceIsBeyondTheMeasurementsUnitCheck) {
+  const auto dir = temp_dir("strongrun");
+  testing::write_run_dir(dir, testing::surrogate_simulation_run({}, 3));
+  std::ofstream(dir / "forces.csv") << "time_s,fx_N,fz_N,x_m,z_m,pitch_deg\n0,0,0,0,0,0\n0.01,2500,-40,0.01,0,0\n"
+                                       "0.02,30,-2,0.02,0,0\n";
+  EXPECT_EQ(load_run(dir).record.force(Component::horizontal)[1], 2500.0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SimulationRun, BadFilesNameTheFileRowAndColumn) {
   const auto dir = temp_dir("badrun");
   testing::write_run_dir(dir, testing::surrogate_simulation_run({}, 3));
