@@ -330,6 +330,13 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
   auto simulate_references = [&] {
     for (std::size_t p = references.size(); p < piles.size(); ++p) references.push_back(simulate(on_pile(p, {})));
   };
+  // what a probe run on pile p is compared with: that pile's own baseline run (common random
+  // numbers), or the runs' mean for an effect whose probes make other grains
+  auto reference_for = [&](const EffectInfo& effect, std::size_t p) -> const Record& {
+    if (effect.other_grains) return centre;
+    simulate_references();
+    return references[p];
+  };
   // a model's fit: sigmas at least the pile scatter, widened by the physical responses' own
   auto fit_terms = [&](const std::vector<std::string>& terms) {
     ModelFit fit = fit_with_pile_scatter(a, context, terms);
@@ -348,7 +355,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       const ParameterEstimate* p = parameter(fit, name);
       if (!p || p->significance() < options.extension_significance) break;
       std::vector<PhysicalResponse>& per_pile = learnt[name];
-      const std::optional<double> next = next_probe_outward(per_pile.front().values, p->value, info->min, info->max);
+      const std::optional<double> next = next_probe_outward(per_pile.front().values, p->value,
+                                                            std::max(info->min, info->probe_floor), info->max);
       if (!next) break;
       ++extensions[name];
       const int runs_before = d.runs_spent;
@@ -356,7 +364,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
         const double key_value = scene_key_value(*info, input.scene_values);
         for (std::size_t k = 0; k < piles.size(); ++k)
           per_pile[k].add(*next, force_difference(simulate(on_pile(k, {scene_override(*info, *next, key_value)})),
-                                                  references[k]));
+                                                  reference_for(*info, k)));
       } catch (const std::exception& e) {
         d.messages.push_back(name + ": the probe at " + fmt(*next, 4) + " failed (" + e.what() + "); kept the fit");
         break;
@@ -385,17 +393,17 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       } else {
         const int runs_before = d.runs_spent;
         try {
-          simulate_references();
           std::vector<PhysicalResponse> per_pile;
           const double key_value = scene_key_value(*info, input.scene_values);
           for (std::size_t p = 0; p < piles.size(); ++p) {
             PhysicalResponse response;
             response.effect = name;
             response.baseline = model_value(*info, input.scene_values);
-            response.add(response.baseline, force_difference(references[p], references[p]));
+            const Record& reference = reference_for(*info, p);
+            response.add(response.baseline, force_difference(reference, reference));
             for (double probe : probe_values_for(*info, response.baseline))
               response.add(probe, force_difference(simulate(on_pile(p, {scene_override(*info, probe, key_value)})),
-                                                   references[p]));
+                                                   reference));
             per_pile.push_back(std::move(response));
           }
           responses[name] = mean_response(per_pile);
@@ -612,11 +620,16 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
       d.extended_overrides.push_back(scene_override(e, parameter(current, s)->value, scene_key_value(e, input.scene_values)));
     }
     if (options.confirm && input.simulator) {
-      // on every probe pile, the mean difference from its reference added to the centre
+      // on every probe pile, the mean difference from its reference added to the centre; the
+      // runs' mean is the reference of every pile when one of the effects makes other grains
+      const EffectInfo* unpaired = nullptr;
+      for (const std::string& s : physical)
+        if (find_effect(s)->other_grains) unpaired = find_effect(s);
       Record reference_run = centre;
       const double share = 1.0 / static_cast<double>(piles.size());
       for (std::size_t p = 0; p < piles.size(); ++p) {
-        const Record delta = force_difference(simulate(on_pile(p, d.extended_overrides)), references[p]);
+        const Record delta = force_difference(simulate(on_pile(p, d.extended_overrides)),
+                                              reference_for(unpaired ? *unpaired : *find_effect(physical.front()), p));
         for (Component c : centre.components())
           if (delta.has(c))
             for (std::size_t i = 0; i < centre.size(); ++i) reference_run.force(c)[i] += share * delta.force(c)[i];

@@ -14,7 +14,9 @@
 //      baseline centre directly; a physical one is simulated at its probe values
 //      on each probe pile (physical_response.h), its response averaged over the
 //      piles and interpolated, and its parameter fitted; the sigma adds how far the
-//      fit moves with the pile the response was learnt on (response_scatter.h). Score: BIC on effective samples (effect_model_fit.h);
+//      fit moves with the pile the response was learnt on (response_scatter.h). An effect
+//      whose probes make other grains (particle_size) is probed against the runs' mean,
+//      not a re-simulated reference of the same seed, which would share nothing with it. Score: BIC on effective samples (effect_model_fit.h);
 //      weighted fits (the default, sample_weights.h) take the likelihood gain from the
 //      new parameters' Wald statistic, their sigmas at least the pile scatter (pile_scatter.h).
 //      sensor_offset is tried on all cells and on each cell alone.

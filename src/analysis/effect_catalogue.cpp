@@ -28,11 +28,11 @@ const std::vector<EffectInfo>& effect_catalogue() {
       {"particle_size", EffectKind::physical,
        "the simulated gravel is coarser or finer than the real one (the paper's cause: particles 3x the "
        "real size make the vertical force too negative during penetration)",
-       "factor on every size of the grain size distribution (D50 scale)", "", 1.0, 0.3, 1.5, {0.7, 1.3},
+       "factor on every size of the grain size distribution (D50 scale)", "", 1.0, 0.3, 1.5, {0.6, 1.3},
        "soil.size_scale", true,
        "multiplies each size_m of soil.gsd (on top of the scene's own soil.size_scale); fewer, larger particles "
        "for a factor > 1",
-       true},
+       true, true, 0.5},
       {"interface_friction", EffectKind::physical,
        "bucket-soil friction differs from the particles' 35 deg the paper assumed", "bucket-soil friction angle",
        "deg", 35.0, 5.0, 50.0, {25.0, 45.0}, "contact.particle_bucket.friction_deg", true,
@@ -137,7 +137,8 @@ double model_value(const EffectInfo& effect, std::span<const std::pair<std::stri
 std::vector<double> probe_values_for(const EffectInfo& effect, double model_value) {
   std::vector<double> probes;
   for (double p : effect.probe_values) {
-    const double v = std::clamp(effect.relative ? p : p + (model_value - effect.baseline), effect.min, effect.max);
+    const double v = std::clamp(effect.relative ? p : p + (model_value - effect.baseline),
+                                std::max(effect.min, effect.probe_floor), effect.max);
     // a probe clamped onto the model's value or onto another probe would repeat a run
     if (v != model_value && std::find(probes.begin(), probes.end(), v) == probes.end()) probes.push_back(v);
   }

@@ -7,6 +7,7 @@
 // are fitted without re-simulation. docs/analysis.md has the table.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -33,6 +34,14 @@ struct EffectInfo {
   // the parameter is a factor on the scene's own value of scene_key (particle_size: a
   // scene of 20-40 mm grains probed at 0.7 means 14-28 mm), so its baseline is always 1
   bool relative = false;
+  // the probes make other grains (particle_size: another count of other sizes), so a probe
+  // run on a pile seed shares nothing with that seed's baseline run: its response is taken
+  // against the runs' mean, not paired with a re-simulated reference (physical_response.h)
+  bool other_grains = false;
+  // no probe (nor a probe's extension outward) below this, though a fit may go on to min:
+  // particle_size 0.5, since a run costs about size^-4 (grains x steps): on small-dig-through
+  // 0.6 makes 840 grains and 45 s of dig, 0.4 2 983 grains and 15 min
+  double probe_floor = -std::numeric_limits<double>::infinity();
   std::string scene_value(double value) const;  // the --set value, e.g. "0.5" (bucket_geometry: a file)
 };
 

@@ -5,7 +5,9 @@
 // quadratic response; beyond the probes it extrapolates, and says so).
 //
 // Probe runs use the same pile seed as the reference run (common random numbers):
-// the difference then shows the parameter, with much of the chaos cancelled.
+// the difference then shows the parameter, with much of the chaos cancelled. Not for an
+// effect whose probes make other grains (particle_size): there the reference is the runs'
+// mean (diagnosis.h).
 #pragma once
 
 #include <functional>

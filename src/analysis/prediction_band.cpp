@@ -24,9 +24,13 @@ double prediction_factor(std::size_t replicates, double coverage, std::size_t ne
     throw std::invalid_argument("band: a prediction band needs at least two replicates, got " +
                                 std::to_string(replicates));
   if (!(coverage > 0.0 && coverage < 1.0)) throw std::invalid_argument("band: coverage must lie in (0, 1)");
-  const auto n = static_cast<double>(replicates);
-  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), n - 1.0) *
-         std::sqrt(new_draws_variance_factor(replicates, new_draws));
+  return student_t_factor(replicates, coverage) * std::sqrt(new_draws_variance_factor(replicates, new_draws));
+}
+
+double student_t_factor(std::size_t values, double coverage) {
+  if (values < 2) throw std::invalid_argument("band: a t factor needs at least two values, got " + std::to_string(values));
+  if (!(coverage > 0.0 && coverage < 1.0)) throw std::invalid_argument("band: coverage must lie in (0, 1)");
+  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), static_cast<double>(values) - 1.0);
 }
 
 ReplicateSpread replicate_spread(const std::vector<double>& values, std::size_t new_draws) {

@@ -29,6 +29,9 @@ double new_draws_variance_factor(std::size_t replicates, std::size_t new_draws);
 // std::invalid_argument otherwise.
 double prediction_factor(std::size_t replicates, double coverage, std::size_t new_draws = 1);
 
+// t_{n-1}((1 + p) / 2): the factor on a standard error estimated from n values for coverage p
+double student_t_factor(std::size_t values, double coverage);
+
 // The replicates' mean and the standard deviation about it of the mean of new_draws more
 // draws, s sqrt(1/new_draws + 1/n) (s the sample std; 0 for fewer than two values): a side
 // figure of a pile, such as its bulk unit weight, compared with a measurement.

@@ -17,6 +17,15 @@
 // (sqrt(1 + 1/K) std alone covered a hidden value in 31 of
 // 40 trials within 2 sigma, as Student's t with 2 degrees of freedom predicts: test
 // ResponseScatter.*.) Needs K >= 2.
+//
+// An effect whose probes make other grains (effect_catalogue.h: other_grains, particle_size)
+// has no pile of its own to respond on: each pile's "response" is a probe run against the runs'
+// mean, mostly that probe pile's chaos, and a fit to one of them alone says little (on
+// small-dig-through the five piles' fits were 0.77-1.17 for a mean-response fit of 0.71, all on
+// the same side: the fit is not linear in the response). What is uncertain is the mean response
+// itself: its standard error by the delete-one jackknife over the piles (the fit with the mean of
+// the other K - 1 piles' responses), times half of t(K-1) at 2 sigma's coverage. The measured
+// records' own chaos is in the fit's sigma already.
 #pragma once
 
 #include <map>

@@ -30,7 +30,7 @@ namespace {
 constexpr const char* kHelp = R"(usage: bucketdem diagnose --measured M.csv [M2.csv ...] --runs RUN_DIR [RUN_DIR ...] [--scene S]
                           [--candidates A,B,...] [--max-effects N] [--out DIR] [--json FILE]
                           [--runs-dir DIR] [--cache DIR] [--threads N] [--probe-piles N]
-                          [--unweighted]
+                          [--probe-extensions N] [--unweighted]
 
 Names the cause of a disagreement between a measurement and the simulation, from the
 catalogue of effects (docs/analysis.md). The baseline runs (replicates with different
@@ -70,6 +70,10 @@ more larger than any random transient of the runs, at times where none has one.
                      the chaos it sets off. Costs N references (none for a baseline run
                      made from this very scene and seed: it is used) + 2 N runs per
                      candidate + N confirmations
+  --probe-extensions N  a physical fit at the edge of its probes is probed one step further
+                     out on every probe pile, at most N times per candidate (default 1; 0:
+                     never). Each costs N runs; finer grains cost much more (particle_size
+                     0.4 on small-dig-through: 2 983 grains, 15 min per run against 12 s)
   --unweighted       every sample counts the same in the fits (before session 5). By
                      default each sample is weighted by 1 / (the runs' scatter there + the
                      noise), so that a quiet phase (the bucket in the air) pins an offset
@@ -109,6 +113,7 @@ int diagnose_command(const Args& raw) {
   const std::string cache_dir = o.text("--cache", "output/cache");
   const int threads = static_cast<int>(o.integer("--threads", 0, 0, 1024));
   const long long probe_piles = o.integer("--probe-piles", 3, 1, 100);
+  const long long probe_extensions = o.integer("--probe-extensions", 1, 0, 10);
   const bool weighted = !o.flag("--unweighted");
   if (!o.finish()) return kExitUsage;
   if (measured_paths.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --measured M.csv\n"), kExitUsage;
@@ -165,6 +170,7 @@ int diagnose_command(const Args& raw) {
                                                true, std::vector<std::filesystem::path>(runs.begin(), runs.end()));
     analysis::DiagnosisOptions options;
     options.max_effects = static_cast<std::size_t>(max_effects);
+    options.max_probe_extensions = static_cast<std::size_t>(probe_extensions);
     options.weighted = weighted;
     analysis::Diagnosis d = analysis::diagnose(input, options);
 

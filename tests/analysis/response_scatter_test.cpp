@@ -7,6 +7,7 @@
 
 #include "analysis/physical_response.h"
 #include "analysis/response_scatter.h"
+#include "analysis/seeded_random.h"
 
 namespace analysis {
 namespace {
@@ -75,6 +76,63 @@ TEST(ResponseScatter, TheSigmaCoversHowFarTheMeasuredPilesResponseStrays) {
   }
   EXPECT_GE(covered, 34) << "of 40 within 2 sigma (95 % expected)";
   EXPECT_LT(covered_plain, 20) << "the fit's own sigma sees only the noise";
+}
+
+// particle_size's probes make other grains: a pile's response is a probe run against the runs'
+// mean, the systematic response (-300 N per unit of size in the horizontal force, growing
+// through the dig) plus that probe pile's own chaos, 60 N of AR(1) over 1 s at each probe value
+// (a pile that holds more gravel stays above the others). Five piles; the measurement a size of
+// 0.6 plus 0.5 N of noise. The jackknife's standard error of the mean response lets the sigma
+// cover the hidden value as a sigma should; the fit's own covers it in 72 % of the trials.
+TEST(ResponseScatter, OtherGrainsTheSigmaCoversTheMeanResponsesOwnError) {
+  SeededRandom random(31);
+  auto systematic = [](double size, std::size_t i) { return -300.0 * (size - 1.0) * 0.01 * static_cast<double>(i); };
+  auto probed_on_other_grains = [&] {
+    PhysicalResponse r;
+    r.effect = "particle_size";
+    r.baseline = 1.0;
+    const double phi = std::exp(-0.01 / 1.0);
+    for (double size : {0.7, 1.0, 1.3}) {
+      Record d;
+      double chaos = 60.0 * random.normal();
+      for (std::size_t i = 0; i < kSamples; ++i) {
+        chaos = phi * chaos + std::sqrt(1.0 - phi * phi) * 60.0 * random.normal();
+        d.time_s.push_back(0.01 * static_cast<double>(i));
+        d.force_N[0].push_back(size == 1.0 ? 0.0 : systematic(size, i) + chaos);
+        d.force_N[1].push_back(0.0);
+      }
+      r.add(size, std::move(d));
+    }
+    return r;
+  };
+  constexpr int kTrials = 200;  // binomial std of a 95 % share: 1.5 %
+  constexpr double kHidden = 0.6;
+  int covered_plain = 0, covered = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    PileResponses piles;
+    for (int k = 0; k < 5; ++k) piles["particle_size"].push_back(probed_on_other_grains());
+    const PhysicalResponse mean = mean_response(piles["particle_size"]);
+    Record measured, centre;
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      for (Record* r : {&measured, &centre}) r->time_s.push_back(0.01 * static_cast<double>(i));
+      centre.force_N[0].push_back(0.0);
+      centre.force_N[1].push_back(0.0);
+      measured.force_N[0].push_back(systematic(kHidden, i) + 0.5 * random.normal());
+      measured.force_N[1].push_back(0.5 * random.normal());
+    }
+    ModelContext context{&measured, &centre, {{"particle_size", &mean}}, 0.05, 41};
+    ModelFit fit = fit_effect_model(context, {"particle_size"});
+    const ParameterEstimate plain = fit.parameters.front();
+    add_response_scatter(fit, context, {"particle_size"}, piles);
+    const ParameterEstimate& widened = fit.parameters.front();
+    EXPECT_DOUBLE_EQ(widened.value, plain.value);
+    covered_plain += std::abs(plain.value - kHidden) < 2.0 * plain.sigma;
+    covered += std::abs(widened.value - kHidden) < 2.0 * widened.sigma;
+  }
+  // 191 measured; one more pile's band (the paired rule) would cover nearly all, too wide
+  EXPECT_GE(covered, 180) << "of 200 within 2 sigma (95 % expected)";
+  EXPECT_LE(covered, 197) << "of 200 within 2 sigma (95 % expected)";
+  EXPECT_LT(covered_plain, 170) << "the fit's own sigma sees the response's chaos in part only";
 }
 
 TEST(ResponseScatter, PilesThatRespondAlikeAddNothingAndOnePileIsLeftAlone) {

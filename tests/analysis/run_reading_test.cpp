@@ -99,7 +99,13 @@ TEST(EffectCatalogue, HasTheIssueNamesAndParsesAssignments) {
   EXPECT_EQ(model_value(*find_effect("interface_friction"), scene), 30.0);
   EXPECT_EQ(model_value(*find_effect("density"), scene), 2400.0) << "absent: the catalogue's baseline";
   // probes: factors for a relative effect, shifted with the scene's value otherwise, in range
-  EXPECT_EQ(probe_values_for(size, 1.0), (std::vector<double>{0.7, 1.3}));
+  EXPECT_EQ(probe_values_for(size, 1.0), (std::vector<double>{0.6, 1.3}));
+  // finer grains cost about size^-4: no probe below particle_size's floor of 0.5, though its fit
+  // may reach 0.3
+  EffectInfo finer = size;
+  finer.probe_values = {0.3, 1.3};
+  EXPECT_EQ(probe_values_for(finer, 1.0), (std::vector<double>{0.5, 1.3}));
+  EXPECT_EQ(size.min, 0.3);
   EXPECT_EQ(probe_values_for(*find_effect("interface_friction"), 30.0), (std::vector<double>{20.0, 40.0}));
   EXPECT_EQ(probe_values_for(*find_effect("interface_friction"), 10.0), (std::vector<double>{5.0, 20.0}));
   // at the range's edge the low probe would clamp onto the model's own value: no run repeated

@@ -54,6 +54,10 @@ function(add_hidden_tests prefix scene label in_ci with_series)
   add_test(NAME ${prefix}.series_baseline COMMAND ${target} --gtest_filter=HiddenEffect.SeriesBaselineReplicates)
   set_tests_properties(${prefix}.series_baseline PROPERTIES FIXTURES_SETUP ${prefix}_series_baseline
     FIXTURES_REQUIRED ${prefix}_baseline LABELS "${labels_series_baseline}" ENVIRONMENT "${env}" TIMEOUT 3600)
+  # the paper's case on its own scene (small-dig-through: twenty baselines of its own), long
+  add_test(NAME ${prefix}.series_paper_case COMMAND ${target} --gtest_filter=HiddenEffect.series_paper_case_*)
+  set_tests_properties(${prefix}.series_paper_case PROPERTIES RESOURCE_LOCK ${prefix}_runs LABELS "${label};long"
+    ENVIRONMENT "${env}" TIMEOUT 7200)
   foreach(name IN ITEMS series_null series_instrumental series_physical series_pair)
     add_test(NAME ${prefix}.${name} COMMAND ${target} --gtest_filter=HiddenEffect.${name}_*)
     set_tests_properties(${prefix}.${name} PROPERTIES FIXTURES_REQUIRED "${prefix}_baseline;${prefix}_series_baseline"

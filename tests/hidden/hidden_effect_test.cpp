@@ -77,11 +77,11 @@ std::string baseline_runs(int replicates = kReplicates) {
   return runs;
 }
 
-void make_baselines(int first, int last) {
+void make_baselines(int first, int last, const std::string& scene = kScene, const fs::path& work = kWork) {
   for (int k = first; k <= last; ++k) {
-    const fs::path dir = path(kWork / "base-").append(std::to_string(k));
+    const fs::path dir = work / ("base-" + std::to_string(k));
     const app_test::Result r =
-        run("run " + kScene + " --set seed=" + std::to_string(k) + " --out " + path(dir) + " --quiet" + common());
+        run("run " + scene + " --set seed=" + std::to_string(k) + " --out " + path(dir) + " --quiet" + common());
     ASSERT_EQ(r.code, 0) << r.output;
   }
 }
@@ -106,28 +106,43 @@ YAML::Node synthesize_and_diagnose(const std::string& name, const std::vector<st
   return YAML::LoadFile(path(out / "diagnosis.json"));
 }
 
+// Where a series is made and diagnosed: the scene, the work directory (baselines base-1..,
+// measured/, diagnose/, runs/ in it; the piles in the one cache of all), the baselines, the
+// probe piles and the candidates
+struct SeriesSetup {
+  std::string scene = kScene;
+  fs::path work = kWork;
+  int replicates = kSeriesReplicates;
+  int probe_piles = kSeriesProbePiles;
+  std::string candidates = kCandidates;
+  int first_truth_seed = kTruthSeed;
+};
+
 // The series: kSeriesRecords synthesized records (truth seeds 11, 12, ..., each with its own
 // noise and spikes), one truth run per seed and set of physical effects (truth_run-SEED),
-// diagnosed together against kSeriesReplicates baselines
+// diagnosed together against the setup's baselines
 YAML::Node synthesize_series_and_diagnose(const std::string& name, const std::vector<std::string>& effects,
-                                          const std::string& truth_run, int spikes = 2) {
+                                          const std::string& truth_run, int spikes = 2,
+                                          const SeriesSetup& setup = {}) {
   std::string effect_args, measured;
   for (const std::string& e : effects) effect_args += " --effect " + e;
   for (int k = 0; k < kSeriesRecords; ++k) {
-    const std::string seed = std::to_string(kTruthSeed + k);
-    const fs::path csv = kWork / "measured" / (name + "-" + seed + ".csv");
+    const std::string seed = std::to_string(setup.first_truth_seed + k);
+    const fs::path csv = setup.work / "measured" / (name + "-" + seed + ".csv");
     const app_test::Result s =
-        run("synthesize --scene " + kScene + " --seed " + seed + effect_args + " --noise-N 0.5 --spikes " +
-            std::to_string(spikes) + " --out " + path(csv) + " --truth-run " + path(kWork / (truth_run + "-" + seed)) +
-            common());
+        run("synthesize --scene " + setup.scene + " --seed " + seed + effect_args + " --noise-N 0.5 --spikes " +
+            std::to_string(spikes) + " --out " + path(csv) + " --truth-run " +
+            path(setup.work / (truth_run + "-" + seed)) + common());
     EXPECT_EQ(s.code, 0) << s.output;
     measured.append(" ").append(path(csv));
   }
-  const fs::path out = kWork / "diagnose" / name;
-  const app_test::Result d = run("diagnose --measured" + measured + " --runs" + baseline_runs(kSeriesReplicates) +
-                                 " --scene " + kScene + " --candidates " + kCandidates + " --probe-piles " +
-                                 std::to_string(kSeriesProbePiles) + " --out " + path(out) + " --runs-dir " +
-                                 path(kWork / "runs") + common());
+  std::string runs;
+  for (int k = 1; k <= setup.replicates; ++k) runs.append(" ").append(path(setup.work / ("base-" + std::to_string(k))));
+  const fs::path out = setup.work / "diagnose" / name;
+  const app_test::Result d = run("diagnose --measured" + measured + " --runs" + runs + " --scene " + setup.scene +
+                                 " --candidates " + setup.candidates + " --probe-piles " +
+                                 std::to_string(setup.probe_piles) + " --out " + path(out) + " --runs-dir " +
+                                 path(setup.work / "runs") + common());
   EXPECT_EQ(d.code, 0) << d.output;
   std::printf("%s: %s", name.c_str(), d.output.c_str());
   return YAML::LoadFile(path(out / "diagnosis.json"));
@@ -323,6 +338,43 @@ TEST(HiddenEffect, series_pair_FrictionAndOffsetAreBothFoundInASeries) {
       "series_pair", {assignment("interface_friction", friction), assignment("sensor_offset.fz", offset)},
       "truth-series-friction");
   expect_friction_and_offset_found(d, friction, offset);
+}
+
+// The paper's case on the scene where it shows (scenes/small-dig-through.yaml, the small dig's
+// path 50 mm higher, the blade through the pile; docs/analysis.md, "The paper's case"): the real
+// gravel finer than the model's, by a factor drawn in [0.55, 0.7], in each of ten records on their
+// own piles (truth seeds 31-40), against twenty baselines (seeds 1-20), probed on ten of them.
+// On one record the pile scatter is as large as the effect; on this series the finer grains'
+// upward push during penetration is about half the model's. particle_size must be named, fitted
+// within 3 of its own sigmas (about 0.09: 0.27), and the penetration's vertical error lowered by
+// kMinGain. About 50 min of one core (label long).
+TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThePile) {
+  SeriesSetup through;
+  through.scene = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig-through.yaml";
+  through.work = kWork / "through";
+  through.replicates = 20;
+  through.probe_piles = 10;
+  through.candidates = "particle_size,sensor_gain,sensor_offset,time_lag,spikes";
+  through.first_truth_seed = 31;
+  make_baselines(1, through.replicates, through.scene, through.work);
+  const double factor = secret_draw(0x5124, 0.55, 0.7);
+  const YAML::Node d = synthesize_series_and_diagnose("series_paper_case", {assignment("particle_size", factor)},
+                                                      "truth-size", 2, through);
+  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+  EXPECT_TRUE(contains(named_effects(d), "particle_size")) << "hidden: particle_size " << factor;
+  for (const YAML::Node& e : d["effects"]) {
+    if (e["effect"].as<std::string>() == "particle_size") {
+      EXPECT_NEAR(e["parameters"][0]["value"].as<double>(), factor, 3.0 * e["parameters"][0]["sigma"].as<double>())
+          << "hidden particle_size " << factor;
+    }
+  }
+  bool penetration_seen = false;
+  for (const YAML::Node& e : d["errors"])
+    if (e["phase"].as<std::string>() == "penetration" && e["component"].as<std::string>() == "vertical") {
+      penetration_seen = true;
+      EXPECT_GT(e["gain_percent"].as<double>(), 100.0 * kMinGain);
+    }
+  EXPECT_TRUE(penetration_seen);
 }
 
 }  // namespace
