@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "analysis/prediction_band.h"
-#include "analysis/robust_statistics.h"
 
 namespace analysis {
 

@@ -114,6 +114,7 @@ struct SeriesSetup {
   fs::path work = kWork;
   int replicates = kSeriesReplicates;
   int probe_piles = kSeriesProbePiles;
+  int probe_extensions = 1;  // the command's default
   std::string candidates = kCandidates;
   int first_truth_seed = kTruthSeed;
 };
@@ -141,7 +142,8 @@ YAML::Node synthesize_series_and_diagnose(const std::string& name, const std::ve
   const fs::path out = setup.work / "diagnose" / name;
   const app_test::Result d = run("diagnose --measured" + measured + " --runs" + runs + " --scene " + setup.scene +
                                  " --candidates " + setup.candidates + " --probe-piles " +
-                                 std::to_string(setup.probe_piles) + " --out " + path(out) + " --runs-dir " +
+                                 std::to_string(setup.probe_piles) + " --probe-extensions " +
+                                 std::to_string(setup.probe_extensions) + " --out " + path(out) + " --runs-dir " +
                                  path(setup.work / "runs") + common());
   EXPECT_EQ(d.code, 0) << d.output;
   std::printf("%s: %s", name.c_str(), d.output.c_str());
@@ -347,13 +349,16 @@ TEST(HiddenEffect, series_pair_FrictionAndOffsetAreBothFoundInASeries) {
 // On one record the pile scatter is as large as the effect; on this series the finer grains'
 // upward push during penetration is about half the model's. particle_size must be named, fitted
 // within 3 of its own sigmas (about 0.09: 0.27), and the penetration's vertical error lowered by
-// kMinGain. About 50 min of one core (label long).
+// kMinGain. About 45 min of one core with the piles made (label long).
 TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThePile) {
   SeriesSetup through;
   through.scene = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig-through.yaml";
   through.work = kWork / "through";
   through.replicates = 20;
   through.probe_piles = 10;
+  // the outward probe would be particle_size 0.5 on ten piles (1 300 grains, about 4 min a run
+  // here): 40 min more for a fit that the probes at 0.6 and 1.3 already bracket
+  through.probe_extensions = 0;
   through.candidates = "particle_size,sensor_gain,sensor_offset,time_lag,spikes";
   through.first_truth_seed = 31;
   make_baselines(1, through.replicates, through.scene, through.work);
