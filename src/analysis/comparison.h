@@ -14,8 +14,8 @@
 //              is compared with a mean, so a flagged offset is well outside the scatter.
 //              Or, with >= 2 replicates, |mean(r)| > T: the phase mean against the
 //              scatter of the replicates' own phase means s_m (a mean over several
-//              chaos correlation times scatters less than a sample: ~sqrt(7) less over
-//              a 1 s penetration, session 16), T = sqrt((f s_m)^2 + (k_n sigma_n)^2)
+//              chaos correlation times can scatter less than a sample; a pile that holds
+//              more gravel shifts the whole phase, though), T = sqrt((f s_m)^2 + (k_n sigma_n)^2)
 //              with f s_m the half-width for a difference of means (prediction_band.h:
 //              mean_difference_half_width; a series of >= 3 records brings its own scatter,
 //              Welch) at coverage 1 - (1 - p) / m: m the cells judged (components x

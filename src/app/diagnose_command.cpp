@@ -68,12 +68,14 @@ more larger than any random transient of the runs, at times where none has one.
                      baseline runs and average the responses (default 3, at most the
                      runs given): on one pile the difference a parameter makes is mostly
                      the chaos it sets off. Costs N references (none for a baseline run
-                     made from this very scene and seed: it is used) + 2 N runs per
-                     candidate + N confirmations
+                     made from this very scene and seed: it is used; none for
+                     particle_size, whose probes make other grains and are compared with
+                     the runs' mean) + 2 N runs per candidate + N confirmations
   --probe-extensions N  a physical fit at the edge of its probes is probed one step further
                      out on every probe pile, at most N times per candidate (default 1; 0:
-                     never). Each costs N runs; finer grains cost much more (particle_size
-                     0.4 on small-dig-through: 2 983 grains, 15 min per run against 12 s)
+                     never). Each costs one run per probe pile; finer grains cost much more
+                     (particle_size 0.4 on small-dig-through: 2 983 grains, 15 min a run
+                     against 12 s; its probes stop at 0.5)
   --unweighted       every sample counts the same in the fits (before session 5). By
                      default each sample is weighted by 1 / (the runs' scatter there + the
                      noise), so that a quiet phase (the bucket in the air) pins an offset
