@@ -10,7 +10,7 @@
 #   and a load-cell gain (session 16: once the records' own scatter counts, a lag no longer
 #   ties with it; docs/analysis.md, "A series of records"). series_paper_case (long, since
 #   session 17) is the paper's case on its own scene, scenes/small-dig-through.yaml: ten records
-#   of a hidden finer gravel against twenty baselines of that scene, about 45 min.
+#   of a hidden finer gravel against twenty baselines of that scene, about an hour (passes).
 # - label `hidden_fine`: scenes/small-dig-fine.yaml (about 620 grains of 20-40 mm), each run
 #   about six times the cost (about 20 min for all but the paper's case). Session 12: the null
 #   and the instrumental cases pass; the friction of the physical and pair cases is not

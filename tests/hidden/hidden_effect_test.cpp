@@ -349,7 +349,8 @@ TEST(HiddenEffect, series_pair_FrictionAndOffsetAreBothFoundInASeries) {
 // On one record the pile scatter is as large as the effect; on this series the finer grains'
 // upward push during penetration is about half the model's. particle_size must be named, fitted
 // within 3 of its own sigmas (about 0.09: 0.27), and the penetration's vertical error lowered by
-// kMinGain. About 45 min of one core with the piles made (label long).
+// kMinGain. About an hour of one core from nothing (label long). Session 17: 0.608 +- 0.083 for
+// the hidden 0.699, the penetration's vertical error 49 % lower.
 TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThePile) {
   SeriesSetup through;
   through.scene = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/small-dig-through.yaml";
