@@ -33,34 +33,26 @@ double student_t_factor(std::size_t values, double coverage) {
   return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), static_cast<double>(values) - 1.0);
 }
 
-ReplicateSpread replicate_spread(const std::vector<double>& values, std::size_t new_draws) {
-  ReplicateSpread out;
+SampleMoments sample_moments(std::span<const double> values) {
+  SampleMoments out;
   if (values.empty()) return out;
   const auto n = static_cast<double>(values.size());
   for (double v : values) out.mean += v / n;
   if (values.size() < 2) return out;
   double ss = 0.0;
   for (double v : values) ss += (v - out.mean) * (v - out.mean);
-  out.next_sigma = std::sqrt(ss / (n - 1.0) * new_draws_variance_factor(values.size(), new_draws));
+  out.variance = ss / (n - 1.0);
   return out;
 }
 
-namespace {
-
-struct MeanAndVariance {
-  double mean = 0.0;
-  double variance = 0.0;  // sample variance, n - 1 in the denominator
-};
-
-MeanAndVariance mean_and_variance(std::span<const double> values) {
-  MeanAndVariance out;
-  const auto n = static_cast<double>(values.size());
-  for (double v : values) out.mean += v / n;
-  for (double v : values) out.variance += (v - out.mean) * (v - out.mean) / (n - 1.0);
+ReplicateSpread replicate_spread(const std::vector<double>& values, std::size_t new_draws) {
+  const SampleMoments m = sample_moments(values);
+  ReplicateSpread out;
+  out.mean = m.mean;
+  if (values.size() < 2) return out;
+  out.next_sigma = std::sqrt(m.variance * new_draws_variance_factor(values.size(), new_draws));
   return out;
 }
-
-}  // namespace
 
 double mean_difference_half_width(std::span<const double> replicates, std::span<const double> new_values,
                                   std::size_t new_draws, double coverage) {
@@ -68,11 +60,11 @@ double mean_difference_half_width(std::span<const double> replicates, std::span<
     throw std::invalid_argument("band: a difference of means needs at least two replicates, got " +
                                 std::to_string(replicates.size()));
   if (!(coverage > 0.0 && coverage < 1.0)) throw std::invalid_argument("band: coverage must lie in (0, 1)");
-  const MeanAndVariance r = mean_and_variance(replicates);
+  const SampleMoments r = sample_moments(replicates);
   const auto n = static_cast<double>(replicates.size());
   if (new_values.size() < 3)
     return prediction_factor(replicates.size(), coverage, new_draws) * std::sqrt(r.variance);
-  const MeanAndVariance m = mean_and_variance(new_values);
+  const SampleMoments m = sample_moments(new_values);
   const auto k = static_cast<double>(new_values.size());
   const double a = r.variance / n, b = m.variance / k;
   if (a + b == 0.0) return 0.0;

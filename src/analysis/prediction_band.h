@@ -32,6 +32,13 @@ double prediction_factor(std::size_t replicates, double coverage, std::size_t ne
 // t_{n-1}((1 + p) / 2): the factor on a standard error estimated from n values for coverage p
 double student_t_factor(std::size_t values, double coverage);
 
+// The mean and the sample variance (n - 1 in the denominator; 0 for fewer than two values).
+struct SampleMoments {
+  double mean = 0.0;
+  double variance = 0.0;
+};
+SampleMoments sample_moments(std::span<const double> values);
+
 // The replicates' mean and the standard deviation about it of the mean of new_draws more
 // draws, s sqrt(1/new_draws + 1/n) (s the sample std; 0 for fewer than two values): a side
 // figure of a pile, such as its bulk unit weight, compared with a measurement.

@@ -21,13 +21,7 @@ double fitted_with(const ModelContext& context, const std::vector<std::string>& 
   throw std::invalid_argument("response scatter: " + effect + " is not among the fitted effects");
 }
 
-double sample_std(const std::vector<double>& values) {
-  const double k = static_cast<double>(values.size());
-  double mean = 0.0, square = 0.0;
-  for (double v : values) mean += v / k;
-  for (double v : values) square += (v - mean) * (v - mean);
-  return std::sqrt(square / (k - 1.0));
-}
+double sample_std(const std::vector<double>& values) { return std::sqrt(sample_moments(values).variance); }
 
 }  // namespace
 
