@@ -1,4 +1,5 @@
-// bucketdem bench: times the engine on a settled dense bed of N mixed polyhedra.
+// bucketdem bench: times the engine on a settled dense bed of N mixed polyhedra, or
+// on a scene's dig (dig_bench.h).
 #include <omp.h>
 
 #include <chrono>
@@ -8,6 +9,8 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/dig_bench.h"
+#include "app/exit_codes.h"
 #include "app/frame_of_state.h"
 #include "app/options.h"
 #include "app/test_bed.h"
@@ -19,31 +22,94 @@
 namespace app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: bucketdem bench [--particles N] [--threads T] [--steps S] [--json]
+constexpr const char* kHelp = R"(usage: bucketdem bench [--workload bed] [--particles N] [--threads T] [--steps S] [--json]
                        [--seed K] [--cache DIR] [--assets DIR] [--dt S] [--png FILE] [--verbose]
+       bucketdem bench --workload dig --scene SCENE [--seconds T] [--threads N] [--json]
+                       [--cache DIR] [--set key=value ...]
 
-Builds (or loads from the cache) a settled bed of N polyhedra of the paper's sizes
-(GSD 10-20 mm, D50 14 mm, the six prototypes in equal numbers) in a box, then times
-S steps of it and prints particle-steps per second, contact pairs per step, the
-split of time between the stages and the memory per particle.
+--workload bed (the default) builds (or loads from the cache) a settled bed of N
+polyhedra of the paper's sizes (GSD 10-20 mm, D50 14 mm, the six prototypes in equal
+numbers) in a box, then times S steps of it and prints particle-steps per second,
+contact pairs per step, the split of time between the stages and the memory per particle.
 
-  --particles N   number of particles (default 17000)
+--workload dig times T simulated seconds of a scene's dig on the path `bucketdem run`
+takes (the scene's trajectory or operator model, the load-cell recorder and snapshots;
+no rendering), from the scene's cached pile, made first if the cache lacks it (not
+timed). It prints particle-steps per second, wall seconds per simulated second, the
+contacts per particle, the list rebuilds, the time per stage and the State's hash; with
+--json one JSON object on the last line (docs/benchmarks.md).
+
+  --workload W    bed or dig (default bed)
+  --scene SCENE   dig: the scene file
+  --seconds T     dig: simulated seconds of dig timed (default 2)
+  --set key=value dig: a scene override, as for bucketdem run (repeatable)
+  --particles N   bed: number of particles (default 17000)
   --threads T     OpenMP threads (default: all cores)
   --steps S       timed steps (default 200)
   --json          print one JSON object instead of text
   --seed K        seed of the bed (default 1)
-  --cache DIR     where settled beds are kept (default output/cache)
+  --cache DIR     where settled beds and piles are kept (default output/cache)
   --assets DIR    folder holding prototypes.yaml (default: the source tree's assets/)
   --dt S          time step of the timed steps (default: the bed's, 75 % of the critical step)
   --png FILE      render the bed after the timed steps (1280 x 720, three-quarter view)
   --verbose       with --png: print the GL backend, renderer and version used
 )";
 
+// the dig workload's options, the repeated --set taken out before the strict parser
+int dig_bench_command(const Args& all) {
+  DigBenchOptions d;
+  Args rest;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (all[i] != "--set") {
+      rest.push_back(all[i]);
+    } else if (i + 1 < all.size()) {
+      d.overrides.push_back(all[++i]);
+    } else {
+      return std::fprintf(stderr, "bucketdem bench: --set needs key=value\n"), kExitUsage;
+    }
+  }
+  Options o(rest, kHelp);
+  o.text("--workload", "dig");
+  d.scene = o.text("--scene", "");
+  const std::string seconds = o.text("--seconds", "2");
+  d.threads = static_cast<int>(o.integer("--threads", omp_get_num_procs(), 1, 1024));
+  d.json = o.flag("--json");
+  d.cache_dir = o.text("--cache", "output/cache");
+  if (!o.finish()) return kExitUsage;
+  if (d.scene.empty()) return std::fprintf(stderr, "bucketdem bench: --workload dig needs --scene\n"), kExitUsage;
+  char* end = nullptr;
+  d.seconds = std::strtod(seconds.c_str(), &end);
+  if (end == seconds.c_str() || *end != '\0' || !(d.seconds > 0.0) || !std::isfinite(d.seconds))
+    return std::fprintf(stderr, "bucketdem bench: --seconds expects a positive number, got '%s'\n", seconds.c_str()),
+           kExitUsage;
+  return with_exit_codes("bench", [&] {
+    dig_bench(d);
+    return kExitOk;
+  });
+}
+
+// the workload named by --workload (bed when absent)
+std::string workload_of(const Args& args) {
+  for (size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--workload") return args[i + 1];
+  return "bed";
+}
+
 }  // namespace
 
 int bench_command(const Args& args) {
+  const std::string workload = workload_of(args);
+  if (workload == "dig") {
+    for (const std::string& a : args)
+      if (a == "--help" || a == "-h") return std::fputs(kHelp, stdout), kExitOk;
+    return dig_bench_command(args);
+  }
+  if (workload != "bed")
+    return std::fprintf(stderr, "bucketdem bench: --workload must be bed or dig, got '%s'\n", workload.c_str()),
+           kExitUsage;
   Options o(args, kHelp);
   if (o.help()) return kExitOk;
+  o.text("--workload", "bed");
   const int particles = o.integer("--particles", 17000, 10, 10'000'000);
   const int threads = o.integer("--threads", omp_get_num_procs(), 1, 1024);
   const int steps = o.integer("--steps", 200, 1, 100'000'000);

@@ -21,21 +21,36 @@ void EngineStats::sample(const dem::State& state) {
   ++samples_;
 }
 
-scene::JsonValue EngineStats::json(const dem::State& state) const {
+EngineFigures EngineStats::figures(const dem::State& state) const {
   const double n = samples_ > 0 ? samples_ : 1.0;
   const dem::Workspace& w = state.work;
+  EngineFigures f;
+  f.samples = static_cast<int>(samples_);
+  f.particle_contacts_per_step = particle_contacts_ / n;
+  f.plate_contacts_per_step = part_contacts_ / n;
+  f.candidate_pairs_per_step = candidate_pairs_ / n;
+  f.steady_face_share = touching_ > 0 ? steady_ / touching_ : 0.0;
+  f.neighbour_rebuilds = state.neighbours.builds - builds0_;
+  f.neighbours_s = w.neighbour_s - neighbour_s0_;
+  f.detection_s = w.detection_s - detection_s0_;
+  f.forces_s = w.force_s - force_s0_;
+  f.integration_s = w.integration_s - integration_s0_;
+  return f;
+}
+
+scene::JsonValue EngineFigures::json() const {
   return scene::JsonValue::object()
-      .set("samples", static_cast<int>(samples_))
-      .set("particle_contacts_per_step", particle_contacts_ / n)
-      .set("plate_contacts_per_step", part_contacts_ / n)
-      .set("candidate_pairs_per_step", candidate_pairs_ / n)
-      .set("neighbour_rebuilds", static_cast<std::int64_t>(state.neighbours.builds - builds0_))
-      .set("steady_face_share", touching_ > 0 ? steady_ / touching_ : 0.0)
+      .set("samples", samples)
+      .set("particle_contacts_per_step", particle_contacts_per_step)
+      .set("plate_contacts_per_step", plate_contacts_per_step)
+      .set("candidate_pairs_per_step", candidate_pairs_per_step)
+      .set("neighbour_rebuilds", neighbour_rebuilds)
+      .set("steady_face_share", steady_face_share)
       .set("time_split_s", scene::JsonValue::object()
-                               .set("neighbours", w.neighbour_s - neighbour_s0_)
-                               .set("detection", w.detection_s - detection_s0_)
-                               .set("forces", w.force_s - force_s0_)
-                               .set("integration", w.integration_s - integration_s0_));
+                               .set("neighbours", neighbours_s)
+                               .set("detection", detection_s)
+                               .set("forces", forces_s)
+                               .set("integration", integration_s));
 }
 
 }  // namespace app

@@ -195,7 +195,10 @@ RunResult run_scene(const RunOptions& options) {
   scene::write_file_atomically(out / "pile.json", pile_json(pile, ps).dump() + "\n");
   if (options.pile_only) {
     progress.note("run: pile only, " + (out / "pile.json").string());
-    return {out, std::chrono::duration<double>(Clock::now() - t_start).count(), 0.0};
+    RunResult pile_result;
+    pile_result.out_dir = out;
+    pile_result.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+    return pile_result;
   }
 
   // the dig model: the pile's plus the bucket
@@ -280,7 +283,8 @@ RunResult run_scene(const RunOptions& options) {
         .set("dig_wall_time_s", dp.wall_s)
         .set("particle_steps_per_s", dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0)
         .set("wall_s_per_simulated_s", dig_s > 0 ? dp.wall_s / dig_s : 0.0)
-        .set("engine", engine.json(state))
+        .set("engine", engine.figures(state).json())
+        .set("state_hash", scene::hex_key(dem::state_hash(state)))
         .set("first_contact_time_s", recorder.first_contact_s())
         .set("render_wall_time_s", render_wall_s)
         .set("half_domain", ps.pile.half_domain)
@@ -397,8 +401,15 @@ RunResult run_scene(const RunOptions& options) {
   }
   dp.wall_s = wall_before + std::chrono::duration<double>(Clock::now() - dig_clock).count();
   progress.finish();
-  RunResult result{out, std::chrono::duration<double>(Clock::now() - t_start).count(),
-                   dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0};
+  RunResult result;
+  result.out_dir = out;
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  result.particle_steps_per_s = dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0;
+  result.particles = static_cast<int>(state.particles.size());
+  result.dig_simulated_s = state.time_s - dp.dig_start_s;
+  result.dig_wall_s = dp.wall_s;
+  result.engine = engine.figures(state);
+  result.state_hash = dem::state_hash(state);
   save_outputs(true, result.wall_time_s);
   std::filesystem::remove(checkpoint);
   progress.note("run: done, " + (out / "forces.csv").string() + " (" + std::to_string(recorder.rows().size()) +

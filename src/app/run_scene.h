@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/engine_stats.h"
 #include "scene/config.h"
 
 namespace app {
@@ -29,7 +30,13 @@ struct RunOptions {
 struct RunResult {
   std::filesystem::path out_dir;
   double wall_time_s = 0.0;
-  double particle_steps_per_s = 0.0;
+  double particle_steps_per_s = 0.0;  // of the dig
+  // the dig (all zero for --pile-only)
+  int particles = 0;
+  double dig_simulated_s = 0.0;
+  double dig_wall_s = 0.0;             // the dig's stepping loop, resumed parts included
+  EngineFigures engine;                // this process's part of the dig
+  std::uint64_t state_hash = 0;        // of the State at the end
 };
 
 // Throws scene::InputError (bad scene), dem::SimulationError (blow-up),
