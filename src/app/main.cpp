@@ -6,6 +6,7 @@
 
 #include "app/calibrate_command.h"
 #include "app/commands.h"
+#include "app/wait_policy.h"
 
 namespace {
 
@@ -37,6 +38,7 @@ void print_help() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  app::ensure_wait_policy(argv);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     print_help();
     return argc < 2 ? app::kExitUsage : app::kExitOk;
