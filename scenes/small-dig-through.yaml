@@ -1,4 +1,4 @@
-# The small dig with its bucket path 50 mm higher (session 16): the blade runs through the
+# The small dig with its bucket path 50 mm higher: the blade runs through the
 # pile's body, where grains pass under it, instead of along the floor, where they are only
 # pushed. There the paper's signature appears: the soil pushes the bucket up while it
 # penetrates (vertical force -190 to -710 N between 1 and 2 s after contact, six piles), and

@@ -71,7 +71,7 @@ struct SignificanceOptions {
   double noise_sigmas = 2.0;         // k_n
   double max_outside_fraction = 0.25;
   // the phase-mean rule's family coverage in Gaussian sigmas (2: all cells together pass a
-  // null measurement 95 % of the time); 0 switches the rule off (the gate before session 17)
+  // null measurement 95 % of the time); 0 switches the rule off (the per-sample rule alone)
   double mean_family_sigmas = 2.0;
 };
 

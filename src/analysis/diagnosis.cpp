@@ -500,8 +500,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options)
     // (it changes the unit weight it predicts), the others only where a rival agrees with
     // the measurement. Where none does and none claims a unit weight of its own, the
     // measurement says that the truth's pile differs from the simulated ones, which no
-    // candidate here explains, not which of them is wrong. (Until session 10 every
-    // candidate was held to it: a truth pile 2.5 sigma loose rejected a 300-BIC offset.)
+    // candidate here explains, not which of them is wrong. (Holding every candidate to it
+    // would let a truth pile 2.5 sigma loose reject a 300-BIC offset.)
     std::vector<std::optional<bool>> agrees(acceptable.size());
     std::vector<std::string> why(acceptable.size());
     bool any_agrees = false;

@@ -62,8 +62,7 @@ struct DiagnosisOptions {
   // that is a tie (distinct candidates differed by >= 3 % in the tests)
   double ambiguity_rms_fraction = 0.02;
   // a tie is fitted jointly; the one candidate that stays beyond min_significance there is
-  // chosen (the others were its proxies). false: every tie is reported as ambiguous (the rule
-  // until session 12)
+  // chosen (the others were its proxies). false: every tie is reported as ambiguous
   bool resolve_ties_jointly = true;
   // a candidate joins only if it also lowers the fitted RMS by this fraction: an
   // effect that improves the fit by less is not worth a model change, and residual
@@ -81,8 +80,8 @@ struct DiagnosisOptions {
   std::size_t min_spikes_beyond_model = 2;
   // weighted least squares, each sample by 1/(one more pile's variance + noise^2) from the
   // replicates (sample_weights.h), each parameter's sigma inflated by the chaos's correlation
-  // seen through its own sensitivity; false: every sample the same, one n_eff for all (the
-  // version before session 5). Either way sigma is at least the pile scatter (pile_scatter.h).
+  // seen through its own sensitivity; false: every sample the same, one n_eff for all.
+  // Either way sigma is at least the pile scatter (pile_scatter.h).
   bool weighted = true;
   std::size_t max_effects = 2;
   double max_lag_s = 0.3;

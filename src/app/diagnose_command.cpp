@@ -76,7 +76,7 @@ more larger than any random transient of the runs, at times where none has one.
                      never). Each costs one run per probe pile; finer grains cost much more
                      (particle_size 0.4 on small-dig-through: 2 983 grains, 15 min a run
                      against 12 s; its probes stop at 0.5)
-  --unweighted       every sample counts the same in the fits (before session 5). By
+  --unweighted       every sample counts the same in the fits. By
                      default each sample is weighted by 1 / (the runs' scatter there + the
                      noise), so that a quiet phase (the bucket in the air) pins an offset
                      that the dig's chaos hides (docs/analysis.md)

@@ -408,8 +408,8 @@ SteadyFaceCount count_steady_faces(const State& state) {
   const auto& part_pairs = state.neighbours.part_pairs;
   std::int64_t touching = 0, steady = 0;
   // each thread counts the pairs of its own block (as the step gives them out): a
-  // serial count drew every pair into one core's cache, and the next step, on 2
-  // threads, 6 % slower (session 13)
+  // serial count draws every pair into one core's cache and makes the next step, on 2
+  // threads, 6 % slower
   const bool blocks =
       w.pair_cost_prefix.size() == pairs.size() + 1 && w.part_pair_cost_prefix.size() == part_pairs.size() + 1;
 #pragma omp parallel reduction(+ : touching, steady) if (blocks && pairs.size() >= kMinParallelItems)

@@ -17,7 +17,7 @@ inline constexpr int kMinParallelItems = 64;
 // takes when the items' weights are shared out evenly. prefix: the running sum of
 // the weights (n + 1 entries, prefix[0] = 0). The same blocks from step to step keep
 // a thread's pairs, and their particles, in its own core's cache; a dynamic schedule
-// sent them from core to core (session 13: on the bench's 2 threads the forces stage ran
+// sent them from core to core (on the bench's 2 threads the forces stage then ran
 // twice as fast on its own as inside the step).
 inline std::pair<int, int> weighted_block(const std::vector<std::int64_t>& prefix, int thread, int threads) {
   const int n = static_cast<int>(prefix.size()) - 1;

@@ -147,7 +147,7 @@ TEST(PhaseMeanRule, EachCellAtTwoSigmaWouldFlagTheNullTooOften) {
 // a series of ten whose penetration is 20 N stronger in the horizontal force, the rig's piles
 // scattering a third as much as the runs' (30 against 10 N; the paper's case on
 // small-dig-through: 231 against 77 N): found in 56 % of the trials with the records' own
-// scatter, in 34 % by the per-sample rule alone (the gate before session 17), in 37 % when the
+// scatter, in 34 % by the per-sample rule alone (mean_family_sigmas = 0), in 37 % when the
 // runs' scatter stands for the records' (the same draws each time)
 TEST(PhaseMeanRule, FindsAShiftOfAPhaseMeanThatThePerSampleRuleMisses) {
   constexpr int kShiftTrials = 1000;  // binomial std of the shares: 1.6 %

@@ -123,8 +123,8 @@ TEST(MeanDifference, HoldsTheDifferenceOfMeansAsOftenAsAskedWithTheRecordsOwnSca
       EXPECT_NEAR(held, coverage, coverage < 0.99 ? 0.006 : 0.002) << "records' sigma " << new_sigma;
     }
   // records that scatter a third as much as the runs: the runs' scatter standing for theirs
-  // misses less than half as often as asked (0.985 measured): too wide a gate, and the paper's
-  // case on a series was not seen (session 16)
+  // misses less than half as often as asked (0.985 measured): too wide a gate, under which the
+  // paper's case on a series is not seen
   EXPECT_GT(coverage_of_a_difference_of_means(10, 3.0, 10, 1.0, false, 0.95, kTrials, rng), 0.975);
 }
 

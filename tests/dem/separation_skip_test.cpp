@@ -1,6 +1,5 @@
-// The exact skip of separated pairs (dem/separation_bound.h), particle pairs and (since
-// session 16) particle-part pairs: a run with it must
-// be bit-identical to a run that tests every pair at every step, and it must
+// The exact skip of separated pairs (dem/separation_bound.h), particle pairs and
+// particle-part pairs: a run with it must be bit-identical to a run that tests every pair at every step, and it must
 // actually skip. Clearing the thresholds before a step makes that step test
 // every pair, which is the run without the skip.
 #include <gtest/gtest.h>

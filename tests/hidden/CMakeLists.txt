@@ -1,23 +1,16 @@
-# Tests that hide an effect in synthetic data and require `bucketdem diagnose` to find it
-# (issue 4), on real simulations. hidden.baseline makes the six baseline replicates once
-# (fixture); the diagnoses share one directory of re-simulations (RESOURCE_LOCK: one at a
-# time). Two scenes, one source (tests/hidden/hidden_effect_test.cpp):
-# - label `hidden`: scenes/small-dig.yaml (170 grains of 30-60 mm). There the pile-to-pile
-#   scatter (payload 2.7-4.2 kg across seeds) swamps the hidden effects in one record, and the
-#   single-record tests but the null case fail (docs/analysis.md, "Tests that hide an effect").
-#   The series_* tests (since session 15) diagnose ten records of ten piles together against
-#   ten baselines, where a bucket friction of 12-16 deg is found, alone and with an offset,
-#   and a load-cell gain (session 16: once the records' own scatter counts, a lag no longer
-#   ties with it; docs/analysis.md, "A series of records"). series_paper_case (long, since
-#   session 17) is the paper's case on its own scene, scenes/small-dig-through.yaml: ten records
-#   of a hidden finer gravel against twenty baselines of that scene, about an hour (passes).
+# Tests that hide an effect in synthetic data and require `bucketdem diagnose` to find it, on
+# real simulations (docs/analysis.md, "Tests that hide an effect"). hidden.baseline makes the
+# six baseline replicates once (fixture); the diagnoses share one directory of re-simulations
+# (RESOURCE_LOCK: one at a time). Two scenes, one source (hidden_effect_test.cpp):
+# - label `hidden`: scenes/small-dig.yaml (170 grains of 30-60 mm). One record's pile-to-pile
+#   scatter swamps most hidden effects, so of the single-record tests only the null case runs
+#   in CI. The series_* tests diagnose ten records of ten piles together against ten
+#   baselines (bucket friction, alone and with an offset, and a load-cell gain); they run in
+#   CI. series_paper_case is the paper's case on scenes/small-dig-through.yaml: ten records of
+#   a hidden finer gravel against twenty baselines, about an hour (label long).
 # - label `hidden_fine`: scenes/small-dig-fine.yaml (about 620 grains of 20-40 mm), each run
-#   about six times the cost (about 20 min for all but the paper's case). Session 12: the null
-#   and the instrumental cases pass; the friction of the physical and pair cases is not
-#   distinguishable from 35 deg on one record of this dig (29.1 +- 3.4 deg for 21.8), so those
-#   fail (docs/analysis.md, "Session 12").
-# Both also carry `long` (left out of CI), except the small dig's null case and its series,
-# which pass: about 8 min of one core, the baselines included.
+#   about six times the cost (about 20 min for all but the paper's case).
+# Tests not in CI carry `long` too. The CI set costs about 8 min of one core, baselines included.
 # in_ci: the test names (baseline, null, ...) of this scene that run in CI; with_series: also
 # the series_* tests (ten records against ten baselines)
 function(add_hidden_tests prefix scene label in_ci with_series)
@@ -68,5 +61,5 @@ function(add_hidden_tests prefix scene label in_ci with_series)
 endfunction()
 
 add_hidden_tests(hidden small-dig.yaml hidden "baseline;null;series_baseline;series_null;series_instrumental;series_physical;series_pair" ON)
-# the fine scene's series would cost about six times as much and has not been run
+# no series on the fine scene: it would cost about six times as much
 add_hidden_tests(hidden_fine small-dig-fine.yaml hidden_fine "" OFF)

@@ -309,11 +309,11 @@ TEST(HiddenEffect, series_null_NoEffectIsNoSignificantDiscrepancy) {
 
 // A load-cell gain (the single-record test's range) with two spikes in each record, on the
 // plain truth piles: on one record of this dig the truth pile's own payload reads as a gain
-// (1.32 +- 0.20 fitted for 1.34, not named). Session 15: the series fitted the gain within the
-// tolerance (1.296 +- 0.073) but tied it with a time lag of 0.096 +- 0.018 s that nothing hid.
-// These ten truth piles do lag the ten baselines by about that (every record fitted alone:
-// 0-0.3 s), more than the baselines' own scatter said; since session 16 the records' scatter
-// counts too (pile_scatter.h): the lag is 0.096 +- 0.037 s, the gain named alone.
+// (1.32 +- 0.20 fitted for 1.34, not named). These ten truth piles lag the ten baselines by
+// about 0.1 s (every record fitted alone: 0-0.3 s), more than the baselines' own scatter says;
+// with the records' scatter counted too (pile_scatter.h) the lag is 0.096 +- 0.037 s, not
+// named, and the gain (1.296 +- 0.073) is named alone. With the baselines' scatter only, the
+// lag (0.096 +- 0.018 s) ties with the gain.
 TEST(HiddenEffect, series_instrumental_SensorGainIsFoundInASeries) {
   const double gain = secret_draw(0x6a1f, kGainRange[0], kGainRange[1]);
   expect_gain_found(
@@ -349,7 +349,7 @@ TEST(HiddenEffect, series_pair_FrictionAndOffsetAreBothFoundInASeries) {
 // On one record the pile scatter is as large as the effect; on this series the finer grains'
 // upward push during penetration is about half the model's. particle_size must be named, fitted
 // within 3 of its own sigmas (about 0.09: 0.27), and the penetration's vertical error lowered by
-// kMinGain. About an hour of one core from nothing (label long). Session 17: 0.608 +- 0.083 for
+// kMinGain. About an hour of one core from nothing (label long). Measured: 0.608 +- 0.083 for
 // the hidden 0.699, the penetration's vertical error 49 % lower.
 TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThePile) {
   SeriesSetup through;

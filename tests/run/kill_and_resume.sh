@@ -2,8 +2,8 @@
 # Kills a run with SIGKILL once it has written a checkpoint, resumes it (on another
 # thread count), and requires the resumed run's forces.csv to be byte-identical to the
 # uninterrupted run's (made by run.reduced_dig in WORK/dig, 2 threads). The killed run
-# stops its dig at 1.5 s (it was 3 s until session 10: 210 s of CI's critical path, now
-# about 110 s): its rows are the first rows of the full run's.
+# stops its dig at 1.5 s (about 110 s; 3 s would cost 210 s of CI's critical path): its
+# rows are the first rows of the full run's.
 # Usage: kill_and_resume.sh BUCKETDEM SCENE WORK
 set -euo pipefail
 bin=$1 scene=$2 work=$3

@@ -7,7 +7,7 @@ trajectory:
     push_speed_m_s: 0.10
     # N: at 200 N the bucket would hold nothing; at 600 N the switch came at 1.25 s
     # (payload 0.07-0.26 kg) or at 1.85 s (1.6 kg) as a change of 3e-8 of the bucket's
-    # friction had it (force chains reach 600 N early in some runs: session 14); at 800 N
+    # friction had it (force chains reach 600 N early in some runs); at 800 N
     # the same two runs switched at 2.2-2.5 s and held 2.3-3 kg
     force_limit_N: 800
     rotate_rate_deg_s: 20

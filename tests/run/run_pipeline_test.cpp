@@ -70,11 +70,11 @@ TEST(RunPipeline, ReducedPileStandsAtASlopeWithThePapersUnitWeight) {
   EXPECT_FALSE(pile.state.bodies[static_cast<size_t>(ps.bin.gate_body)].active);
   EXPECT_GE(f.slope.points, 3);
   // One pile's slope is one draw of a chaotic outcome: eleven piles of this scene (seeds
-  // 1-6 with the session-6 engine, 1-5 with the session-9 one, whose last bits differ)
-  // gave 25.2 +- 3.4 deg, from 20.1 to 30.8 (docs/benchmarks.md). The bounds are that
-  // mean -3 and +3.7 std, so the test fails a pile that slumps or heaps, not a change of
-  // last bits. (Until session 9 the lower bound was 25 deg, inside the spread: eight of
-  // the eleven piles are under it.) The paper's 31 deg is a known gap of the model (README).
+  // 1-6 and 1-5 on two engines whose last bits differ) gave 25.2 +- 3.4 deg, from 20.1 to
+  // 30.8 (docs/benchmarks.md). The bounds are that mean -3 and +3.7 std, so the test fails
+  // a pile that slumps or heaps, not a change of last bits (a bound of 25 deg would lie
+  // inside the spread: eight of the eleven piles are under it). The paper's 31 deg is a
+  // known gap of the model (README).
   EXPECT_GE(f.slope.angle_deg, 15.0);
   EXPECT_LE(f.slope.angle_deg, 38.0);
   EXPECT_NEAR(f.bulk_unit_weight_kN_m3, 14.3, 0.15 * 14.3);
