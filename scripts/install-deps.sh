@@ -8,7 +8,7 @@ packages=(
   libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri python3-glad
   libpng-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
-  libnlopt-cxx-dev libgsl-dev
+  libnlopt-cxx-dev libboost-math-dev
 )
 missing=()
 for p in "${packages[@]}"; do

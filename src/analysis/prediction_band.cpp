@@ -1,12 +1,20 @@
 #include "analysis/prediction_band.h"
 
-#include <gsl/gsl_cdf.h>
+#include <boost/math/distributions/students_t.hpp>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace analysis {
+
+namespace {
+
+// The two-sided t quantile: the value below which a fraction p of Student's t with dof degrees of
+// freedom lies (dof need not be an integer: Welch's dof is not).
+double t_quantile(double p, double dof) { return boost::math::quantile(boost::math::students_t(dof), p); }
+
+}  // namespace
 
 double gaussian_coverage(double k_sigmas) {
   if (!(k_sigmas > 0.0)) throw std::invalid_argument("band: the width in sigmas must be positive");
@@ -30,7 +38,7 @@ double prediction_factor(std::size_t replicates, double coverage, std::size_t ne
 double student_t_factor(std::size_t values, double coverage) {
   if (values < 2) throw std::invalid_argument("band: a t factor needs at least two values, got " + std::to_string(values));
   if (!(coverage > 0.0 && coverage < 1.0)) throw std::invalid_argument("band: coverage must lie in (0, 1)");
-  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), static_cast<double>(values) - 1.0);
+  return t_quantile(0.5 * (1.0 + coverage), static_cast<double>(values) - 1.0);
 }
 
 SampleMoments sample_moments(std::span<const double> values) {
@@ -69,7 +77,7 @@ double mean_difference_half_width(std::span<const double> replicates, std::span<
   const double a = r.variance / n, b = m.variance / k;
   if (a + b == 0.0) return 0.0;
   const double dof = (a + b) * (a + b) / (a * a / (n - 1.0) + b * b / (k - 1.0));
-  return gsl_cdf_tdist_Pinv(0.5 * (1.0 + coverage), dof) * std::sqrt(a + b);
+  return t_quantile(0.5 * (1.0 + coverage), dof) * std::sqrt(a + b);
 }
 
 }  // namespace analysis
