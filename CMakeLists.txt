@@ -30,6 +30,12 @@ add_subdirectory(src/render)
 add_subdirectory(src/analysis)
 add_subdirectory(src/app)
 
+# cmake --install build --prefix P: P/bin/bucketdem finds its data in P/share/bucketdem
+# (scene::data_dir() looks at <exe>/../share/bucketdem, so these two paths go together)
+install(TARGETS bucketdem RUNTIME DESTINATION bin)
+install(DIRECTORY assets scenes shaders DESTINATION share/bucketdem)
+install(FILES README.md LICENSE CITATION.cff DESTINATION share/doc/bucketdem)
+
 if(BUCKETDEM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -8,13 +8,14 @@
 #include <stdexcept>
 
 #include "scene/closest_name.h"
+#include "scene/data_dir.h"
 
 namespace analysis {
 
 std::string EffectInfo::scene_value(double value) const {
   // a choice between two files, not a number
   if (scene_key == "bucket.mesh")
-    return std::string(BUCKETDEM_ASSET_DIR) + (value < 0.5 ? "/bucket.obj" : "/bucket_curved_teeth.obj");
+    return (scene::asset_dir() / (value < 0.5 ? "bucket.obj" : "bucket_curved_teeth.obj")).string();
   std::ostringstream out;
   out.precision(10);
   out << value;

@@ -6,8 +6,7 @@ add_library(bucketdem_app STATIC ${BUCKETDEM_APP_SOURCES})
 target_include_directories(bucketdem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bucketdem_app PUBLIC bucketdem_dem bucketdem_scene bucketdem_render bucketdem_analysis
   PRIVATE bucketdem_warnings)
-target_compile_definitions(bucketdem_app PUBLIC BUCKETDEM_VERSION="${PROJECT_VERSION}"
-  BUCKETDEM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(bucketdem_app PUBLIC BUCKETDEM_VERSION="${PROJECT_VERSION}")
 
 add_executable(bucketdem main.cpp)
 target_link_libraries(bucketdem PRIVATE bucketdem_app bucketdem_warnings)

@@ -33,7 +33,7 @@ split of time between the stages and the memory per particle.
   --json          print one JSON object instead of text
   --seed K        seed of the bed (default 1)
   --cache DIR     where settled beds are kept (default output/cache)
-  --assets DIR    folder holding prototypes.yaml (default: the source tree's assets/)
+  --assets DIR    folder holding prototypes.yaml (default: the data folder's assets/: bucketdem --version)
   --dt S          time step of the timed steps (default: the bed's, 75 % of the critical step)
   --png FILE      render the bed after the timed steps (1280 x 720, three-quarter view)
   --verbose       with --png: print the GL backend, renderer and version used

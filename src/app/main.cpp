@@ -6,6 +6,7 @@
 
 #include "app/calibrate_command.h"
 #include "app/commands.h"
+#include "scene/data_dir.h"
 
 namespace {
 
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? app::kExitUsage : app::kExitOk;
   }
   if (!std::strcmp(argv[1], "--version")) {
-    std::printf("bucketdem %s\n", BUCKETDEM_VERSION);
+    std::printf("bucketdem %s\ndata: %s\n", BUCKETDEM_VERSION, scene::data_dir().c_str());
     return app::kExitOk;
   }
   const app::Args args(argv + 2, argv + argc);

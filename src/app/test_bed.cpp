@@ -13,6 +13,7 @@
 #include "dem/time_step.h"
 #include "scene/bin_settings.h"
 #include "scene/checkpoint.h"
+#include "scene/data_dir.h"
 #include "scene/input_error.h"
 #include "scene/prototype_library.h"
 
@@ -51,7 +52,7 @@ dem::Model bed_model(const std::filesystem::path& asset_dir, int columns) {
 
 std::filesystem::path default_asset_dir() {
   if (const char* env = std::getenv("BUCKETDEM_ASSETS")) return env;
-  return BUCKETDEM_ASSET_DIR;
+  return scene::asset_dir();
 }
 
 TestBed make_settled_bed(const std::filesystem::path& asset_dir, int particles, std::uint64_t seed,

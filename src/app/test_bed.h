@@ -14,7 +14,7 @@ struct TestBed {
   dem::State state;
 };
 
-// the source tree's assets/ unless BUCKETDEM_ASSETS is set
+// BUCKETDEM_ASSETS if set, else scene::asset_dir() (the installed or the source tree's assets/)
 std::filesystem::path default_asset_dir();
 
 // A box of N particles (GSD 10-20 mm, D50 14 mm, the six prototypes in equal

@@ -4,4 +4,6 @@ find_package(assimp REQUIRED)
 file(GLOB BUCKETDEM_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bucketdem_scene STATIC ${BUCKETDEM_SCENE_SOURCES})
 target_include_directories(bucketdem_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# data_dir()'s last resort: the source tree, for the binary in the build tree
+target_compile_definitions(bucketdem_scene PRIVATE BUCKETDEM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bucketdem_scene PUBLIC bucketdem_dem yaml-cpp assimp::assimp PRIVATE bucketdem_warnings)

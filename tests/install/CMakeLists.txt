@@ -1,0 +1,7 @@
+# cmake --install into a temporary prefix, then the installed binary run from a folder outside
+# the source tree: it must name P/share/bucketdem as its data and run a bench and a scene from it.
+add_test(NAME install.relocated
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.relocated PROPERTIES LABELS install ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
+  TIMEOUT 300)
