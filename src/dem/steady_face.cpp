@@ -124,17 +124,27 @@ double edges_of_b_clear_m(const PlacedConvex& a, const PlacedConvex& b, double d
   return std::sqrt(nearest2_m2) / margin - reach_m;
 }
 
+// The largest of q.n' - margin_m over the unit n' at an angle in [theta_2, pi] from unit n
+// (cos2, sin2: of theta_2), q = H n + L m (m across n): q.n' <= H cos + L sin, which
+// peaks at atan2(L, H).
+double far_side_peak_m(const Vec3& q, const Vec3& n, double cos2, double sin2, double margin_m) {
+  const double along_m = q.dot(n), across_m = (q - along_m * n).norm();
+  const double norm_q = std::hypot(along_m, across_m);
+  if (!(norm_q > 0.0) || along_m / norm_q <= cos2) return norm_q - margin_m;  // the peak inside [theta_2, pi]
+  return along_m * cos2 + across_m * sin2 - margin_m;
+}
+
+
 // Whether G(n) < limit for every n at an angle in [theta_2, pi] from n (cos2,
-// sin2: of theta_2), from a point q of B - A: G(n) <= q.n. With q = H n + L m
-// (m across n), q.n <= H cos + L sin, which peaks at atan2(L, H). Two points
-// are tried: t n, where the line from A's vertex mean c along n leaves B at
-// c + t n (L = 0: good for wide plates, whose far corners are far across), and
-// the highest vertex of B less the lowest of A along n (the largest H).
+// sin2: of theta_2), from three bounds on G. Two are points q of B - A (G(n) <=
+// q.n): t n, where the line from A's vertex mean c along n leaves B at c + t n
+// (good for wide plates, whose far corners are far across), and the highest vertex
+// of B less the lowest of A along n (the largest H). The third is the bodies' inner
+// balls (inner_ball_gap_bound: good for two grains whose contact sits near an edge of
+// its face, where the near side's cone is narrow).
 bool far_side_below(const PlacedConvex& a, const PlacedConvex& b, const WorldFaces& fb, const Vec3& n, double cos2,
                     double sin2, double limit) {
-  Vec3 c = Vec3::Zero();
-  for (const Vec3& v : a.world_vertices) c += v;
-  c /= static_cast<double>(a.world_vertices.size());
+  const Vec3 c = vertex_mean(a.world_vertices);
   double enter_m = -INFINITY, leave_m = INFINITY;  // the line c + t n within B
   for (int f = 0; f < fb.count; ++f) {
     const double along = fb.normal[f].dot(n), room = fb.offset_m[f] - fb.normal[f].dot(c);
@@ -147,14 +157,23 @@ bool far_side_below(const PlacedConvex& a, const PlacedConvex& b, const WorldFac
   const int low_a = support_index(a.world_vertices, -n, h_m);
   const int high_b = support_index(b.world_vertices, n, h_m);
   const Vec3 q = b.world_vertices[static_cast<size_t>(high_b)] - a.world_vertices[static_cast<size_t>(low_a)];
-  const double along_m = q.dot(n), across_m = (q - along_m * n).norm();
-  const double norm_q = std::hypot(along_m, across_m);
-  // the peak inside [theta_2, pi]: the bound is positive there
-  if (!(norm_q > 0.0) || along_m / norm_q <= cos2) return false;
-  return along_m * cos2 + across_m * sin2 < limit;
+  if (far_side_peak_m(q, n, cos2, sin2, 0.0) < limit) return true;
+  const GapBound balls = inner_ball_gap_bound(a, b);
+  return far_side_peak_m(balls.direction_m, n, cos2, sin2, balls.margin_m) < limit;
 }
 
 }  // namespace
+
+Vec3 vertex_mean(std::span<const Vec3> vertices) {
+  Vec3 c = Vec3::Zero();
+  for (const Vec3& v : vertices) c += v;
+  return c / static_cast<double>(vertices.size());
+}
+
+GapBound inner_ball_gap_bound(const PlacedConvex& a, const PlacedConvex& b) {
+  return {vertex_mean(b.world_vertices) - vertex_mean(a.world_vertices),
+          a.scale * a.shape->inner_radius_m() + b.scale * b.shape->inner_radius_m()};
+}
 
 double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const PlacedConvex& b,
                             const WorldFaces& fb, const MinkowskiFace& face, const Vec3& n, double gap_m,

@@ -54,6 +54,20 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
                             const WorldFaces& fb, const MinkowskiFace& face, const Vec3& n, double gap_m,
                             int top_a, int bottom_b, double eps_m, MinkowskiFace* partner = nullptr);
 
+// A bound on the gap of a pair along every unit n: G(n) <= direction_m . n - margin_m.
+struct GapBound {
+  Vec3 direction_m;
+  double margin_m;
+};
+
+// From the bodies' inner balls (radius rho about the vertex mean, inside each body):
+// min_B x.n <= c_B.n - rho_B and max_A x.n >= c_A.n + rho_A, so
+// G(n) <= (c_B - c_A).n - rho_A - rho_B.
+GapBound inner_ball_gap_bound(const PlacedConvex& a, const PlacedConvex& b);
+
+// the mean of a body's world vertices (m): the centre of its shape's inner ball
+Vec3 vertex_mean(std::span<const Vec3> vertices);
+
 // What the contact query does with a pair's steady face: in, whether the last
 // face found may stand in for the search (its budget not spent) and whether a
 // new budget is wanted; out, what happened, and the face and budget (from the

@@ -107,6 +107,33 @@ TEST(SteadyFace, BestFaceStaysWithinTheBudget) {
   RecordProperty("mean_budget_over_depth", std::to_string(budgets_over_depth / with_budget));
 }
 
+// The inner balls' bound on the gap, which the budget's far side uses, holds along every
+// direction for pairs of every kind (touching, and shifted apart or deep together).
+TEST(SteadyFace, InnerBallsBoundTheGapAlongEveryDirection) {
+  const std::vector<ParticleShape> protos = test::six_prototypes();
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    Body a, b;
+    test::random_touching_pair(protos, rng, a, b);
+    b.pose.position_m += 0.5 * u(rng) * (b.pose.position_m - a.pose.position_m);
+    b.place();
+    const GapBound bound = inner_ball_gap_bound(a.placed(), b.placed());
+    ASSERT_GT(bound.margin_m, 0.0);
+    for (int k = 0; k < 50; ++k) {
+      const Vec3 n = random_direction(rng);
+      double top = 0.0, bottom = 0.0;
+      support_vertex(a.world, n, top);
+      support_vertex(b.world, -n, bottom);
+      const double gap_m = -bottom - top;  // min over B of x.n less max over A
+      ASSERT_LE(gap_m, bound.direction_m.dot(n) - bound.margin_m) << "trial " << trial;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 25000);
+}
+
 // A grain pressed into a wide plate (a particle-part pair): the plate's edges are
 // far, so no edge pair competes and only the grain's face normals bound the budget,
 // not its arcs; a grain lying (almost) flat gets its own face as the plate face's
