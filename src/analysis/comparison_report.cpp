@@ -6,6 +6,7 @@
 
 #include "analysis/report_figure.h"
 #include "scene/atomic_file.h"
+#include "scene/output_folder.h"
 
 namespace analysis {
 
@@ -210,7 +211,7 @@ std::vector<std::string> write_comparison_plots(const ComparisonReportInput& in,
 
 std::vector<std::filesystem::path> write_comparison_report(const ComparisonReportInput& in,
                                                            const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  scene::create_output_folder(dir);
   std::vector<std::filesystem::path> written;
   const std::vector<std::string> plots = write_comparison_plots(in, dir);
   for (const std::string& p : plots) written.push_back(dir / p);

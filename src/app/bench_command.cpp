@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "app/frame_of_state.h"
 #include "app/options.h"
+#include "app/output_paths.h"
 #include "app/test_bed.h"
 #include "dem/contact_stage.h"
 #include "dem/state_hash.h"
@@ -55,6 +56,8 @@ int bench_command(const Args& args) {
   const std::string png = o.text("--png", "");
   const bool verbose = o.flag("--verbose");
   if (!o.finish()) return kExitUsage;
+  require_folder_path("--cache", cache);
+  if (!png.empty()) require_writable_file_path("--png", png);
 
   omp_set_num_threads(threads);
   TestBed bed = make_settled_bed(assets, particles, static_cast<std::uint64_t>(seed), cache, !json);

@@ -20,6 +20,7 @@
 #include "dem/step.h"
 #include "scene/atomic_file.h"
 #include "scene/input_error.h"
+#include "scene/output_folder.h"
 
 namespace app {
 namespace {
@@ -144,7 +145,7 @@ int calibrate_command(const Args& raw) {
     };
     const analysis::Calibration c = analysis::calibrate(problem, options);
 
-    std::filesystem::create_directories(out_dir);
+    scene::create_output_folder(out_dir);
     const analysis::CalibrationReportInput report{measured_paths, record_scenes, &c, simulator_scenes};
     scene::write_file_atomically(out_dir / "report.md", analysis::calibration_markdown(report));
     const std::string json = analysis::calibration_json(report).dump(2) + "\n";

@@ -15,6 +15,7 @@ inline constexpr int kExitFailure = 1;     // the command ran and found a failur
 inline constexpr int kExitUsage = 2;       // bad command line
 inline constexpr int kExitBadInput = 3;    // invalid scene, asset or data file
 inline constexpr int kExitSimulation = 4;  // the simulation blew up
+inline constexpr int kExitOutput = 5;      // an output file or folder cannot be written
 
 int bench_command(const Args& args);
 int run_command(const Args& args);     // run_command.cpp

@@ -23,6 +23,7 @@
 #include "render/font.h"
 #include "render/png_io.h"
 #include "scene/atomic_file.h"
+#include "scene/output_folder.h"
 
 namespace app {
 namespace {
@@ -176,7 +177,7 @@ int diagnose_command(const Args& raw) {
     options.weighted = weighted;
     analysis::Diagnosis d = analysis::diagnose(input, options);
 
-    std::filesystem::create_directories(out_dir);
+    scene::create_output_folder(out_dir);
     analysis::DiagnosisReportInput report{joined(measured_paths), runs, &aligned, &d};
     const std::vector<std::string> plots = analysis::write_diagnosis_plots(report, out_dir);
     scene::write_file_atomically(out_dir / "report.md", analysis::diagnosis_markdown(report, plots));

@@ -1,10 +1,13 @@
 // bucketdem imgdiff A.png B.png [--out diff.png]: compares two rendered frames with the
 // renderer's jitter-tolerant metric (src/render/image_diff.h); exit 0 same, 1 different.
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 
 #include "app/commands.h"
+#include "app/output_paths.h"
 #include "render/image_diff.h"
 #include "render/png_io.h"
 
@@ -22,6 +25,19 @@ void print_usage() {
       "largest connected blob of bad pixels exceeds --max-blob pixels (default %d).\n"
       "--out writes a heat map (bad pixels red). Exit 0: same, 1: different, 2/3: usage/input.\n",
       d.pixel_tolerance, d.max_bad_fraction, d.max_blob_px);
+}
+
+// the whole of text as a number in [lo, hi] (an integer if asked); throws invalid_argument
+double number_in(const std::string& option, const std::string& text, double lo, double hi, bool integer) {
+  double x = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), x);
+  const bool whole = error == std::errc() && end == text.data() + text.size() && !text.empty();
+  if (!whole || !(x >= lo && x <= hi) || (integer && x != std::floor(x))) {
+    char range[64];
+    std::snprintf(range, sizeof range, "%s in [%g, %g]", integer ? "an integer" : "a number", lo, hi);
+    throw std::invalid_argument(option + " expects " + range + ", got '" + text + "'");
+  }
+  return x;
 }
 
 }  // namespace
@@ -43,11 +59,11 @@ int imgdiff_command(const Args& args) {
       } else if (a == "--out") {
         out_path = value();
       } else if (a == "--tolerance") {
-        settings.pixel_tolerance = std::stoi(value());
+        settings.pixel_tolerance = static_cast<int>(number_in(a, value(), 0, 255, true));
       } else if (a == "--max-fraction") {
-        settings.max_bad_fraction = std::stod(value());
+        settings.max_bad_fraction = number_in(a, value(), 0.0, 1.0, false);
       } else if (a == "--max-blob") {
-        settings.max_blob_px = std::stoi(value());
+        settings.max_blob_px = static_cast<int>(number_in(a, value(), 0, 1e9, true));
       } else if (!a.empty() && a[0] == '-') {
         throw std::invalid_argument("unknown option " + a);
       } else if (n_inputs < 2) {
@@ -57,12 +73,13 @@ int imgdiff_command(const Args& args) {
       }
     }
     if (n_inputs != 2) throw std::invalid_argument("two PNG files are needed");
-  } catch (const std::exception& e) {  // std::stoi throws invalid_argument / out_of_range too
+  } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "bucketdem imgdiff: %s\n", e.what());
     print_usage();
     return kExitUsage;
   }
 
+  if (!out_path.empty()) require_writable_file_path("--out", out_path);
   render::Image a, b;
   try {
     a = render::read_png(inputs[0]);
@@ -86,9 +103,9 @@ int imgdiff_command(const Args& args) {
     try {
       render::write_png(r.heat_map, out_path);
       std::printf("heat map: %s\n", out_path.c_str());
-    } catch (const render::ImageFileError& e) {
+    } catch (const render::ImageWriteError& e) {
       std::fprintf(stderr, "bucketdem imgdiff: %s\n", e.what());
-      return kExitBadInput;
+      return kExitOutput;
     }
   }
   std::printf("result: %s\n", r.passed ? "SAME" : "DIFFERENT");

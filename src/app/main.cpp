@@ -6,6 +6,7 @@
 
 #include "app/calibrate_command.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 
 namespace {
 
@@ -31,7 +32,12 @@ void print_help() {
   std::printf("bucketdem %s - DEM simulation of a loader bucket digging a gravel pile\n\n", BUCKETDEM_VERSION);
   std::printf("usage: bucketdem COMMAND [options]   (bucketdem COMMAND --help for details)\n\ncommands:\n");
   for (const Command& c : kCommands) std::printf("  %-18s %s\n", c.name, c.summary);
-  std::printf("\nexit codes: 0 ok, 1 failure found, 2 bad command line, 3 bad input file, 4 simulation blew up\n");
+  std::printf(
+      "\nexit codes, every command: 0 ok; 2 bad command line; 3 bad input file (scene, asset,\n"
+      "measured data, checkpoint, PNG); 4 a simulation blew up; 5 an output file or folder cannot\n"
+      "be written; 1 an unexpected error (out of memory, GL, fonts) and besides:\n"
+      "  imgdiff             1 the images differ\n"
+      "  calibrate-repose    1 no friction angle gave the target slope within the tolerance\n");
 }
 
 }  // namespace
@@ -47,7 +53,7 @@ int main(int argc, char** argv) {
   }
   const app::Args args(argv + 2, argv + argc);
   for (const Command& c : kCommands)
-    if (argv[1] == std::string(c.name)) return c.run(args);
+    if (argv[1] == std::string(c.name)) return app::with_exit_codes(c.name, [&] { return c.run(args); });
   std::fprintf(stderr, "bucketdem: unknown command '%s' (try bucketdem --help)\n", argv[1]);
   return app::kExitUsage;
 }

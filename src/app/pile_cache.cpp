@@ -8,6 +8,7 @@
 #include "scene/binary_io.h"
 #include "scene/checkpoint.h"
 #include "scene/input_error.h"
+#include "scene/output_folder.h"
 
 namespace app {
 namespace {
@@ -69,7 +70,7 @@ Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, Prog
                   "); making it, which takes a while");
     dem::init_bodies(model, pile.state);
   }
-  std::filesystem::create_directories(dir);
+  scene::create_output_folder(dir);
   scene::PileProtocol protocol(model, scene.bin, scene.engine.gsd, scene.pile, scene.seed, start);
   const Clock::time_point t0 = Clock::now();
   Clock::time_point last_checkpoint = t0;

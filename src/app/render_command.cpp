@@ -21,6 +21,7 @@
 #include "analysis/preprocessing.h"
 #include "app/analysis_command_support.h"
 #include "app/commands.h"
+#include "app/exit_codes.h"
 #include "app/measured_plot_samples.h"
 #include "app/run_settings.h"
 #include "app/frame_of_state.h"
@@ -41,6 +42,7 @@
 #include "scene/planar_pose.h"
 #include "scene/trajectory_settings.h"
 #include "scene/vtk_particles.h"
+#include "scene/output_folder.h"
 
 namespace app {
 namespace {
@@ -229,7 +231,7 @@ int render_run(const Request& request) {
   std::array<double, 2> force_range = starting_plot_force_range_N(settings, model, bucket_body);
   force_range = render::grow_force_range_N(render::grow_force_range_N(force_range, simulated), measured);
 
-  std::filesystem::create_directories(request.out_dir);
+  scene::create_output_folder(request.out_dir);
   render::Renderer& renderer = render::shared_renderer(settings.view.backend);
   if (request.verbose) std::printf("%s\n", render::describe_gl(renderer).c_str());
   const FrameOptions frame_options{bucket.mesh_file, bucket_body};
@@ -346,18 +348,7 @@ int render_command(const Args& raw) {
   if (!request.snapshots && !request.video) request.snapshots = true;
   request.run_dir = positionals[0];
   request.out_dir = out.empty() ? request.run_dir / "render" : std::filesystem::path(out);
-  try {
-    return render_run(request);
-  } catch (const scene::InputError& e) {
-    std::fprintf(stderr, "bucketdem render: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const analysis::ValidationError& e) {
-    std::fprintf(stderr, "bucketdem render: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {  // GL, video, PNG or file output
-    std::fprintf(stderr, "bucketdem render: %s\n", e.what());
-    return kExitFailure;
-  }
+  return with_exit_codes("render", [&] { return render_run(request); });
 }
 
 }  // namespace app

@@ -10,6 +10,7 @@
 #include "render/png_io.h"
 #include "render/renderer.h"
 #include "scene/config_range.h"
+#include "scene/output_folder.h"
 
 namespace app {
 
@@ -237,7 +238,7 @@ void RunRenderer::after_step(const dem::Model& model, const dem::State& state, d
   if (frame_due) {
     if (!video_) {
       video_path_ = out_dir_ / (stage_ + (first_frame_ > 0 ? "-resumed.mp4" : ".mp4"));
-      std::filesystem::create_directories(out_dir_);
+      scene::create_output_folder(out_dir_);
       video_ = std::make_unique<render::VideoWriter>(
           video_path_.string(),
           render::VideoSettings{settings_.view.width_px, settings_.view.height_px, settings_.video_fps, settings_.video_crf});
@@ -253,7 +254,7 @@ void RunRenderer::after_step(const dem::Model& model, const dem::State& state, d
     render::RenderSettings view = settings_.view;
     if (!settings_.snapshot_plot) view.plot = render::PlotPlacement::none;
     const render::Image image = render_frame(model, state, plot_time_s, forces, view);
-    std::filesystem::create_directories(out_dir_ / "images");
+    scene::create_output_folder(out_dir_ / "images");
     while (next_snapshot_ < snapshot_times_s_.size() && plot_time_s + 1e-9 >= snapshot_times_s_[next_snapshot_])
       render::write_png(image, snapshot_path(snapshot_times_s_[next_snapshot_++]).string());
   }

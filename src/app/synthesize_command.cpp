@@ -18,6 +18,7 @@
 #include "dem/step.h"
 #include "scene/atomic_file.h"
 #include "scene/input_error.h"
+#include "scene/output_folder.h"
 
 namespace app {
 namespace {
@@ -140,7 +141,7 @@ int synthesize_command(const Args& raw) {
       m.metadata.notes = "made by bucketdem synthesize --scene " + scene + " --seed " + std::to_string(seed) +
                          "; the hidden effects are in the .truth.json file beside this record";
     const std::filesystem::path csv = out;
-    if (csv.has_parent_path()) std::filesystem::create_directories(csv.parent_path());
+    if (csv.has_parent_path()) scene::create_output_folder(csv.parent_path());
     analysis::write_measured_csv(csv, m.record);
     analysis::write_measured_metadata(analysis::metadata_path_for(csv), m.metadata);
     scene::write_file_atomically(analysis::truth_path_for(csv), m.truth.dump(2) + "\n");

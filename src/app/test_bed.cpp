@@ -15,6 +15,7 @@
 #include "scene/checkpoint.h"
 #include "scene/input_error.h"
 #include "scene/prototype_library.h"
+#include "scene/output_folder.h"
 
 namespace app {
 namespace {
@@ -105,7 +106,7 @@ TestBed make_settled_bed(const std::filesystem::path& asset_dir, int particles, 
   s.step = 0;
   for (auto& v : s.particles.velocity_m_s) v.setZero();
   for (auto& l : s.particles.angular_momentum_kg_m2_s) l.setZero();
-  std::filesystem::create_directories(cache_dir);
+  scene::create_output_folder(cache_dir);
   scene::save_checkpoint(file, s, key);
   if (verbose) std::printf("bench: settled bed saved to %s\n", file.string().c_str());
   return bed;

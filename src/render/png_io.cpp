@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace render {
@@ -26,11 +27,11 @@ void write_png(const Image& image, const std::string& path) {
   const png_int_32 stride = -png_int_32(image.width * 3);
   if (!png_image_write_to_file(&png, temp.c_str(), 0, rgb.data(), stride, nullptr)) {
     std::remove(temp.c_str());
-    throw ImageFileError("cannot write PNG " + path + ": " + png.message);
+    throw ImageWriteError("cannot write PNG " + path + ": " + png.message);
   }
   std::error_code error;
   std::filesystem::rename(temp, path, error);
-  if (error) throw ImageFileError("cannot write PNG " + path + ": " + error.message());
+  if (error) throw ImageWriteError("cannot write PNG " + path + ": " + error.message());
 }
 
 Image read_png(const std::string& path) {
@@ -38,6 +39,12 @@ Image read_png(const std::string& path) {
   png.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&png, path.c_str()))
     throw ImageFileError("cannot read PNG " + path + ": " + png.message);
+  if (png.width > kMaxPngSide || png.height > kMaxPngSide) {
+    png_image_free(&png);
+    throw ImageFileError("cannot read PNG " + path + ": its header claims " + std::to_string(png.width) + " x " +
+                         std::to_string(png.height) + " pixels; at most " + std::to_string(kMaxPngSide) +
+                         " per side are read");
+  }
   png.format = PNG_FORMAT_RGBA;
   Image image(int(png.width), int(png.height));
   const png_int_32 stride = -png_int_32(png.width * 4);  // bottom-up storage

@@ -12,8 +12,17 @@ struct ImageFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// written atomically (temp file, then rename); alpha dropped (rendered frames are opaque)
+// a PNG that cannot be written (the folder is missing, the disk is full)
+struct ImageWriteError : ImageFileError {
+  using ImageFileError::ImageFileError;
+};
+
+// written atomically (temp file, then rename); alpha dropped (rendered frames are opaque);
+// throws ImageWriteError naming the file
 void write_png(const Image& image, const std::string& path);
+
+// the largest width or height read_png accepts, checked before the pixels are allocated
+inline constexpr unsigned kMaxPngSide = 16384;
 
 // any PNG colour type or depth, converted to RGBA8; throws ImageFileError naming the file
 Image read_png(const std::string& path);

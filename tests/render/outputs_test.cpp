@@ -1,7 +1,10 @@
 // PNG round trip and the Figure-10 montage.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "render/annotations.h"
 #include "render/montage.h"
@@ -19,6 +22,32 @@ TEST(Png, RoundTripKeepsPixelsAndOrientation) {
   EXPECT_EQ(back.height, 3);
   EXPECT_EQ(back.rgba, image.rgba);
   EXPECT_THROW(render::read_png(path + ".missing"), render::ImageFileError);
+  std::filesystem::remove(path);
+}
+
+// A PNG whose header claims a huge image is refused before its pixels are allocated
+// (100000 x 100000 RGBA8 would be 40 GB)
+TEST(Png, AHeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
+  const auto chunk = [](const std::string& type, const std::string& data) {
+    std::string out;
+    for (int shift = 24; shift >= 0; shift -= 8) out += char((data.size() >> shift) & 0xff);
+    const std::string body = type + data;
+    out += body;
+    const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
+    for (int shift = 24; shift >= 0; shift -= 8) out += char((crc >> shift) & 0xff);
+    return out;
+  };
+  const std::string side = {char(0x00), char(0x01), char(0x86), char(0xa0)};  // 100000
+  const std::string header = side + side + std::string{8, 2, 0, 0, 0};          // 8-bit RGB
+  const std::string path = (std::filesystem::temp_directory_path() / "bucketdem_huge_png_test.png").string();
+  std::ofstream(path, std::ios::binary) << "\x89PNG\r\n\x1a\n" + chunk("IHDR", header) + chunk("IEND", "");
+  try {
+    render::read_png(path);
+    ADD_FAILURE() << "a 100000 x 100000 PNG was read";
+  } catch (const render::ImageFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("100000 x 100000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
   std::filesystem::remove(path);
 }
 
