@@ -72,8 +72,21 @@ ConvexPolyhedron::ConvexPolyhedron(std::vector<Vec3> vertices, std::vector<std::
   if (mass_properties().volume_m3 <= 0.0) throw GeometryError("faces are wound inwards (negative volume)");
 }
 
-ConvexPolyhedron ConvexPolyhedron::hull(std::span<const Vec3> points) {
+namespace {
+
+void check_hull_points(std::span<const Vec3> points) {
   if (points.size() < 4) throw GeometryError("a hull needs at least 4 points");
+  if (points.size() > kMaxHullPoints)
+    throw GeometryError(std::to_string(points.size()) + " points; a hull takes at most " +
+                        std::to_string(kMaxHullPoints));
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite()) throw GeometryError("point " + std::to_string(i) + " is not finite");
+}
+
+}  // namespace
+
+ConvexPolyhedron ConvexPolyhedron::hull(std::span<const Vec3> points) {
+  check_hull_points(points);
   const double tol = 1e-9 * extent_of(points);
   const int n = static_cast<int>(points.size());
 
@@ -104,7 +117,7 @@ ConvexPolyhedron ConvexPolyhedron::hull(std::span<const Vec3> points) {
         });
         if (!known) planes.push_back({nrm, off});
       }
-  if (planes.size() < 4) throw GeometryError("the points are coplanar: no volume");
+  if (planes.size() < 4 || !(tol > 0.0)) throw GeometryError("the points are coplanar: no volume");
 
   // hull vertices: distinct points lying on at least three face planes
   std::vector<Vec3> verts;
@@ -128,6 +141,7 @@ ConvexPolyhedron ConvexPolyhedron::hull(std::span<const Vec3> points) {
         face.push_back(v);
         c += verts[v];
       }
+    if (face.size() < 3) throw GeometryError("the points are too close together to span a face");
     c /= static_cast<double>(face.size());
     const Vec3 u = (verts[face[0]] - c).normalized();
     const Vec3 w = p.normal.cross(u);

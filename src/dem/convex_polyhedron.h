@@ -15,9 +15,13 @@
 
 namespace dem {
 
-struct GeometryError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// a point set or face list that is no valid convex polyhedron
+struct GeometryError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
 };
+
+// the most points hull() takes: its brute force grows with the fourth power of their number
+inline constexpr std::size_t kMaxHullPoints = 1024;
 
 // Integrals of a solid of unit density.
 struct MassProperties {
@@ -40,7 +44,8 @@ class ConvexPolyhedron {
   ConvexPolyhedron(std::vector<Vec3> vertices, std::vector<std::vector<int>> faces);
 
   // The convex hull of a point cloud (interior and duplicate points dropped).
-  // Throws GeometryError if the points are coplanar or fewer than four.
+  // Throws GeometryError if a point is not finite, the points are coplanar, fewer than
+  // four or more than kMaxHullPoints.
   static ConvexPolyhedron hull(std::span<const Vec3> points);
 
   const std::vector<Vec3>& vertices() const { return vertices_; }

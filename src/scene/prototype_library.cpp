@@ -2,12 +2,16 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <set>
 
 #include "scene/input_error.h"
 
 namespace scene {
 namespace {
+
+// a prototype's hull is found by brute force over its points
+constexpr std::size_t kMaxPrototypePoints = 64;
 
 [[noreturn]] void fail(const std::filesystem::path& file, const YAML::Node& node, const std::string& what) {
   const YAML::Mark m = node.Mark();
@@ -47,8 +51,10 @@ std::vector<dem::ParticleShape> load_prototype_library(const std::filesystem::pa
       } catch (const YAML::Exception&) {
         fail(file, p["weight"], "weight must be a number");
       }
-      if (!(weight > 0.0)) fail(file, p["weight"], "weight must be > 0");
+      if (!(weight > 0.0) || !std::isfinite(weight)) fail(file, p["weight"], "weight must be a finite number > 0");
     }
+    if (!p["vertices"].IsSequence() || p["vertices"].size() > kMaxPrototypePoints)
+      fail(file, p["vertices"], "vertices is a list of at most " + std::to_string(kMaxPrototypePoints) + " points");
     std::vector<dem::Vec3> points;
     for (const YAML::Node& v : p["vertices"]) {
       if (!v.IsSequence() || v.size() != 3) fail(file, v, "a vertex is a list of three numbers [x, y, z]");
@@ -57,6 +63,7 @@ std::vector<dem::ParticleShape> load_prototype_library(const std::filesystem::pa
       } catch (const YAML::Exception&) {
         fail(file, v, "a vertex is a list of three numbers [x, y, z]");
       }
+      if (!points.back().allFinite()) fail(file, v, "a vertex's coordinates must be finite numbers");
     }
     try {
       out.push_back(dem::make_particle_shape(name, points, weight));

@@ -22,6 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 using dem::Vec3;
 
+// joining is quadratic in the stored vertices, the hull in the distinct ones
+constexpr std::size_t kMaxStoredPartVertices = 20000;
+constexpr std::size_t kMaxPartVertices = 256;
+constexpr std::size_t kMaxParts = 32;
+
 // A part as read: joined vertices and triangles (indices into them).
 struct RawPart {
   std::string name;
@@ -59,8 +64,19 @@ int join_vertex(RawPart& part, const Vec3& p, double join_m) {
   return static_cast<int>(part.vertices.size()) - 1;
 }
 
+// the vertices of one part as stored (each corner once per face), before joining
+std::size_t stored_vertices(const aiScene& scene, const aiNode& node) {
+  std::size_t n = 0;
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) n += scene.mMeshes[node.mMeshes[k]]->mNumVertices;
+  return n;
+}
+
 void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& parent, std::vector<RawPart>& parts) {
   const Eigen::Matrix4d world = parent * to_eigen(node.mTransformation);
+  if (stored_vertices(scene, node) > kMaxStoredPartVertices)
+    throw InputError("part '" + std::string(node.mName.C_Str()) + "' holds " +
+                     std::to_string(stored_vertices(scene, node)) + " stored vertices; at most " +
+                     std::to_string(kMaxStoredPartVertices) + " are read (split it into convex objects)");
   if (node.mNumMeshes > 0) {
     RawPart part;
     part.name = node.mName.length > 0 ? node.mName.C_Str() : scene.mMeshes[node.mMeshes[0]]->mName.C_Str();
@@ -103,8 +119,18 @@ double enclosed_volume_m3(const RawPart& part) {
   return volume;
 }
 
+// every vertex finite, and few enough for the hull's brute force
+void check_part_vertices(const RawPart& part, const std::string& where) {
+  for (const Vec3& v : part.vertices)
+    if (!v.allFinite()) throw InputError(where + ": the vertex " + format_point(v) + " is not a finite number");
+  if (part.vertices.size() > kMaxPartVertices)
+    throw InputError(where + " has " + std::to_string(part.vertices.size()) + " distinct vertices; a part may have " +
+                     std::to_string(kMaxPartVertices) + " (split it into convex objects of fewer vertices)");
+}
+
 dem::ConvexPolyhedron convex_part(const RawPart& part, const fs::path& file) {
   const std::string where = file.string() + ": part '" + part.name + "'";
+  check_part_vertices(part, where);
   dem::ConvexPolyhedron hull;
   try {
     hull = dem::ConvexPolyhedron::hull(part.vertices);
@@ -166,8 +192,15 @@ std::vector<ToolPart> load_tool_mesh(const fs::path& file) {
     throw InputError(file.string() + ": cannot read the mesh: " + importer.GetErrorString());
 
   std::vector<RawPart> raw;
-  collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), raw);
+  try {
+    collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), raw);
+  } catch (const InputError& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
   if (raw.empty()) throw InputError(file.string() + ": the file holds no meshes");
+  if (raw.size() > kMaxParts)
+    throw InputError(file.string() + ": " + std::to_string(raw.size()) + " parts; a tool may have " +
+                     std::to_string(kMaxParts));
 
   std::vector<ToolPart> parts;
   std::set<std::string> names;

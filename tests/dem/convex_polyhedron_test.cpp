@@ -108,6 +108,22 @@ TEST(ConvexPolyhedron, ValidationRejectsBadFacesWithClearErrors) {
   EXPECT_THROW(ConvexPolyhedron::hull(std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}), GeometryError);
 }
 
+// A NaN or infinite point made the hull's tolerance NaN and a face empty (a segfault);
+// points that span no face, and more points than the brute force can take, are refused too
+TEST(ConvexPolyhedron, HullRefusesNonFiniteCoincidentAndTooManyPoints) {
+  std::vector<Vec3> nan_tip = test::tetrahedron_points();
+  nan_tip.back() = Vec3(0, 0, std::nan(""));
+  EXPECT_THROW(ConvexPolyhedron::hull(nan_tip), std::invalid_argument);
+  std::vector<Vec3> inf_tip = test::tetrahedron_points();
+  inf_tip.back().x() = HUGE_VAL;
+  EXPECT_THROW(ConvexPolyhedron::hull(inf_tip), GeometryError);
+  EXPECT_THROW(ConvexPolyhedron::hull(std::vector<Vec3>(5, Vec3(1, 2, 3))), GeometryError);
+  std::vector<Vec3> many;
+  for (std::size_t i = 0; i <= kMaxHullPoints; ++i)
+    many.emplace_back(std::cos(0.1 * double(i)), std::sin(0.1 * double(i)), 0.001 * double(i));
+  EXPECT_THROW(ConvexPolyhedron::hull(many), GeometryError);
+}
+
 // A particle prototype with more hull vertices than the contact kernels take is refused when
 // it is made (the prototype library reports it with the file's line), not mid-run
 TEST(ParticleShape, APrototypeWithTooManyVerticesIsRefused) {

@@ -172,6 +172,18 @@ TEST(ToolMesh, APartWithTooManyVerticesIsRefusedOnLoading) {
       << message;
 }
 
+// A NaN vertex made the hull's tolerance NaN and crashed it; it is refused by part
+TEST(ToolMesh, ANonFiniteVertexIsRefusedNamingThePart) {
+  TempDir dir;
+  std::string obj = scene_test::read_text(kBucket);
+  const std::size_t first = obj.find("\nv ") + 1;
+  obj.replace(first, obj.find('\n', first) - first, "v nan nan nan");
+  const auto file = dir.write("nan.obj", obj);
+  const std::string message = error_loading(file);
+  EXPECT_EQ(message.rfind(file.string() + ": part 'bottom'", 0), 0u) << message;
+  EXPECT_NE(message.find("not a finite number"), std::string::npos) << message;
+}
+
 TEST(ToolMesh, MissingOrUnreadableFile) {
   TempDir dir;
   EXPECT_NE(error_loading(dir.path() / "nothing.obj").find("nothing.obj: cannot open the mesh file"),
