@@ -9,6 +9,7 @@
 
 #include "scene/atomic_file.h"
 #include "analysis/validation_error.h"
+#include "scene/config_tree.h"
 
 namespace analysis {
 
@@ -167,6 +168,8 @@ MeasuredMetadata parse_measured_metadata(const std::string& yaml_text, const std
     issues.error(static_cast<std::size_t>(e.mark.line + 1), 0, "", "not valid YAML: " + e.msg);
     issues.throw_if_errors();
   }
+  // the scene's conversion refuses duplicate keys (yaml-cpp keeps the first) and runaway aliases
+  scene::config_from_yaml(root, file_label);
   MeasuredMetadata meta = MetadataParser(root, issues).parse();
   issues.throw_if_errors();
   return meta;

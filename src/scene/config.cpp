@@ -25,6 +25,9 @@ struct Config::Lookup {
 
 namespace {
 
+// unknown keys named one per line; beyond these only their number
+constexpr std::size_t kMaxReportedUnknownKeys = 20;
+
 std::vector<std::string> split_path(std::string_view path) {
   std::vector<std::string> keys;
   size_t start = 0;
@@ -382,7 +385,9 @@ void Config::reject_unused() const {
   };
 
   std::vector<std::string> problems;
+  std::size_t unreported = 0;
   auto report = [&](const std::string& key, const ConfigNode& n, const std::string& path, const std::string& doc_path) {
+    if (problems.size() == kMaxReportedUnknownKeys) return void(++unreported);
     std::string line = n.key_origin.describe() + ": " + path + ": unknown key";
     const std::string parent = parent_of(doc_path);
     const std::string near = closest_name(key, names_below(parent));
@@ -420,6 +425,7 @@ void Config::reject_unused() const {
   if (problems.empty()) return;
   std::string message;
   for (const std::string& p : problems) message += (message.empty() ? "" : "\n") + p;
+  if (unreported > 0) message += "\n... and " + std::to_string(unreported) + " more unknown keys";
   throw InputError(message);
 }
 

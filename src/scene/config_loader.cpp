@@ -12,19 +12,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// a scene is a few hundred lines; a bigger file is refused before YAML parses it
+constexpr std::uintmax_t kMaxSceneFileBytes = 4 << 20;
+
 ConfigNode parse_yaml_file(const fs::path& file) {
   const std::string name = file.string();
   if (!fs::is_regular_file(file)) throw InputError(name + ": cannot open the file (it does not exist or is not a file)");
-  YAML::Node yaml;
+  if (fs::file_size(file) > kMaxSceneFileBytes)
+    throw InputError(name + ": " + std::to_string(fs::file_size(file)) + " bytes; a scene file may have " +
+                     std::to_string(kMaxSceneFileBytes));
+  std::vector<YAML::Node> documents;
   try {
-    yaml = YAML::LoadFile(name);
+    documents = YAML::LoadAllFromFile(name);
   } catch (const YAML::BadFile&) {
     throw InputError(name + ": cannot open the file");
   } catch (const YAML::ParserException& e) {
     throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
   }
-  ConfigNode root = config_from_yaml(yaml, name);
+  if (documents.size() > 1)
+    throw InputError(name + ":" + std::to_string(documents[1].Mark().line + 1) +
+                     ": a second YAML document (after ---); a scene file holds one");
+  ConfigNode root = config_from_yaml(documents.empty() ? YAML::Node() : documents.front(), name);
   if (root.kind == ConfigNode::Kind::Null) {
     root.kind = ConfigNode::Kind::Map;  // an empty file is an empty scene
     root.origin = Origin{name, 1, 1, {}};
@@ -125,6 +134,8 @@ void apply_config_override(ConfigNode& root, std::string_view assignment) {
     value = config_from_yaml(YAML::Load(text), {});
   } catch (const YAML::ParserException& e) {
     throw InputError(shown + ": cannot parse the value as YAML: " + e.msg);
+  } catch (const InputError& e) {
+    throw InputError(shown + ": " + e.what());
   }
   set_origin_recursively(value, origin);
 

@@ -1,5 +1,7 @@
 #include "scene/config_tree.h"
 
+#include <unordered_map>
+
 #include "scene/input_error.h"
 
 namespace scene {
@@ -67,10 +69,55 @@ std::string ConfigNode::kind_name() const {
   return "?";
 }
 
-ConfigNode config_from_yaml(const YAML::Node& yaml, const std::string& file) {
+namespace {
+
+// What one conversion may still spend: aliases let a short file name a cycle (endless
+// depth) or a node that is repeated exponentially often ("billion laughs").
+struct Budget {
+  const std::string& file;
+  int depth = 0;
+  std::size_t nodes_left = kMaxConfigNodes;
+};
+
+ConfigNode convert(const YAML::Node& yaml, Budget& budget);
+
+// "file:line:column: " for messages; "" for a text without a file (the caller names it)
+std::string where(const Origin& origin) { return origin.file.empty() ? std::string() : origin.describe() + ": "; }
+
+void charge(const YAML::Node& yaml, Budget& budget) {
+  if (budget.depth > kMaxConfigDepth)
+    throw InputError(where(origin_of(yaml, budget.file)) + "nested deeper than " + std::to_string(kMaxConfigDepth) +
+                     " levels (an alias that contains itself?)");
+  if (budget.nodes_left == 0)
+    throw InputError(where(origin_of(yaml, budget.file)) + "more than " + std::to_string(kMaxConfigNodes) +
+                     " values once aliases are expanded");
+  --budget.nodes_left;
+}
+
+void convert_map(const YAML::Node& yaml, ConfigNode& node, Budget& budget) {
+  std::unordered_map<std::string, Origin> seen;
+  for (const auto& kv : yaml) {
+    const Origin key_origin = origin_of(kv.first, budget.file);
+    if (!kv.first.IsScalar())
+      throw InputError(where(key_origin) + "a key must be a plain name, not a list or map");
+    const std::string key = kv.first.Scalar();
+    if (const auto [earlier, fresh] = seen.emplace(key, key_origin); !fresh)
+      throw InputError(where(key_origin) + key + ": duplicate key (first written at " + earlier->second.describe() +
+                       ")");
+    ConfigNode child = convert(kv.second, budget);
+    child.key_origin = key_origin;
+    // a key with no value has no position of its own: point at the key
+    if (child.kind == ConfigNode::Kind::Null) child.origin = key_origin;
+    node.members.emplace_back(key, std::move(child));
+  }
+}
+
+ConfigNode convert(const YAML::Node& yaml, Budget& budget) {
+  charge(yaml, budget);
   ConfigNode node;
-  node.origin = origin_of(yaml, file);
+  node.origin = origin_of(yaml, budget.file);
   node.key_origin = node.origin;
+  ++budget.depth;
   switch (yaml.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null:
@@ -84,27 +131,22 @@ ConfigNode config_from_yaml(const YAML::Node& yaml, const std::string& file) {
       break;
     case YAML::NodeType::Sequence:
       node.kind = ConfigNode::Kind::Sequence;
-      for (const YAML::Node& item : yaml) node.items.push_back(config_from_yaml(item, file));
+      for (const YAML::Node& item : yaml) node.items.push_back(convert(item, budget));
       break;
     case YAML::NodeType::Map:
       node.kind = ConfigNode::Kind::Map;
-      for (const auto& kv : yaml) {
-        const Origin key_origin = origin_of(kv.first, file);
-        if (!kv.first.IsScalar())
-          throw InputError(key_origin.describe() + ": a key must be a plain name, not a list or map");
-        const std::string key = kv.first.Scalar();
-        if (const ConfigNode* earlier = node.find(key))
-          throw InputError(key_origin.describe() + ": " + key + ": duplicate key (first written at " +
-                           earlier->key_origin.describe() + ")");
-        ConfigNode child = config_from_yaml(kv.second, file);
-        child.key_origin = key_origin;
-        // a key with no value has no position of its own: point at the key
-        if (child.kind == ConfigNode::Kind::Null) child.origin = key_origin;
-        node.members.emplace_back(key, std::move(child));
-      }
+      convert_map(yaml, node, budget);
       break;
   }
+  --budget.depth;
   return node;
+}
+
+}  // namespace
+
+ConfigNode config_from_yaml(const YAML::Node& yaml, const std::string& file) {
+  Budget budget{file, 0, kMaxConfigNodes};
+  return convert(yaml, budget);
 }
 
 void merge_config(ConfigNode& base, ConfigNode overlay) {
@@ -112,10 +154,13 @@ void merge_config(ConfigNode& base, ConfigNode overlay) {
     base = std::move(overlay);
     return;
   }
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < base.members.size(); ++i) index.emplace(base.members[i].first, i);
   for (auto& [key, child] : overlay.members) {
-    if (ConfigNode* existing = base.find(key)) {
-      merge_config(*existing, std::move(child));
+    if (const auto it = index.find(key); it != index.end()) {
+      merge_config(base.members[it->second].second, std::move(child));
     } else {
+      index.emplace(key, base.members.size());
       base.members.emplace_back(key, std::move(child));
     }
   }

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -46,10 +47,16 @@ struct ConfigNode {
   std::string kind_name() const;
 };
 
-// Converts a parsed YAML document; duplicate keys and non-scalar keys are InputErrors.
+// Limits of one converted document, aliases expanded: its depth and its number of values.
+inline constexpr int kMaxConfigDepth = 64;
+inline constexpr std::size_t kMaxConfigNodes = 100000;
+
+// Converts a parsed YAML document; duplicate keys, non-scalar keys and a document beyond
+// the limits above are InputErrors. Linear in the number of values.
 ConfigNode config_from_yaml(const YAML::Node& yaml, const std::string& file);
 
 // Deep merge: maps are merged key by key, anything else in overlay replaces base.
+// Linear in the number of keys.
 void merge_config(ConfigNode& base, ConfigNode overlay);
 
 // Sets the origin of node and everything below it.

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <ctime>
 
 #include "scene/input_error.h"
 #include "error_message.h"
@@ -242,6 +244,67 @@ TEST(ConfigFiles, CanonicalTextIgnoresOriginAndOrder) {
   const Config c = Config::parse("a: {x: \"s\", y: [1, 3]}\nb: 1\n", "c.yaml");
   EXPECT_EQ(a.canonical_text(), b.canonical_text());
   EXPECT_NE(a.canonical_text(), c.canonical_text());
+}
+
+}  // namespace
+
+namespace {
+
+// Aliases let a few bytes name a cycle or an exponential tree: both overflowed the stack
+// or the memory while the tree was built, before any reader ran
+TEST(ConfigFiles, ASelfReferencingAliasIsRefusedWithItsPlace) {
+  TempDir dir;
+  const auto scene = dir.write("loop.yaml", "render:\n  snapshot_times_s: &a [1, *a]\n");
+  const std::string message = error_of([&] { Config::load(scene); });
+  EXPECT_EQ(message.rfind(scene.string() + ":", 0), 0u) << message;
+  EXPECT_NE(message.find("nested deeper than"), std::string::npos) << message;
+  const std::vector<std::string> sets{"render.snapshot_times_s=&a [1, *a]"};
+  const auto plain = dir.write("plain.yaml", "seed: 1\n");
+  EXPECT_NE(error_of([&] { Config::load(plain, sets); }).find("command line --set render.snapshot_times_s"),
+            std::string::npos);
+}
+
+TEST(ConfigFiles, AnExponentialAliasExpansionIsRefused) {
+  TempDir dir;
+  std::string yaml = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 9; ++i) {
+    const std::string name = std::to_string(i), prev = std::to_string(i - 1);
+    yaml.append("a").append(name).append(": &a").append(name).append(" [");
+    for (int k = 0; k < 10; ++k) yaml.append(k ? ", *a" : "*a").append(prev);
+    yaml.append("]\n");
+  }
+  const auto scene = dir.write("laughs.yaml", yaml);  // 10^10 values once expanded
+  const std::string message = error_of([&] { Config::load(scene); });
+  EXPECT_NE(message.find("values once aliases are expanded"), std::string::npos) << message;
+  EXPECT_EQ(message.rfind(scene.string() + ":", 0), 0u) << message;
+}
+
+TEST(ConfigFiles, ASecondYamlDocumentIsRefused) {
+  TempDir dir;
+  const auto scene = dir.write("two.yaml", "seed: 1\n---\nseed: 2\n");
+  EXPECT_NE(error_of([&] { Config::load(scene); }).find(scene.string() + ":3: a second YAML document"),
+            std::string::npos)
+      << error_of([&] { Config::load(scene); });
+}
+
+// The tree was quadratic in the keys of a map (80 000 keys: 28 s) and named every
+// unknown key on its own line
+TEST(ConfigFiles, ManyUnknownKeysAreReadInLinearTimeAndReportedInBrief) {
+  TempDir dir;
+  std::string yaml = "seed: 1\n";
+  for (int i = 0; i < 80000; ++i) yaml.append("unknown_").append(std::to_string(i)).append(": 1\n");
+  const auto scene = dir.write("many.yaml", yaml);
+  const std::clock_t t0 = std::clock();  // processor time: a loaded machine does not make it fail
+  const std::string message = error_of([&] {
+    const Config cfg = Config::load(scene);
+    cfg.get<int>("seed", 0);
+    cfg.reject_unused();
+  });
+  const double seconds = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+  EXPECT_LT(seconds, 5.0) << "yaml-cpp alone parses it in about 0.4 s; the quadratic tree took 28 s";
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 20) << message.substr(0, 2000);
+  EXPECT_NE(message.find("unknown_0: unknown key"), std::string::npos) << message.substr(0, 500);
+  EXPECT_NE(message.find("... and 79980 more unknown keys"), std::string::npos) << message.substr(message.size() - 200);
 }
 
 }  // namespace
