@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libassimp-dev
   libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri python3-glad
-  libpng-dev libfreetype-dev fonts-dejavu-core
+  libpng-dev libfreetype-dev fonts-dejavu-core zlib1g-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libnlopt-cxx-dev libgsl-dev
 )

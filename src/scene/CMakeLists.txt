@@ -1,7 +1,8 @@
 # bucketdem_scene: scene files, assets, pile protocol, tools, trajectories, recorders.
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
+find_package(ZLIB REQUIRED)
 file(GLOB BUCKETDEM_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bucketdem_scene STATIC ${BUCKETDEM_SCENE_SOURCES})
 target_include_directories(bucketdem_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bucketdem_scene PUBLIC bucketdem_dem yaml-cpp assimp::assimp PRIVATE bucketdem_warnings)
+target_link_libraries(bucketdem_scene PUBLIC bucketdem_dem yaml-cpp assimp::assimp PRIVATE ZLIB::ZLIB bucketdem_warnings)

@@ -1,8 +1,13 @@
 #include "scene/checkpoint.h"
 
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 
 #include "scene/atomic_file.h"
@@ -13,7 +18,11 @@ namespace scene {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'K', 'D', 'M', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 3;  // 2: the caller's extra bytes at the end; 3: rolling torque history
+// 2: the caller's extra bytes at the end; 3: rolling torque history; 4: a CRC-32 of
+// everything before it at the end
+constexpr std::uint32_t kVersion = 4;
+constexpr std::size_t kHeaderBytes = sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t);
+constexpr std::uint64_t kMaxBodies = 1000;
 
 using Writer = BinaryWriter;
 using Reader = BinaryReader;
@@ -81,8 +90,29 @@ std::string read_all(const std::filesystem::path& file) {
   return ss.str();
 }
 
-Reader open_checked(const std::string& bytes, const std::filesystem::path& file, std::uint64_t& hash) {
-  Reader r{bytes, 0, file.string()};
+std::uint32_t crc32_of(std::string_view bytes) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  for (std::size_t at = 0; at < bytes.size();) {  // zlib takes at most 4 GiB a call
+    const uInt n = static_cast<uInt>(std::min<std::size_t>(bytes.size() - at, 1u << 30));
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + at), n);
+    at += n;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+// drops the trailing CRC-32 from bytes once it matches the bytes before it
+void strip_checked_crc(std::string& bytes, const std::filesystem::path& file) {
+  if (bytes.size() < kHeaderBytes + sizeof(std::uint32_t)) throw InputError(file.string() + ": file is truncated");
+  const std::size_t body_bytes = bytes.size() - sizeof(std::uint32_t);
+  std::uint32_t stored = 0;
+  std::memcpy(&stored, bytes.data() + body_bytes, sizeof stored);
+  if (stored != crc32_of(std::string_view(bytes).substr(0, body_bytes)))
+    throw InputError(file.string() + ": checkpoint is damaged (its CRC-32 does not match: truncated or overwritten)");
+  bytes.resize(body_bytes);
+}
+
+// checks the magic and the version; reads the model hash into hash
+void read_header(Reader& r, const std::filesystem::path& file, std::uint64_t& hash) {
   char magic[8];
   for (char& c : magic) r.pod(c);
   if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(file.string() + ": not a bucketdem checkpoint");
@@ -92,10 +122,36 @@ Reader open_checked(const std::string& bytes, const std::filesystem::path& file,
     throw InputError(file.string() + ": checkpoint format " + std::to_string(version) + ", this build reads " +
                      std::to_string(kVersion));
   r.pod(hash);
-  return r;
+}
+
+// indices and sizes that the engine trusts without checking
+void check_consistent(const dem::State& s, const std::filesystem::path& file) {
+  const auto& p = s.particles;
+  const std::size_t n = p.shape.size();
+  const bool sizes = p.size_m.size() == n && p.mass_kg.size() == n && p.inertia_kg_m2.size() == n &&
+                     p.position_m.size() == n && p.orientation.size() == n && p.velocity_m_s.size() == n &&
+                     p.angular_momentum_kg_m2_s.size() == n && p.force_N.size() == n && p.torque_N_m.size() == n;
+  const auto bad = [&](const std::string& what) { throw InputError(file.string() + ": checkpoint is corrupt: " + what); };
+  if (!sizes) bad("the particle arrays differ in length");
+  if (s.step < 0 || !std::isfinite(s.time_s)) bad("step " + std::to_string(s.step) + " at time " + std::to_string(s.time_s));
+  for (const int shape : p.shape)
+    if (shape < 0) bad("a negative shape index");
+  const int count = static_cast<int>(n);
+  for (const dem::ParticlePair& q : s.neighbours.particle_pairs)
+    if (q.a < 0 || q.b <= q.a || q.b >= count) bad("a particle pair names a missing particle");
+  const int bodies = static_cast<int>(s.bodies.size());
+  for (const dem::PartPair& q : s.neighbours.part_pairs)
+    if (q.particle < 0 || q.particle >= count || q.body < 0 || q.body >= bodies || q.part < 0 ||
+        static_cast<std::size_t>(q.part) >= s.bodies[static_cast<std::size_t>(q.body)].part_force_N.size())
+      bad("a particle-part pair names a missing particle or part");
+  if (s.neighbours.valid && s.neighbours.reference_position_m.size() != n)
+    bad("the neighbour lists' reference positions are not one per particle");
 }
 
 }  // namespace
+
+CheckpointModelMismatch::CheckpointModelMismatch(const std::filesystem::path& file)
+    : InputError(file.string() + ": checkpoint was made for a different model (hash mismatch)") {}
 
 void save_checkpoint(const std::filesystem::path& file, const dem::State& state, std::uint64_t model_hash,
                      const std::string& extra) {
@@ -107,33 +163,38 @@ void save_checkpoint(const std::filesystem::path& file, const dem::State& state,
   w.pod(static_cast<std::uint64_t>(state.bodies.size()));
   for (const dem::BodyState& b : state.bodies) body_fields(w, b);
   w.text(extra);
+  const std::uint32_t crc = crc32_of(w.out);
+  w.pod(crc);
   write_file_atomically(file, w.out);
 }
 
 dem::State load_checkpoint(const std::filesystem::path& file, std::uint64_t expected_model_hash, std::string* extra) {
-  const std::string bytes = read_all(file);
+  std::string bytes = read_all(file);
+  strip_checked_crc(bytes, file);
+  Reader r{bytes, 0, file.string()};
   std::uint64_t hash = 0;
-  Reader r = open_checked(bytes, file, hash);
-  if (hash != expected_model_hash)
-    throw InputError(file.string() + ": checkpoint was made for a different model (hash mismatch)");
+  read_header(r, file, hash);
+  if (hash != expected_model_hash) throw CheckpointModelMismatch(file);
   dem::State s;
   fields(r, s);
   std::uint64_t bodies = 0;
   r.pod(bodies);
-  if (bodies > 1000) throw InputError(file.string() + ": checkpoint is corrupt");
+  if (bodies > kMaxBodies) throw InputError(file.string() + ": checkpoint is corrupt");
   s.bodies.resize(bodies);
   for (dem::BodyState& b : s.bodies) body_fields(r, b);
   std::string stored;
   r.text(stored);
   if (extra) *extra = std::move(stored);
   if (r.at != bytes.size()) throw InputError(file.string() + ": checkpoint has trailing bytes");
+  check_consistent(s, file);
   return s;
 }
 
 std::uint64_t checkpoint_model_hash(const std::filesystem::path& file) {
   const std::string bytes = read_all(file);
+  Reader r{bytes, 0, file.string()};
   std::uint64_t hash = 0;
-  open_checked(bytes, file, hash);
+  read_header(r, file, hash);
   return hash;
 }
 

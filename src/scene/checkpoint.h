@@ -1,7 +1,8 @@
 // Checkpoints: the whole dynamic State (particles, bodies, neighbour lists with
 // their contact history, time) in a binary file, so that a run resumed from one
 // continues bit-identically. The Model is not stored; its hash is, and loading
-// refuses a checkpoint made with another Model.
+// refuses a checkpoint made with another Model. A format version leads the file and
+// a CRC-32 (zlib) of all the bytes before it ends it.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "dem/state.h"
+#include "scene/input_error.h"
 
 namespace scene {
 
@@ -17,8 +19,14 @@ namespace scene {
 void save_checkpoint(const std::filesystem::path& file, const dem::State& state, std::uint64_t model_hash,
                      const std::string& extra = {});
 
-// Throws scene::InputError if the file is missing, truncated, of another format
-// version, or was made for a different model hash.
+// A checkpoint made for another Model (the scene was edited since it was written).
+struct CheckpointModelMismatch : InputError {
+  explicit CheckpointModelMismatch(const std::filesystem::path& file);
+};
+
+// Throws scene::InputError naming the file if it is missing, truncated, of another format
+// version, damaged (its CRC-32 does not match) or inconsistent (an index out of range),
+// and CheckpointModelMismatch if it was made for a different model hash.
 dem::State load_checkpoint(const std::filesystem::path& file, std::uint64_t expected_model_hash,
                            std::string* extra = nullptr);
 

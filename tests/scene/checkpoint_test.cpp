@@ -112,5 +112,41 @@ TEST(Checkpoint, RefusesOtherModelsAndDamagedFiles) {
   }
 }
 
+std::string load_error(const std::filesystem::path& file) {
+  try {
+    load_checkpoint(file, 7);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Before its CRC-32, a flipped byte deep in the pairs corrupted the heap on resume, and
+// an overwritten step counter was taken as it came
+TEST(Checkpoint, FlippedBytesOrAnOverwrittenStepAreRefusedNamingTheFile) {
+  const scene_test::TempDir dir;
+  Heap a = falling_heap();
+  for (int i = 0; i < 300; ++i) dem::step(a.model, a.state);
+  save_checkpoint(dir.path() / "x.ckpt", a.state, 7);
+  const std::string bytes = bytes_of(dir.path() / "x.ckpt");
+  ASSERT_NO_THROW(load_checkpoint(dir.path() / "x.ckpt", 7));
+
+  std::string flipped = bytes;
+  for (std::size_t i = bytes.size() / 2; i < bytes.size() / 2 + 16; ++i) flipped[i] = char(~flipped[i]);
+  const auto flipped_file = dir.write("flipped.ckpt", flipped);
+  std::string message = load_error(flipped_file);
+  EXPECT_EQ(message.rfind(flipped_file.string() + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find("CRC-32"), std::string::npos) << message;
+
+  // the step counter follows the magic, the version, the model hash and the time
+  std::string stepped = bytes;
+  const std::int64_t step = 123456789;
+  std::memcpy(stepped.data() + 8 + 4 + 8 + 8, &step, sizeof step);
+  EXPECT_NE(load_error(dir.write("stepped.ckpt", stepped)).find("CRC-32"), std::string::npos);
+
+  EXPECT_FALSE(load_error(dir.write("short.ckpt", bytes.substr(0, bytes.size() - 1))).empty());
+  EXPECT_FALSE(load_error(dir.write("long.ckpt", bytes + "x")).empty());
+}
+
 }  // namespace
 }  // namespace scene
