@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/options.h"
+#include "app/output_paths.h"
 #include "app/run_scene.h"
 #include "dem/step.h"
 #include "analysis/validation_error.h"
@@ -16,7 +17,7 @@ namespace app {
 namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem run SCENE [--out DIR] [--threads N] [--set key=value ...] [--cache DIR]
-                     [--pile-only] [--measured M.csv] [--regenerate-pile] [--quiet]
+                     [--pile-only] [--measured M.csv] [--regenerate-pile] [--quiet] [--allow-long-run]
        bucketdem run --resume DIR [--threads N] [--measured M.csv]
 
 Runs a scene (docs/scene-format.md): makes the pile by the paper's protocol, or reuses
@@ -36,11 +37,15 @@ snapshots/*.vtp (docs/run-output.md).
   --pile-only        make the pile (or find it in the cache), write DIR/pile.json, stop
   --measured M.csv   a measured record (M.meta.yaml beside it) drawn dashed in the video's
                      live force plot, time 0 at its first contact like the run's
+  --allow-long-run   run even if the start-up estimate of its cost (the longest pile protocol
+                     and dig over the time step, times the pile box's particles) exceeds
+                     1e12 particle-steps (weeks on one core): refused otherwise, exit 3
 
 Progress goes to stderr: a progress bar on a terminal, otherwise one line per stage
 and one a minute during a long stage.
-Exit codes: 0 done, 2 bad command line, 3 bad scene, asset or measured file, 4 the
-simulation blew up.
+Exit codes: 0 done, 1 an unexpected error, 2 bad command line, 3 bad scene, asset,
+measured file or checkpoint, 4 the simulation blew up, 5 an output file or folder
+cannot be written.
 )";
 
 }  // namespace
@@ -73,7 +78,10 @@ int run_command(const Args& all) {
   r.progress = !o.flag("--quiet");
   r.pile_only = o.flag("--pile-only");
   r.measured = o.text("--measured", "");
+  r.allow_long_run = o.flag("--allow-long-run");
   if (!o.finish()) return kExitUsage;
+  if ((o.given("--out") && r.out_dir.empty()) || (o.given("--resume") && resume.empty()) || r.cache_dir.empty())
+    return std::fprintf(stderr, "bucketdem run: --out, --resume and --cache need a non-empty path\n"), kExitUsage;
   if (!resume.empty()) {
     if (!r.scene.empty() || !r.overrides.empty())
       return std::fprintf(stderr, "bucketdem run: --resume takes the scene and overrides from the run directory\n"),
@@ -84,6 +92,8 @@ int run_command(const Args& all) {
     return std::fprintf(stderr, "bucketdem run: no SCENE given (see --help)\n"), kExitUsage;
   }
   return with_exit_codes("run", [&] {
+    if (!r.out_dir.empty()) require_folder_path(r.resume ? "--resume" : "--out", r.out_dir);
+    require_folder_path("--cache", r.cache_dir);
     const RunResult result = run_scene(r);
     if (r.pile_only)
       std::printf("run: %s: the pile in %.1f s wall (pile.json)\n", result.out_dir.string().c_str(), result.wall_time_s);

@@ -14,6 +14,7 @@
 #include "app/measured_plot_samples.h"
 #include "app/pile_cache.h"
 #include "app/progress_line.h"
+#include "app/run_cost.h"
 #include "app/run_renderer.h"
 #include "app/run_settings.h"
 #include "app/test_bed.h"
@@ -32,6 +33,7 @@
 #include "scene/pile_scene.h"
 #include "scene/trajectory_settings.h"
 #include "scene/vtk_particles.h"
+#include "scene/output_folder.h"
 
 namespace app {
 namespace {
@@ -163,6 +165,7 @@ RunResult run_scene(const RunOptions& options) {
   // read everything before any work: a bad scene stops here
   const scene::Config cfg = scene::Config::load(scene_file, overrides);
   const RunSettings settings = read_run_settings(cfg);
+  check_run_cost(settings, cfg, options.allow_long_run);
   const scene::PileScene& ps = settings.pile;
   const scene::Bucket& bucket = settings.bucket;
   const scene::TrajectorySettings& trajectory = settings.trajectory;
@@ -174,7 +177,7 @@ RunResult run_scene(const RunOptions& options) {
   std::vector<render::ForceSample> measured_forces;  // read now: bad data stops the run before any work
   if (!options.measured.empty()) measured_forces = measured_plot_samples(options.measured);
 
-  std::filesystem::create_directories(out);
+  scene::create_output_folder(out);
   if (!options.resume) write_run_request(out, scene_file, overrides);
   ProgressLine progress(options.progress);
 
@@ -213,7 +216,7 @@ RunResult run_scene(const RunOptions& options) {
     std::string extra;
     try {
       state = scene::load_checkpoint(checkpoint, scene_hash, &extra);
-    } catch (const scene::InputError& e) {
+    } catch (const scene::CheckpointModelMismatch& e) {
       throw scene::InputError(std::string(e.what()) + " (was the scene edited since the run started?)");
     }
     read_dig_bytes(extra, checkpoint, dp, rows, switches);
@@ -308,7 +311,7 @@ RunResult run_scene(const RunOptions& options) {
     const dem::Particles& p = state.particles;
     char name[32];
     std::snprintf(name, sizeof name, "dig-%04d.vtp", dp.snapshots);
-    std::filesystem::create_directories(out / "snapshots");
+    scene::create_output_folder(out / "snapshots");
     scene::write_particles_vtp(out / "snapshots" / name,
                                {state.time_s - dp.dig_start_s, p.position_m, p.orientation, p.size_m, p.shape,
                                 p.velocity_m_s, prototypes});

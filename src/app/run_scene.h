@@ -24,6 +24,7 @@ struct RunOptions {
   bool regenerate_pile = false;
   bool pile_only = false;               // stop once the pile is made (or found) and pile.json written
   std::filesystem::path measured;       // a measured record drawn in the live force plot (optional)
+  bool allow_long_run = false;          // run even beyond kMaxParticleSteps (app/run_cost.h)
 };
 
 struct RunResult {

@@ -15,6 +15,9 @@ RunSettings read_run_settings(const scene::Config& cfg) {
                 read_render_output_settings(cfg.section("render"))};
   s.render.operator_force_limit_N = s.trajectory.operator_settings.force_limit_N;  // the plot's first range
   cfg.reject_unused();
+  if (s.dig.sample_interval_s < s.pile.engine.model.dt_s)
+    cfg.fail("output.sample_interval_s", "below the time step " + scene::format_number(s.pile.engine.model.dt_s) +
+                                             " s: a load-cell row is the mean over at least one step");
   return s;
 }
 

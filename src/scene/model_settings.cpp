@@ -39,6 +39,7 @@ dem::ContactParameters read_contact(const Config& c, const std::string& what) {
 dem::GrainSizeDistribution read_gsd(const Config& soil) {
   const std::vector<Config> items = soil.list("gsd");
   std::vector<dem::GsdPoint> points;
+  if (soil.has("gsd") && items.empty()) soil.fail("gsd", "an empty list; leave gsd out for the paper's curve");
   if (items.empty()) {
     points = default_gsd_points();
   } else {
@@ -80,8 +81,8 @@ EngineSettings read_engine_settings(const Config& cfg, const std::filesystem::pa
                                "integration time step (the paper's 1.216e-4 s)");
   // wins over time_step_s, which the base scene a scene extends usually sets
   const double step_fraction = cfg.get<double>(
-      "time_step_fraction", 0.0, Range{0.0, 1.0}, "",
-      "> 0: replaces time_step_s by this fraction of the critical step of the smallest particles");
+      "time_step_fraction", 0.0, Range{0.0, 1.0, false, true}, "",
+      "replaces time_step_s by this fraction of the critical step of the smallest particles (absent: time_step_s)");
   model.gravity_m_s2 = cfg.get<dem::Vec3>("gravity_m_s2", d.gravity_m_s2, {}, "m/s^2", "gravitational acceleration");
   model.global_damping = cfg.get<double>("global_damping", 0.0, Range{0.0, 1.0, true, false}, "",
                                          "alpha_d, Cundall's local damping of net forces and torques");

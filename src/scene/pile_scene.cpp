@@ -19,6 +19,11 @@ PileScene read_pile_scene(const Config& cfg, const std::filesystem::path& defaul
   s.seed = cfg.get<std::uint64_t>("seed", 1, {}, "", "seed of the pile: sizes, shapes, orientations of the particles");
   if (s.pile.height_m >= s.bin.wall_top_z_m)
     cfg.section("pile").fail("height_m", "must be below the top of the pile box (bin.wall_height_m)");
+  if (s.pile.height_m * s.pile.fill_margin >= s.bin.wall_top_z_m)
+    cfg.section("pile").fail("fill_margin", "fill_margin x height_m = " +
+                                                format_number(s.pile.height_m * s.pile.fill_margin) +
+                                                " m must be below the top of the pile box (bin.wall_height_m = " +
+                                                format_number(s.bin.wall_top_z_m) + " m)");
   dem::Model& m = s.engine.model;
   for (const dem::KinematicBody& b : s.bin.bodies) m.bodies.push_back(b);
   if (s.pile.half_domain) {
