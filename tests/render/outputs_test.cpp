@@ -40,7 +40,7 @@ TEST(Png, AHeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
   const std::string side = {char(0x00), char(0x01), char(0x86), char(0xa0)};  // 100000
   const std::string header = side + side + std::string{8, 2, 0, 0, 0};          // 8-bit RGB
   const std::string path = (std::filesystem::temp_directory_path() / "bucketdem_huge_png_test.png").string();
-  std::ofstream(path, std::ios::binary) << "\x89PNG\r\n\x1a\n" + chunk("IHDR", header) + chunk("IEND", "");
+  std::ofstream(path, std::ios::binary) << "\x89PNG\r\n\x1a\n" + chunk("IHDR", header) + chunk("IDAT", "x") + chunk("IEND", "");
   try {
     render::read_png(path);
     ADD_FAILURE() << "a 100000 x 100000 PNG was read";
