@@ -65,10 +65,13 @@ class Options {
     return false;
   }
 
-  // reports unknown options; false if anything was wrong
+  // reports unknown options and options given twice (the second would be ignored);
+  // false if anything was wrong
   bool finish() {
+    std::set<std::string> seen;
     for (size_t i = 0; i < args_.size(); ++i) {
       if (!known_.contains(args_[i])) error("unknown option '" + args_[i] + "' (see --help)");
+      else if (!seen.insert(args_[i]).second) error("option '" + args_[i] + "' given twice");
       if (valued_.contains(args_[i])) ++i;
     }
     return ok_;

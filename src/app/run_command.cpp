@@ -32,7 +32,7 @@ snapshots/*.vtp (docs/run-output.md).
   --cache DIR        where piles are cached (default: output/cache)
   --regenerate-pile  make the pile again even if one is cached
   --resume DIR       continue a killed run from its last checkpoint; ends with the same
-                     files as an uninterrupted run
+                     files as an uninterrupted run (a complete run is left as it is)
   --quiet            no progress output
   --pile-only        make the pile (or find it in the cache), write DIR/pile.json, stop
   --measured M.csv   a measured record (M.meta.yaml beside it) drawn dashed in the video's
@@ -94,6 +94,10 @@ int run_command(const Args& all) {
   return with_exit_codes("run", [&] {
     if (!r.out_dir.empty()) require_folder_path(r.resume ? "--resume" : "--out", r.out_dir);
     require_folder_path("--cache", r.cache_dir);
+    if (r.resume && resumed_run_is_complete(r)) {
+      std::printf("run: %s is complete (run.json); nothing to resume\n", r.out_dir.string().c_str());
+      return kExitOk;
+    }
     const RunResult result = run_scene(r);
     if (r.pile_only)
       std::printf("run: %s: the pile in %.1f s wall (pile.json)\n", result.out_dir.string().c_str(), result.wall_time_s);

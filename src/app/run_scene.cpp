@@ -430,6 +430,12 @@ bool run_complete_for(const RunOptions& options) {
          pile.IsMap() && pile["key"] && pile["key"].as<std::string>("") == scene::hex_key(read_run_settings(cfg).pile.key);
 }
 
+bool resumed_run_is_complete(const RunOptions& options) {
+  RunOptions recorded = options;
+  recorded.overrides = read_run_request(options.out_dir, recorded.scene);
+  return run_complete_for(recorded);
+}
+
 std::uint64_t scene_hash(const scene::Config& cfg) { return dem::text_hash(cfg.canonical_text()); }
 
 }  // namespace app

@@ -42,6 +42,10 @@ RunResult run_scene(const RunOptions& options);
 // such a run need not be made again.
 bool run_complete_for(const RunOptions& options);
 
+// Whether the run directory options.out_dir (a --resume) holds a finished run of the
+// request it records. Throws scene::InputError if it is no run directory.
+bool resumed_run_is_complete(const RunOptions& options);
+
 // The hash of the resolved scene (overrides applied) that run.json records as scene_hash.
 std::uint64_t scene_hash(const scene::Config& cfg);
 

@@ -29,6 +29,14 @@ TEST(RunCommandLine, UnknownOptionsAndMissingSceneAreUsageErrors) {
   EXPECT_EQ(run("calibrate-repose --help").code, 0);
 }
 
+// the second value of a repeated option was ignored without a word
+TEST(RunCommandLine, AnOptionGivenTwiceIsAUsageError) {
+  const auto r = run("run --threads 1 --threads 2 " BUCKETDEM_SOURCE_DIR "/scenes/demo.yaml");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("option '--threads' given twice"), std::string::npos) << r.output;
+  EXPECT_EQ(run("bench --steps 1 --steps 2").code, 2);
+}
+
 TEST(RunCommandLine, ABadMeasuredFileStopsTheRunBeforeAnyWork) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bucketdem-measured-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);

@@ -42,3 +42,8 @@ lines=$(wc -l < "$dir/forces.csv")
 [ "$lines" -gt "$rows_at_kill" ] || { echo "the resumed run added no rows"; exit 1; }
 head -n "$lines" "$work/dig/forces.csv" | cmp - "$dir/forces.csv"
 echo "resumed run: forces.csv identical to the uninterrupted run's ($(wc -l < "$dir/forces.csv") lines)"
+# resuming the finished run leaves it as it is (it made the whole dig again before)
+cp "$dir/forces.csv" "$work/forces-after-resume.csv"
+again=$("$bin" run --resume "$dir" --cache "$work/cache" --threads 1 --quiet)
+echo "$again" | grep -q "nothing to resume" || { echo "a complete run was resumed: $again"; exit 1; }
+cmp "$work/forces-after-resume.csv" "$dir/forces.csv"
