@@ -117,6 +117,14 @@ std::vector<std::optional<Quantity>> parse_header(const std::string& line, Measu
   return layout;
 }
 
+// a cell as quoted in a message: at most 40 characters, so that a huge cell is not echoed whole
+std::string quoted_cell(const std::string& cell) {
+  constexpr std::size_t kShown = 40;
+  std::string out(1, '\'');
+  if (cell.size() <= kShown) return out.append(cell).append("'");
+  return out.append(cell, 0, kShown).append("...' (").append(std::to_string(cell.size())).append(" characters)");
+}
+
 // a finite number or an explanation of why the cell is not one
 std::optional<double> parse_number(const std::string& cell, std::string& why) {
   if (cell.empty()) {
@@ -129,11 +137,11 @@ std::optional<double> parse_number(const std::string& cell, std::string& why) {
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec == std::errc::result_out_of_range) {
-    why = "number out of range: '" + cell + "'";
+    why = "number out of range: " + quoted_cell(cell);
     return std::nullopt;
   }
   if (ec != std::errc() || ptr != end) {
-    why = "not a number: '" + cell + "'";
+    why = "not a number: " + quoted_cell(cell);
     return std::nullopt;
   }
   if (std::isnan(value)) {
@@ -141,7 +149,7 @@ std::optional<double> parse_number(const std::string& cell, std::string& why) {
     return std::nullopt;
   }
   if (std::isinf(value)) {
-    why = "infinite value: '" + cell + "'";
+    why = "infinite value: " + quoted_cell(cell);
     return std::nullopt;
   }
   return value;

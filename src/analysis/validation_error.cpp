@@ -11,21 +11,21 @@ namespace {
 // bad column would otherwise produce one line per row
 constexpr std::size_t kIssuesInMessage = 20;
 
-std::string summarize(const std::vector<ValidationIssue>& issues) {
+std::string summarize(const std::vector<ValidationIssue>& issues, std::size_t unlisted) {
   std::ostringstream out;
   std::size_t errors = 0;
   for (const ValidationIssue& issue : issues)
     if (issue.severity == ValidationIssue::Severity::error) ++errors;
-  out << "invalid measured data (" << errors << (errors == 1 ? " error" : " errors") << ")";
+  // the first line names the file: it is the line a command's caller sees first
+  if (!issues.empty() && !issues.front().file.empty()) out << issues.front().file << ": ";
+  out << "invalid data (" << errors << (errors == 1 ? " error" : " errors") << ")";
   std::size_t shown = 0;
   for (const ValidationIssue& issue : issues) {
-    if (shown == kIssuesInMessage) {
-      out << "\n  ... and " << (issues.size() - shown) << " more";
-      break;
-    }
+    if (shown == kIssuesInMessage) break;
     out << "\n  " << issue.to_string();
     ++shown;
   }
+  if (issues.size() + unlisted > shown) out << "\n  ... and " << (issues.size() + unlisted - shown) << " more";
   return out.str();
 }
 
@@ -43,24 +43,29 @@ std::string ValidationIssue::to_string() const {
   return out.str();
 }
 
-ValidationError::ValidationError(std::vector<ValidationIssue> issues)
-    : std::runtime_error(summarize(issues)), issues_(std::move(issues)) {}
+ValidationError::ValidationError(std::vector<ValidationIssue> issues, std::size_t unlisted)
+    : std::runtime_error(summarize(issues, unlisted)), issues_(std::move(issues)) {}
+
+void IssueList::add(ValidationIssue issue) {
+  const bool error = issue.severity == ValidationIssue::Severity::error;
+  has_errors_ = has_errors_ || error;
+  // warnings fill half the list at most, so that the errors that follow them are kept
+  if (issues_.size() < (error ? kMaxStoredIssues : kMaxStoredIssues / 2)) {
+    issues_.push_back(std::move(issue));
+  } else {
+    ++unstored_;
+  }
+}
 
 void IssueList::error(std::size_t row, std::size_t column, std::string column_name, std::string message) {
-  issues_.push_back({file_, row, column, std::move(column_name), std::move(message),
-                     ValidationIssue::Severity::error});
+  add({file_, row, column, std::move(column_name), std::move(message), ValidationIssue::Severity::error});
 }
 
 void IssueList::warning(std::size_t row, std::size_t column, std::string column_name, std::string message) {
-  issues_.push_back({file_, row, column, std::move(column_name), std::move(message),
-                     ValidationIssue::Severity::warning});
+  add({file_, row, column, std::move(column_name), std::move(message), ValidationIssue::Severity::warning});
 }
 
-bool IssueList::has_errors() const {
-  return std::any_of(issues_.begin(), issues_.end(), [](const ValidationIssue& issue) {
-    return issue.severity == ValidationIssue::Severity::error;
-  });
-}
+bool IssueList::has_errors() const { return has_errors_; }
 
 std::vector<ValidationIssue> IssueList::warnings() const {
   std::vector<ValidationIssue> out;
@@ -70,7 +75,7 @@ std::vector<ValidationIssue> IssueList::warnings() const {
 }
 
 void IssueList::throw_if_errors() const {
-  if (has_errors()) throw ValidationError(issues_);
+  if (has_errors()) throw ValidationError(issues_, unstored_);
 }
 
 }  // namespace analysis

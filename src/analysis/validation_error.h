@@ -30,14 +30,17 @@ struct ValidationIssue {
 // error found, not just the first, so one round of fixing is enough.
 class ValidationError : public std::runtime_error {
  public:
-  explicit ValidationError(std::vector<ValidationIssue> issues);
+  // unlisted: issues found beyond those given (counted, not stored)
+  explicit ValidationError(std::vector<ValidationIssue> issues, std::size_t unlisted = 0);
   const std::vector<ValidationIssue>& issues() const { return issues_; }
 
  private:
   std::vector<ValidationIssue> issues_;
 };
 
-// Collects issues while a file is checked; throws at the end if any is an error.
+// Collects issues while a file is checked; throws at the end if any is an error. The
+// first kMaxStoredIssues are kept (warnings half of them at most), the rest only
+// counted: a file of millions of bad cells must not need gigabytes to be refused.
 class IssueList {
  public:
   explicit IssueList(std::string file) : file_(std::move(file)) {}
@@ -51,9 +54,15 @@ class IssueList {
   // throws ValidationError with all issues if there is at least one error
   void throw_if_errors() const;
 
+  static constexpr std::size_t kMaxStoredIssues = 1000;
+
  private:
+  void add(ValidationIssue issue);
+
   std::string file_;
   std::vector<ValidationIssue> issues_;
+  std::size_t unstored_ = 0;
+  bool has_errors_ = false;
 };
 
 }  // namespace analysis

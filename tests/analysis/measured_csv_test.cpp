@@ -208,3 +208,30 @@ TEST(MeasuredCsv, SignConventionsAreBroughtToThePapers) {
 
 }  // namespace
 }  // namespace analysis
+
+namespace analysis {
+namespace {
+
+// every issue of a file of millions of bad cells was kept (3.2 GB for 50 MB): the list
+// keeps the first kMaxStoredIssues and counts the rest, which the message still reports
+TEST(IssueList, KeepsTheFirstIssuesAndCountsTheRest) {
+  IssueList issues("M.csv");
+  for (std::size_t row = 1; row <= 3 * IssueList::kMaxStoredIssues; ++row) issues.warning(row, 2, "fx_N", "odd");
+  EXPECT_FALSE(issues.has_errors());
+  issues.error(7, 2, "fx_N", "not a number");
+  EXPECT_TRUE(issues.has_errors());
+  EXPECT_EQ(issues.issues().size(), IssueList::kMaxStoredIssues / 2 + 1) << "the error is kept";
+  try {
+    issues.throw_if_errors();
+    ADD_FAILURE() << "no error thrown";
+  } catch (const ValidationError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("M.csv: invalid data (1 error)", 0), 0u) << message.substr(0, 200);
+    EXPECT_NE(message.find("... and " + std::to_string(3 * IssueList::kMaxStoredIssues + 1 - 20) + " more"),
+              std::string::npos)
+        << message.substr(message.size() - 200);
+  }
+}
+
+}  // namespace
+}  // namespace analysis

@@ -118,6 +118,22 @@ TEST_F(BadInput, ADuplicateKeyInMeasuredMetadataIsRefused) {
   EXPECT_FALSE(pile_started());
 }
 
+// a 1 MB cell was echoed whole, and every bad cell of a large file was stored
+TEST_F(BadInput, AHugeCellIsQuotedInBriefAndTheIssuesAreCapped) {
+  fs::copy_file(BUCKETDEM_SOURCE_DIR "/scenes/measured/small-dig-rig.meta.yaml", dir_ / "m.meta.yaml");
+  std::string csv = "time_s,fx_N,fz_N,x_m,z_m,pitch_deg\n0,1,";
+  csv.append(1 << 20, 'x').append(",0,0,0\n");
+  for (int row = 0; row < 5000; ++row) csv.append(std::to_string(row + 1)).append(",bad,1,0,0,0\n");
+  const fs::path file = write("m.csv", csv);
+  const auto r = run_small_dig("--measured " + file.string());
+  expect_code(r, 3);
+  EXPECT_NE(first_line(r.output).find(file.string() + ": invalid data"), std::string::npos) << r.output.substr(0, 500);
+  EXPECT_LT(r.output.size(), 20000u) << r.output.substr(0, 500);
+  EXPECT_NE(r.output.find("(1048576 characters)"), std::string::npos) << r.output.substr(0, 2000);
+  EXPECT_NE(r.output.find("... and "), std::string::npos) << r.output.substr(0, 4000);
+  EXPECT_FALSE(pile_started());
+}
+
 // output that cannot be written is its own code (5), found before any work
 TEST_F(BadInput, AnOutputFolderUnderAFileIsAnOutputError) {
   const fs::path file = write("plain-file", "x");
