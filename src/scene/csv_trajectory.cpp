@@ -85,6 +85,9 @@ CsvTrajectory CsvTrajectory::parse(std::string_view text, const std::string& fil
           !std::isfinite(v[c]))
         fail(file_label, row, c + 1, "expected a number, got \"" + std::string(fields[c]) + "\"");
     }
+    if (v[2] < 0.0)
+      fail(file_label, row, 3, "the cutting edge at z = " + std::string(fields[2]) +
+                                   " m would lie below the bin's floor (z = 0)");
     if (!knots.empty() && !(v[0] > knots.back().time_s))
       fail(file_label, row, 1, "times must increase: " + std::string(fields[0]) + " follows " +
                                    std::to_string(knots.back().time_s));

@@ -90,6 +90,12 @@ TEST(CsvTrajectory, BadInputNamesRowAndColumn) {
   EXPECT_EQ(error_of("time_s,x_m,z_m,pitch_deg\n0,0,,0\n"), "traj.csv:2:3: z_m: expected a number, got \"\"");
 }
 
+// a path through the floor was accepted and drove the bucket into the floor slab
+TEST(CsvTrajectory, ACuttingEdgeBelowTheFloorIsRefused) {
+  EXPECT_EQ(error_of("time_s,x_m,z_m,pitch_deg\n0,0,0.01,0\n1,0.1,-0.02,0\n"),
+            "traj.csv:3:3: z_m: the cutting edge at z = -0.02 m would lie below the bin's floor (z = 0)");
+}
+
 TEST(CsvTrajectory, LoadsFromFile) {
   scene_test::TempDir dir;
   const auto file = dir.write("t.csv", kThreeKnots);
