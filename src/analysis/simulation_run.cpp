@@ -48,6 +48,10 @@ RunMetadata read_run_json(const std::filesystem::path& path) {
     issues.error(1, 0, "", "expected a JSON object");
     issues.throw_if_errors();
   }
+  // a killed run (or one still running) holds the first part of a dig only
+  if (optional_value<bool>(root, "complete", issues) == false)
+    issues.error(0, 0, "complete",
+                 "the run did not finish (\"complete\": false): finish it with bucketdem run --resume DIR");
   m.scene = optional_value<std::string>(root, "scene", issues).value_or("");
   m.scene_hash = optional_value<std::string>(root, "scene_hash", issues).value_or("");
   m.seed = optional_value<std::int64_t>(root, "seed", issues);

@@ -57,6 +57,24 @@ TEST(SimulationRun, ReadsARunWhoseForceIsBeyondTheMeasurementsUnitCheck) {
   std::filesystem::remove_all(dir);
 }
 
+// compare and diagnose took a killed run's first seconds as a whole dig
+TEST(SimulationRun, AnUnfinishedRunIsRefused) {
+  const auto dir = temp_dir("unfinished");
+  testing::write_run_dir(dir, testing::surrogate_simulation_run({}, 3));
+  std::ifstream in(dir / "run.json");
+  std::string json((std::istreambuf_iterator<char>(in)), {});
+  json.insert(json.find('{') + 1, "\"complete\": false, ");
+  std::ofstream(dir / "run.json") << json;
+  try {
+    load_run(dir);
+    ADD_FAILURE() << "an unfinished run was read";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"complete\": false"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SimulationRun, BadFilesNameTheFileRowAndColumn) {
   const auto dir = temp_dir("badrun");
   testing::write_run_dir(dir, testing::surrogate_simulation_run({}, 3));
