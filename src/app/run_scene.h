@@ -25,6 +25,7 @@ struct RunOptions {
   bool regenerate_pile = false;
   bool pile_only = false;               // stop once the pile is made (or found) and pile.json written
   std::filesystem::path measured;       // a measured record drawn in the live force plot (optional)
+  bool allow_long_run = false;          // run even beyond kMaxParticleSteps (app/run_cost.h)
 };
 
 struct RunResult {
@@ -47,6 +48,10 @@ RunResult run_scene(const RunOptions& options);
 // scene file and overrides, the scene as it is now, a pile of this engine's recipe):
 // such a run need not be made again.
 bool run_complete_for(const RunOptions& options);
+
+// Whether the run directory options.out_dir (a --resume) holds a finished run of the
+// request it records. Throws scene::InputError if it is no run directory.
+bool resumed_run_is_complete(const RunOptions& options);
 
 // The hash of the resolved scene (overrides applied) that run.json records as scene_hash.
 std::uint64_t scene_hash(const scene::Config& cfg);
