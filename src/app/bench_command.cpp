@@ -10,7 +10,6 @@
 
 #include "app/commands.h"
 #include "app/dig_bench.h"
-#include "app/exit_codes.h"
 #include "app/frame_of_state.h"
 #include "app/options.h"
 #include "app/output_paths.h"
@@ -70,6 +69,7 @@ int dig_bench_command(const Args& all) {
     }
   }
   Options o(rest, kHelp);
+  if (o.help()) return kExitOk;
   o.text("--workload", "dig");
   d.scene = o.text("--scene", "");
   const std::string seconds = o.text("--seconds", "2");
@@ -78,15 +78,14 @@ int dig_bench_command(const Args& all) {
   d.cache_dir = o.text("--cache", "output/cache");
   if (!o.finish()) return kExitUsage;
   if (d.scene.empty()) return std::fprintf(stderr, "bucketdem bench: --workload dig needs --scene\n"), kExitUsage;
+  require_folder_path("--cache", d.cache_dir);
   char* end = nullptr;
   d.seconds = std::strtod(seconds.c_str(), &end);
   if (end == seconds.c_str() || *end != '\0' || !(d.seconds > 0.0) || !std::isfinite(d.seconds))
     return std::fprintf(stderr, "bucketdem bench: --seconds expects a positive number, got '%s'\n", seconds.c_str()),
            kExitUsage;
-  return with_exit_codes("bench", [&] {
-    dig_bench(d);
-    return kExitOk;
-  });
+  dig_bench(d);
+  return kExitOk;
 }
 
 // the workload named by --workload (bed when absent)
@@ -100,11 +99,7 @@ std::string workload_of(const Args& args) {
 
 int bench_command(const Args& args) {
   const std::string workload = workload_of(args);
-  if (workload == "dig") {
-    for (const std::string& a : args)
-      if (a == "--help" || a == "-h") return std::fputs(kHelp, stdout), kExitOk;
-    return dig_bench_command(args);
-  }
+  if (workload == "dig") return dig_bench_command(args);
   if (workload != "bed")
     return std::fprintf(stderr, "bucketdem bench: --workload must be bed or dig, got '%s'\n", workload.c_str()),
            kExitUsage;

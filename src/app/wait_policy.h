@@ -9,8 +9,8 @@
 namespace app {
 
 // The spin count the program sets when the user set neither OMP_WAIT_POLICY nor
-// GOMP_SPINCOUNT: a short spin (tens of microseconds), then the thread sleeps.
-inline constexpr const char* kDefaultSpinCount = "10000";
+// GOMP_SPINCOUNT: a short spin (a few microseconds), then the thread sleeps.
+inline constexpr const char* kDefaultSpinCount = "1000";
 
 // If neither OMP_WAIT_POLICY nor GOMP_SPINCOUNT is set: sets GOMP_SPINCOUNT and
 // re-executes this program with the same arguments (returns only if that fails, or
