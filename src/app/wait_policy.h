@@ -14,7 +14,8 @@ inline constexpr const char* kDefaultSpinCount = "1000";
 
 // If neither OMP_WAIT_POLICY nor GOMP_SPINCOUNT is set: sets GOMP_SPINCOUNT and
 // re-executes this program with the same arguments (returns only if that fails, or
-// if nothing needed setting).
+// if nothing needed setting). Under valgrind or a debugger, set either variable: the
+// new image would run outside the tool.
 void ensure_wait_policy(char** argv);
 
 }  // namespace app

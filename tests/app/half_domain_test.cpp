@@ -1,8 +1,8 @@
 // The half domain (pile.half_domain) end to end through the bucketdem binary, on the
 // small dig: no grain crosses the symmetry plane, the lateral force is 0, the doubled
-// payload is the full domain's, and the records of
-// three half-domain piles lie within the scatter of three full-domain piles
-// (`bucketdem compare`, the records made measured-format by `synthesize --from`).
+// payload is the full domain's, and the records of three half-domain piles lie within
+// the scatter of three full-domain piles (`bucketdem compare`, the records made
+// measured-format by `synthesize --from`).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,8 +51,8 @@ std::vector<double> vtp_array(const std::string& text, const std::string& name) 
   return values;
 }
 
-// the lowest y (m) of a grain's centre (the mean of its vertices, inside it) in a VTP
-// snapshot, whose polygons carry their grain's id
+// the lowest y (m) of a grain's centre (the mean of its polygons' corners, inside it) in
+// a VTP snapshot, whose polygons carry their grain's id
 double lowest_grain_centre_y_m(const std::filesystem::path& vtp) {
   std::ifstream in(vtp);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
