@@ -26,7 +26,9 @@ RunOptions dig_run_options(const DigBenchOptions& options, const std::filesystem
   r.scene = options.scene;
   r.overrides = options.overrides;
   r.overrides.push_back("render.enabled=false");
-  r.overrides.push_back("dig.duration_s=" + std::to_string(options.seconds));
+  char duration[64];
+  std::snprintf(duration, sizeof duration, "dig.duration_s=%.17g", options.seconds);
+  r.overrides.push_back(duration);
   r.out_dir = out;
   r.cache_dir = options.cache_dir;
   r.threads = options.threads;
@@ -36,7 +38,6 @@ RunOptions dig_run_options(const DigBenchOptions& options, const std::filesystem
 
 scene::JsonValue dig_json(const DigBenchOptions& options, const RunResult& r) {
   const EngineFigures& e = r.engine;
-  const double steps = r.dig_wall_s > 0 ? r.particle_steps_per_s * r.dig_wall_s : 0.0;
   const double n = r.particles > 0 ? r.particles : 1;
   return scene::JsonValue::object()
       .set("workload", "dig")
@@ -45,7 +46,8 @@ scene::JsonValue dig_json(const DigBenchOptions& options, const RunResult& r) {
       .set("threads", options.threads)
       .set("simulated_s", r.dig_simulated_s)
       .set("wall_s", r.dig_wall_s)
-      .set("particle_steps", steps)
+      .set("dt_s", r.dt_s)
+      .set("particle_steps", r.dig_particle_steps)
       .set("particle_steps_per_s", r.particle_steps_per_s)
       .set("wall_s_per_simulated_s", r.dig_simulated_s > 0 ? r.dig_wall_s / r.dig_simulated_s : 0.0)
       .set("contacts_per_particle", e.particle_contacts_per_step / n)

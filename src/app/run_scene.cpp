@@ -411,6 +411,8 @@ RunResult run_scene(const RunOptions& options) {
   result.particles = static_cast<int>(state.particles.size());
   result.dig_simulated_s = state.time_s - dp.dig_start_s;
   result.dig_wall_s = dp.wall_s;
+  result.dig_particle_steps = dp.particle_steps;
+  result.dt_s = model.dt_s;
   result.engine = engine.figures(state);
   result.state_hash = dem::state_hash(state);
   save_outputs(true, result.wall_time_s);

@@ -36,6 +36,8 @@ struct RunResult {
   int particles = 0;
   double dig_simulated_s = 0.0;
   double dig_wall_s = 0.0;             // the dig's stepping loop, resumed parts included
+  double dig_particle_steps = 0.0;     // particles stepped, summed over the dig's steps
+  double dt_s = 0.0;
   EngineFigures engine;                // this process's part of the dig
   std::uint64_t state_hash = 0;        // of the State at the end
 };

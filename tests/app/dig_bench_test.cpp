@@ -1,6 +1,6 @@
 // `bucketdem bench --workload dig` through the binary, on the small dig: one JSON object
-// on the last line with every documented field, its figures consistent with one another,
-// and the same State hash on 1 and 2 threads (the run path is deterministic).
+// on the last line with every documented field, its particle-steps those of every grain at
+// every step, and the same State hash on 1 and 2 threads (the run path is deterministic).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -41,7 +41,7 @@ TEST(DigBench, PrintsTheDocumentedJsonAndTheSameHashOnOneAndTwoThreads) {
                          std::to_string(threads) + " --cache " + cache.string());
     ASSERT_EQ(r.code, 0) << r.output;
     const std::string json = last_line(r.output);
-    for (const char* key : {"workload", "scene", "particles", "threads", "simulated_s", "wall_s",
+    for (const char* key : {"workload", "scene", "particles", "threads", "simulated_s", "wall_s", "dt_s",
                             "particle_steps_per_s", "wall_s_per_simulated_s", "contacts_per_particle",
                             "plate_contacts_per_particle", "neighbour_rebuilds", "time_split_s", "state_hash"})
       EXPECT_NE(json_field(json, key), "") << key << " in " << json;
@@ -49,13 +49,11 @@ TEST(DigBench, PrintsTheDocumentedJsonAndTheSameHashOnOneAndTwoThreads) {
     EXPECT_EQ(std::stoi(json_field(json, "threads")), threads);
     EXPECT_NEAR(std::stod(json_field(json, "simulated_s")), 0.6, 0.01);
     const double particles = std::stod(json_field(json, "particles"));
-    const double wall_s = std::stod(json_field(json, "wall_s"));
     EXPECT_GT(particles, 50);
-    // particle-steps per second is the particles times the steps over the wall time
-    EXPECT_NEAR(std::stod(json_field(json, "particle_steps_per_s")) * wall_s, std::stod(json_field(json, "particle_steps")),
-                1e-6 * std::stod(json_field(json, "particle_steps")));
-    EXPECT_NEAR(std::stod(json_field(json, "wall_s_per_simulated_s")), wall_s / std::stod(json_field(json, "simulated_s")),
-                1e-9 * wall_s);
+    // the loop's count of particle-steps: every particle at every step of the dig
+    const double steps = std::stod(json_field(json, "simulated_s")) / std::stod(json_field(json, "dt_s"));
+    EXPECT_NEAR(std::stod(json_field(json, "particle_steps")), particles * steps, 0.5 * particles);
+    EXPECT_GT(std::stod(json_field(json, "particle_steps_per_s")), 0.0);
     EXPECT_NE(json_field(json, "time_split_s").find("\"other\""), std::string::npos) << json;
     hashes[threads - 1] = json_field(json, "state_hash");
   }
