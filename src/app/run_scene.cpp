@@ -215,7 +215,8 @@ RunResult run_scene(const RunOptions& options) {
   std::vector<scene::LoadCellRow> rows;
   std::vector<scene::PhaseSwitch> switches;
   const std::filesystem::path checkpoint = out / "checkpoint.bin";
-  if (options.resume && std::filesystem::exists(checkpoint)) {
+  const bool resuming = options.resume && std::filesystem::exists(checkpoint);
+  if (resuming) {
     std::string extra;
     try {
       state = scene::load_checkpoint(checkpoint, scene_hash, &extra);
@@ -253,7 +254,9 @@ RunResult run_scene(const RunOptions& options) {
   scene::LoadCellRecorder recorder(dp.recorder, rows);
   dem::BodyState& body = state.bodies[static_cast<size_t>(bucket_body)];
   scene::PlanarPose pose = op ? op->pose() : csv->pose_at(state.time_s - dp.dig_start_s);
-  body.pose = pose.to_pose();
+  // a resumed run keeps the checkpoint's pose, the one the loop set: the trajectory's pose
+  // at (time - start) may differ from it in the last bit from the loop's (t + dt)
+  if (!resuming) body.pose = pose.to_pose();
 
   EngineStats engine(state);  // from here: the dig
   const auto save_outputs = [&](bool complete, double wall_s) {

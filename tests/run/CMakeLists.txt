@@ -21,3 +21,7 @@ add_test(NAME run.cut_pile COMMAND run_tests --gtest_filter=RunPipeline.ACutSlop
 set_tests_properties(run.cut_pile PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 300)
 add_test(NAME run.bad_scenes COMMAND run_tests --gtest_filter=RunCommand.*)
 set_tests_properties(run.bad_scenes PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 120)
+add_test(NAME run.kill_and_resume_trajectory
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume_trajectory.sh $<TARGET_FILE:bucketdem>
+          ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml ${CMAKE_CURRENT_BINARY_DIR}/work-trajectory)
+set_tests_properties(run.kill_and_resume_trajectory PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 600)

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# A CSV-trajectory dig (the small dig) killed with SIGKILL after its first checkpoint,
+# after a middle one and near its end, each time resumed on 2 threads: every resumed
+# forces.csv is byte-identical to the uninterrupted run's on 1 thread. (The resumed run
+# once took the bucket's pose from the trajectory at (time - start), which differs in
+# the last bit from the loop's (t + dt): the records parted from the first resumed row.)
+# Usage: kill_and_resume_trajectory.sh BUCKETDEM SCENE WORK
+set -euo pipefail
+bin=$1 scene=$2 work=$3
+rm -rf "$work"
+mkdir -p "$work"
+common=(--cache "$work/cache" --quiet --set output.checkpoint_interval_s=0.5)
+"$bin" run "$scene" --out "$work/whole" --threads 1 "${common[@]}" > /dev/null
+total=$(wc -l < "$work/whole/forces.csv")
+for fraction in 15 50 85; do
+  dir=$work/killed-$fraction
+  kill_at=$((total * fraction / 100))
+  "$bin" run "$scene" --out "$dir" --threads 1 "${common[@]}" > /dev/null &
+  pid=$!
+  until [ -f "$dir/checkpoint.bin" ] && [ -f "$dir/forces.csv" ] && [ "$(wc -l < "$dir/forces.csv")" -gt "$kill_at" ]; do
+    kill -0 $pid 2>/dev/null || { echo "the run ended before it could be killed at $kill_at rows"; exit 1; }
+    sleep 0.05
+  done
+  kill -9 $pid
+  wait $pid 2>/dev/null || true
+  echo "killed at $(wc -l < "$dir/forces.csv") of $total lines"
+  "$bin" run --resume "$dir" --cache "$work/cache" --threads 2 --quiet > /dev/null
+  cmp "$work/whole/forces.csv" "$dir/forces.csv"
+done
+echo "every resumed run: forces.csv identical to the uninterrupted run's ($total lines)"
