@@ -54,12 +54,7 @@ scene::JsonValue dig_json(const DigBenchOptions& options, const RunResult& r) {
       .set("plate_contacts_per_particle", e.plate_contacts_per_step / n)
       .set("neighbour_rebuilds", e.neighbour_rebuilds)
       .set("steady_face_share", e.steady_face_share)
-      .set("time_split_s", scene::JsonValue::object()
-                               .set("neighbours", e.neighbours_s)
-                               .set("detection", e.detection_s)
-                               .set("forces", e.forces_s)
-                               .set("integration", e.integration_s)
-                               .set("other", r.dig_wall_s - e.stages_s()))
+      .set("time_split_s", e.time_split_json().set("other", r.dig_wall_s - e.stages_s()))
       .set("state_hash", scene::hex_key(r.state_hash));
 }
 

@@ -46,11 +46,15 @@ scene::JsonValue EngineFigures::json() const {
       .set("candidate_pairs_per_step", candidate_pairs_per_step)
       .set("neighbour_rebuilds", neighbour_rebuilds)
       .set("steady_face_share", steady_face_share)
-      .set("time_split_s", scene::JsonValue::object()
-                               .set("neighbours", neighbours_s)
-                               .set("detection", detection_s)
-                               .set("forces", forces_s)
-                               .set("integration", integration_s));
+      .set("time_split_s", time_split_json());
+}
+
+scene::JsonValue EngineFigures::time_split_json() const {
+  return scene::JsonValue::object()
+      .set("neighbours", neighbours_s)
+      .set("detection", detection_s)
+      .set("forces", forces_s)
+      .set("integration", integration_s);
 }
 
 }  // namespace app

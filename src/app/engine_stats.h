@@ -22,6 +22,7 @@ struct EngineFigures {
 
   double stages_s() const { return neighbours_s + detection_s + forces_s + integration_s; }
   scene::JsonValue json() const;
+  scene::JsonValue time_split_json() const;  // the four stages' times (s)
 };
 
 class EngineStats {

@@ -134,7 +134,6 @@ double far_side_peak_m(const Vec3& q, const Vec3& n, double cos2, double sin2, d
   return along_m * cos2 + across_m * sin2 - margin_m;
 }
 
-
 // Whether G(n) < limit for every n at an angle in [theta_2, pi] from n (cos2,
 // sin2: of theta_2), from three bounds on G. Two are points q of B - A (G(n) <=
 // q.n): t n, where the line from A's vertex mean c along n leaves B at c + t n

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../analysis/csv_editing.h"
+#include "analysis/prediction_band.h"
 #include "run_binary.h"
 
 namespace {
@@ -97,19 +98,6 @@ double final_payload_kg(const std::filesystem::path& run_dir) {
   return read_columns(run_dir / "forces.csv").at("payload_kg").back();
 }
 
-// Welch's t of two samples' means
-double welch_t(const std::vector<double>& x, const std::vector<double>& y) {
-  const auto moments = [](const std::vector<double>& v) {
-    double mean = 0.0, ss = 0.0;
-    for (double e : v) mean += e / static_cast<double>(v.size());
-    for (double e : v) ss += (e - mean) * (e - mean);
-    return std::pair(mean, ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
-  };
-  const auto [mx, vx] = moments(x);
-  const auto [my, vy] = moments(y);
-  return (mx - my) / std::sqrt(vx + vy);
-}
-
 // `compare --json` of the half-domain records, made measured-format with a load-cell
 // gain, against the full-domain runs
 std::string compare_half_with_full(const std::filesystem::path& dir, double gain) {
@@ -150,12 +138,14 @@ TEST(HalfDomain, MirrorsTheFullDomainOnTheSmallDig) {
     half_payload_kg.push_back(final_payload_kg(run_dir(dir, true, seed)));
     undoubled_payload_kg.push_back(0.5 * half_payload_kg.back());
   }
-  // the doubled payload is the full domain's, as the doubled forces are (below): no
-  // difference of the means at 95 % (t of 2 degrees of freedom a side), and one if it
-  // were not doubled
-  constexpr double kT95 = 2.776;  // Student's t, 0.975 quantile, 4 degrees of freedom
-  EXPECT_LT(std::abs(welch_t(half_payload_kg, full_payload_kg)), kT95);
-  EXPECT_GT(std::abs(welch_t(undoubled_payload_kg, full_payload_kg)), kT95);
+  // the doubled payload is the full domain's, as the doubled forces are (below): the means
+  // differ by less than Welch's 95 % half-width, and by more if it were not doubled
+  const auto mean_of = [](const std::vector<double>& v) { return analysis::sample_moments(v).mean; };
+  const double half_width_kg = analysis::mean_difference_half_width(full_payload_kg, half_payload_kg, kPiles, 0.95);
+  EXPECT_LT(std::abs(mean_of(half_payload_kg) - mean_of(full_payload_kg)), half_width_kg);
+  const double undoubled_half_width_kg =
+      analysis::mean_difference_half_width(full_payload_kg, undoubled_payload_kg, kPiles, 0.95);
+  EXPECT_GT(std::abs(mean_of(undoubled_payload_kg) - mean_of(full_payload_kg)), undoubled_half_width_kg);
   EXPECT_NE(compare_half_with_full(dir, 1.0).find("\"any_significant\": false"), std::string::npos);
   // the comparison can fail: half-domain forces left unscaled stand out
   EXPECT_NE(compare_half_with_full(dir, 0.5).find("\"any_significant\": true"), std::string::npos);
