@@ -209,7 +209,7 @@ bool direct_search(const PlacedConvex& a, const WorldFaces& fa, const PlacedConv
     steady->outcome = searched ? SteadyFace::Outcome::kRenewed : SteadyFace::Outcome::kUsed;
     steady->face = m.face;
     // a face that stood in is the best face here too: its bound holds from this pose
-    if (searched || steady->want_budget)
+    if ((searched && steady->budget_after_search) || steady->want_budget)
       steady->budget_m =
           steady_face_budget_m(a, fa, b, fb, m.face, m.normal, gm.gap_m, gm.ia, gm.ib, eps_m, &steady->partner);
   }

@@ -77,6 +77,28 @@ PairLoad pair_load(const ContactForce& f, const Vec3& point, const Vec3& centre_
           (point - centre_b).cross(f.force_on_b_N) + f.torque_on_b_N_m};
 }
 
+// How fast a particle's vertices move (m/s): its centre's speed and its turn over its
+// bounding radius.
+double vertex_speed_m_s(const Model& model, const State& state, size_t i) {
+  return state.particles.velocity_m_s[i].norm() +
+         state.work.angular_velocity_rad_s[i].norm() * particle_radius_m(model, state, i);
+}
+
+// About how far a pair's vertices travel in a step (m): what a steady face's budget must
+// outlast to be worth computing (steady_face.h). An estimate only: any budget, none
+// included, is exact.
+double pair_step_m(const Model& model, const State& state, size_t a, size_t b) {
+  return model.dt_s * (vertex_speed_m_s(model, state, a) + vertex_speed_m_s(model, state, b));
+}
+double part_pair_step_m(const Model& model, const State& state, const PartPair& pair) {
+  const size_t i = static_cast<size_t>(pair.particle);
+  const BodyState& body = state.bodies[static_cast<size_t>(pair.body)];
+  // the body's points near the particle
+  const double reach_m = (state.particles.position_m[i] - body.pose.position_m).norm() + particle_radius_m(model, state, i);
+  const double body_speed_m_s = body.velocity_m_s.norm() + body.angular_velocity_rad_s.norm() * reach_m;
+  return model.dt_s * (vertex_speed_m_s(model, state, i) + body_speed_m_s);
+}
+
 // The running sum of the items' expected costs (cost(k) for item k), for weighted_block.
 template <class Cost>
 void running_cost(size_t n, Cost cost, std::vector<std::int64_t>& prefix) {
@@ -228,6 +250,8 @@ void detect_contacts(const Model& model, State& state) {
         }
         // the face search of a steady contact is skipped while its face's budget lasts (steady_face.h)
         SteadyFace steady = steady_face_request(w.pair_steady[static_cast<size_t>(k)], travelled);
+        steady.budget_after_search = budget_worth_computing(w.pair_steady[static_cast<size_t>(k)], travelled,
+                                                            pair_step_m(model, state, a, b));
         g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane,
                               0.0, &steady);
         update_steady_record(steady, travelled, scale_m, w.pair_steady[static_cast<size_t>(k)]);
@@ -257,6 +281,8 @@ void detect_contacts(const Model& model, State& state) {
                                particle_radius_m(model, state, static_cast<size_t>(pair.particle)) +
                                part.pose.position_m.norm() + part.shape->bounding_radius_m();
         SteadyFace steady = steady_face_request(w.part_pair_steady[static_cast<size_t>(k)], travelled);
+        steady.budget_after_search = budget_worth_computing(w.part_pair_steady[static_cast<size_t>(k)], travelled,
+                                                            part_pair_step_m(model, state, pair));
         const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)] =
             find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
         update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);

@@ -262,6 +262,13 @@ double steady_face_budget_m(const PlacedConvex& a, const WorldFaces& fa, const P
   return budget_m;
 }
 
+bool budget_worth_computing(const SteadyRecord& record, std::int64_t travelled, double step_m) {
+  if (record.until == kNoClearance) return true;
+  const double last_m = static_cast<double>(record.until - record.since) * kTravelUnit_m;
+  const double since_m = static_cast<double>(travelled - record.since) * kTravelUnit_m;
+  return last_m >= step_m || since_m >= kBudgetRetrySteps * step_m;
+}
+
 SteadyFace steady_face_request(const SteadyRecord& record, std::int64_t travelled) {
   SteadyFace s;
   s.face = record.face;
@@ -284,7 +291,9 @@ void update_steady_record(const SteadyFace& steady, std::int64_t travelled, doub
     return;  // the old budget lasts longer: it holds for the old face (and partner)
   record.face = steady.face;
   record.partner = steady.partner;
-  record.until = steady.outcome == SteadyFace::Outcome::kRenewed && units <= 0 ? kNoClearance : travelled + units;
+  // a search that found no budget: not usable (the reading grows every step), and the
+  // record says how long its last budget was
+  record.until = steady.outcome == SteadyFace::Outcome::kRenewed && units <= 0 ? travelled - 1 : travelled + units;
 }
 
 }  // namespace dem

@@ -82,6 +82,8 @@ struct SteadyFace {
   bool want_budget = false;  // when used: compute a new budget
   Outcome outcome = Outcome::kDropped;
   double budget_m = -1.0;  // < 0: not computed
+  // in: whether a complete search is to be followed by a budget (budget_worth_computing)
+  bool budget_after_search = true;
 };
 
 // A pair's steady face between steps, with the readings of the two bodies'
@@ -92,6 +94,15 @@ struct SteadyRecord {
   std::int64_t until = kNoClearance;  // the face may stand in while the reading is <= until
   std::int64_t since = 0;             // the reading when its budget was computed
 };
+
+// Whether a budget is worth computing after a complete search at odometer reading
+// `travelled`, for a pair that travels about step_m (m) a step: not where the last one
+// computed for it was shorter than that (features of its Gauss maps lie too near its
+// face), until the pair slows down or has travelled kBudgetRetrySteps such steps since.
+// Any budget, none included, is exact: this only saves the work of one that would be
+// spent before it is used.
+inline constexpr double kBudgetRetrySteps = 8.0;
+bool budget_worth_computing(const SteadyRecord& record, std::int64_t travelled, double step_m);
 
 // The query's request at odometer reading `travelled`: the face is usable
 // within its budget, and a new budget is wanted once half of it is spent.

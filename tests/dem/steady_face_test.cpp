@@ -243,6 +243,30 @@ TEST(SteadyFace, GrainOnAPlateKeepsItsFaceWithinTheBudget) {
   RecordProperty("mean_budget_over_depth", std::to_string(budgets_over_depth / with_budget));
 }
 
+// After a complete search, a budget is computed unless the last one was shorter than a
+// step's travel, and then once the pair has travelled kBudgetRetrySteps steps since.
+TEST(SteadyFace, ABudgetShorterThanAStepWaitsBeforeTheNextIsComputed) {
+  EXPECT_TRUE(budget_worth_computing(SteadyRecord{}, 0, 1e-6));  // no record yet
+  // a search that found no budget leaves a record that is never usable and says so
+  SteadyFace searched;
+  searched.outcome = SteadyFace::Outcome::kRenewed;
+  searched.budget_m = 0.0;
+  SteadyRecord record;
+  update_steady_record(searched, 1000, 1.0, record);
+  EXPECT_FALSE(steady_face_request(record, 1000).usable);
+  EXPECT_FALSE(steady_face_request(record, 1002).usable);
+  const double step_m = 1e-9;  // 1000 odometer units
+  EXPECT_FALSE(budget_worth_computing(record, 1002, step_m));
+  EXPECT_FALSE(budget_worth_computing(record, 1000 + 7900, step_m));
+  EXPECT_TRUE(budget_worth_computing(record, 1000 + 8000, step_m));
+  EXPECT_TRUE(budget_worth_computing(record, 1002, 0.0));  // a pair at rest
+  // a budget of two steps is worth its work at once
+  searched.budget_m = 2e-9;
+  update_steady_record(searched, 1000, 1.0, record);
+  EXPECT_TRUE(steady_face_request(record, 1002).usable);
+  EXPECT_TRUE(budget_worth_computing(record, 1002, step_m));
+}
+
 // A pour that settles on a floor: every kind of contact is born, steadies and is lost,
 // grains are taken out and put in; skipping the face search (and the separated pairs)
 // must change no bit, and it must happen.

@@ -12,17 +12,24 @@ mkdir -p "$work"
 common=(--cache "$work/cache" --quiet --set output.checkpoint_interval_s=0.5)
 "$bin" run "$scene" --out "$work/whole" --threads 1 "${common[@]}" > /dev/null
 total=$(wc -l < "$work/whole/forces.csv")
-for fraction in 15 50 85; do
-  dir=$work/killed-$fraction
-  kill_at=$((total * fraction / 100))
+# starts the run in $dir and kills it once forces.csv has more than $kill_at rows and a
+# checkpoint is there; false if the run ended first (a loaded machine can miss the
+# window between the last checkpoint and the end)
+run_and_kill() {
+  rm -rf "$dir"
   "$bin" run "$scene" --out "$dir" --threads 1 "${common[@]}" > /dev/null &
   pid=$!
   until [ -f "$dir/checkpoint.bin" ] && [ -f "$dir/forces.csv" ] && [ "$(wc -l < "$dir/forces.csv")" -gt "$kill_at" ]; do
-    kill -0 $pid 2>/dev/null || { echo "the run ended before it could be killed at $kill_at rows"; exit 1; }
+    kill -0 $pid 2>/dev/null || return 1
     sleep 0.05
   done
   kill -9 $pid
   wait $pid 2>/dev/null || true
+}
+for fraction in 15 50 85; do
+  dir=$work/killed-$fraction
+  kill_at=$((total * fraction / 100))
+  run_and_kill || run_and_kill || { echo "the run ended twice before it could be killed at $kill_at rows"; exit 1; }
   echo "killed at $(wc -l < "$dir/forces.csv") of $total lines"
   "$bin" run --resume "$dir" --cache "$work/cache" --threads 2 --quiet > /dev/null
   cmp "$work/whole/forces.csv" "$dir/forces.csv"
