@@ -224,7 +224,8 @@ void detect_contacts(const Model& model, State& state) {
       w.pair_cost_prefix);
   running_cost(part_pairs.size(), even_cost, w.part_pair_cost_prefix);
   BlockQueue queue(w.pair_cost_prefix, omp_get_max_threads());
-#pragma omp parallel if (np >= kMinParallelItems)
+  std::int64_t stood_in = 0;  // touching pairs whose steady face stood in for the search
+#pragma omp parallel reduction(+ : stood_in) if (np >= kMinParallelItems)
   {
     const int thread = omp_get_thread_num();
     for (int first = 0, last = 0; queue.next(thread, first, last);) {
@@ -255,6 +256,7 @@ void detect_contacts(const Model& model, State& state) {
         g = find_common_plane(placed_particle(model, state, pair.a), placed_particle(model, state, pair.b), pair.plane,
                               0.0, &steady);
         update_steady_record(steady, travelled, scale_m, w.pair_steady[static_cast<size_t>(k)]);
+        stood_in += steady.outcome == SteadyFace::Outcome::kUsed ? 1 : 0;
         // (the gap along n moves by at most |n| times the travel: |n| is 1 but for round-off)
         clear_until = g.separated_by_cached_plane
                           ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
@@ -265,7 +267,7 @@ void detect_contacts(const Model& model, State& state) {
   w.part_contact.resize(part_pairs.size());
   const int nq = static_cast<int>(part_pairs.size());
   BlockQueue part_queue(w.part_pair_cost_prefix, omp_get_max_threads());
-#pragma omp parallel if (nq >= kMinParallelItems)
+#pragma omp parallel reduction(+ : stood_in) if (nq >= kMinParallelItems)
   {
     const int thread = omp_get_thread_num();
     for (int first = 0, last = 0; part_queue.next(thread, first, last);) {
@@ -286,12 +288,14 @@ void detect_contacts(const Model& model, State& state) {
         const ContactGeometry& g = w.part_contact[static_cast<size_t>(k)] =
             find_common_plane(placed_particle(model, state, pair.particle), part, pair.plane, 0.0, &steady);
         update_steady_record(steady, travelled, scale_m, w.part_pair_steady[static_cast<size_t>(k)]);
+        stood_in += steady.outcome == SteadyFace::Outcome::kUsed ? 1 : 0;
         clear_until = g.separated_by_cached_plane
                           ? travelled + clearance_units(g.gap_m / std::max(1.0, pair.plane.normal.norm()), scale_m)
                           : kNoClearance;
       }
     }
   }
+  w.steady_faces_used = stood_in;
 }
 
 void compute_contact_forces(const Model& model, State& state) {
@@ -432,39 +436,27 @@ SteadyFaceCount count_steady_faces(const State& state) {
   const Workspace& w = state.work;
   const auto& pairs = state.neighbours.particle_pairs;
   const auto& part_pairs = state.neighbours.part_pairs;
-  std::int64_t touching = 0, steady = 0;
+  std::int64_t touching = 0;
   // each thread counts the pairs of its own block (as the step gives them out): a
   // serial count draws every pair into one core's cache and makes the next step, on 2
   // threads, 6 % slower
   const bool blocks =
       w.pair_cost_prefix.size() == pairs.size() + 1 && w.part_pair_cost_prefix.size() == part_pairs.size() + 1;
-#pragma omp parallel reduction(+ : touching, steady) if (blocks && pairs.size() >= kMinParallelItems)
+#pragma omp parallel reduction(+ : touching) if (blocks && pairs.size() >= kMinParallelItems)
   {
     const int t = omp_get_thread_num(), threads = omp_get_num_threads();
     const auto [first, last] = blocks ? weighted_block(w.pair_cost_prefix, t, threads)
                                       : std::pair<int, int>{0, static_cast<int>(pairs.size())};
     const size_t end = std::min(static_cast<size_t>(last), w.particle_contact.size());
-    for (size_t k = static_cast<size_t>(first); k < end; ++k) {
-      if (!w.particle_contact[k].touching) continue;
-      ++touching;
-      const std::int64_t travelled =
-          w.travel[static_cast<size_t>(pairs[k].a)] + w.travel[static_cast<size_t>(pairs[k].b)];
-      if (k < w.pair_steady.size() && travelled <= w.pair_steady[k].until) ++steady;
-    }
+    for (size_t k = static_cast<size_t>(first); k < end; ++k) touching += w.particle_contact[k].touching ? 1 : 0;
     const auto [part_first, part_last] = blocks ? weighted_block(w.part_pair_cost_prefix, t, threads)
                                                 : std::pair<int, int>{0, static_cast<int>(part_pairs.size())};
     const size_t part_end = std::min(static_cast<size_t>(part_last), w.part_contact.size());
-    for (size_t k = static_cast<size_t>(part_first); k < part_end; ++k) {
-      if (!w.part_contact[k].touching) continue;
-      ++touching;
-      const size_t q = static_cast<size_t>(w.part_begin[static_cast<size_t>(part_pairs[k].body)] + part_pairs[k].part);
-      const std::int64_t travelled = w.travel[static_cast<size_t>(part_pairs[k].particle)] + w.part_travel[q];
-      if (k < w.part_pair_steady.size() && travelled <= w.part_pair_steady[k].until) ++steady;
-    }
+    for (size_t k = static_cast<size_t>(part_first); k < part_end; ++k) touching += w.part_contact[k].touching ? 1 : 0;
   }
   SteadyFaceCount c;
   c.touching = static_cast<decltype(c.touching)>(touching);
-  c.steady = static_cast<decltype(c.steady)>(steady);
+  c.steady = static_cast<decltype(c.steady)>(w.steady_faces_used);
   return c;
 }
 

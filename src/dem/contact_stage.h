@@ -22,8 +22,8 @@ void compute_contact_forces(const Model& model, State& state);
 void accumulate_forces(const Model& model, State& state);
 
 // After detection: the touching pairs (particle and particle-part), and how many of
-// them hold a steady face whose budget is not spent (steady_face.h): a measure of
-// how much of the face search the exact skip saves.
+// them had their face search skipped at that detection, a steady face standing in
+// (steady_face.h): a measure of how much of the face search the exact skip saves.
 struct SteadyFaceCount {
   long touching = 0;
   long steady = 0;

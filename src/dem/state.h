@@ -122,6 +122,7 @@ struct Workspace {
   // pair and per particle-part pair; the parts' odometers, per part (part_begin order)
   std::vector<SteadyRecord> pair_steady, part_pair_steady;
   std::vector<std::int64_t> part_travel;
+  std::int64_t steady_faces_used = 0;  // touching pairs whose steady face stood in, at the last detection
   // running sums of the pairs' expected costs: each thread's block of pairs (parallel.h)
   std::vector<std::int64_t> pair_cost_prefix, part_pair_cost_prefix;
   // time per stage (s), accumulated
