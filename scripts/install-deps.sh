@@ -9,6 +9,7 @@ packages=(
   libpng-dev libfreetype-dev fonts-dejavu-core zlib1g-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libnlopt-cxx-dev libboost-math-dev
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${packages[@]}"; do

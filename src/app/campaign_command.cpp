@@ -1,0 +1,254 @@
+// bucketdem campaign: a list of scenes run through an executor (app/run_executor.h),
+// on this machine or as a Slurm job array. The piles first (one task per distinct pile
+// missing from the cache), then the digs; complete runs are not run again.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <thread>
+
+#include <yaml-cpp/yaml.h>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/options.h"
+#include "app/output_paths.h"
+#include "app/run_executor.h"
+#include "app/run_scene.h"
+#include "app/run_settings.h"
+#include "scene/config.h"
+#include "scene/atomic_file.h"
+#include "scene/json_value.h"
+#include "scene/pile_scene.h"
+
+namespace app {
+namespace {
+
+constexpr const char* kHelp = R"(usage: bucketdem campaign SCENE... [--out DIR] [--executor local|slurm] [--jobs N]
+                          [--threads-per-run T] [--cache DIR] [--set key=value ...] [--retry]
+                          [--partition P] [--time-limit T] [--sbatch-arg ARG ...] [--poll-s S]
+
+Runs every SCENE (e.g. scenes/series/*.yaml) as `bucketdem run SCENE --out DIR/NAME`, NAME
+the scene file's name without .yaml: first one --pile-only task for each distinct pile not
+yet in the cache, then the digs. A run folder that holds a complete run of the same request
+is left as it is, one stopped part-way is resumed. Writes DIR/campaign.json (each scene's run folder, state, log and
+state_hash) and DIR/logs/*.log. The results do not depend on the executor.
+
+  --out DIR            campaign folder (default: output/campaign)
+  --executor local     N runs side by side on this machine (default)
+  --executor slurm     each run a task of a Slurm job array (sbatch; needs the run folders
+                       and the cache on a filesystem the nodes share)
+  --jobs N             local: runs at once (default 1)
+  --threads-per-run T  OpenMP threads of each run (local default: the cores / N, at least 1;
+                       slurm default 1, also its --cpus-per-task)
+  --cache DIR          where piles are cached (default: output/cache)
+  --set key=value      an override for every scene (repeatable)
+  --retry              run the failed tasks once more
+  --partition P        slurm: sbatch --partition
+  --time-limit T       slurm: sbatch --time (e.g. 2:00:00)
+  --sbatch-arg ARG     slurm: a further sbatch argument, e.g. --sbatch-arg=--account=X (repeatable)
+  --poll-s S           slurm: seconds between squeue calls (default 5)
+
+Ctrl-C stops the campaign: local runs get the signal, a Slurm array is cancelled (scancel).
+Exit codes: 0 every run complete, 1 a run failed (its log named), 2 bad command line,
+3 bad scene, 5 an output folder cannot be written.
+)";
+
+struct CampaignOptions {
+  std::vector<std::filesystem::path> scenes;
+  std::vector<std::string> overrides, sbatch_extra;
+  std::filesystem::path out_dir = "output/campaign", cache_dir = "output/cache";
+  std::string executor = "local", partition, time_limit;
+  int jobs = 1, threads = 0;
+  bool retry = false;
+  double poll_s = 5.0;
+};
+
+// a scene's run: its request and what became of it
+struct SceneRun {
+  RunOptions request;
+  std::string name, state = "to run";
+  std::filesystem::path log;
+  bool complete = false;
+};
+
+Args run_arguments(const RunOptions& r, int threads, bool pile_only) {
+  if (!pile_only && std::filesystem::exists(r.out_dir / "checkpoint.bin"))  // a run stopped part-way: continued
+    return {"run", "--resume", std::filesystem::absolute(r.out_dir).string(), "--cache",
+            std::filesystem::absolute(r.cache_dir).string(), "--threads", std::to_string(threads), "--quiet"};
+  Args a{"run", std::filesystem::absolute(r.scene).string(), "--out", std::filesystem::absolute(r.out_dir).string(),
+         "--cache", std::filesystem::absolute(r.cache_dir).string(), "--threads", std::to_string(threads), "--quiet"};
+  if (pile_only) a.push_back("--pile-only");
+  for (const std::string& o : r.overrides) a.insert(a.end(), {"--set", o});
+  return a;
+}
+
+// the tasks' outcomes, with one more try of the failed ones if asked
+std::vector<TaskOutcome> run_tasks(RunExecutor& executor, const std::vector<RunTask>& tasks, bool retry) {
+  std::vector<TaskOutcome> out = executor.run(tasks);
+  if (!retry || interrupted()) return out;
+  std::vector<RunTask> again;
+  std::vector<size_t> where;
+  for (size_t k = 0; k < out.size(); ++k)
+    if (!out[k].succeeded) again.push_back(tasks[k]), where.push_back(k);
+  if (again.empty()) return out;
+  std::printf("campaign: %zu task(s) failed; running them once more\n", again.size());
+  const std::vector<TaskOutcome> second = executor.run(again);
+  for (size_t k = 0; k < where.size(); ++k) out[where[k]] = second[k];
+  return out;
+}
+
+// one --pile-only task per distinct pile of the runs that is not in the cache yet
+std::vector<RunTask> pile_tasks(const std::vector<SceneRun>& runs, const CampaignOptions& c, int threads) {
+  std::set<std::string> keys;
+  std::vector<RunTask> tasks;
+  for (const SceneRun& r : runs) {
+    if (r.complete) continue;
+    const scene::Config cfg = scene::Config::load(r.request.scene, r.request.overrides);
+    const std::string key = scene::hex_key(read_run_settings(cfg).pile.key);
+    if (std::filesystem::exists(c.cache_dir / "piles" / ("pile-" + key + ".ckpt")) || !keys.insert(key).second)
+      continue;
+    RunOptions pile = r.request;
+    pile.out_dir = c.out_dir / "piles" / key;
+    tasks.push_back({"pile " + key + " (" + r.name + ")", run_arguments(pile, threads, true),
+                     c.out_dir / "logs" / ("pile-" + key + ".log")});
+  }
+  return tasks;
+}
+
+std::unique_ptr<RunExecutor> make_executor(const CampaignOptions& c, int threads) {
+  if (c.executor == "local") return local_executor(c.jobs);
+  SlurmSettings s;
+  s.cpus_per_task = threads;
+  s.partition = c.partition;
+  s.time_limit = c.time_limit;
+  s.extra = c.sbatch_extra;
+  s.poll_s = c.poll_s;
+  s.work_dir = std::filesystem::absolute(c.out_dir / "slurm");
+  return slurm_executor(s);
+}
+
+void write_campaign_json(const CampaignOptions& c, const std::vector<SceneRun>& runs) {
+  auto list = scene::JsonValue::array();
+  for (const SceneRun& r : runs) {
+    auto item = scene::JsonValue::object()
+                    .set("scene", std::filesystem::absolute(r.request.scene).string())
+                    .set("run_dir", std::filesystem::absolute(r.request.out_dir).string())
+                    .set("state", r.state)
+                    .set("complete", r.complete)
+                    .set("log", r.log.empty() ? std::string() : std::filesystem::absolute(r.log).string());
+    if (r.complete) {
+      const YAML::Node run = YAML::LoadFile((r.request.out_dir / "run.json").string());  // JSON is YAML
+      item.set("state_hash", run["state_hash"] ? run["state_hash"].as<std::string>() : std::string());
+    }
+    list.push(item);
+  }
+  scene::write_file_atomically(c.out_dir / "campaign.json",
+                               scene::JsonValue::object().set("executor", c.executor).set("runs", list).dump() + "\n");
+}
+
+int run_campaign(const CampaignOptions& c) {
+  require_folder_path("--out", c.out_dir);
+  require_folder_path("--cache", c.cache_dir);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = c.threads > 0 ? c.threads : c.executor == "local" ? std::max(1, cores / c.jobs) : 1;
+  std::vector<SceneRun> runs;
+  for (const std::filesystem::path& scene : c.scenes) {
+    SceneRun r;
+    r.name = scene.stem().string();
+    r.request.scene = scene;
+    r.request.overrides = c.overrides;
+    r.request.out_dir = c.out_dir / r.name;
+    r.request.cache_dir = c.cache_dir;
+    r.complete = run_complete_for(r.request);
+    if (r.complete) r.state = "complete before (not run again)";
+    runs.push_back(r);
+  }
+  std::filesystem::create_directories(c.out_dir / "logs");
+  const std::unique_ptr<RunExecutor> executor = make_executor(c, threads);
+  bool piles_ok = true;
+  for (const TaskOutcome& o : run_tasks(*executor, pile_tasks(runs, c, threads), c.retry)) {
+    std::printf("campaign: %s: %s\n", o.name.c_str(), o.state.c_str());
+    if (!o.succeeded) std::printf("campaign:   log %s\n", o.log.string().c_str()), piles_ok = false;
+  }
+  std::vector<RunTask> digs;
+  std::vector<size_t> of_run;
+  for (size_t k = 0; k < runs.size(); ++k) {
+    if (runs[k].complete) continue;
+    runs[k].log = c.out_dir / "logs" / (runs[k].name + ".log");
+    digs.push_back({runs[k].name, run_arguments(runs[k].request, threads, false), runs[k].log});
+    of_run.push_back(k);
+  }
+  if (piles_ok && !interrupted()) {
+    const std::vector<TaskOutcome> done = run_tasks(*executor, digs, c.retry);
+    for (size_t k = 0; k < done.size(); ++k) {
+      SceneRun& r = runs[of_run[k]];
+      r.state = done[k].state;
+      r.complete = done[k].succeeded && run_complete_for(r.request);
+    }
+  }
+  write_campaign_json(c, runs);
+  int failed = 0;
+  for (const SceneRun& r : runs) {
+    std::printf("campaign: %s: %s%s\n", r.name.c_str(), r.state.c_str(),
+                r.complete || r.log.empty() ? "" : ("  (log " + r.log.string() + ")").c_str());
+    failed += r.complete ? 0 : 1;
+  }
+  std::printf("campaign: %zu of %zu runs complete; %s\n", runs.size() - static_cast<size_t>(failed), runs.size(),
+              (c.out_dir / "campaign.json").string().c_str());
+  return failed == 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+int campaign_command(const Args& all) {
+  // positional scenes and the repeatable options are taken out before the strict parser
+  static const std::set<std::string> kValued = {"--out",       "--executor",   "--jobs",   "--threads-per-run",
+                                                "--cache",     "--partition",  "--time-limit", "--poll-s"};
+  CampaignOptions c;
+  Args rest;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const bool repeatable = all[i] == "--set" || all[i] == "--sbatch-arg";
+    if (repeatable || kValued.contains(all[i])) {
+      if (i + 1 >= all.size()) return std::fprintf(stderr, "bucketdem campaign: %s needs a value\n", all[i].c_str()), kExitUsage;
+      if (all[i] == "--set") c.overrides.push_back(all[++i]);
+      else if (all[i] == "--sbatch-arg") c.sbatch_extra.push_back(all[++i]);
+      else rest.push_back(all[i]), rest.push_back(all[++i]);
+    } else if (all[i].starts_with("--sbatch-arg=")) {
+      c.sbatch_extra.push_back(all[i].substr(std::string("--sbatch-arg=").size()));
+    } else if (!all[i].starts_with("-")) {
+      c.scenes.push_back(all[i]);
+    } else {
+      rest.push_back(all[i]);
+    }
+  }
+  Options o(rest, kHelp);
+  if (o.help()) return kExitOk;
+  c.out_dir = o.text("--out", c.out_dir.string());
+  c.cache_dir = o.text("--cache", c.cache_dir.string());
+  c.executor = o.text("--executor", c.executor);
+  c.jobs = static_cast<int>(o.integer("--jobs", 1, 1, 256));
+  c.threads = static_cast<int>(o.integer("--threads-per-run", 0, 1, 1024));
+  c.retry = o.flag("--retry");
+  c.partition = o.text("--partition", "");
+  c.time_limit = o.text("--time-limit", "");
+  c.poll_s = static_cast<double>(o.integer("--poll-s", 5, 1, 3600));
+  if (!o.finish()) return kExitUsage;
+  if (c.executor != "local" && c.executor != "slurm")
+    return std::fprintf(stderr, "bucketdem campaign: --executor must be local or slurm, got '%s'\n", c.executor.c_str()),
+           kExitUsage;
+  if (c.scenes.empty()) return std::fprintf(stderr, "bucketdem campaign: no SCENE given (see --help)\n"), kExitUsage;
+  std::set<std::string> names;
+  for (const std::filesystem::path& scene : c.scenes)
+    if (!names.insert(scene.stem().string()).second)
+      return std::fprintf(stderr, "bucketdem campaign: two scenes named %s: their run folders would clash\n",
+                          scene.stem().string().c_str()),
+             kExitUsage;
+  if (c.out_dir.empty() || c.cache_dir.empty())
+    return std::fprintf(stderr, "bucketdem campaign: --out and --cache need a non-empty path\n"), kExitUsage;
+  return with_exit_codes("campaign", [&] { return run_campaign(c); });
+}
+
+}  // namespace app
