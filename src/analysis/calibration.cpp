@@ -214,15 +214,14 @@ struct SearchStop {
   std::exception_ptr error;
 };
 
-}  // namespace
-
-Calibration calibrate(const CalibrationProblem& problem, const CalibrationOptions& options) {
+// The parameters to fit, each checked, with its start (the model's own value in the first
+// scene unless given)
+std::vector<CalibrationParameter> checked_parameters(const CalibrationProblem& problem) {
   if (problem.records.empty()) throw std::invalid_argument("calibrate: no measured record");
   if (problem.parameters.empty()) throw std::invalid_argument("calibrate: no parameter to fit");
   std::vector<CalibrationParameter> parameters = problem.parameters;
   std::set<std::string> names;
   for (CalibrationParameter& p : parameters) {
-    // the start: the model's own value (the first scene's), unless given
     if (!p.start_given && find_effect(p.name) && !problem.scene_values.empty()) {
       p.start = model_value(*find_effect(p.name), problem.scene_values.front());
       if (p.start < p.lower || p.start > p.upper) p.start = 0.5 * (p.lower + p.upper);
@@ -233,53 +232,91 @@ Calibration calibrate(const CalibrationProblem& problem, const CalibrationOption
     if (!(p.lower < p.upper) || p.start < p.lower || p.start > p.upper)
       throw std::invalid_argument("calibrate: " + p.name + ": bounds or start out of order");
   }
+  return parameters;
+}
+
+// how the --max-runs budget splits between the search and the uncertainty's probes
+struct RunBudget {
+  int per_trial = 0;  // runs per trial: one per simulator the records use
+  int reserved = 0;   // kept for the finite differences
+  int search = 0;
+};
+
+RunBudget run_budget(const CalibrationProblem& problem, const CalibrationOptions& options) {
   std::set<std::size_t> simulators_used;
   for (const CalibrationRecord& r : problem.records) {
     if (!r.measured || r.simulator >= problem.simulators.size())
       throw std::invalid_argument("calibrate: record " + r.name + " without measurement or simulator");
     simulators_used.insert(r.simulator);
   }
-  const std::size_t p = problem.parameters.size();
-  const int per_trial = static_cast<int>(simulators_used.size());
-  const int reserved = options.uncertainty ? static_cast<int>(p) * per_trial : 0;
-  const int search_budget = options.max_runs - reserved;
-  if (search_budget < per_trial)
+  RunBudget b;
+  b.per_trial = static_cast<int>(simulators_used.size());
+  b.reserved = options.uncertainty ? static_cast<int>(problem.parameters.size()) * b.per_trial : 0;
+  b.search = options.max_runs - b.reserved;
+  if (b.search < b.per_trial)
     throw std::invalid_argument("calibrate: --max-runs " + std::to_string(options.max_runs) + " leaves no run for the " +
-                                "search (" + std::to_string(reserved) + " kept for the uncertainty, " +
-                                std::to_string(per_trial) + " per trial)");
+                                "search (" + std::to_string(b.reserved) + " kept for the uncertainty, " +
+                                std::to_string(b.per_trial) + " per trial)");
+  return b;
+}
 
-  Calibration cal;
-  cal.max_runs = options.max_runs;
-  Evaluator evaluator(problem);
-  std::vector<Evaluation> evaluations;  // parallel to cal.trials
-  auto record_trial = [&](const std::vector<double>& theta, Evaluation e, const char* purpose) {
-    CalibrationTrial t{theta, e.objective, e.record_objective, e.new_runs, purpose};
-    cal.trials.push_back(t);
-    evaluations.push_back(std::move(e));
-    if (options.on_trial) options.on_trial(t);
-  };
-  if (search_budget < static_cast<int>(2 * p + 1) * per_trial)
-    cal.notes.push_back("the search budget (" + std::to_string(search_budget) + " run(s)) is below the " +
-                        std::to_string(2 * p + 1) + " trials BOBYQA needs for its first quadratic model: the fit is " +
-                        "the best trial, not a converged minimum");
+// The calibration's stages on what they share: the checked parameters, the budget, the
+// evaluator (with its cache of runs), every trial's evaluation and the Calibration being filled in
+class CalibrationStages {
+ public:
+  CalibrationStages(const CalibrationProblem& problem, const CalibrationOptions& options)
+      : problem_(problem),
+        options_(options),
+        parameters_(checked_parameters(problem)),
+        budget_(run_budget(problem, options)),
+        p_(problem.parameters.size()),
+        evaluator_(problem) {}
 
-  // the search
+  Calibration run();
+
+ private:
+  void record_trial(const std::vector<double>& theta, Evaluation e, const char* purpose);
+  void search();
+  void fitted_parameters(const std::vector<double>& theta);
+  std::vector<std::size_t> uncertainty_probes(const std::vector<double>& theta);
+  void uncertainty(const std::vector<double>& theta, const std::vector<std::size_t>& probes);
+
+  const CalibrationProblem& problem_;
+  const CalibrationOptions& options_;
+  const std::vector<CalibrationParameter> parameters_;
+  const RunBudget budget_;
+  const std::size_t p_;  // parameters
+  Evaluator evaluator_;
+  std::vector<Evaluation> evaluations_;  // parallel to cal_.trials
+  Calibration cal_;
+};
+
+void CalibrationStages::record_trial(const std::vector<double>& theta, Evaluation e, const char* purpose) {
+  CalibrationTrial t{theta, e.objective, e.record_objective, e.new_runs, purpose};
+  cal_.trials.push_back(t);
+  evaluations_.push_back(std::move(e));
+  if (options_.on_trial) options_.on_trial(t);
+}
+
+// BOBYQA within the bounds until it converges or the search budget is spent; cal_.stop_reason
+// says which. A simulation's error is rethrown.
+void CalibrationStages::search() {
   std::vector<double> lower, upper, step, xtol, x;
-  for (const CalibrationParameter& q : parameters) {
+  for (const CalibrationParameter& q : parameters_) {
     lower.push_back(q.lower);
     upper.push_back(q.upper);
-    step.push_back(options.initial_step_fraction * (q.upper - q.lower));
-    xtol.push_back(options.xtol_fraction * (q.upper - q.lower));
+    step.push_back(options_.initial_step_fraction * (q.upper - q.lower));
+    xtol.push_back(options_.xtol_fraction * (q.upper - q.lower));
     x.push_back(q.start);
   }
   SearchStop stop;
   std::function<double(const std::vector<double>&)> objective = [&](const std::vector<double>& theta) {
     try {
-      if (evaluator.runs() + evaluator.misses(theta) > search_budget) {
+      if (evaluator_.runs() + evaluator_.misses(theta) > budget_.search) {
         stop.budget = true;
         throw nlopt::forced_stop();
       }
-      Evaluation e = evaluator.evaluate(theta);
+      Evaluation e = evaluator_.evaluate(theta);
       const double f = e.objective;
       record_trial(theta, std::move(e), "search");
       return f;
@@ -290,13 +327,13 @@ Calibration calibrate(const CalibrationProblem& problem, const CalibrationOption
       throw nlopt::forced_stop();
     }
   };
-  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(p));
+  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(p_));
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
   opt.set_initial_step(step);
   opt.set_xtol_abs(xtol);
-  opt.set_ftol_rel(options.ftol_rel);
-  opt.set_maxeval(4 * options.max_runs + 10);  // cached trials are free; this only bounds a loop over them
+  opt.set_ftol_rel(options_.ftol_rel);
+  opt.set_maxeval(4 * options_.max_runs + 10);  // cached trials are free; this only bounds a loop over them
   opt.set_min_objective(
       [](const std::vector<double>& theta, std::vector<double>&, void* data) {
         return (*static_cast<std::function<double(const std::vector<double>&)>*>(data))(theta);
@@ -305,37 +342,33 @@ Calibration calibrate(const CalibrationProblem& problem, const CalibrationOption
   double best_f = 0.0;
   try {
     const nlopt::result r = opt.optimize(x, best_f);
-    cal.converged = r == nlopt::XTOL_REACHED || r == nlopt::FTOL_REACHED || r == nlopt::SUCCESS;
+    cal_.converged = r == nlopt::XTOL_REACHED || r == nlopt::FTOL_REACHED || r == nlopt::SUCCESS;
     if (r == nlopt::XTOL_REACHED)
-      cal.stop_reason = "converged: steps below the parameter tolerance (" + number_text(100 * options.xtol_fraction) +
-                        " % of each bound width)";
+      cal_.stop_reason = "converged: steps below the parameter tolerance (" + number_text(100 * options_.xtol_fraction) +
+                         " % of each bound width)";
     else if (r == nlopt::FTOL_REACHED)
-      cal.stop_reason = "converged: the objective changed by less than " + number_text(options.ftol_rel) + " (relative)";
+      cal_.stop_reason = "converged: the objective changed by less than " + number_text(options_.ftol_rel) + " (relative)";
     else if (r == nlopt::MAXEVAL_REACHED)
-      cal.stop_reason = "trial limit reached";
+      cal_.stop_reason = "trial limit reached";
     else
-      cal.stop_reason = "converged";
+      cal_.stop_reason = "converged";
   } catch (const nlopt::forced_stop&) {
     if (stop.error) std::rethrow_exception(stop.error);
-    cal.stop_reason = "run budget spent (--max-runs " + std::to_string(options.max_runs) + ", " +
-                      std::to_string(reserved) + " kept for the uncertainty)";
+    cal_.stop_reason = "run budget spent (--max-runs " + std::to_string(options_.max_runs) + ", " +
+                       std::to_string(budget_.reserved) + " kept for the uncertainty)";
   } catch (const nlopt::roundoff_limited&) {
-    cal.stop_reason = "stopped: the objective is flat to rounding";
+    cal_.stop_reason = "stopped: the objective is flat to rounding";
   } catch (const std::runtime_error& e) {
     if (stop.error) std::rethrow_exception(stop.error);
-    cal.stop_reason = std::string("optimiser stopped: ") + e.what();
+    cal_.stop_reason = std::string("optimiser stopped: ") + e.what();
   }
   if (stop.error) std::rethrow_exception(stop.error);
-  if (cal.trials.empty()) throw std::logic_error("calibrate: the optimiser made no trial");
-  for (std::size_t k = 1; k < cal.trials.size(); ++k)
-    if (cal.trials[k].objective < cal.trials[cal.best_trial].objective) cal.best_trial = k;
-  const std::size_t best = cal.best_trial;
-  const std::vector<double> theta = cal.trials[best].values;
-  cal.objective = cal.trials[best].objective;
-  cal.objective_start = cal.trials.front().objective;
+}
 
-  for (std::size_t j = 0; j < p; ++j) {
-    const CalibrationParameter& q = parameters[j];
+// the parameters at the best trial, with a note for each that sits at a bound
+void CalibrationStages::fitted_parameters(const std::vector<double>& theta) {
+  for (std::size_t j = 0; j < p_; ++j) {
+    const CalibrationParameter& q = parameters_[j];
     FittedParameter f;
     f.name = q.name;
     f.unit = find_effect(q.name)->unit;
@@ -343,67 +376,77 @@ Calibration calibrate(const CalibrationProblem& problem, const CalibrationOption
     f.start = q.start;
     f.lower = q.lower;
     f.upper = q.upper;
-    const double near = options.bound_fraction * (q.upper - q.lower);
+    const double near = options_.bound_fraction * (q.upper - q.lower);
     f.at_lower = theta[j] <= q.lower + near;
     f.at_upper = theta[j] >= q.upper - near;
     if (f.at_lower || f.at_upper) {
       const EffectInfo& effect = *find_effect(q.name);
       const bool catalogue_limit = f.at_lower ? q.lower <= effect.min : q.upper >= effect.max;
-      cal.notes.push_back(q.name + " sits at its " + (f.at_lower ? "lower" : "upper") + " bound (" +
-                          with_unit(f.at_lower ? q.lower : q.upper, f.unit) + "): the records want a value " +
-                          (f.at_lower ? "below" : "above") + " it; " +
-                          (catalogue_limit ? std::string("that is the catalogue's limit, beyond the model's range: "
-                                                         "look for another cause (bucketdem diagnose)")
-                                           : "widen the bound (catalogue range [" + number_text(effect.min) + ", " +
-                                                 number_text(effect.max) + "]) or look for another cause") +
-                          ". Its sigma is one-sided.");
+      cal_.notes.push_back(q.name + " sits at its " + (f.at_lower ? "lower" : "upper") + " bound (" +
+                           with_unit(f.at_lower ? q.lower : q.upper, f.unit) + "): the records want a value " +
+                           (f.at_lower ? "below" : "above") + " it; " +
+                           (catalogue_limit ? std::string("that is the catalogue's limit, beyond the model's range: "
+                                                          "look for another cause (bucketdem diagnose)")
+                                            : "widen the bound (catalogue range [" + number_text(effect.min) + ", " +
+                                                  number_text(effect.max) + "]) or look for another cause") +
+                           ". Its sigma is one-sided.");
     }
-    cal.parameters.push_back(f);
+    cal_.parameters.push_back(f);
   }
-  for (std::size_t s = 0; s < problem.simulators.size(); ++s) cal.fitted_overrides.push_back(evaluator.overrides(theta, s));
+  for (std::size_t s = 0; s < problem_.simulators.size(); ++s)
+    cal_.fitted_overrides.push_back(evaluator_.overrides(theta, s));
+}
 
-  // the uncertainty: forward differences at the optimum, towards the interior
-  std::vector<std::size_t> probes;  // trial index per parameter
-  if (options.uncertainty) {
-    for (std::size_t j = 0; j < p; ++j) {
-      const CalibrationParameter& q = parameters[j];
-      std::vector<double> probe = theta;
-      const double h = options.fd_step_fraction * (q.upper - q.lower);
-      probe[j] = theta[j] + h <= q.upper ? theta[j] + h : theta[j] - h;
-      if (evaluator.runs() + evaluator.misses(probe) > options.max_runs) break;
-      record_trial(probe, evaluator.evaluate(probe), "uncertainty");
-      probes.push_back(cal.trials.size() - 1);
-    }
-    if (probes.size() < p)
-      cal.notes.push_back("no uncertainty: the run budget was spent before the finite-difference runs");
-    for (std::size_t k : probes)
-      if (cal.trials[k].objective < cal.objective)
-        cal.notes.push_back("an uncertainty probe fitted better than the search's best (objective " +
-                            number_text(cal.trials[k].objective) + " < " + number_text(cal.objective) +
-                            " N^2): the search had not converged; raise --max-runs");
+// forward differences at the optimum, towards the interior: the trial index per parameter
+// (fewer than the parameters when the budget ran out)
+std::vector<std::size_t> CalibrationStages::uncertainty_probes(const std::vector<double>& theta) {
+  std::vector<std::size_t> probes;
+  if (!options_.uncertainty) return probes;
+  for (std::size_t j = 0; j < p_; ++j) {
+    const CalibrationParameter& q = parameters_[j];
+    std::vector<double> probe = theta;
+    const double h = options_.fd_step_fraction * (q.upper - q.lower);
+    probe[j] = theta[j] + h <= q.upper ? theta[j] + h : theta[j] - h;
+    if (evaluator_.runs() + evaluator_.misses(probe) > options_.max_runs) break;
+    record_trial(probe, evaluator_.evaluate(probe), "uncertainty");
+    probes.push_back(cal_.trials.size() - 1);
   }
-  const Evaluation& at = evaluations[best];
+  if (probes.size() < p_) cal_.notes.push_back("no uncertainty: the run budget was spent before the finite-difference runs");
+  for (std::size_t k : probes)
+    if (cal_.trials[k].objective < cal_.objective)
+      cal_.notes.push_back("an uncertainty probe fitted better than the search's best (objective " +
+                           number_text(cal_.trials[k].objective) + " < " + number_text(cal_.objective) +
+                           " N^2): the search had not converged; raise --max-runs");
+  return probes;
+}
+
+// Each record's fit figures, and with every probe made, the parameters' sandwich covariance
+// (sigmas and correlations) from the records' Jacobians, each record's residuals counted by
+// their effective samples
+void CalibrationStages::uncertainty(const std::vector<double>& theta, const std::vector<std::size_t>& probes) {
+  const std::size_t p = p_;
+  const Evaluation& at = evaluations_[cal_.best_trial];
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
   Eigen::MatrixXd B = A;
-  for (std::size_t k = 0; k < problem.records.size(); ++k) {
+  for (std::size_t k = 0; k < problem_.records.size(); ++k) {
     const std::vector<double>& e0 = at.residuals[k];
-    const std::size_t components = evaluator.grid(k).components.size();
+    const std::size_t components = evaluator_.grid(k).components.size();
     RecordFit fit;
-    fit.name = problem.records[k].name;
-    fit.samples = evaluator.grid(k).measured.size();
-    fit.rmse_start_fx_N = evaluations.front().rmse_N[k][0];
-    fit.rmse_start_fz_N = evaluations.front().rmse_N[k][1];
+    fit.name = problem_.records[k].name;
+    fit.samples = evaluator_.grid(k).measured.size();
+    fit.rmse_start_fx_N = evaluations_.front().rmse_N[k][0];
+    fit.rmse_start_fz_N = evaluations_.front().rmse_N[k][1];
     fit.rmse_fit_fx_N = at.rmse_N[k][0];
     fit.rmse_fit_fz_N = at.rmse_N[k][1];
     fit.rho = residual_rho(e0, components);
     const double n = static_cast<double>(e0.size());
     fit.effective_samples = std::max(2.0, n * (1.0 - fit.rho) / (1.0 + fit.rho));
-    cal.records.push_back(fit);
+    cal_.records.push_back(fit);
     if (probes.size() < p) continue;
     Eigen::MatrixXd J(static_cast<Eigen::Index>(e0.size()), static_cast<Eigen::Index>(p));
     for (std::size_t j = 0; j < p; ++j) {
-      const std::vector<double>& e1 = evaluations[probes[j]].residuals[k];
-      const double dtheta = cal.trials[probes[j]].values[j] - theta[j];
+      const std::vector<double>& e1 = evaluations_[probes[j]].residuals[k];
+      const double dtheta = cal_.trials[probes[j]].values[j] - theta[j];
       for (std::size_t i = 0; i < e0.size(); ++i)
         J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (e1[i] - e0[i]) / dtheta;
     }
@@ -413,31 +456,54 @@ Calibration calibrate(const CalibrationProblem& problem, const CalibrationOption
     A += w * JtJ;
     B += w * w * s2 * (n / fit.effective_samples) * JtJ;
   }
-  if (probes.size() == p) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
-    const double largest = eig.eigenvalues().maxCoeff();
-    if (!(largest > 0.0) || eig.eigenvalues().minCoeff() <= 1e-12 * largest) {
-      for (std::size_t j = 0; j < p; ++j)
-        if (!(A(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) > 1e-12 * std::max(largest, 1e-300)))
-          cal.notes.push_back(problem.parameters[j].name + " does not change the simulated fx, fz of these records: " +
-                              "not identifiable from them");
-      cal.notes.push_back("no uncertainty: the parameters are not separately identifiable (singular curvature)");
-    } else {
-      const Eigen::MatrixXd Ainv = A.inverse();
-      const Eigen::MatrixXd cov = Ainv * B * Ainv;
-      for (std::size_t j = 0; j < p; ++j)
-        cal.parameters[j].sigma = std::sqrt(std::max(0.0, cov(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j))));
-      cal.correlation.assign(p, std::vector<double>(p, 0.0));
-      for (std::size_t a = 0; a < p; ++a)
-        for (std::size_t b = 0; b < p; ++b) {
-          const double d = cal.parameters[a].sigma * cal.parameters[b].sigma;
-          cal.correlation[a][b] =
-              d > 0.0 ? cov(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) / d : (a == b ? 1.0 : 0.0);
-        }
-    }
+  if (probes.size() != p) return;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
+  const double largest = eig.eigenvalues().maxCoeff();
+  if (!(largest > 0.0) || eig.eigenvalues().minCoeff() <= 1e-12 * largest) {
+    for (std::size_t j = 0; j < p; ++j)
+      if (!(A(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) > 1e-12 * std::max(largest, 1e-300)))
+        cal_.notes.push_back(problem_.parameters[j].name + " does not change the simulated fx, fz of these records: " +
+                             "not identifiable from them");
+    cal_.notes.push_back("no uncertainty: the parameters are not separately identifiable (singular curvature)");
+    return;
   }
-  cal.runs = evaluator.runs();
-  return cal;
+  const Eigen::MatrixXd Ainv = A.inverse();
+  const Eigen::MatrixXd cov = Ainv * B * Ainv;
+  for (std::size_t j = 0; j < p; ++j)
+    cal_.parameters[j].sigma = std::sqrt(std::max(0.0, cov(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j))));
+  cal_.correlation.assign(p, std::vector<double>(p, 0.0));
+  for (std::size_t a = 0; a < p; ++a)
+    for (std::size_t b = 0; b < p; ++b) {
+      const double d = cal_.parameters[a].sigma * cal_.parameters[b].sigma;
+      cal_.correlation[a][b] =
+          d > 0.0 ? cov(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) / d : (a == b ? 1.0 : 0.0);
+    }
+}
+
+Calibration CalibrationStages::run() {
+  cal_.max_runs = options_.max_runs;
+  if (budget_.search < static_cast<int>(2 * p_ + 1) * budget_.per_trial)
+    cal_.notes.push_back("the search budget (" + std::to_string(budget_.search) + " run(s)) is below the " +
+                         std::to_string(2 * p_ + 1) + " trials BOBYQA needs for its first quadratic model: the fit is " +
+                         "the best trial, not a converged minimum");
+  search();
+  if (cal_.trials.empty()) throw std::logic_error("calibrate: the optimiser made no trial");
+  for (std::size_t k = 1; k < cal_.trials.size(); ++k)
+    if (cal_.trials[k].objective < cal_.trials[cal_.best_trial].objective) cal_.best_trial = k;
+  const std::vector<double> theta = cal_.trials[cal_.best_trial].values;
+  cal_.objective = cal_.trials[cal_.best_trial].objective;
+  cal_.objective_start = cal_.trials.front().objective;
+  fitted_parameters(theta);
+  uncertainty(theta, uncertainty_probes(theta));
+  cal_.runs = evaluator_.runs();
+  return std::move(cal_);
+}
+
+}  // namespace
+
+Calibration calibrate(const CalibrationProblem& problem, const CalibrationOptions& options) {
+  CalibrationStages stages(problem, options);
+  return stages.run();
 }
 
 std::string calibration_summary(const Calibration& c) {
