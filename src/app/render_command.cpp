@@ -186,139 +186,175 @@ struct Request {
   bool snapshots = false, video = false, verbose = false;
 };
 
-int render_run(const Request& request) {
-  const auto clock_start = std::chrono::steady_clock::now();
+// a snapshot's image written, with its time on the plot's axis (for the montage)
+struct Written {
+  double plot_time_s;
+  std::filesystem::path png;
+};
+
+// The run's scene and records, read before any drawing, and the frames' fixed parts: the dig's
+// model (the bin with its gate removed and the bucket, as run_scene builds it), the plot's axes
+// and the video's rate
+class RunRedraw {
+ public:
+  explicit RunRedraw(const Request& request);
+  int run();
+
+ private:
+  bool draw(const SnapshotFile& file);
+  void write_montage() const;
+
+  const Request& request_;
+  const std::chrono::steady_clock::time_point clock_start_ = std::chrono::steady_clock::now();
+  RunSettings run_;
+  dem::Model model_;
+  int bucket_body_ = 0;
+  dem::State bodies_only_;
+  std::vector<dem::ConvexPolyhedron> prototypes_;
+  ForcesTable forces_;
+  std::vector<render::ForceSample> simulated_, measured_;
+  std::vector<SnapshotFile> snapshots_;
+  double interval_s_ = 1.0;
+  int fps_ = 1, repeats_ = 1;
+  double t0_ = 0.0, t1_ = 0.0;
+  std::array<double, 2> force_range_{};
+  render::Renderer* renderer_ = nullptr;
+  std::optional<render::VideoWriter> video_;
+  std::vector<Written> pngs_;
+};
+
+// the scene as the run read it (every section, so that a misspelt render key is caught), with
+// the render overrides asked for
+RunSettings redraw_settings(const Request& request) {
   std::filesystem::path scene_file;
   std::vector<std::string> overrides = read_run_request(request.run_dir, scene_file);
   overrides.insert(overrides.end(), request.render_overrides.begin(), request.render_overrides.end());
+  return read_run_settings(scene::Config::load(scene_file, overrides));
+}
 
-  // the scene as the run read it (every section, so that a misspelt render key is caught)
-  const scene::Config cfg = scene::Config::load(scene_file, overrides);
-  const RunSettings run = read_run_settings(cfg);
-  const scene::PileScene& ps = run.pile;
-  const scene::Bucket& bucket = run.bucket;
-  const scene::DigSettings& dig = run.dig;
-  RenderOutputSettings settings = run.render;
+RunRedraw::RunRedraw(const Request& request) : request_(request), run_(redraw_settings(request)) {
+  const scene::PileScene& ps = run_.pile;
+  model_ = ps.engine.model;
+  bucket_body_ = int(model_.bodies.size());
+  model_.bodies.push_back(run_.bucket.body);
+  dem::init_bodies(model_, bodies_only_);
+  bodies_only_.bodies[std::size_t(ps.bin.gate_body)].active = false;
+  for (const dem::ParticleShape& s : model_.shapes) prototypes_.push_back(s.shape);
 
-  // the dig's model: the bin (gate removed) and the bucket, as run_scene builds it
-  dem::Model model = ps.engine.model;
-  const int bucket_body = int(model.bodies.size());
-  model.bodies.push_back(bucket.body);
-  dem::State bodies_only;
-  dem::init_bodies(model, bodies_only);
-  bodies_only.bodies[std::size_t(ps.bin.gate_body)].active = false;
-  std::vector<dem::ConvexPolyhedron> prototypes;
-  for (const dem::ParticleShape& s : model.shapes) prototypes.push_back(s.shape);
-
-  const ForcesTable forces = read_forces_csv(request.run_dir / "forces.csv");
-  std::vector<render::ForceSample> simulated;
-  for (std::size_t i = 0; i < forces.time_s.size(); ++i)
-    simulated.push_back({forces.time_s[i], forces.fx_N[i], forces.fz_N[i]});
-  const std::vector<render::ForceSample> measured =
-      request.measured.empty() ? std::vector<render::ForceSample>{} : measured_plot_samples(request.measured);
-  const std::vector<SnapshotFile> snapshots = list_snapshots(request.run_dir);
+  forces_ = read_forces_csv(request.run_dir / "forces.csv");
+  for (std::size_t i = 0; i < forces_.time_s.size(); ++i)
+    simulated_.push_back({forces_.time_s[i], forces_.fx_N[i], forces_.fz_N[i]});
+  if (!request.measured.empty()) measured_ = measured_plot_samples(request.measured);
+  snapshots_ = list_snapshots(request.run_dir);
 
   // one frame per snapshot; snapshot intervals over 1 s repeat it to keep real time
-  const double interval_s = dig.snapshot_interval_s > 0 ? dig.snapshot_interval_s : 1.0;
-  const int fps = std::max(1, int(std::lround(1.0 / interval_s)));
-  const int repeats = std::max(1, int(std::lround(interval_s * fps)));
+  const scene::DigSettings& dig = run_.dig;
+  interval_s_ = dig.snapshot_interval_s > 0 ? dig.snapshot_interval_s : 1.0;
+  fps_ = std::max(1, int(std::lround(1.0 / interval_s_)));
+  repeats_ = std::max(1, int(std::lround(interval_s_ * fps_)));
 
   // plot axes fixed for every frame: the whole record is known before the first one
   // (snapshot k was taken at dig time k x interval, within a step)
-  double t0 = std::min({0.0, simulated.front().time_s, snapshots.front().index * interval_s - forces.contact_s});
-  double t1 = simulated.back().time_s;
-  if (!measured.empty()) t0 = std::min(t0, measured.front().time_s), t1 = std::max(t1, measured.back().time_s);
-  std::array<double, 2> force_range = starting_plot_force_range_N(settings, model, bucket_body);
-  force_range = render::grow_force_range_N(render::grow_force_range_N(force_range, simulated), measured);
+  t0_ = std::min({0.0, simulated_.front().time_s, snapshots_.front().index * interval_s_ - forces_.contact_s});
+  t1_ = simulated_.back().time_s;
+  if (!measured_.empty()) t0_ = std::min(t0_, measured_.front().time_s), t1_ = std::max(t1_, measured_.back().time_s);
+  force_range_ = starting_plot_force_range_N(run_.render, model_, bucket_body_);
+  force_range_ = render::grow_force_range_N(render::grow_force_range_N(force_range_, simulated_), measured_);
+}
 
-  scene::create_output_folder(request.out_dir);
-  render::Renderer& renderer = render::shared_renderer(settings.view.backend);
-  if (request.verbose) std::printf("%s\n", render::describe_gl(renderer).c_str());
-  const FrameOptions frame_options{bucket.mesh_file, bucket_body};
-
-  std::optional<render::VideoWriter> video;
-  if (request.video)
-    video.emplace((request.out_dir / "dig.mp4").string(),
-                  render::VideoSettings{settings.view.width_px, settings.view.height_px, fps, settings.video_crf});
-
-  struct Written {
-    double plot_time_s;
-    std::filesystem::path png;
-  };
-  std::vector<Written> pngs;
-  int skipped = 0;
-  for (const SnapshotFile& file : snapshots) {
-    const scene::ParticleSnapshotData particles = scene::read_particles_vtp(file.path, prototypes);
-    const std::optional<scene::PlanarPose> pose = bucket_pose_at(forces, particles.time_s);
-    if (!pose) {
-      std::fprintf(stderr, "bucketdem render: %s: dig time %.3f s is beyond forces.csv (%.3f s): skipped\n",
-                   file.path.string().c_str(), particles.time_s, forces.absolute_time_s.back());
-      ++skipped;
-      continue;
-    }
-    dem::State state = bodies_only;
-    state.bodies[std::size_t(bucket_body)].pose = pose->to_pose();
-    render::FrameScene frame = frame_of_state(model, state, frame_options);
-    for (std::size_t i = 0; i < particles.positions_m.size(); ++i)
-      frame.particles.push_back({particles.shape_ids[i], particles.positions_m[i], particles.orientations[i],
-                                 particles.sizes_m[i], particles.speeds_m_s[i]});
-    frame.time_s = particles.time_s - forces.contact_s;
-    frame.simulated_forces = simulated;
-    frame.measured_forces = measured;
-    if (t1 > t0) frame.plot_time_range_s = std::array<double, 2>{t0, t1};
-    frame.plot_force_range_N = force_range;
-
-    render::RenderSettings with_plot = settings.view;
-    render::RenderSettings snapshot_view = settings.view;
-    if (!settings.snapshot_plot) snapshot_view.plot = render::PlotPlacement::none;
-    std::optional<render::Image> plotted;
-    if (video) {
-      plotted = renderer.render(frame, with_plot);
-      for (int k = 0; k < repeats; ++k) video->push(*plotted);
-    }
-    if (request.snapshots) {
-      char name[32];
-      std::snprintf(name, sizeof name, "dig-%04d.png", file.index);
-      const std::filesystem::path png = request.out_dir / name;
-      const bool same_view = settings.snapshot_plot || with_plot.plot == render::PlotPlacement::none;
-      render::write_png(plotted && same_view ? *plotted : renderer.render(frame, snapshot_view), png.string());
-      pngs.push_back({frame.time_s, png});
-    }
+// One snapshot drawn into the video and (with --snapshots) its image; false when forces.csv
+// holds no pose for its time
+bool RunRedraw::draw(const SnapshotFile& file) {
+  const RenderOutputSettings& settings = run_.render;
+  const scene::ParticleSnapshotData particles = scene::read_particles_vtp(file.path, prototypes_);
+  const std::optional<scene::PlanarPose> pose = bucket_pose_at(forces_, particles.time_s);
+  if (!pose) {
+    std::fprintf(stderr, "bucketdem render: %s: dig time %.3f s is beyond forces.csv (%.3f s): skipped\n",
+                 file.path.string().c_str(), particles.time_s, forces_.absolute_time_s.back());
+    return false;
   }
-  const int drawn = int(snapshots.size()) - skipped;
+  dem::State state = bodies_only_;
+  state.bodies[std::size_t(bucket_body_)].pose = pose->to_pose();
+  render::FrameScene frame = frame_of_state(model_, state, FrameOptions{run_.bucket.mesh_file, bucket_body_});
+  for (std::size_t i = 0; i < particles.positions_m.size(); ++i)
+    frame.particles.push_back({particles.shape_ids[i], particles.positions_m[i], particles.orientations[i],
+                               particles.sizes_m[i], particles.speeds_m_s[i]});
+  frame.time_s = particles.time_s - forces_.contact_s;
+  frame.simulated_forces = simulated_;
+  frame.measured_forces = measured_;
+  if (t1_ > t0_) frame.plot_time_range_s = std::array<double, 2>{t0_, t1_};
+  frame.plot_force_range_N = force_range_;
+
+  render::RenderSettings with_plot = settings.view;
+  render::RenderSettings snapshot_view = settings.view;
+  if (!settings.snapshot_plot) snapshot_view.plot = render::PlotPlacement::none;
+  std::optional<render::Image> plotted;
+  if (video_) {
+    plotted = renderer_->render(frame, with_plot);
+    for (int k = 0; k < repeats_; ++k) video_->push(*plotted);
+  }
+  if (request_.snapshots) {
+    char name[32];
+    std::snprintf(name, sizeof name, "dig-%04d.png", file.index);
+    const std::filesystem::path png = request_.out_dir / name;
+    const bool same_view = settings.snapshot_plot || with_plot.plot == render::PlotPlacement::none;
+    render::write_png(plotted && same_view ? *plotted : renderer_->render(frame, snapshot_view), png.string());
+    pngs_.push_back({frame.time_s, png});
+  }
+  return true;
+}
+
+// the panels nearest to the scene's snapshot times (the paper's T = 0, 4.4, ... 22 s), within
+// half the snapshots' spacing; none near: every snapshot
+void RunRedraw::write_montage() const {
+  const RenderOutputSettings& settings = run_.render;
+  std::vector<std::size_t> chosen;
+  for (double t : settings.snapshot_times_s) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < pngs_.size(); ++i)
+      if (std::abs(pngs_[i].plot_time_s - t) < std::abs(pngs_[best].plot_time_s - t)) best = i;
+    if (std::abs(pngs_[best].plot_time_s - t) <= 0.5 * interval_s_ + 1e-9 &&
+        std::find(chosen.begin(), chosen.end(), best) == chosen.end())
+      chosen.push_back(best);
+  }
+  if (chosen.empty())
+    for (std::size_t i = 0; i < pngs_.size(); ++i) chosen.push_back(i);
+  std::vector<render::Image> panels;
+  for (std::size_t i : chosen) panels.push_back(render::read_png(pngs_[i].png.string()));
+  render::write_png(render::montage(panels, {.columns = settings.montage_columns}),
+                    (request_.out_dir / "montage.png").string());
+}
+
+int RunRedraw::run() {
+  const RenderOutputSettings& settings = run_.render;
+  scene::create_output_folder(request_.out_dir);
+  renderer_ = &render::shared_renderer(settings.view.backend);
+  if (request_.verbose) std::printf("%s\n", render::describe_gl(*renderer_).c_str());
+  if (request_.video)
+    video_.emplace((request_.out_dir / "dig.mp4").string(),
+                   render::VideoSettings{settings.view.width_px, settings.view.height_px, fps_, settings.video_crf});
+  int drawn = 0;
+  for (const SnapshotFile& file : snapshots_) drawn += draw(file) ? 1 : 0;
   if (drawn == 0) {
-    video.reset();  // a video of no frames is no output
-    std::filesystem::remove(request.out_dir / "dig.mp4");
-    throw scene::InputError((request.run_dir / "forces.csv").string() +
+    video_.reset();  // a video of no frames is no output
+    std::filesystem::remove(request_.out_dir / "dig.mp4");
+    throw scene::InputError((request_.run_dir / "forces.csv").string() +
                             ": no snapshot lies within its times, nothing drawn");
   }
-  if (video) video->finish();
-  if (request.snapshots && !pngs.empty()) {
-    // the panels nearest to the scene's snapshot times (the paper's T = 0, 4.4, ... 22 s),
-    // within half the snapshots' spacing; none near: every snapshot
-    std::vector<std::size_t> chosen;
-    for (double t : settings.snapshot_times_s) {
-      std::size_t best = 0;
-      for (std::size_t i = 1; i < pngs.size(); ++i)
-        if (std::abs(pngs[i].plot_time_s - t) < std::abs(pngs[best].plot_time_s - t)) best = i;
-      if (std::abs(pngs[best].plot_time_s - t) <= 0.5 * interval_s + 1e-9 &&
-          std::find(chosen.begin(), chosen.end(), best) == chosen.end())
-        chosen.push_back(best);
-    }
-    if (chosen.empty())
-      for (std::size_t i = 0; i < pngs.size(); ++i) chosen.push_back(i);
-    std::vector<render::Image> panels;
-    for (std::size_t i : chosen) panels.push_back(render::read_png(pngs[i].png.string()));
-    render::write_png(render::montage(panels, {.columns = settings.montage_columns}),
-                      (request.out_dir / "montage.png").string());
-  }
-  std::printf("render: %d snapshot(s) of %s drawn in %.1f s", drawn, request.run_dir.string().c_str(),
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count());
-  if (request.snapshots) std::printf(", %s/dig-NNNN.png and montage.png", request.out_dir.string().c_str());
-  if (video)
-    std::printf(", %s/dig.mp4 (%d frames at %d fps)", request.out_dir.string().c_str(), video->frames_written(), fps);
+  if (video_) video_->finish();
+  if (request_.snapshots && !pngs_.empty()) write_montage();
+  std::printf("render: %d snapshot(s) of %s drawn in %.1f s", drawn, request_.run_dir.string().c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start_).count());
+  if (request_.snapshots) std::printf(", %s/dig-NNNN.png and montage.png", request_.out_dir.string().c_str());
+  if (video_)
+    std::printf(", %s/dig.mp4 (%d frames at %d fps)", request_.out_dir.string().c_str(), video_->frames_written(), fps_);
   std::printf("\n");
   return kExitOk;
+}
+
+int render_run(const Request& request) {
+  RunRedraw redraw(request);
+  return redraw.run();
 }
 
 }  // namespace
