@@ -33,6 +33,31 @@ std::size_t hash_prototypes(const std::vector<dem::ConvexPolyhedron>& prototypes
   return h;
 }
 
+// The drawn particles a view can see (all of them without occlusion culling), nearest first,
+// as instances per prototype
+void visible_instances(const FrameScene& scene, const RenderSettings& settings, const ParticleColouring& colouring,
+                       const std::vector<std::size_t>& drawn, const std::vector<const ParticleInstance*>& drawn_particles,
+                       const Mat4f& clip_from_world, int grid_w, int grid_h, std::size_t prototypes,
+                       std::vector<std::vector<InstanceData>>& out) {
+  const std::vector<char> hidden = settings.occlusion_culling
+                                       ? hidden_particles(scene.prototypes, drawn_particles, clip_from_world, grid_w, grid_h)
+                                       : std::vector<char>(drawn.size(), 0);
+  std::vector<std::pair<float, std::size_t>> order;  // (clip depth, particle)
+  order.reserve(drawn.size());
+  const Eigen::RowVector4f depth_row = clip_from_world.row(2), w_row = clip_from_world.row(3);
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    if (hidden[k]) continue;
+    const Eigen::Vector4f x = scene.particles[drawn[k]].position_m.cast<float>().homogeneous();
+    order.emplace_back(depth_row.dot(x) / w_row.dot(x), drawn[k]);
+  }
+  std::sort(order.begin(), order.end());  // ties by index: deterministic
+  out.assign(prototypes, {});
+  for (const auto& [depth, i] : order) {
+    const ParticleInstance& p = scene.particles[i];
+    out[std::size_t(p.prototype)].push_back(instance(p.position_m, p.orientation, p.size_m, colouring.colours[i]));
+  }
+}
+
 }  // namespace
 
 GpuMesh::GpuMesh(const TriangleMesh& mesh) : mesh_(mesh) {
@@ -184,28 +209,6 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
   std::vector<const ParticleInstance*> drawn_particles;
   drawn_particles.reserve(drawn.size());
   for (std::size_t i : drawn) drawn_particles.push_back(&scene.particles[i]);
-  // the instances a view can see, nearest first
-  auto visible_instances = [&](const Mat4f& clip_from_world, int grid_w, int grid_h,
-                               std::vector<std::vector<InstanceData>>& out) {
-    const std::vector<char> hidden = settings.occlusion_culling
-                                         ? hidden_particles(scene.prototypes, drawn_particles, clip_from_world, grid_w, grid_h)
-                                         : std::vector<char>(drawn.size(), 0);
-    std::vector<std::pair<float, std::size_t>> order;  // (clip depth, particle)
-    order.reserve(drawn.size());
-    const Eigen::RowVector4f depth_row = clip_from_world.row(2), w_row = clip_from_world.row(3);
-    for (std::size_t k = 0; k < drawn.size(); ++k) {
-      if (hidden[k]) continue;
-      const Eigen::Vector4f x = scene.particles[drawn[k]].position_m.cast<float>().homogeneous();
-      order.emplace_back(depth_row.dot(x) / w_row.dot(x), drawn[k]);
-    }
-    std::sort(order.begin(), order.end());  // ties by index: deterministic
-    out.assign(prototypes_.size(), {});
-    for (const auto& [depth, i] : order) {
-      const ParticleInstance& p = scene.particles[i];
-      out[std::size_t(p.prototype)].push_back(instance(p.position_m, p.orientation, p.size_m, colouring.colours[i]));
-    }
-  };
-
   GLint target_fbo = 0, viewport[4];
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target_fbo);
   glGetIntegerv(GL_VIEWPORT, viewport);
@@ -228,14 +231,16 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
     shadow_.use();
     glUniformMatrix4fv(shadow_.uniform("light_view_projection"), 1, GL_FALSE, light.data());
     glUniform4fv(shadow_.uniform("clip_plane"), 1, clip_plane.data());
-    visible_instances(light, shadow_size_px_, shadow_size_px_, instances_by_prototype_);
+    visible_instances(scene, settings, colouring, drawn, drawn_particles, light, shadow_size_px_, shadow_size_px_,
+                      prototypes_.size(), instances_by_prototype_);
     draw_solids(scene);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target_fbo));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   }
 
-  visible_instances(view_projection, viewport[2], viewport[3], instances_by_prototype_);
+  visible_instances(scene, settings, colouring, drawn, drawn_particles, view_projection, viewport[2], viewport[3],
+                    prototypes_.size(), instances_by_prototype_);
   solid_.use();
   glUniformMatrix4fv(solid_.uniform("view_projection"), 1, GL_FALSE, view_projection.data());
   glUniformMatrix4fv(solid_.uniform("light_view_projection"), 1, GL_FALSE, light.data());
@@ -251,54 +256,60 @@ void SceneRenderer::draw(const FrameScene& scene, const RenderSettings& settings
   glActiveTexture(GL_TEXTURE0);
   draw_solids(scene);
 
-  // floor: a thin slab under the scene, twice its footprint; never cut away (it carries the shadows)
-  {
-    glUniform4fv(solid_.uniform("clip_plane"), 1, keep_all.data());
-    const dem::Vec3 size = bounds.size(), c = bounds.centre();
-    const double thickness = 0.01;
-    const dem::Vec3 half(std::max(0.5, size.x()), std::max(0.5, size.y()), 0.5 * thickness);
-    glEnable(GL_CULL_FACE);
-    GpuMesh slab(mesh_of_box(half));  // a dozen triangles: cheaper to rebuild than to cache
-    slab.draw({instance({c.x(), c.y(), scene.floor_height_m - 0.5 * thickness}, dem::Quat::Identity(), 1.0,
-                        kFloorColour)});
-  }
+  draw_floor(scene, bounds, keep_all);
 
   glUniform4fv(solid_.uniform("clip_plane"), 1, clip_plane.data());
 
-  // bin plates last: see-through, no depth writes, so the pile behind shows
-  if (settings.plates != PlateStyle::hidden && !scene.bin_plates.empty()) {
-    std::vector<float> edge_points;
-    glDisable(GL_CULL_FACE);
-    for (const BinPlate& plate : scene.bin_plates) {
-      const TriangleMesh box = mesh_of_box(plate.half_extents_m);
-      if (settings.plates == PlateStyle::transparent) {
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
-        glUniform1f(solid_.uniform("alpha"), kPlateAlpha);
-        glUniform1i(solid_.uniform("use_shadows"), 0);
-        GpuMesh mesh(box);
-        mesh.draw({instance(plate.centre_m, plate.orientation, 1.0, kPlateColour)});
-      }
-      for (const auto& e : box.edges)
-        for (const dem::Vec3& p : e) {
-          const dem::Vec3 w = plate.centre_m + plate.orientation.normalized() * p;
-          edge_points.insert(edge_points.end(), {float(w.x()), float(w.y()), float(w.z())});
-        }
-    }
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-    lines_.use();
-    glUniformMatrix4fv(lines_.uniform("view_projection"), 1, GL_FALSE, view_projection.data());
-    glUniform4fv(lines_.uniform("clip_plane"), 1, clip_plane.data());
-    glUniform4f(lines_.uniform("line_colour"), 0.25f, 0.35f, 0.45f, 1.0f);
-    glBindVertexArray(line_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(edge_points.size() * sizeof(float)), edge_points.data(), GL_STREAM_DRAW);
-    glDrawArrays(GL_LINES, 0, GLsizei(edge_points.size() / 3));
-    glBindVertexArray(0);
-  }
+  draw_bin_plates(scene, settings, view_projection, clip_plane);
   glDisable(GL_CLIP_DISTANCE0);  // the overlay's shader writes no clip distance
+}
+
+// floor: a thin slab under the scene, twice its footprint; never cut away (it carries the shadows)
+void SceneRenderer::draw_floor(const FrameScene& scene, const Bounds& bounds, const std::array<float, 4>& keep_all) {
+  glUniform4fv(solid_.uniform("clip_plane"), 1, keep_all.data());
+  const dem::Vec3 size = bounds.size(), c = bounds.centre();
+  const double thickness = 0.01;
+  const dem::Vec3 half(std::max(0.5, size.x()), std::max(0.5, size.y()), 0.5 * thickness);
+  glEnable(GL_CULL_FACE);
+  GpuMesh slab(mesh_of_box(half));  // a dozen triangles: cheaper to rebuild than to cache
+  slab.draw({instance({c.x(), c.y(), scene.floor_height_m - 0.5 * thickness}, dem::Quat::Identity(), 1.0,
+                      kFloorColour)});
+}
+
+// bin plates last: see-through, no depth writes, so the pile behind shows; their edges as lines
+void SceneRenderer::draw_bin_plates(const FrameScene& scene, const RenderSettings& settings,
+                                    const Mat4f& view_projection, const std::array<float, 4>& clip_plane) {
+  if (settings.plates == PlateStyle::hidden || scene.bin_plates.empty()) return;
+  std::vector<float> edge_points;
+  glDisable(GL_CULL_FACE);
+  for (const BinPlate& plate : scene.bin_plates) {
+    const TriangleMesh box = mesh_of_box(plate.half_extents_m);
+    if (settings.plates == PlateStyle::transparent) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+      glUniform1f(solid_.uniform("alpha"), kPlateAlpha);
+      glUniform1i(solid_.uniform("use_shadows"), 0);
+      GpuMesh mesh(box);
+      mesh.draw({instance(plate.centre_m, plate.orientation, 1.0, kPlateColour)});
+    }
+    for (const auto& e : box.edges)
+      for (const dem::Vec3& p : e) {
+        const dem::Vec3 w = plate.centre_m + plate.orientation.normalized() * p;
+        edge_points.insert(edge_points.end(), {float(w.x()), float(w.y()), float(w.z())});
+      }
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  lines_.use();
+  glUniformMatrix4fv(lines_.uniform("view_projection"), 1, GL_FALSE, view_projection.data());
+  glUniform4fv(lines_.uniform("clip_plane"), 1, clip_plane.data());
+  glUniform4f(lines_.uniform("line_colour"), 0.25f, 0.35f, 0.45f, 1.0f);
+  glBindVertexArray(line_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(edge_points.size() * sizeof(float)), edge_points.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_LINES, 0, GLsizei(edge_points.size() / 3));
+  glBindVertexArray(0);
 }
 
 }  // namespace render

@@ -60,6 +60,9 @@ class SceneRenderer {
   void upload_prototypes(const FrameScene& scene);
   void draw_solids(const FrameScene& scene);  // particles and tools, with the bound program
   void ensure_shadow_map(int size_px);
+  void draw_floor(const FrameScene& scene, const Bounds& bounds, const std::array<float, 4>& keep_all);
+  void draw_bin_plates(const FrameScene& scene, const RenderSettings& settings, const Mat4f& view_projection,
+                       const std::array<float, 4>& clip_plane);
 
   ShaderProgram solid_, shadow_, lines_;
   std::vector<std::unique_ptr<GpuMesh>> prototypes_;
