@@ -147,47 +147,55 @@ scene::JsonValue pile_json(const Pile& pile, const scene::PileScene& ps) {
   return json;
 }
 
-}  // namespace
+// the scene file, overrides and run directory of a request (a --resume reads them from the run)
+struct RunRequest {
+  std::filesystem::path scene_file;
+  std::vector<std::string> overrides;
+  std::filesystem::path out;
+};
 
-RunResult run_scene(const RunOptions& options) {
-  const Clock::time_point t_start = Clock::now();
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  std::filesystem::path scene_file = options.scene;
-  std::vector<std::string> overrides = options.overrides;
-  std::filesystem::path out = options.out_dir;
+RunRequest resolve_request(const RunOptions& options) {
+  RunRequest r{options.scene, options.overrides, options.out_dir};
   if (options.resume) {
-    if (out.empty()) throw scene::InputError("--resume needs the run directory");
-    overrides = read_run_request(out, scene_file);
-  } else if (out.empty()) {
-    out = std::filesystem::path("output") / scene_file.stem();
+    if (r.out.empty()) throw scene::InputError("--resume needs the run directory");
+    r.overrides = read_run_request(r.out, r.scene_file);
+  } else if (r.out.empty()) {
+    r.out = std::filesystem::path("output") / r.scene_file.stem();
   }
+  return r;
+}
 
-  // read everything before any work: a bad scene stops here
-  const scene::Config cfg = scene::Config::load(scene_file, overrides);
-  const RunSettings settings = read_run_settings(cfg);
-  check_run_cost(settings, cfg, options.allow_long_run);
-  const scene::PileScene& ps = settings.pile;
-  const scene::Bucket& bucket = settings.bucket;
-  const scene::TrajectorySettings& trajectory = settings.trajectory;
-  const scene::DigSettings& dig = settings.dig;
-  const RenderOutputSettings& render_settings = settings.render;
+// everything a run reads before any work: a bad scene or bad data stops it here
+struct LoadedScene {
+  RunSettings settings;
   std::optional<scene::CsvTrajectory> csv;
-  if (trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*trajectory.csv_file);
-  const std::uint64_t scene_hash = app::scene_hash(cfg);
-  std::vector<render::ForceSample> measured_forces;  // read now: bad data stops the run before any work
+  std::uint64_t scene_hash = 0;
+  std::vector<render::ForceSample> measured_forces;  // drawn in the live force plot
+};
+
+LoadedScene load_scene(const RunOptions& options, const RunRequest& request) {
+  const scene::Config cfg = scene::Config::load(request.scene_file, request.overrides);
+  RunSettings settings = read_run_settings(cfg);
+  check_run_cost(settings, cfg, options.allow_long_run);
+  std::optional<scene::CsvTrajectory> csv;
+  if (settings.trajectory.kind == "csv") csv = scene::CsvTrajectory::load(*settings.trajectory.csv_file);
+  const std::uint64_t hash = app::scene_hash(cfg);
+  std::vector<render::ForceSample> measured_forces;
   if (!options.measured.empty()) measured_forces = measured_plot_samples(options.measured);
+  return {std::move(settings), std::move(csv), hash, std::move(measured_forces)};
+}
 
-  scene::create_output_folder(out);
-  if (!options.resume) write_run_request(out, scene_file, overrides);
-  ProgressLine progress(options.progress);
-
-  // the pile
-  PileRequest pile_request{options.cache_dir, dig.checkpoint_interval_s, options.regenerate_pile};
-  double render_wall_s = 0.0;
+// The pile, from the cache or made (with its video when asked for); adds the video's render
+// time to render_wall_s
+Pile make_pile(const RunOptions& options, const RunSettings& settings, const std::filesystem::path& out,
+               ProgressLine& progress, double& render_wall_s) {
+  const scene::PileScene& ps = settings.pile;
+  const RenderOutputSettings& render_settings = settings.render;
+  PileRequest pile_request{options.cache_dir, settings.dig.checkpoint_interval_s, options.regenerate_pile};
   std::optional<RunRenderer> pile_renderer;
   if (render_settings.enabled && render_settings.pile_video)
     pile_renderer.emplace(render_settings, out, "pile", std::filesystem::path{}, -1);
-  const Pile pile = obtain_pile(ps, pile_request, progress, [&](const dem::State& s) {
+  Pile pile = obtain_pile(ps, pile_request, progress, [&](const dem::State& s) {
     pile_renderer->after_step(ps.engine.model, s, s.time_s, s.time_s, {});
   }, pile_renderer.has_value());
   if (pile_renderer) {
@@ -195,7 +203,369 @@ RunResult run_scene(const RunOptions& options) {
     pile_renderer->finish();
     render_wall_s += pile_renderer->wall_seconds();
   }
-  scene::write_file_atomically(out / "pile.json", pile_json(pile, ps).dump() + "\n");
+  return pile;
+}
+
+// where a dig starts: its State, its progress and the records made so far
+struct DigStart {
+  dem::State state;
+  DigProgress progress;
+  std::vector<scene::LoadCellRow> rows;
+  std::vector<scene::PhaseSwitch> switches;
+  bool resumed = false;
+};
+
+// the pile at rest with the bucket added at its start pose
+DigStart fresh_dig(const Pile& pile, const RunSettings& settings, const std::optional<scene::CsvTrajectory>& csv,
+                   double force_scale) {
+  const scene::Bucket& bucket = settings.bucket;
+  const scene::TrajectorySettings& trajectory = settings.trajectory;
+  DigStart start;
+  dem::State& state = start.state;
+  DigProgress& dp = start.progress;
+  state = pile.state;
+  dem::BodyState b;
+  b.part_force_N.assign(bucket.body.parts.size(), dem::Vec3::Zero());
+  b.part_torque_N_m.assign(bucket.body.parts.size(), dem::Vec3::Zero());
+  state.bodies.push_back(b);
+  state.neighbours.valid = false;
+  for (auto& v : state.particles.velocity_m_s) v.setZero();
+  for (auto& l : state.particles.angular_momentum_kg_m2_s) l.setZero();
+  dp.dig_start_s = state.time_s;
+  if (csv) {
+    dp.start = csv->pose_at(0.0);
+  } else {
+    dp.start = trajectory.start;
+    if (trajectory.start_x_auto)
+      dp.start.x_m = start_x_in_front_of_pile(bucket, trajectory.start, trajectory.start_clearance_m, state);
+  }
+  dp.op = scene::OperatorModel(trajectory.operator_settings, dp.start).progress();
+  dp.recorder = scene::LoadCellRecorder(dp.dig_start_s, settings.dig.sample_interval_s, force_scale).progress();
+  return start;
+}
+
+DigStart resumed_dig(const std::filesystem::path& checkpoint, std::uint64_t scene_hash, ProgressLine& progress) {
+  DigStart start;
+  start.resumed = true;
+  std::string extra;
+  try {
+    start.state = scene::load_checkpoint(checkpoint, scene_hash, &extra);
+  } catch (const scene::CheckpointModelMismatch& e) {
+    throw scene::InputError(std::string(e.what()) + " (was the scene edited since the run started?)");
+  }
+  read_dig_bytes(extra, checkpoint, start.progress, start.rows, start.switches);
+  progress.note("dig: resuming from " + checkpoint.string() + " at dig time " +
+                std::to_string(start.state.time_s - start.progress.dig_start_s) + " s");
+  return start;
+}
+
+// snapshots/SERIES-NNNN.vtp's name
+std::string snapshot_name(const std::string& series, int index) {
+  std::string digits = std::to_string(index);
+  if (digits.size() < 4) digits.insert(0, 4 - digits.size(), '0');
+  return series + "-" + digits + ".vtp";
+}
+
+// What a dig's loop hands its hooks and writes into run.json, besides the State
+struct RunContext {
+  const RunRequest& request;
+  const LoadedScene& scene;
+  const Pile& pile;
+  ProgressLine& progress;
+  Clock::time_point t_start;
+  double render_wall_s = 0.0;
+};
+
+// The dig: the bucket driven by the operator model or the CSV trajectory through the pile,
+// one named stage after another each step (command the bucket, step the engine, record the
+// load cells, render, report progress, checkpoint), with the snapshots between steps. Built on a
+// fresh or resumed start; run() steps it to its end and writes forces.csv and run.json.
+class DigRun {
+ public:
+  DigRun(RunContext& context, DigStart start);
+  DigRun(const DigRun&) = delete;
+  DigRun& operator=(const DigRun&) = delete;
+
+  RunResult run();
+
+ private:
+  double dig_time_s() const { return state_.time_s - dp_.dig_start_s; }
+  bool finished(double t) const;
+  scene::RecordedPhase command_bucket(double t);
+  void record(scene::RecordedPhase phase);
+  void render_frame();
+  void report_progress(double t, Clock::time_point now);
+  void checkpoint_if_due(Clock::time_point now);
+  void snapshot();
+  void refresh_plot();
+  void save_outputs(bool complete, double wall_s);
+  RunResult finish();
+
+  RunContext& context_;
+  const RunSettings& settings_;
+  const scene::Bucket& bucket_;
+  const scene::DigSettings& dig_;
+  const std::optional<scene::CsvTrajectory>& csv_;
+  dem::Model model_;  // the pile's plus the bucket
+  const int bucket_body_;
+  dem::State state_;
+  DigProgress dp_;
+  std::optional<scene::OperatorModel> op_;  // none: the CSV trajectory
+  scene::LoadCellRecorder recorder_;
+  scene::PlanarPose pose_;
+  EngineStats engine_;
+  std::vector<dem::ConvexPolyhedron> prototypes_;  // for the snapshots
+  std::optional<RunRenderer> renderer_;
+  std::vector<render::ForceSample> plot_forces_;  // the live plot's, zeroed at the first contact
+  bool contact_known_ = false;
+  const std::filesystem::path checkpoint_;
+  const double end_s_;
+  // the dig's clocks (set as the loop starts): its wall time before this process, the loop's
+  // start, the last checkpoint's and the speed meter's
+  const double wall_before_;
+  Clock::time_point dig_clock_, last_checkpoint_, speed_clock_;
+  double speed_ = 0.0, steps_since_ = 0.0;
+};
+
+dem::Model dig_model(const RunSettings& settings) {
+  dem::Model model = settings.pile.engine.model;
+  model.bodies.push_back(settings.bucket.body);
+  return model;
+}
+
+DigRun::DigRun(RunContext& context, DigStart start)
+    : context_(context),
+      settings_(context.scene.settings),
+      bucket_(settings_.bucket),
+      dig_(settings_.dig),
+      csv_(context.scene.csv),
+      model_(dig_model(settings_)),
+      bucket_body_(static_cast<int>(model_.bodies.size()) - 1),
+      state_(std::move(start.state)),
+      dp_(start.progress),
+      recorder_(dp_.recorder, std::move(start.rows)),
+      engine_(state_),
+      checkpoint_(context.request.out / "checkpoint.bin"),
+      end_s_(csv_ ? std::min(dig_.duration_s, csv_->end_time_s() + dig_.hold_s) : dig_.duration_s),
+      wall_before_(dp_.wall_s) {
+  if (!csv_) {
+    op_.emplace(settings_.trajectory.operator_settings, dp_.start);
+    op_->restore(dp_.op, start.switches);
+  }
+  pose_ = op_ ? op_->pose() : csv_->pose_at(state_.time_s - dp_.dig_start_s);
+  // a resumed run keeps the checkpoint's pose, the one the loop set: the trajectory's pose
+  // at (time - start) may differ from it in the last bit from the loop's (t + dt)
+  if (!start.resumed) state_.bodies[static_cast<size_t>(bucket_body_)].pose = pose_.to_pose();
+  for (const dem::ParticleShape& s : model_.shapes) prototypes_.push_back(s.shape);
+  const RenderOutputSettings& render_settings = settings_.render;
+  if (render_settings.enabled)
+    renderer_.emplace(render_settings, context.request.out, "dig", bucket_.mesh_file, bucket_body_);
+  if (renderer_ && !context.scene.measured_forces.empty()) renderer_->set_measured_forces(context.scene.measured_forces);
+  refresh_plot();
+  contact_known_ = recorder_.first_contact_s() >= 0.0;
+}
+
+RunResult DigRun::run() {
+  dig_clock_ = last_checkpoint_ = speed_clock_ = Clock::now();
+  while (true) {
+    const double t = dig_time_s();
+    if (dig_.snapshot_interval_s > 0 && t + 1e-9 >= dp_.snapshots * dig_.snapshot_interval_s) snapshot();
+    if (finished(t)) break;
+    const scene::RecordedPhase phase = command_bucket(t);
+    dem::step(model_, state_);
+    // the trajectory's pose, not the integrated one: no drift
+    state_.bodies[static_cast<size_t>(bucket_body_)].pose = pose_.to_pose();
+    record(phase);
+    render_frame();
+    dp_.particle_steps += static_cast<double>(state_.particles.size());
+    steps_since_ += static_cast<double>(state_.particles.size());
+    const Clock::time_point now = Clock::now();
+    report_progress(t, now);
+    checkpoint_if_due(now);
+  }
+  return finish();
+}
+
+// at the dig's end, or (operator model) once the hold has lasted dig.hold_s
+bool DigRun::finished(double t) const {
+  if (t + 1e-9 >= end_s_) return true;
+  return op_ && dp_.hold_since_s >= 0.0 && t - dp_.hold_since_s + 1e-9 >= dig_.hold_s;
+}
+
+// the bucket's velocity for this step and (in pose_) its pose after it
+scene::RecordedPhase DigRun::command_bucket(double t) {
+  scene::PlanarVelocity velocity;
+  scene::RecordedPhase phase = scene::RecordedPhase::prescribed;
+  if (op_) {
+    const scene::OperatorCommand c = op_->step(model_.dt_s, recorder_.last_horizontal_force_N());
+    velocity = c.velocity;
+    pose_ = c.pose;
+    phase = recorded(c.phase);
+    if (c.phase == scene::OperatorPhase::Hold && dp_.hold_since_s < 0.0) dp_.hold_since_s = t;
+  } else {
+    velocity = csv_->velocity_at(t);
+    pose_ = csv_->pose_at(t + model_.dt_s);
+  }
+  dem::BodyState& body = state_.bodies[static_cast<size_t>(bucket_body_)];
+  body.velocity_m_s = velocity.linear_m_s();
+  body.angular_velocity_rad_s = velocity.angular_rad_s();
+  return phase;
+}
+
+// the load cells' row when one is due, with the engine's sample and the live plot's point
+void DigRun::record(scene::RecordedPhase phase) {
+  if (!recorder_.after_step(state_, bucket_body_, bucket_, pose_, phase)) return;
+  engine_.sample(state_);
+  if (!contact_known_ && recorder_.first_contact_s() >= 0.0) {
+    contact_known_ = true;
+    refresh_plot();  // every earlier sample moves to negative time
+  } else {
+    const scene::LoadCellRow& r = recorder_.rows().back();
+    plot_forces_.push_back({r.absolute_time_s - std::max(0.0, recorder_.first_contact_s()), r.fx_N, r.fz_N});
+  }
+}
+
+void DigRun::refresh_plot() {
+  plot_forces_.clear();
+  const double zero_s = std::max(0.0, recorder_.first_contact_s());
+  for (const scene::LoadCellRow& r : recorder_.rows()) plot_forces_.push_back({r.absolute_time_s - zero_s, r.fx_N, r.fz_N});
+}
+
+void DigRun::render_frame() {
+  if (!renderer_) return;
+  const double since_contact_s = contact_known_ ? state_.time_s - dp_.dig_start_s - recorder_.first_contact_s() : -1e-6;
+  renderer_->after_step(model_, state_, state_.time_s - dp_.dig_start_s, since_contact_s, plot_forces_);
+}
+
+// the progress line every 20 steps, its speed measured over at least a second
+void DigRun::report_progress(double t, Clock::time_point now) {
+  if (state_.step % 20 != 0) return;
+  const double wall = std::chrono::duration<double>(now - speed_clock_).count();
+  if (wall > 1.0) {
+    speed_ = steps_since_ / wall;
+    steps_since_ = 0.0;
+    speed_clock_ = now;
+  }
+  const std::string stage = op_ ? std::string("dig ") + scene::phase_name(op_->phase()) : "dig csv";
+  context_.progress.update(stage, t, t / end_s_, speed_);
+}
+
+// a checkpoint, forces.csv and run.json (not complete) every dig.checkpoint_interval_s of wall time
+void DigRun::checkpoint_if_due(Clock::time_point now) {
+  if (std::chrono::duration<double>(now - last_checkpoint_).count() < dig_.checkpoint_interval_s) return;
+  dp_.wall_s = wall_before_ + std::chrono::duration<double>(now - dig_clock_).count();
+  if (op_) dp_.op = op_->progress();
+  dp_.recorder = recorder_.progress();
+  scene::save_checkpoint(checkpoint_, state_, context_.scene.scene_hash, dig_bytes(dp_, op_ ? &*op_ : nullptr, recorder_));
+  save_outputs(false, std::chrono::duration<double>(now - context_.t_start).count());
+  last_checkpoint_ = now;
+}
+
+void DigRun::snapshot() {
+  const dem::Particles& p = state_.particles;
+  const std::filesystem::path folder = context_.request.out / "snapshots";
+  scene::create_output_folder(folder);
+  scene::write_particles_vtp(folder / snapshot_name("dig", dp_.snapshots),
+                             {state_.time_s - dp_.dig_start_s, p.position_m, p.orientation, p.size_m, p.shape,
+                              p.velocity_m_s, prototypes_});
+  ++dp_.snapshots;
+}
+
+void DigRun::save_outputs(bool complete, double wall_s) {
+  const RunRequest& request = context_.request;
+  const scene::PileScene& ps = settings_.pile;
+  const Pile& pile = context_.pile;
+  recorder_.save_csv(request.out / "forces.csv");
+  auto json = scene::JsonValue::object();
+  auto list = scene::JsonValue::array();
+  for (const std::string& o : request.overrides) list.push(o);
+  auto sw = scene::JsonValue::array();
+  if (op_)
+    for (const scene::PhaseSwitch& s : op_->switches())
+      sw.push(scene::JsonValue::object()
+                  .set("time_s", s.time_s - std::max(0.0, recorder_.first_contact_s()))
+                  .set("absolute_time_s", s.time_s)
+                  .set("from", scene::phase_name(s.from))
+                  .set("to", scene::phase_name(s.to))
+                  .set("reason", s.reason));
+  const double dig_s = state_.time_s - dp_.dig_start_s;
+  json.set("scene", std::filesystem::absolute(request.scene_file).string())
+      .set("scene_hash", scene::hex_key(context_.scene.scene_hash))
+      .set("overrides", list)
+      .set("complete", complete)
+      .set("seed", ps.seed)
+      .set("version", BUCKETDEM_VERSION)
+      .set("threads", omp_get_max_threads())
+      .set("dt_s", model_.dt_s)
+      .set("steps", state_.step)
+      .set("particles", static_cast<int>(state_.particles.size()))
+      .set("dig_time_s", dig_s)
+      .set("wall_time_s", wall_s)
+      .set("dig_wall_time_s", dp_.wall_s)
+      .set("particle_steps_per_s", dp_.wall_s > 0 ? dp_.particle_steps / dp_.wall_s : 0.0)
+      .set("wall_s_per_simulated_s", dig_s > 0 ? dp_.wall_s / dig_s : 0.0)
+      .set("engine", engine_.figures(state_).json())
+      .set("state_hash", scene::hex_key(dem::state_hash(state_)))
+      .set("first_contact_time_s", recorder_.first_contact_s())
+      .set("render_wall_time_s", context_.render_wall_s)
+      .set("half_domain", ps.pile.half_domain)
+      .set("trajectory", settings_.trajectory.kind)
+      .set("start_pose", scene::JsonValue::object()
+                             .set("x_m", dp_.start.x_m)
+                             .set("z_m", dp_.start.z_m)
+                             .set("pitch_deg", dp_.start.pitch_rad * 180.0 / 3.141592653589793))
+      .set("operator_switches", sw)
+      .set("pile", pile_json(pile, ps))
+      .set("measured_metadata", scene::JsonValue::object()
+                                    .set("pile_height_m", ps.pile.height_m)
+                                    .set("initial_elevation_m", dp_.start.z_m)
+                                    .set("slope_angle_deg", pile.figures.slope.angle_deg)
+                                    .set("bulk_unit_weight_kN_m3", pile.figures.bulk_unit_weight_kN_m3));
+  scene::write_file_atomically(request.out / "run.json", json.dump() + "\n");
+}
+
+// the renderer closed, the dig's figures, the final forces.csv and run.json; the checkpoint removed
+RunResult DigRun::finish() {
+  if (renderer_) {
+    renderer_->finish();
+    context_.render_wall_s += renderer_->wall_seconds();
+  }
+  dp_.wall_s = wall_before_ + std::chrono::duration<double>(Clock::now() - dig_clock_).count();
+  context_.progress.finish();
+  const std::filesystem::path& out = context_.request.out;
+  RunResult result;
+  result.out_dir = out;
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - context_.t_start).count();
+  result.particle_steps_per_s = dp_.wall_s > 0 ? dp_.particle_steps / dp_.wall_s : 0.0;
+  result.particles = static_cast<int>(state_.particles.size());
+  result.dig_simulated_s = state_.time_s - dp_.dig_start_s;
+  result.dig_wall_s = dp_.wall_s;
+  result.dig_particle_steps = dp_.particle_steps;
+  result.dt_s = model_.dt_s;
+  result.engine = engine_.figures(state_);
+  result.state_hash = dem::state_hash(state_);
+  save_outputs(true, result.wall_time_s);
+  std::filesystem::remove(checkpoint_);
+  context_.progress.note("run: done, " + (out / "forces.csv").string() + " (" +
+                         std::to_string(recorder_.rows().size()) + " rows), " + (out / "run.json").string());
+  return result;
+}
+
+}  // namespace
+
+RunResult run_scene(const RunOptions& options) {
+  const Clock::time_point t_start = Clock::now();
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const RunRequest request = resolve_request(options);
+  const LoadedScene loaded = load_scene(options, request);
+  const std::filesystem::path& out = request.out;
+  scene::create_output_folder(out);
+  if (!options.resume) write_run_request(out, request.scene_file, request.overrides);
+  ProgressLine progress(options.progress);
+
+  double render_wall_s = 0.0;
+  const Pile pile = make_pile(options, loaded.settings, out, progress, render_wall_s);
+  scene::write_file_atomically(out / "pile.json", pile_json(pile, loaded.settings.pile).dump() + "\n");
   if (options.pile_only) {
     progress.note("run: pile only, " + (out / "pile.json").string());
     RunResult pile_result;
@@ -204,225 +574,14 @@ RunResult run_scene(const RunOptions& options) {
     return pile_result;
   }
 
-  // the dig model: the pile's plus the bucket
-  dem::Model model = ps.engine.model;
-  const int bucket_body = static_cast<int>(model.bodies.size());
-  model.bodies.push_back(bucket.body);
-  const double force_scale = ps.pile.half_domain ? 2.0 : 1.0;
-
-  dem::State state;
-  DigProgress dp;
-  std::vector<scene::LoadCellRow> rows;
-  std::vector<scene::PhaseSwitch> switches;
   const std::filesystem::path checkpoint = out / "checkpoint.bin";
-  const bool resuming = options.resume && std::filesystem::exists(checkpoint);
-  if (resuming) {
-    std::string extra;
-    try {
-      state = scene::load_checkpoint(checkpoint, scene_hash, &extra);
-    } catch (const scene::CheckpointModelMismatch& e) {
-      throw scene::InputError(std::string(e.what()) + " (was the scene edited since the run started?)");
-    }
-    read_dig_bytes(extra, checkpoint, dp, rows, switches);
-    progress.note("dig: resuming from " + checkpoint.string() + " at dig time " +
-                  std::to_string(state.time_s - dp.dig_start_s) + " s");
-  } else {
-    state = pile.state;
-    dem::BodyState b;
-    b.part_force_N.assign(bucket.body.parts.size(), dem::Vec3::Zero());
-    b.part_torque_N_m.assign(bucket.body.parts.size(), dem::Vec3::Zero());
-    state.bodies.push_back(b);
-    state.neighbours.valid = false;
-    for (auto& v : state.particles.velocity_m_s) v.setZero();
-    for (auto& l : state.particles.angular_momentum_kg_m2_s) l.setZero();
-    dp.dig_start_s = state.time_s;
-    if (csv) {
-      dp.start = csv->pose_at(0.0);
-    } else {
-      dp.start = trajectory.start;
-      if (trajectory.start_x_auto)
-        dp.start.x_m = start_x_in_front_of_pile(bucket, trajectory.start, trajectory.start_clearance_m, state);
-    }
-    dp.op = scene::OperatorModel(trajectory.operator_settings, dp.start).progress();
-    dp.recorder = scene::LoadCellRecorder(dp.dig_start_s, dig.sample_interval_s, force_scale).progress();
-  }
-  std::optional<scene::OperatorModel> op;
-  if (!csv) {
-    op.emplace(trajectory.operator_settings, dp.start);
-    op->restore(dp.op, switches);
-  }
-  scene::LoadCellRecorder recorder(dp.recorder, rows);
-  dem::BodyState& body = state.bodies[static_cast<size_t>(bucket_body)];
-  scene::PlanarPose pose = op ? op->pose() : csv->pose_at(state.time_s - dp.dig_start_s);
-  // a resumed run keeps the checkpoint's pose, the one the loop set: the trajectory's pose
-  // at (time - start) may differ from it in the last bit from the loop's (t + dt)
-  if (!resuming) body.pose = pose.to_pose();
-
-  EngineStats engine(state);  // from here: the dig
-  const auto save_outputs = [&](bool complete, double wall_s) {
-    recorder.save_csv(out / "forces.csv");
-    auto json = scene::JsonValue::object();
-    auto list = scene::JsonValue::array();
-    for (const std::string& o : overrides) list.push(o);
-    auto sw = scene::JsonValue::array();
-    if (op)
-      for (const scene::PhaseSwitch& s : op->switches())
-        sw.push(scene::JsonValue::object()
-                    .set("time_s", s.time_s - std::max(0.0, recorder.first_contact_s()))
-                    .set("absolute_time_s", s.time_s)
-                    .set("from", scene::phase_name(s.from))
-                    .set("to", scene::phase_name(s.to))
-                    .set("reason", s.reason));
-    const double dig_s = state.time_s - dp.dig_start_s;
-    json.set("scene", std::filesystem::absolute(scene_file).string())
-        .set("scene_hash", scene::hex_key(scene_hash))
-        .set("overrides", list)
-        .set("complete", complete)
-        .set("seed", ps.seed)
-        .set("version", BUCKETDEM_VERSION)
-        .set("threads", omp_get_max_threads())
-        .set("dt_s", model.dt_s)
-        .set("steps", state.step)
-        .set("particles", static_cast<int>(state.particles.size()))
-        .set("dig_time_s", dig_s)
-        .set("wall_time_s", wall_s)
-        .set("dig_wall_time_s", dp.wall_s)
-        .set("particle_steps_per_s", dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0)
-        .set("wall_s_per_simulated_s", dig_s > 0 ? dp.wall_s / dig_s : 0.0)
-        .set("engine", engine.figures(state).json())
-        .set("state_hash", scene::hex_key(dem::state_hash(state)))
-        .set("first_contact_time_s", recorder.first_contact_s())
-        .set("render_wall_time_s", render_wall_s)
-        .set("half_domain", ps.pile.half_domain)
-        .set("trajectory", trajectory.kind)
-        .set("start_pose", scene::JsonValue::object()
-                               .set("x_m", dp.start.x_m)
-                               .set("z_m", dp.start.z_m)
-                               .set("pitch_deg", dp.start.pitch_rad * 180.0 / 3.141592653589793))
-        .set("operator_switches", sw)
-        .set("pile", pile_json(pile, ps))
-        .set("measured_metadata", scene::JsonValue::object()
-                                      .set("pile_height_m", ps.pile.height_m)
-                                      .set("initial_elevation_m", dp.start.z_m)
-                                      .set("slope_angle_deg", pile.figures.slope.angle_deg)
-                                      .set("bulk_unit_weight_kN_m3", pile.figures.bulk_unit_weight_kN_m3));
-    scene::write_file_atomically(out / "run.json", json.dump() + "\n");
-  };
-
-  const std::vector<dem::ConvexPolyhedron> prototypes = [&] {
-    std::vector<dem::ConvexPolyhedron> v;
-    for (const dem::ParticleShape& s : model.shapes) v.push_back(s.shape);
-    return v;
-  }();
-  const auto snapshot = [&] {
-    const dem::Particles& p = state.particles;
-    char name[32];
-    std::snprintf(name, sizeof name, "dig-%04d.vtp", dp.snapshots);
-    scene::create_output_folder(out / "snapshots");
-    scene::write_particles_vtp(out / "snapshots" / name,
-                               {state.time_s - dp.dig_start_s, p.position_m, p.orientation, p.size_m, p.shape,
-                                p.velocity_m_s, prototypes});
-    ++dp.snapshots;
-  };
-
-  std::optional<RunRenderer> renderer;
-  if (render_settings.enabled) renderer.emplace(render_settings, out, "dig", bucket.mesh_file, bucket_body);
-  if (renderer && !measured_forces.empty()) renderer->set_measured_forces(measured_forces);
-  std::vector<render::ForceSample> plot_forces;
-  const auto refresh_plot = [&] {
-    plot_forces.clear();
-    const double zero_s = std::max(0.0, recorder.first_contact_s());
-    for (const scene::LoadCellRow& r : recorder.rows())
-      plot_forces.push_back({r.absolute_time_s - zero_s, r.fx_N, r.fz_N});
-  };
-  refresh_plot();
-  bool contact_known = recorder.first_contact_s() >= 0.0;
-
-  const Clock::time_point dig_clock = Clock::now();
-  const double wall_before = dp.wall_s;
-  Clock::time_point last_checkpoint = dig_clock, speed_clock = dig_clock;
-  double speed = 0.0, steps_since = 0.0;
-  const double end_s = csv ? std::min(dig.duration_s, csv->end_time_s() + dig.hold_s) : dig.duration_s;
-  while (true) {
-    const double t = state.time_s - dp.dig_start_s;
-    if (dig.snapshot_interval_s > 0 && t + 1e-9 >= dp.snapshots * dig.snapshot_interval_s) snapshot();
-    if (t + 1e-9 >= end_s) break;
-    if (op && dp.hold_since_s >= 0.0 && t - dp.hold_since_s + 1e-9 >= dig.hold_s) break;
-    scene::PlanarVelocity velocity;
-    scene::RecordedPhase phase = scene::RecordedPhase::prescribed;
-    if (op) {
-      const scene::OperatorCommand c = op->step(model.dt_s, recorder.last_horizontal_force_N());
-      velocity = c.velocity;
-      pose = c.pose;
-      phase = recorded(c.phase);
-      if (c.phase == scene::OperatorPhase::Hold && dp.hold_since_s < 0.0) dp.hold_since_s = t;
-    } else {
-      velocity = csv->velocity_at(t);
-      pose = csv->pose_at(t + model.dt_s);
-    }
-    body.velocity_m_s = velocity.linear_m_s();
-    body.angular_velocity_rad_s = velocity.angular_rad_s();
-    dem::step(model, state);
-    body.pose = pose.to_pose();  // the trajectory's pose, not the integrated one: no drift
-    if (recorder.after_step(state, bucket_body, bucket, pose, phase)) {
-      engine.sample(state);
-      if (!contact_known && recorder.first_contact_s() >= 0.0) {
-        contact_known = true;
-        refresh_plot();  // every earlier sample moves to negative time
-      } else {
-        const scene::LoadCellRow& r = recorder.rows().back();
-        plot_forces.push_back({r.absolute_time_s - std::max(0.0, recorder.first_contact_s()), r.fx_N, r.fz_N});
-      }
-    }
-    if (renderer) {
-      const double since_contact_s = contact_known ? state.time_s - dp.dig_start_s - recorder.first_contact_s() : -1e-6;
-      renderer->after_step(model, state, state.time_s - dp.dig_start_s, since_contact_s, plot_forces);
-    }
-    dp.particle_steps += static_cast<double>(state.particles.size());
-    steps_since += static_cast<double>(state.particles.size());
-
-    const Clock::time_point now = Clock::now();
-    if (state.step % 20 == 0) {
-      const double wall = std::chrono::duration<double>(now - speed_clock).count();
-      if (wall > 1.0) {
-        speed = steps_since / wall;
-        steps_since = 0.0;
-        speed_clock = now;
-      }
-      const std::string stage = op ? std::string("dig ") + scene::phase_name(op->phase()) : "dig csv";
-      progress.update(stage, t, t / end_s, speed);
-    }
-    if (std::chrono::duration<double>(now - last_checkpoint).count() >= dig.checkpoint_interval_s) {
-      dp.wall_s = wall_before + std::chrono::duration<double>(now - dig_clock).count();
-      if (op) dp.op = op->progress();
-      dp.recorder = recorder.progress();
-      scene::save_checkpoint(checkpoint, state, scene_hash, dig_bytes(dp, op ? &*op : nullptr, recorder));
-      save_outputs(false, std::chrono::duration<double>(now - t_start).count());
-      last_checkpoint = now;
-    }
-  }
-  if (renderer) {
-    renderer->finish();
-    render_wall_s += renderer->wall_seconds();
-  }
-  dp.wall_s = wall_before + std::chrono::duration<double>(Clock::now() - dig_clock).count();
-  progress.finish();
-  RunResult result;
-  result.out_dir = out;
-  result.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
-  result.particle_steps_per_s = dp.wall_s > 0 ? dp.particle_steps / dp.wall_s : 0.0;
-  result.particles = static_cast<int>(state.particles.size());
-  result.dig_simulated_s = state.time_s - dp.dig_start_s;
-  result.dig_wall_s = dp.wall_s;
-  result.dig_particle_steps = dp.particle_steps;
-  result.dt_s = model.dt_s;
-  result.engine = engine.figures(state);
-  result.state_hash = dem::state_hash(state);
-  save_outputs(true, result.wall_time_s);
-  std::filesystem::remove(checkpoint);
-  progress.note("run: done, " + (out / "forces.csv").string() + " (" + std::to_string(recorder.rows().size()) +
-                " rows), " + (out / "run.json").string());
-  return result;
+  const double force_scale = loaded.settings.pile.pile.half_domain ? 2.0 : 1.0;
+  DigStart start = options.resume && std::filesystem::exists(checkpoint)
+                       ? resumed_dig(checkpoint, loaded.scene_hash, progress)
+                       : fresh_dig(pile, loaded.settings, loaded.csv, force_scale);
+  RunContext context{request, loaded, pile, progress, t_start, render_wall_s};
+  DigRun dig(context, std::move(start));
+  return dig.run();
 }
 
 bool run_complete_for(const RunOptions& options) {
