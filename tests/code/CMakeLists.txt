@@ -10,3 +10,9 @@ add_test(NAME code.function_length_scan
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/long_functions_selftest.py
           ${PROJECT_SOURCE_DIR}/scripts/long-functions.py)
 set_tests_properties(code.function_length_scan PROPERTIES LABELS code)
+# The key tables of docs/scene-format.md and docs/rendering.md are `bucketdem keys` on the
+# shipped scenes: a key added, removed or changed in a reader fails here until the page is
+# rewritten (scripts/scene-format-tables.py build/bucketdem)
+add_test(NAME code.scene_format_tables
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/scene-format-tables.py $<TARGET_FILE:bucketdem> --check)
+set_tests_properties(code.scene_format_tables PROPERTIES LABELS code)
