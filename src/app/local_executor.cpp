@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <map>
 #include <stdexcept>
@@ -26,6 +27,7 @@ class LocalExecutor : public RunExecutor {
     for (size_t k = 0; k < tasks.size(); ++k) out[k] = {tasks[k].name, false, "cancelled", tasks[k].log};
     std::map<pid_t, size_t> running;
     size_t next = 0;
+    bool stopping = false;
     while (next < tasks.size() || !running.empty()) {
       while (!interrupted() && next < tasks.size() && static_cast<int>(running.size()) < jobs_) {
         running[start(tasks[next])] = next;
@@ -35,8 +37,12 @@ class LocalExecutor : public RunExecutor {
       int status = 0;
       const pid_t pid = waitpid(-1, &status, 0);
       if (pid < 0) {
-        if (errno == EINTR) {  // Ctrl-C: the children got it too (same process group)
-          if (interrupted()) next = tasks.size();
+        if (errno == EINTR) {
+          if (interrupted() && !stopping) {
+            stopping = true;  // start no more; the running ones are stopped (they keep their checkpoints)
+            next = tasks.size();
+            for (const auto& [child, task] : running) kill(child, SIGINT);
+          }
           continue;
         }
         throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));

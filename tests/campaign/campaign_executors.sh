@@ -2,7 +2,7 @@
 # bucketdem campaign through both executors: two small digs run side by side on this
 # machine and as a job array of a real one-node Slurm (munged, slurmctld, slurmd started
 # here, stopped at the end) give byte-identical forces.csv and the same state hashes; a
-# complete campaign submits nothing again; a task that fails is reported with its log,
+# complete campaign submits nothing again; one stopped by SIGINT resumes; a task that fails is reported with its log,
 # exit 1, and is run once more with --retry.
 # Usage: campaign_executors.sh BUCKETDEM SOURCE_DIR WORK
 set -euo pipefail
@@ -22,6 +22,24 @@ done
 echo "local and slurm: the same forces.csv and state hashes"
 again=$("$bin" campaign "${scenes[@]}" "${short[@]}" --executor slurm --poll-s 1 --out "$work/slurm" --cache "$work/cache-slurm")
 if grep -q submitted <<< "$again"; then echo "a complete campaign was submitted again: $again"; exit 1; fi
+# a local campaign stopped by SIGINT part-way stops its run (which keeps its checkpoint);
+# the same command resumes it, and the record is the uninterrupted one's
+slow=(--set dig.duration_s=2 --set output.checkpoint_interval_s=0.5)
+"$bin" campaign "${scenes[0]}" "${slow[@]}" --out "$work/stopped" --cache "$work/cache-local" > "$work/stopped.log" 2>&1 &
+campaign=$!
+until [ -f "$work/stopped/small-dig/checkpoint.bin" ] && [ "$(wc -l < "$work/stopped/small-dig/forces.csv")" -gt 50 ]; do
+  kill -0 $campaign 2>/dev/null || { echo "the campaign ended before it could be stopped"; cat "$work/stopped.log"; exit 1; }
+  sleep 0.05
+done
+kill -INT $campaign
+code=0
+wait $campaign || code=$?
+[ "$code" -eq 1 ] || { echo "a stopped campaign gave exit $code, not 1"; exit 1; }
+grep -q "small-dig: signal 2" "$work/stopped.log"
+"$bin" campaign "${scenes[0]}" "${slow[@]}" --out "$work/stopped" --cache "$work/cache-local"
+"$bin" run "${scenes[0]}" "${slow[@]}" --out "$work/whole" --cache "$work/cache-local" --quiet > /dev/null
+cmp "$work/whole/forces.csv" "$work/stopped/small-dig/forces.csv"
+echo "a stopped campaign resumed: the uninterrupted record"
 # a run folder that is a file: the campaign starts the run, the run cannot write (exit 5)
 mkdir -p "$work/failing"
 echo "not a folder" > "$work/failing/small-dig"
