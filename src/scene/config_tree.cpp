@@ -5,6 +5,14 @@
 #include "scene/input_error.h"
 
 namespace scene {
+
+ConfigNode::ConfigNode() = default;
+ConfigNode::ConfigNode(const ConfigNode&) = default;
+ConfigNode::ConfigNode(ConfigNode&&) noexcept = default;
+ConfigNode& ConfigNode::operator=(const ConfigNode&) = default;
+ConfigNode& ConfigNode::operator=(ConfigNode&&) noexcept = default;
+ConfigNode::~ConfigNode() = default;
+
 namespace {
 
 Origin origin_of(const YAML::Node& yaml, const std::string& file) {

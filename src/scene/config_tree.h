@@ -38,6 +38,15 @@ struct ConfigNode {
   Origin key_origin;  // of the key naming this value in its parent map
   mutable bool used = false;  // set by the reader; unused entries are unknown keys
 
+  // defined where ConfigNode is complete: clang (the fuzz build) cannot make them here,
+  // inside the class, for the vector of pairs that holds it
+  ConfigNode();
+  ConfigNode(const ConfigNode&);
+  ConfigNode(ConfigNode&&) noexcept;
+  ConfigNode& operator=(const ConfigNode&);
+  ConfigNode& operator=(ConfigNode&&) noexcept;
+  ~ConfigNode();
+
   const ConfigNode* find(std::string_view key) const;
   ConfigNode* find(std::string_view key);
   // the member named key, appended as Null if absent
