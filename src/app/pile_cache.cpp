@@ -49,6 +49,7 @@ Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, Prog
   if (!request.regenerate && std::filesystem::exists(pile.cache_file)) {
     try {
       pile.state = scene::load_checkpoint(pile.cache_file, scene.key, &extra);
+      scene::check_checkpoint_fits_model(pile.state, model, pile.cache_file);
       pile.protocol = progress_of(extra, pile.cache_file);
       pile.figures = scene::measure_pile(model, pile.state, scene.bin, scene.pile.height_m,
                                          scene.engine.gsd.max_size_m(), scene.pile.half_domain);
@@ -62,6 +63,7 @@ Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, Prog
   scene::PileProgress start;
   if (!request.regenerate && std::filesystem::exists(partial)) {
     pile.state = scene::load_checkpoint(partial, scene.key, &extra);
+    scene::check_checkpoint_fits_model(pile.state, model, partial);
     start = progress_of(extra, partial);
     progress.note("pile: resuming its generation from " + partial.string() + " at t = " +
                   std::to_string(pile.state.time_s) + " s");

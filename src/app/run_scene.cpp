@@ -147,6 +147,14 @@ scene::JsonValue pile_json(const Pile& pile, const scene::PileScene& ps) {
   return json;
 }
 
+dem::State load_dig_checkpoint(const std::filesystem::path& file, std::uint64_t scene_hash, std::string* extra) {
+  try {
+    return scene::load_checkpoint(file, scene_hash, extra);
+  } catch (const scene::CheckpointModelMismatch& e) {
+    throw scene::InputError(std::string(e.what()) + " (was the scene edited since the run started?)");
+  }
+}
+
 }  // namespace
 
 RunResult run_scene(const RunOptions& options) {
@@ -177,6 +185,9 @@ RunResult run_scene(const RunOptions& options) {
   std::vector<render::ForceSample> measured_forces;  // read now: bad data stops the run before any work
   if (!options.measured.empty()) measured_forces = measured_plot_samples(options.measured);
 
+  // a damaged checkpoint is refused before the pile is made or read
+  if (options.resume && std::filesystem::exists(out / "checkpoint.bin"))
+    (void)load_dig_checkpoint(out / "checkpoint.bin", scene_hash, nullptr);
   scene::create_output_folder(out);
   if (!options.resume) write_run_request(out, scene_file, overrides);
   ProgressLine progress(options.progress);
@@ -218,11 +229,8 @@ RunResult run_scene(const RunOptions& options) {
   const bool resuming = options.resume && std::filesystem::exists(checkpoint);
   if (resuming) {
     std::string extra;
-    try {
-      state = scene::load_checkpoint(checkpoint, scene_hash, &extra);
-    } catch (const scene::CheckpointModelMismatch& e) {
-      throw scene::InputError(std::string(e.what()) + " (was the scene edited since the run started?)");
-    }
+    state = load_dig_checkpoint(checkpoint, scene_hash, &extra);
+    scene::check_checkpoint_fits_model(state, model, checkpoint);
     read_dig_bytes(extra, checkpoint, dp, rows, switches);
     progress.note("dig: resuming from " + checkpoint.string() + " at dig time " +
                   std::to_string(state.time_s - dp.dig_start_s) + " s");

@@ -71,6 +71,7 @@ TestBed make_settled_bed(const std::filesystem::path& asset_dir, int particles, 
   if (std::filesystem::exists(file)) {
     try {
       bed.state = scene::load_checkpoint(file, key);
+      scene::check_checkpoint_fits_model(bed.state, bed.model, file);
       if (verbose) std::printf("bench: settled bed loaded from %s\n", file.string().c_str());
       return bed;
     } catch (const scene::InputError& e) {

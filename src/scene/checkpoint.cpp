@@ -190,6 +190,32 @@ dem::State load_checkpoint(const std::filesystem::path& file, std::uint64_t expe
   return s;
 }
 
+void check_checkpoint_fits_model(const dem::State& s, const dem::Model& model, const std::filesystem::path& file) {
+  const auto bad = [&](const std::string& what) {
+    throw InputError(file.string() + ": checkpoint does not fit the scene's model: " + what);
+  };
+  const auto& p = s.particles;
+  for (const int shape : p.shape)
+    if (static_cast<std::size_t>(shape) >= model.shapes.size()) bad("shape index " + std::to_string(shape));
+  for (std::size_t i = 0; i < p.shape.size(); ++i) {
+    const bool finite = std::isfinite(p.size_m[i]) && std::isfinite(p.mass_kg[i]) && p.inertia_kg_m2[i].allFinite() &&
+                        p.position_m[i].allFinite() && p.orientation[i].coeffs().allFinite() &&
+                        p.velocity_m_s[i].allFinite() && p.angular_momentum_kg_m2_s[i].allFinite();
+    if (!finite || !(p.size_m[i] > 0.0) || !(p.mass_kg[i] > 0.0) || !(p.inertia_kg_m2[i].minCoeff() > 0.0))
+      bad("particle " + std::to_string(i) + " is not finite or has no size, mass or inertia");
+  }
+  if (s.bodies.size() != model.bodies.size())
+    bad(std::to_string(s.bodies.size()) + " bodies for " + std::to_string(model.bodies.size()));
+  for (std::size_t b = 0; b < s.bodies.size(); ++b) {
+    const std::size_t parts = model.bodies[b].parts.size();
+    if (s.bodies[b].part_force_N.size() != parts || s.bodies[b].part_torque_N_m.size() != parts)
+      bad("body " + std::to_string(b) + " has other parts");
+  }
+  const auto& n = s.neighbours;
+  if (n.valid && (n.reference_body_pose.size() != s.bodies.size() || n.reference_body_active.size() != s.bodies.size()))
+    bad("the neighbour lists' reference poses are not one per body");
+}
+
 std::uint64_t checkpoint_model_hash(const std::filesystem::path& file) {
   const std::string bytes = read_all(file);
   Reader r{bytes, 0, file.string()};

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "dem/model.h"
 #include "dem/state.h"
 #include "scene/input_error.h"
 
@@ -29,6 +30,13 @@ struct CheckpointModelMismatch : InputError {
 // and CheckpointModelMismatch if it was made for a different model hash.
 dem::State load_checkpoint(const std::filesystem::path& file, std::uint64_t expected_model_hash,
                            std::string* extra = nullptr);
+
+// Throws InputError naming the file if a loaded State does not fit the model it is to be
+// stepped with: a shape index beyond its shapes, other bodies or parts, a particle that is
+// not finite or has no size or mass. (The model hash says the scene is the same; this
+// keeps a checkpoint written by another build, or a forged one, from indexing past the
+// model's arrays.)
+void check_checkpoint_fits_model(const dem::State& state, const dem::Model& model, const std::filesystem::path& file);
 
 // the model hash stored in a checkpoint file
 std::uint64_t checkpoint_model_hash(const std::filesystem::path& file);
