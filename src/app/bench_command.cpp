@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -117,37 +118,41 @@ int bench_command(const Args& args) {
   const std::string png = o.text("--png", "");
   const bool verbose = o.flag("--verbose");
   if (!o.finish()) return kExitUsage;
+  // checked before the bed is made, which takes minutes for a large one
+  double dt_s = 0.0;
+  if (!dt_text.empty()) {
+    char* end = nullptr;
+    dt_s = std::strtod(dt_text.c_str(), &end);
+    if (end == dt_text.c_str() || *end != '\0' || !(dt_s > 0.0) || !std::isfinite(dt_s))
+      return std::fprintf(stderr, "bucketdem bench: --dt expects a positive number of seconds, got '%s'\n",
+                          dt_text.c_str()),
+             kExitUsage;
+  }
   require_folder_path("--cache", cache);
   if (!png.empty()) require_writable_file_path("--png", png);
 
   omp_set_num_threads(threads);
   TestBed bed = make_settled_bed(assets, particles, static_cast<std::uint64_t>(seed), cache, !json);
   dem::State& s = bed.state;
-  if (!dt_text.empty()) {
-    try {
-      bed.model.dt_s = std::stod(dt_text);
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "bucketdem: --dt expects a number of seconds, got '%s'\n", dt_text.c_str());
-      return kExitUsage;
-    }
-    if (!(bed.model.dt_s > 0.0)) return std::fprintf(stderr, "bucketdem: --dt must be > 0\n"), kExitUsage;
-  }
+  if (dt_s > 0.0) bed.model.dt_s = dt_s;
   s.work.neighbour_s = s.work.detection_s = s.work.force_s = s.work.integration_s = 0.0;
   const std::int64_t builds0 = s.neighbours.builds;
   double contacts = 0.0, steady = 0.0;
   // only the steps are timed: the counting below is the bench's own (serial) bookkeeping
   double seconds = 0.0;
   try {
+  dem::check_health(bed.model, s);
   for (int i = 0; i < steps; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     dem::step(bed.model, s);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    dem::check_health(bed.model, s);  // untimed: no figure from a bed that blew up (a --dt too large)
     const dem::SteadyFaceCount c = dem::count_steady_faces(s);
     contacts += static_cast<double>(c.touching);
     steady += static_cast<double>(c.steady);
   }
   } catch (const dem::SimulationError& e) {
-    std::fprintf(stderr, "bucketdem: the simulation blew up: %s\n", e.what());
+    std::fprintf(stderr, "bucketdem bench: the simulation blew up: %s\n", e.what());
     return kExitSimulation;
   }
   const double rate = static_cast<double>(particles) * steps / seconds;
