@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/options.h"
+#include "app/run_settings.h"
 #include "app/pile_cache.h"
 #include "app/repose_calibration.h"
 #include "app/test_bed.h"
@@ -87,8 +88,13 @@ int calibrate_repose_command(const Args& all) {
     return std::fprintf(stderr, "bucketdem calibrate-repose: --target-deg, --tolerance-deg and --step-deg take numbers\n"),
            kExitUsage;
   }
-  if (!(search.target_deg > 0 && search.target_deg < 90 && search.tolerance_deg > 0 && search.step_deg > 0))
-    return std::fprintf(stderr, "bucketdem calibrate-repose: need 0 < target < 90, tolerance > 0, step > 0\n"), kExitUsage;
+  if (!(search.target_deg > 0 && search.target_deg < 90))
+    return std::fprintf(stderr, "bucketdem calibrate-repose: --target-deg must lie in (0, 90), got %s\n", target.c_str()),
+           kExitUsage;
+  if (!(search.tolerance_deg > 0 && std::isfinite(search.tolerance_deg)) || !(search.step_deg > 0 && std::isfinite(search.step_deg)))
+    return std::fprintf(stderr, "bucketdem calibrate-repose: --tolerance-deg and --step-deg must be positive, got %s and %s\n",
+                        tolerance.c_str(), step.c_str()),
+           kExitUsage;
   if (threads > 0) omp_set_num_threads(threads);
   return with_exit_codes("calibrate-repose", [&] {
     const auto pile_scene = [&](double phi_deg) {
@@ -101,6 +107,10 @@ int calibrate_repose_command(const Args& all) {
     // the scene's own value is the start (and the scene must be valid before any work)
     const auto [cfg0, ps0] = pile_scene(std::nan(""));
     search.start_deg = cfg0.get<double>(key, 35.0);
+    // every section read and checked, the searched key among them (a misspelt key is unknown)
+    std::vector<std::string> with_key = overrides;
+    with_key.push_back(key + "=" + scene::format_number(search.start_deg));
+    (void)read_run_settings(scene::Config::load(scene_file, with_key));
     ProgressLine progress(true);
     const ReposeCalibration c = calibrate_repose(search, [&](double phi_deg) {
       const auto [cfg, ps] = pile_scene(phi_deg);
