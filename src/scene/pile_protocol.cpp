@@ -8,6 +8,8 @@
 
 #include "dem/particles.h"
 #include "dem/step.h"
+#include "scene/config_range.h"
+#include "scene/input_error.h"
 #include "scene/particle_fill.h"
 #include "scene/pile_figures.h"
 
@@ -70,8 +72,14 @@ void PileProtocol::drop_batch(dem::State& state) {
   region.min_m = dem::Vec3(bin_.box_min_x_m + gap_m, (settings_.half_domain ? 0.0 : bin_.inner_min_y_m) + gap_m,
                            top_m + gap_m);
   region.max_m = dem::Vec3(bin_.box_max_x_m - gap_m, bin_.inner_max_y_m - gap_m, bin_.wall_top_z_m);
-  if (region.max_m.z() - region.min_m.z() < 2.0 * largest_radius_m(model_, gsd_))
-    throw std::runtime_error("pile: the box is full to its top (z = " + std::to_string(top_m) +
+  const double grain_m = 2.0 * largest_radius_m(model_, gsd_);
+  if (region.max_m.x() - region.min_m.x() < grain_m || region.max_m.y() - region.min_m.y() < grain_m)
+    throw InputError("pile_box.length_m and bin.width_m leave a drop region of " +
+                     format_number(region.max_m.x() - region.min_m.x()) + " m x " +
+                     format_number(region.max_m.y() - region.min_m.y()) + " m, narrower than the largest grain (" +
+                     format_number(grain_m) + " m across)");
+  if (region.max_m.z() - region.min_m.z() < grain_m)
+    throw InputError("pile: the box is full to its top (z = " + std::to_string(top_m) +
                              " m) after " + std::to_string(progress_.batches) + " drops but the surface is at " +
                              std::to_string(progress_.surface_m) + " m, below fill_margin x H = " +
                              std::to_string(settings_.fill_margin * settings_.height_m) +
