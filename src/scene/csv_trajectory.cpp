@@ -33,6 +33,19 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   return fields;
 }
 
+// a cell as shown in a message: at most 40 characters, so that a huge cell is not echoed whole
+std::string shown(std::string_view cell) {
+  constexpr size_t kShown = 40;
+  if (cell.size() <= kShown) return std::string(cell);
+  return std::string(cell.substr(0, kShown)) + "... (" + std::to_string(cell.size()) + " characters)";
+}
+
+std::string quoted(std::string_view cell) {
+  std::string out(1, '"');
+  out.append(shown(cell)).push_back('"');
+  return out;
+}
+
 // "file:row:column: name: message"
 [[noreturn]] void fail(const std::string& file, size_t row, size_t column, const std::string& message) {
   std::string out = file;
@@ -83,13 +96,13 @@ CsvTrajectory CsvTrajectory::parse(std::string_view text, const std::string& fil
       const auto parsed = std::from_chars(fields[c].data(), fields[c].data() + fields[c].size(), v[c]);
       if (fields[c].empty() || parsed.ec != std::errc() || parsed.ptr != fields[c].data() + fields[c].size() ||
           !std::isfinite(v[c]))
-        fail(file_label, row, c + 1, "expected a number, got \"" + std::string(fields[c]) + "\"");
+        fail(file_label, row, c + 1, "expected a number, got " + quoted(fields[c]));
     }
     if (v[2] < 0.0)
-      fail(file_label, row, 3, "the cutting edge at z = " + std::string(fields[2]) +
+      fail(file_label, row, 3, "the cutting edge at z = " + shown(fields[2]) +
                                    " m would lie below the bin's floor (z = 0)");
     if (!knots.empty() && !(v[0] > knots.back().time_s))
-      fail(file_label, row, 1, "times must increase: " + std::string(fields[0]) + " follows " +
+      fail(file_label, row, 1, "times must increase: " + shown(fields[0]) + " follows " +
                                    std::to_string(knots.back().time_s));
     knots.push_back({v[0], PlanarPose{v[1], v[2], v[3] * std::numbers::pi / 180.0}});
   }
