@@ -19,6 +19,10 @@ std::string summarize(const std::vector<ValidationIssue>& issues, std::size_t un
   // the first line names the file: it is the line a command's caller sees first
   if (!issues.empty() && !issues.front().file.empty()) out << issues.front().file << ": ";
   out << "invalid data (" << errors << (errors == 1 ? " error" : " errors") << ")";
+  // and the first error's place and reason, so that the first line alone says what to fix
+  const auto first = std::find_if(issues.begin(), issues.end(),
+                                  [](const ValidationIssue& i) { return i.severity == ValidationIssue::Severity::error; });
+  if (first != issues.end()) out << ": " << first->place_and_message();
   std::size_t shown = 0;
   for (const ValidationIssue& issue : issues) {
     if (shown == kIssuesInMessage) break;
@@ -32,12 +36,15 @@ std::string summarize(const std::vector<ValidationIssue>& issues, std::size_t un
 }  // namespace
 
 std::string ValidationIssue::to_string() const {
+  return file + (row > 0 || column > 0 || !column_name.empty() ? " " : ": ") + place_and_message();
+}
+
+std::string ValidationIssue::place_and_message() const {
   std::ostringstream out;
-  out << file;
-  if (row > 0) out << " row " << row;
-  if (column > 0) out << (row > 0 ? ", " : " ") << "column " << column << " (" << column_name << ")";
-  else if (!column_name.empty()) out << (row > 0 ? ", " : " ") << "column " << column_name;
-  out << ": ";
+  if (row > 0) out << "row " << row;
+  if (column > 0) out << (row > 0 ? ", " : "") << "column " << column << " (" << column_name << ")";
+  else if (!column_name.empty()) out << (row > 0 ? ", " : "") << "column " << column_name;
+  if (row > 0 || column > 0 || !column_name.empty()) out << ": ";
   if (severity == Severity::warning) out << "warning: ";
   out << message;
   return out.str();

@@ -24,6 +24,8 @@ struct ValidationIssue {
 
   // "M.csv row 13, column 3 (fz_N): empty cell"
   std::string to_string() const;
+  // the same without the file: "row 13, column 3 (fz_N): empty cell"
+  std::string place_and_message() const;
 };
 
 // Thrown when measured data (CSV or metadata) cannot be used; carries every
