@@ -6,6 +6,7 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "scene/atomic_file.h"
 #include "analysis/validation_error.h"
@@ -163,7 +164,13 @@ MeasuredMetadata parse_measured_metadata(const std::string& yaml_text, const std
   IssueList issues(file_label);
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
+    if (documents.size() > 1) {
+      issues.error(static_cast<std::size_t>(documents[1].Mark().line + 1), 0, "",
+                   "a second YAML document (after ---): the metadata is one map");
+      issues.throw_if_errors();
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
     issues.error(static_cast<std::size_t>(e.mark.line + 1), 0, "", "not valid YAML: " + e.msg);
     issues.throw_if_errors();

@@ -1,5 +1,8 @@
 #include "analysis/simulation_run.h"
 
+#include <cmath>
+#include <type_traits>
+
 #include <yaml-cpp/yaml.h>
 
 #include <limits>
@@ -24,7 +27,10 @@ std::optional<T> optional_value(const YAML::Node& map, const char* key, IssueLis
   const YAML::Node node = map[key];
   if (!node || node.IsNull()) return std::nullopt;
   try {
-    return node.as<T>();
+    const T value = node.as<T>();
+    if constexpr (std::is_floating_point_v<T>)
+      if (!std::isfinite(value)) throw YAML::Exception(node.Mark(), "not finite");
+    return value;
   } catch (const YAML::Exception&) {
     issues.error(node.Mark().line + 1, 0, key, std::string("unexpected value for '") + key + "'");
     return std::nullopt;
@@ -57,7 +63,10 @@ RunMetadata read_run_json(const std::filesystem::path& path) {
   m.seed = optional_value<std::int64_t>(root, "seed", issues);
   m.first_contact_time_s = optional_value<double>(root, "first_contact_time_s", issues);
   if (const YAML::Node list = root["overrides"]; list && list.IsSequence())
-    for (const YAML::Node& item : list) m.overrides.push_back(item.as<std::string>());
+    for (const YAML::Node& item : list) {
+      if (item.IsScalar()) m.overrides.push_back(item.Scalar());
+      else issues.error(item.Mark().line + 1, 0, "overrides", "expected a list of \"key=value\" strings");
+    }
   if (const YAML::Node pile = root["pile"]; pile && pile.IsMap()) {
     m.pile.height_m = optional_value<double>(pile, "height_m", issues);
     m.pile.slope_deg = optional_value<double>(pile, "slope_deg", issues);
