@@ -31,7 +31,10 @@ void write_png(const Image& image, const std::string& path) {
   }
   std::error_code error;
   std::filesystem::rename(temp, path, error);
-  if (error) throw ImageWriteError("cannot write PNG " + path + ": " + error.message());
+  if (error) {
+    std::remove(temp.c_str());  // no PATH.tmp left behind (PATH a folder, say)
+    throw ImageWriteError("cannot write PNG " + path + ": " + error.message());
+  }
 }
 
 Image read_png(const std::string& path) {
@@ -45,6 +48,10 @@ Image read_png(const std::string& path) {
                          std::to_string(png.height) + " pixels; at most " + std::to_string(kMaxPngSide) +
                          " per side are read");
   }
+  // a 16-bit file without gAMA or sRGB chunks is taken as sRGB, like an 8-bit one: its
+  // 8-bit reading is then its pixels' top byte, not a conversion from linear light
+  // (a 16-bit copy of an 8-bit image reads back as the image)
+  png.flags |= PNG_IMAGE_FLAG_16BIT_sRGB;
   png.format = PNG_FORMAT_RGBA;
   Image image(int(png.width), int(png.height));
   const png_int_32 stride = -png_int_32(png.width * 4);  // bottom-up storage
