@@ -45,7 +45,10 @@ class Options {
 
   long long integer(const std::string& name, long long fallback, long long lo, long long hi) {
     const std::string v = text(name, "");
-    if (v.empty()) return fallback;
+    if (v.empty()) {
+      if (given(name)) error(name + " expects an integer, got ''");
+      return fallback;
+    }
     try {
       size_t used = 0;
       const long long x = std::stoll(v, &used);

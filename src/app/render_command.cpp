@@ -345,6 +345,8 @@ int render_command(const Args& raw) {
                           "bucketdem render: --set %s: only render.KEY=VALUE can be changed (the physics is the run's)\n",
                           s.c_str()),
              kExitUsage;
+  if (o.given("--out") && out.empty())
+    return std::fprintf(stderr, "bucketdem render: --out needs a non-empty path\n"), kExitUsage;
   if (!request.snapshots && !request.video) request.snapshots = true;
   request.run_dir = positionals[0];
   request.out_dir = out.empty() ? request.run_dir / "render" : std::filesystem::path(out);

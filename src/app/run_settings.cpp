@@ -18,6 +18,9 @@ RunSettings read_run_settings(const scene::Config& cfg) {
   if (s.dig.sample_interval_s < s.pile.engine.model.dt_s)
     cfg.fail("output.sample_interval_s", "below the time step " + scene::format_number(s.pile.engine.model.dt_s) +
                                              " s: a load-cell row is the mean over at least one step");
+  if (s.dig.snapshot_interval_s > 0.0 && s.dig.snapshot_interval_s < s.pile.engine.model.dt_s)
+    cfg.fail("output.snapshot_interval_s", "below the time step " + scene::format_number(s.pile.engine.model.dt_s) +
+                                               " s: a snapshot a step at most (0: none)");
   return s;
 }
 
