@@ -7,11 +7,11 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 out=output/demo
-build/bucketdem run scenes/demo.yaml --out "$out"
+build/bucketdem run scenes/demo.yaml --out "$out" --force
 # the shipped synthetic measurement (scenes/measured/small-dig-rig.csv, labelled synthetic):
 # the small dig run with it drawn dashed in the live force plot, then compared with it
 measured=scenes/measured/small-dig-rig.csv
-build/bucketdem run scenes/small-dig.yaml --out "$out/small-dig" --set render.enabled=true --measured "$measured"
+build/bucketdem run scenes/small-dig.yaml --out "$out/small-dig" --force --set render.enabled=true --measured "$measured"
 build/bucketdem compare --measured "$measured" "$out/small-dig" --out "$out/compare"
 # a synthetic "measurement" of the demo's own dig, read by a load cell 12 % too sensitive and
 # with a 3 N offset on the vertical cell, noise and two spikes; diagnose must say so

@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/options.h"
+#include "app/output_claim.h"
 #include "app/output_paths.h"
 #include "app/run_scene.h"
 #include "dem/step.h"
@@ -17,7 +18,7 @@ namespace app {
 namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem run SCENE [--out DIR] [--threads N] [--set key=value ...] [--cache DIR]
-                     [--pile-only] [--measured M.csv] [--regenerate-pile] [--quiet] [--allow-long-run]
+                     [--pile-only] [--measured M.csv] [--regenerate-pile] [--quiet] [--allow-long-run] [--force]
        bucketdem run --resume DIR [--threads N] [--measured M.csv]
 
 Runs a scene (docs/scene-format.md): makes the pile by the paper's protocol, or reuses
@@ -25,7 +26,9 @@ the cached pile made from the same inputs, then drives the bucket along its traj
 and records the load cells at 100 Hz. Writes DIR/forces.csv, run.json, pile.json,
 snapshots/*.vtp (docs/run-output.md).
 
-  --out DIR          run directory (default: output/<scene file name without .yaml>)
+  --out DIR          run directory (default: output/<scene file name without .yaml>); one that
+                     holds another run is refused (exit 5) unless --force
+  --force            clear a run directory that holds another run (its files are deleted)
   --set key=value    override any scene value, e.g. --set contact.particle_bucket.friction_deg=25
                      (repeatable; applied after the scene and the files it extends)
   --threads N        OpenMP threads (default: all cores); results do not depend on it
@@ -79,6 +82,7 @@ int run_command(const Args& all) {
   r.pile_only = o.flag("--pile-only");
   r.measured = o.text("--measured", "");
   r.allow_long_run = o.flag("--allow-long-run");
+  const bool force = o.flag("--force");
   if (!o.finish()) return kExitUsage;
   if ((o.given("--out") && r.out_dir.empty()) || (o.given("--resume") && resume.empty()) || r.cache_dir.empty())
     return std::fprintf(stderr, "bucketdem run: --out, --resume and --cache need a non-empty path\n"), kExitUsage;
@@ -94,6 +98,10 @@ int run_command(const Args& all) {
   return with_exit_codes("run", [&] {
     if (!r.out_dir.empty()) require_folder_path(r.resume ? "--resume" : "--out", r.out_dir);
     require_folder_path("--cache", r.cache_dir);
+    if (!r.resume) {
+      if (r.out_dir.empty()) r.out_dir = std::filesystem::path("output") / std::filesystem::path(r.scene).stem();
+      claim_run_folder("--out", r.out_dir, force);
+    }
     if (r.resume && resumed_run_is_complete(r)) {
       std::printf("run: %s is complete (run.json); nothing to resume\n", r.out_dir.string().c_str());
       return kExitOk;
