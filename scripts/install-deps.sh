@@ -9,6 +9,8 @@ packages=(
   libpng-dev libfreetype-dev fonts-dejavu-core zlib1g-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libnlopt-cxx-dev libboost-math-dev
+  python3                              # tests/bad_inputs/run_cases.py
+  clang libclang-rt-dev libomp-dev     # scripts/fuzz.sh: libFuzzer, ASan, UBSan, OpenMP for clang
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,1 @@
+pile_height_m: [

@@ -1,0 +1,3 @@
+prototypes:
+  - name: t
+    vertices: [[0,0,0],[1,0,0],[0,1,0],[0,0,.nan]]

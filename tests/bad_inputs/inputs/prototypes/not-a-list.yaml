@@ -1,0 +1,1 @@
+prototypes: 3

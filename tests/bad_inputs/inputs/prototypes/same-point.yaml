@@ -1,0 +1,3 @@
+prototypes:
+  - name: t
+    vertices: [[1,1,1],[1,1,1],[1,1,1],[1,1,1]]

@@ -1,0 +1,1 @@
+extends: cycle-a.yaml

@@ -1,0 +1,1 @@
+extends: no-such-base.yaml

@@ -1,0 +1,1 @@
+pile: {height_m: 0.1

@@ -1,0 +1,2 @@
+soil:
+  prototypes: "abc

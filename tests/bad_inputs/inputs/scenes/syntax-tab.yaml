@@ -1,0 +1,2 @@
+pile:
+	height_m: 0.1
