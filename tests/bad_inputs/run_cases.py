@@ -2,7 +2,7 @@
 """Runs every case of cases.txt through the bucketdem binary and checks that bad input is
 refused cleanly: no signal, no hang (a per-case timeout), the case's expected exit code,
 which must be one that README's exit-code table documents for that command, and a first
-stderr line "bucketdem ..." that holds the case's substring (the file and the key or row)
+stderr line "bucketdem ..." (stdout's, when stderr is empty) that holds the case's substring (the file and the key or row)
 and is at most MAX_FIRST_LINE characters long.
 
 cases.txt: one case a line, "CODE<TAB>SUBSTRING<TAB>ARGUMENTS"; '#' starts a comment line.
@@ -81,7 +81,9 @@ def run_case(binary, work, case):
         done = subprocess.run(argv, cwd=out, env=env, capture_output=True, timeout=TIMEOUT_S)
     except subprocess.TimeoutExpired:
         return f"{where}: HANG (no exit in {TIMEOUT_S} s)"
-    first = done.stderr.decode(errors="replace").split("\n", 1)[0]
+    stderr = done.stderr.decode(errors="replace")
+    # a finding that is no error (imgdiff's "DIFFERENT", exit 1) is reported on stdout
+    first = (stderr or done.stdout.decode(errors="replace")).split("\n", 1)[0]
     command = argv[1] if len(argv) > 1 else ""
     if done.returncode < 0:
         return f"{where}: CRASH (signal {-done.returncode}): {first}"
@@ -89,7 +91,7 @@ def run_case(binary, work, case):
         return f"{where}: exit {done.returncode} is not documented for '{command}': {first}"
     if done.returncode != code:
         return f"{where}: exit {done.returncode}, expected {code}: {first}"
-    if code != 0 and (not first.startswith("bucketdem") or substring not in first):
+    if code != 0 and ((stderr and not first.startswith("bucketdem")) or substring not in first):
         return f"{where}: first stderr line lacks '{substring}': {first[:MAX_FIRST_LINE]}"
     if len(first) > MAX_FIRST_LINE:
         return f"{where}: first stderr line of {len(first)} characters: {first[:200]}..."
