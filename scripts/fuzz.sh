@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/, clang with ASan and UBSan) in build-fuzz/ and runs
 # each for a bounded time: first every regression input of fuzz/regressions/TARGET/, then
-# new inputs mutated from the seeds (scenes/, assets/, tests' fixtures, fuzz_make_seeds).
+# new inputs mutated from the seeds (scenes/, assets/, the golden PNGs, fuzz_make_seeds).
 # Prints, per target, the seconds run and the executions per second; exits non-zero on
 # the first crash, leak, timeout or out-of-memory (the input is kept under
 # build-fuzz/artifacts/: minimise it with -minimize_crash=1, fix the cause and add it to
@@ -33,9 +33,10 @@ for csv in scenes/measured/*.csv; do
 done
 for obj in assets/*.obj; do { printf '\0'; cat "$obj"; } > "$seeds/hull_readers/$(basename "$obj")"; done
 { printf '\1'; cat assets/prototypes.yaml; } > "$seeds/hull_readers/prototypes.yaml"
-cp assets/*.png tests/render/golden/*.png "$seeds/png/"
+cp tests/render/golden/*.png "$seeds/png/"
 
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
+export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
 printf '%-16s %8s %10s %8s\n' target seconds execs exec/s

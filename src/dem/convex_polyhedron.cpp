@@ -116,6 +116,11 @@ ConvexPolyhedron ConvexPolyhedron::hull(std::span<const Vec3> points) {
           return p.normal.dot(nrm) > 1.0 - 1e-9 && std::abs(p.offset - off) <= 10 * tol;
         });
         if (!known) planes.push_back({nrm, off});
+        // n points bound at most 2n - 4 faces; many more planes mean that the tolerance
+        // cannot tell the points apart (scales 1e-300 and 1e+300 together), and the
+        // search over them would run for hours
+        if (planes.size() > 8 * points.size())
+          throw GeometryError("the points are numerically degenerate: their scales differ too much for a hull");
       }
   if (planes.size() < 4 || !(tol > 0.0)) throw GeometryError("the points are coplanar: no volume");
 
