@@ -10,6 +10,8 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libnlopt-cxx-dev libboost-math-dev
   slurmctld slurmd slurm-client munge
+  python3                              # tests/bad_inputs/run_cases.py
+  clang libclang-rt-dev libomp-dev     # scripts/fuzz.sh: libFuzzer, ASan, UBSan, OpenMP for clang
 )
 missing=()
 for p in "${packages[@]}"; do

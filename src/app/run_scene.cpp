@@ -244,15 +244,26 @@ DigStart fresh_dig(const Pile& pile, const RunSettings& settings, const std::opt
   return start;
 }
 
-DigStart resumed_dig(const std::filesystem::path& checkpoint, std::uint64_t scene_hash, ProgressLine& progress) {
-  DigStart start;
-  start.resumed = true;
-  std::string extra;
+dem::State load_dig_checkpoint(const std::filesystem::path& file, std::uint64_t scene_hash, std::string* extra) {
   try {
-    start.state = scene::load_checkpoint(checkpoint, scene_hash, &extra);
+    return scene::load_checkpoint(file, scene_hash, extra);
   } catch (const scene::CheckpointModelMismatch& e) {
     throw scene::InputError(std::string(e.what()) + " (was the scene edited since the run started?)");
   }
+}
+
+dem::Model dig_model(const RunSettings& settings) {
+  dem::Model model = settings.pile.engine.model;
+  model.bodies.push_back(settings.bucket.body);
+  return model;
+}
+
+DigStart resumed_dig(const std::filesystem::path& checkpoint, const LoadedScene& loaded, ProgressLine& progress) {
+  DigStart start;
+  start.resumed = true;
+  std::string extra;
+  start.state = load_dig_checkpoint(checkpoint, loaded.scene_hash, &extra);
+  scene::check_checkpoint_fits_model(start.state, dig_model(loaded.settings), checkpoint);
   read_dig_bytes(extra, checkpoint, start.progress, start.rows, start.switches);
   progress.note("dig: resuming from " + checkpoint.string() + " at dig time " +
                 std::to_string(start.state.time_s - start.progress.dig_start_s) + " s");
@@ -326,12 +337,6 @@ class DigRun {
   Clock::time_point dig_clock_, last_checkpoint_, speed_clock_;
   double speed_ = 0.0, steps_since_ = 0.0;
 };
-
-dem::Model dig_model(const RunSettings& settings) {
-  dem::Model model = settings.pile.engine.model;
-  model.bodies.push_back(settings.bucket.body);
-  return model;
-}
 
 DigRun::DigRun(RunContext& context, DigStart start)
     : context_(context),
@@ -559,6 +564,9 @@ RunResult run_scene(const RunOptions& options) {
   const RunRequest request = resolve_request(options);
   const LoadedScene loaded = load_scene(options, request);
   const std::filesystem::path& out = request.out;
+  // a damaged checkpoint is refused before the pile is made or read
+  if (options.resume && std::filesystem::exists(out / "checkpoint.bin"))
+    (void)load_dig_checkpoint(out / "checkpoint.bin", loaded.scene_hash, nullptr);
   scene::create_output_folder(out);
   if (!options.resume) write_run_request(out, request.scene_file, request.overrides);
   ProgressLine progress(options.progress);
@@ -577,7 +585,7 @@ RunResult run_scene(const RunOptions& options) {
   const std::filesystem::path checkpoint = out / "checkpoint.bin";
   const double force_scale = loaded.settings.pile.pile.half_domain ? 2.0 : 1.0;
   DigStart start = options.resume && std::filesystem::exists(checkpoint)
-                       ? resumed_dig(checkpoint, loaded.scene_hash, progress)
+                       ? resumed_dig(checkpoint, loaded, progress)
                        : fresh_dig(pile, loaded.settings, loaded.csv, force_scale);
   RunContext context{request, loaded, pile, progress, t_start, render_wall_s};
   DigRun dig(context, std::move(start));
