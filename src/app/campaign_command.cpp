@@ -33,7 +33,8 @@ constexpr const char* kHelp = R"(usage: bucketdem campaign SCENE... [--out DIR] 
 Runs every SCENE (e.g. scenes/series/*.yaml) as `bucketdem run SCENE --out DIR/NAME`, NAME
 the scene file's name without .yaml: first one --pile-only task for each distinct pile not
 yet in the cache, then the digs. A run folder that holds a complete run of the same request
-is left as it is, one stopped part-way is resumed. Writes DIR/campaign.json (each scene's run folder, state, log and
+is left as it is, one stopped part-way is resumed, one that holds anything else (a failed
+run, another request) is cleared and run again. Writes DIR/campaign.json (each scene's run folder, state, log and
 state_hash) and DIR/logs/*.log. The results do not depend on the executor.
 
   --out DIR            campaign folder (default: output/campaign)
@@ -81,6 +82,8 @@ Args run_arguments(const RunOptions& r, int threads, bool pile_only) {
   Args a{"run", std::filesystem::absolute(r.scene).string(), "--out", std::filesystem::absolute(r.out_dir).string(),
          "--cache", std::filesystem::absolute(r.cache_dir).string(), "--threads", std::to_string(threads), "--quiet"};
   if (pile_only) a.push_back("--pile-only");
+  // the campaign's own folder, holding a failed run or another request: made again
+  if (std::filesystem::exists(r.out_dir)) a.push_back("--force");
   for (const std::string& o : r.overrides) a.insert(a.end(), {"--set", o});
   return a;
 }
