@@ -9,6 +9,7 @@ packages=(
   libpng-dev libfreetype-dev fonts-dejavu-core zlib1g-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libnlopt-cxx-dev libboost-math-dev
+  libxml2-dev
 )
 missing=()
 for p in "${packages[@]}"; do

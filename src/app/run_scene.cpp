@@ -24,6 +24,7 @@
 #include "scene/binary_io.h"
 #include "scene/bucket_settings.h"
 #include "scene/checkpoint.h"
+#include "scene/contact_network.h"
 #include "scene/csv_trajectory.h"
 #include "scene/dig_settings.h"
 #include "scene/input_error.h"
@@ -32,7 +33,10 @@
 #include "scene/operator_model.h"
 #include "scene/pile_scene.h"
 #include "scene/trajectory_settings.h"
+#include "scene/pvd_collection.h"
+#include "scene/vtk_contacts.h"
 #include "scene/vtk_particles.h"
+#include "scene/vtk_tool.h"
 #include "scene/output_folder.h"
 
 namespace app {
@@ -315,6 +319,7 @@ class DigRun {
   scene::PlanarPose pose_;
   EngineStats engine_;
   std::vector<dem::ConvexPolyhedron> prototypes_;  // for the snapshots
+  std::vector<double> snapshot_times_s_;  // dig time of each snapshot so far (the .pvd's)
   std::optional<RunRenderer> renderer_;
   std::vector<render::ForceSample> plot_forces_;  // the live plot's, zeroed at the first contact
   bool contact_known_ = false;
@@ -357,6 +362,10 @@ DigRun::DigRun(RunContext& context, DigStart start)
   // at (time - start) may differ from it in the last bit from the loop's (t + dt)
   if (!start.resumed) state_.bodies[static_cast<size_t>(bucket_body_)].pose = pose_.to_pose();
   for (const dem::ParticleShape& s : model_.shapes) prototypes_.push_back(s.shape);
+  // a resumed run's collections go on from the snapshots it made before
+  for (int k = 0; k < dp_.snapshots; ++k)
+    snapshot_times_s_.push_back(
+        scene::read_vtp_time(context.request.out / "snapshots" / snapshot_name("dig", k)));
   const RenderOutputSettings& render_settings = settings_.render;
   if (render_settings.enabled)
     renderer_.emplace(render_settings, context.request.out, "dig", bucket_.mesh_file, bucket_body_);
@@ -461,13 +470,28 @@ void DigRun::checkpoint_if_due(Clock::time_point now) {
   last_checkpoint_ = now;
 }
 
+// snapshots/dig-NNNN.vtp (the grains), contacts-NNNN.vtp (the contact network) and
+// bucket-NNNN.vtp, and the three series' .pvd collections with the dig times
 void DigRun::snapshot() {
   const dem::Particles& p = state_.particles;
+  const double time_s = state_.time_s - dp_.dig_start_s;
   const std::filesystem::path folder = context_.request.out / "snapshots";
   scene::create_output_folder(folder);
+  const scene::ContactNetwork network = scene::contact_network(model_, state_);
   scene::write_particles_vtp(folder / snapshot_name("dig", dp_.snapshots),
-                             {state_.time_s - dp_.dig_start_s, p.position_m, p.orientation, p.size_m, p.shape,
-                              p.velocity_m_s, prototypes_});
+                             {time_s, p.position_m, p.orientation, p.size_m, p.shape, p.velocity_m_s, prototypes_,
+                              network.angular_velocity_rad_s, network.contact_force_N});
+  scene::write_contacts_vtp(folder / snapshot_name("contacts", dp_.snapshots), time_s, network, p.position_m);
+  const std::size_t bucket = static_cast<std::size_t>(bucket_body_);
+  scene::write_tool_vtp(folder / snapshot_name("bucket", dp_.snapshots), time_s, model_.bodies[bucket],
+                        state_.bodies[bucket]);
+  snapshot_times_s_.push_back(time_s);
+  for (const char* series : {"dig", "contacts", "bucket"}) {
+    std::vector<scene::CollectionEntry> entries;
+    for (std::size_t k = 0; k < snapshot_times_s_.size(); ++k)
+      entries.push_back({snapshot_times_s_[k], snapshot_name(series, static_cast<int>(k))});
+    scene::write_pvd(folder / (std::string(series) + ".pvd"), entries);
+  }
   ++dp_.snapshots;
 }
 

@@ -21,8 +21,11 @@ namespace {
 void check_sizes(const ParticleSnapshot& s) {
   const size_t n = s.positions_m.size();
   if (s.orientations.size() != n || s.sizes_m.size() != n || s.shape_ids.size() != n ||
-      (!s.velocities_m_s.empty() && s.velocities_m_s.size() != n))
-    throw std::invalid_argument("write_particles_vtp: positions, orientations, sizes, shape ids and velocities differ in length");
+      (!s.velocities_m_s.empty() && s.velocities_m_s.size() != n) ||
+      (!s.angular_velocities_rad_s.empty() && s.angular_velocities_rad_s.size() != n) ||
+      (!s.contact_forces_N.empty() && s.contact_forces_N.size() != n))
+    throw std::invalid_argument("write_particles_vtp: positions, orientations, sizes, shape ids, velocities and "
+                                "contact forces differ in length");
   for (int id : s.shape_ids)
     if (id < 0 || static_cast<size_t>(id) >= s.prototypes.size())
       throw std::invalid_argument("write_particles_vtp: shape id " + std::to_string(id) + " has no prototype");
@@ -34,6 +37,16 @@ void per_face(std::ostream& out, const ParticleSnapshot& s, F value_of) {
   for (size_t p = 0; p < s.positions_m.size(); ++p) {
     const auto faces = s.prototypes[static_cast<size_t>(s.shape_ids[p])].faces().size();
     for (size_t f = 0; f < faces; ++f) out << value_of(p) << ' ';
+    out << '\n';
+  }
+}
+
+// a 3-vector per face of every particle; an empty array writes zeros
+void per_face_vector(std::ostream& out, const ParticleSnapshot& s, std::span<const dem::Vec3> values) {
+  for (size_t p = 0; p < s.positions_m.size(); ++p) {
+    const dem::Vec3 v = values.empty() ? dem::Vec3::Zero() : values[p];
+    const auto faces = s.prototypes[static_cast<size_t>(s.shape_ids[p])].faces().size();
+    for (size_t f = 0; f < faces; ++f) out << v.x() << ' ' << v.y() << ' ' << v.z() << ' ';
     out << '\n';
   }
 }
@@ -103,6 +116,13 @@ void write_particles_vtp(const std::filesystem::path& file, const ParticleSnapsh
   per_face(out, s, [&](size_t p) { return s.sizes_m[p]; });
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"speed_m_s\" format=\"ascii\">\n";
   per_face(out, s, [&](size_t p) { return s.velocities_m_s.empty() ? 0.0 : s.velocities_m_s[p].norm(); });
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity_m_s\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  per_face_vector(out, s, s.velocities_m_s);
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"angular_velocity_rad_s\" NumberOfComponents=\"3\" "
+         "format=\"ascii\">\n";
+  per_face_vector(out, s, s.angular_velocities_rad_s);
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"contact_force_N\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  per_face_vector(out, s, s.contact_forces_N);
   out << "</DataArray>\n</CellData>\n";
 
   out << "</Piece>\n</PolyData>\n</VTKFile>\n";

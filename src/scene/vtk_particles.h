@@ -1,7 +1,8 @@
 // Particle snapshots as VTK XML PolyData (.vtp) that ParaView opens: each particle is
 // its prototype polyhedron scaled by its size, rotated and moved, written as polygons,
-// with per-polygon data id, shape_id, size_m and speed_m_s (one value per face, the
-// same for all faces of a particle, so that colouring by any of them works at once).
+// with per-polygon data id, shape_id, size_m, speed_m_s and the vectors velocity_m_s,
+// angular_velocity_rad_s and contact_force_N (one value per face, the same for all faces
+// of a particle, so that colouring by any of them works at once).
 // Input is plain arrays, not the engine's State. Written atomically.
 #pragma once
 
@@ -22,14 +23,16 @@ struct ParticleSnapshot {
   std::span<const int> shape_ids;                // index into prototypes
   std::span<const dem::Vec3> velocities_m_s;     // empty: speeds written as 0
   std::span<const dem::ConvexPolyhedron> prototypes;
+  std::span<const dem::Vec3> angular_velocities_rad_s;  // world frame; empty: written as 0
+  std::span<const dem::Vec3> contact_forces_N;          // sum over each particle's contacts; empty: 0
 };
 
 // Throws std::invalid_argument for arrays of different lengths or a bad shape id,
 // OutputError when the file cannot be written.
 void write_particles_vtp(const std::filesystem::path& file, const ParticleSnapshot& snapshot);
 
-// What read_particles_vtp gives back: the writer's input, owned. Velocities are not in
-// the file, only their magnitudes.
+// What read_particles_vtp gives back: the poses, sizes, shapes and speeds of the writer's
+// input, owned (the vectors are for ParaView).
 struct ParticleSnapshotData {
   double time_s = 0.0;
   std::vector<dem::Vec3> positions_m;

@@ -75,7 +75,7 @@ class RenderCommand : public ::testing::Test {
       std::snprintf(name, sizeof name, "dig-%04d.vtp", s);
       std::filesystem::create_directories(run_ / "snapshots");
       scene::write_particles_vtp(run_ / "snapshots" / name,
-                                 {0.5 * s, positions, orientations, sizes, shapes, velocities, prototypes});
+                                 {0.5 * s, positions, orientations, sizes, shapes, velocities, prototypes, {}, {}});
     }
 
     // forces.csv as LoadCellRecorder writes it: rows at 0.01 ... 1.2 s, first contact at 0.2 s

@@ -25,3 +25,10 @@ add_test(NAME run.kill_and_resume_trajectory
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume_trajectory.sh $<TARGET_FILE:bucketdem>
           ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml ${CMAKE_CURRENT_BINARY_DIR}/work-trajectory)
 set_tests_properties(run.kill_and_resume_trajectory PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 600)
+# ParaView (pvpython) opens the snapshots' collections and the contact network: a documented
+# check (docs/run-output.md), skipped where ParaView is not installed (it is not a build dependency)
+add_test(NAME paraview.open_outputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview_check.sh $<TARGET_FILE:bucketdem>
+          ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml ${CMAKE_CURRENT_BINARY_DIR}/work-paraview)
+set_tests_properties(paraview.open_outputs PROPERTIES LABELS paraview ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 300
+  SKIP_RETURN_CODE 77)

@@ -4,6 +4,8 @@
 # forces.csv is byte-identical to the uninterrupted run's on 1 thread. (The resumed run
 # once took the bucket's pose from the trajectory at (time - start), which differs in
 # the last bit from the loop's (t + dt): the records parted from the first resumed row.)
+# The snapshots too (grains, contact network, bucket, the .pvd collections) are the same
+# files byte for byte.
 # Usage: kill_and_resume_trajectory.sh BUCKETDEM SCENE WORK
 set -euo pipefail
 bin=$1 scene=$2 work=$3
@@ -26,5 +28,8 @@ for fraction in 15 50 85; do
   echo "killed at $(wc -l < "$dir/forces.csv") of $total lines"
   "$bin" run --resume "$dir" --cache "$work/cache" --threads 2 --quiet > /dev/null
   cmp "$work/whole/forces.csv" "$dir/forces.csv"
+  diff -r "$work/whole/snapshots" "$dir/snapshots" > /dev/null ||
+    { echo "killed at $fraction %: the resumed run's snapshots differ from the uninterrupted run's"; exit 1; }
 done
-echo "every resumed run: forces.csv identical to the uninterrupted run's ($total lines)"
+[ "$(ls "$work/whole/snapshots" | wc -l)" -ge 6 ] || { echo "too few snapshots: $(ls "$work/whole/snapshots")"; exit 1; }
+echo "every resumed run: forces.csv and snapshots/ identical to the uninterrupted run's ($total lines)"

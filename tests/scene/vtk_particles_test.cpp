@@ -146,7 +146,7 @@ struct RandomSnapshot {
     }
   }
   scene::ParticleSnapshot view(double time_s) const {
-    return {time_s, positions, orientations, sizes, shapes, velocities, prototypes};
+    return {time_s, positions, orientations, sizes, shapes, velocities, prototypes, {}, {}};
   }
 };
 
@@ -175,7 +175,7 @@ TEST(VtkParticles, ReadingBackGivesThePosesSizesShapesAndSpeeds) {
   // and written again it is the same file, up to the last printed digit
   const auto again = dir.path() / "again.vtp";
   scene::write_particles_vtp(again, {back.time_s, back.positions_m, back.orientations, back.sizes_m, back.shape_ids,
-                                     {}, snap.prototypes});
+                                     {}, snap.prototypes, {}, {}});
   const scene::ParticleSnapshotData twice = scene::read_particles_vtp(again, snap.prototypes);
   for (std::size_t i = 0; i < snap.positions.size(); ++i)
     EXPECT_LT((twice.positions_m[i] - back.positions_m[i]).norm(), 1e-7);
