@@ -12,6 +12,7 @@ packages=(
   slurmctld slurmd slurm-client munge
   python3                              # tests/bad_inputs/run_cases.py
   clang libclang-rt-dev libomp-dev     # scripts/fuzz.sh: libFuzzer, ASan, UBSan, OpenMP for clang
+  libxml2-dev
 )
 missing=()
 for p in "${packages[@]}"; do
