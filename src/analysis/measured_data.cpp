@@ -31,11 +31,11 @@ MeasuredData validate_measured(MeasuredCsv csv, const MeasuredMetadata& metadata
 
 MeasuredData load_measured(const std::filesystem::path& csv_path, const std::filesystem::path& metadata_path,
                            const RecordCheckOptions& options) {
-  // the CSV first: a missing record is named as such, not as its missing metadata
-  MeasuredCsv csv = read_measured_csv(csv_path);
+  // a missing record is named as such, not as its missing metadata
+  if (!std::filesystem::exists(csv_path)) (void)read_measured_csv(csv_path);
   const MeasuredMetadata metadata =
       read_measured_metadata(metadata_path.empty() ? metadata_path_for(csv_path) : metadata_path);
-  return validate_measured(std::move(csv), metadata, options);
+  return validate_measured(read_measured_csv(csv_path), metadata, options);
 }
 
 MeasuredMetadata series_metadata(std::span<const MeasuredData> series) {
