@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, runs the test suite, then fuzzes the input readers for
-# a bounded time (scripts/fuzz.sh; BUCKETDEM_FUZZ_SECONDS per target, 0 to skip).
+# Installs what is missing, builds and runs the test suite; with BUCKETDEM_FUZZ_SECONDS=N
+# it then fuzzes the input readers N seconds a target (scripts/fuzz.sh). Off by default: the
+# sanitized clang build of the readers alone takes longer than the suite on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" -LE long "$@"
-seconds=${BUCKETDEM_FUZZ_SECONDS:-20}
+seconds=${BUCKETDEM_FUZZ_SECONDS:-0}
 [ "$seconds" = 0 ] || scripts/fuzz.sh "$seconds"
