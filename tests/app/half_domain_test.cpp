@@ -80,6 +80,9 @@ std::filesystem::path run_dir(const std::filesystem::path& dir, bool half, int s
 void expect_no_grain_across_the_plane(const std::filesystem::path& half_run) {
   int snapshots = 0;
   for (const auto& e : std::filesystem::directory_iterator(half_run / "snapshots")) {
+    // the grains' files (beside them: the contact network, the bucket, the .pvd collections)
+    const std::string name = e.path().filename().string();
+    if (!name.starts_with("dig-") || e.path().extension() != ".vtp") continue;
     // corners may press into the frictionless plate (the contact's overlap), centres stay out
     EXPECT_GT(lowest_grain_centre_y_m(e.path()), 0.0) << e.path();
     ++snapshots;

@@ -81,7 +81,7 @@ void make_baselines(int first, int last, const std::string& scene = kScene, cons
   for (int k = first; k <= last; ++k) {
     const fs::path dir = work / ("base-" + std::to_string(k));
     const app_test::Result r =
-        run("run " + scene + " --set seed=" + std::to_string(k) + " --out " + path(dir) + " --quiet" + common());
+        run("run " + scene + " --set seed=" + std::to_string(k) + " --out " + path(dir) + " --quiet --force" + common());
     ASSERT_EQ(r.code, 0) << r.output;
   }
 }
