@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scene/atomic_file.h"
+#include "scene/vtp_header.h"
 
 namespace scene {
 
@@ -31,12 +32,8 @@ void write_contacts_vtp(const std::filesystem::path& file, double time_s, const 
 
   AtomicFile atomic(file);
   std::ostream& out = atomic.stream();
-  out << std::setprecision(9);
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-         "<PolyData>\n<FieldData>\n"
-         "<DataArray type=\"Float64\" Name=\"TIME\" NumberOfTuples=\"1\" format=\"ascii\">"
-      << time_s << "</DataArray>\n</FieldData>\n<Piece NumberOfPoints=\"" << points.size()
+  write_vtp_opening(out, time_s);
+  out << "</FieldData>\n<Piece NumberOfPoints=\"" << points.size()
       << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << network.links.size()
       << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
   out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "scene/atomic_file.h"
+#include "scene/vtp_header.h"
 #include "scene/input_error.h"
 
 namespace scene {
@@ -63,15 +64,8 @@ void write_particles_vtp(const std::filesystem::path& file, const ParticleSnapsh
 
   AtomicFile atomic(file);
   std::ostream& out = atomic.stream();
-  out << std::setprecision(9);
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-         "<PolyData>\n"
-         "<FieldData>\n"
-         "<DataArray type=\"Float64\" Name=\"TIME\" NumberOfTuples=\"1\" format=\"ascii\">"
-      << s.time_s
-      << "</DataArray>\n"
-         "</FieldData>\n"
+  write_vtp_opening(out, s.time_s);
+  out << "</FieldData>\n"
          "<Piece NumberOfPoints=\""
       << points << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << polys
       << "\">\n";

@@ -3,6 +3,7 @@
 #include <iomanip>
 
 #include "scene/atomic_file.h"
+#include "scene/vtp_header.h"
 
 namespace scene {
 
@@ -17,13 +18,8 @@ void write_tool_vtp(const std::filesystem::path& file, double time_s, const dem:
   const dem::Quat q = pose.orientation;
   AtomicFile atomic(file);
   std::ostream& out = atomic.stream();
-  out << std::setprecision(9);
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-         "<PolyData>\n<FieldData>\n"
-         "<DataArray type=\"Float64\" Name=\"TIME\" NumberOfTuples=\"1\" format=\"ascii\">"
-      << time_s << "</DataArray>\n"
-      << "<DataArray type=\"Float64\" Name=\"position_m\" NumberOfComponents=\"3\" NumberOfTuples=\"1\" "
+  write_vtp_opening(out, time_s);
+  out << "<DataArray type=\"Float64\" Name=\"position_m\" NumberOfComponents=\"3\" NumberOfTuples=\"1\" "
          "format=\"ascii\">"
       << pose.position_m.x() << ' ' << pose.position_m.y() << ' ' << pose.position_m.z() << "</DataArray>\n"
       << "<DataArray type=\"Float64\" Name=\"orientation_wxyz\" NumberOfComponents=\"4\" NumberOfTuples=\"1\" "
