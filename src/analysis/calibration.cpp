@@ -135,7 +135,21 @@ class Evaluator {
     return static_cast<int>(needed.size());
   }
 
+  // has the runs that evaluating these thetas needs made at once (problem.prepare_runs)
+  void prepare(const std::vector<std::vector<double>>& thetas) const {
+    if (!problem_.prepare_runs) return;
+    std::vector<std::pair<std::size_t, std::vector<std::string>>> needed;
+    for (const std::vector<double>& theta : thetas)
+      for (const CalibrationRecord& r : problem_.records) {
+        std::pair<std::size_t, std::vector<std::string>> run{r.simulator, overrides(theta, r.simulator)};
+        if (!cache_[r.simulator].contains(run.second) && std::find(needed.begin(), needed.end(), run) == needed.end())
+          needed.push_back(std::move(run));
+      }
+    if (!needed.empty()) problem_.prepare_runs(needed);
+  }
+
   Evaluation evaluate(const std::vector<double>& theta) {
+    prepare({theta});
     Evaluation e;
     for (std::size_t k = 0; k < problem_.records.size(); ++k) {
       const CalibrationRecord& r = problem_.records[k];
@@ -402,12 +416,19 @@ void CalibrationStages::fitted_parameters(const std::vector<double>& theta) {
 std::vector<std::size_t> CalibrationStages::uncertainty_probes(const std::vector<double>& theta) {
   std::vector<std::size_t> probes;
   if (!options_.uncertainty) return probes;
+  std::vector<std::vector<double>> planned;  // the probes within the budget, made at once
+  int runs = evaluator_.runs();
   for (std::size_t j = 0; j < p_; ++j) {
     const CalibrationParameter& q = parameters_[j];
     std::vector<double> probe = theta;
     const double h = options_.fd_step_fraction * (q.upper - q.lower);
     probe[j] = theta[j] + h <= q.upper ? theta[j] + h : theta[j] - h;
-    if (evaluator_.runs() + evaluator_.misses(probe) > options_.max_runs) break;
+    runs += evaluator_.misses(probe);
+    if (runs > options_.max_runs) break;
+    planned.push_back(probe);
+  }
+  evaluator_.prepare(planned);
+  for (const std::vector<double>& probe : planned) {
     record_trial(probe, evaluator_.evaluate(probe), "uncertainty");
     probes.push_back(cal_.trials.size() - 1);
   }

@@ -71,6 +71,9 @@ struct CalibrationRecord {
 struct CalibrationProblem {
   std::vector<CalibrationRecord> records;
   std::vector<Simulator> simulators;     // called with the parameters' --set overrides
+  // makes the runs of these (simulator, overrides) at once, before the simulators are called
+  // for them (side by side, or on a cluster); empty: each run is made when called for
+  std::function<void(const std::vector<std::pair<std::size_t, std::vector<std::string>>>&)> prepare_runs;
   // per simulator: its scene's values of the effects (app::scene_effect_values), so that a
   // relative effect (particle_size) multiplies that scene's own value; empty: baselines
   std::vector<std::vector<std::pair<std::string, double>>> scene_values;

@@ -306,6 +306,9 @@ class DiagnosisStages {
   }
   // a re-simulation with `overrides`, aligned like the baseline's and on the measured grid
   Record simulate(const std::vector<std::string>& overrides);
+  // has the runs of these requests made at once (input.prepare_runs), before they are simulated
+  void prepare(const std::vector<std::vector<std::string>>& requests) const;
+  std::vector<std::vector<std::string>> screening_runs(const std::vector<std::string>& names) const;
   std::vector<std::string> on_pile(std::size_t pile, std::vector<std::string> overrides) const;
   const Record& reference_for(const EffectInfo& effect, std::size_t pile);
   ModelFit fit_terms(const std::vector<std::string>& terms);
@@ -360,6 +363,32 @@ Record DiagnosisStages::simulate(const std::vector<std::string>& overrides) {
   return on_grid(align_simulation(a_.measured, input_.simulator(overrides), input_.alignment).record, a_.measured.time_s);
 }
 
+void DiagnosisStages::prepare(const std::vector<std::vector<std::string>>& requests) const {
+  if (input_.simulator && input_.prepare_runs && !requests.empty()) input_.prepare_runs(requests);
+}
+
+// every run the screening of `names` spends on probes and references (probe_response)
+std::vector<std::vector<std::string>> DiagnosisStages::screening_runs(const std::vector<std::string>& names) const {
+  std::vector<std::vector<std::string>> out;
+  bool references = false;
+  for (const std::string& name : names) {
+    const EffectInfo* info = find_effect(name);
+    if (!info || info->kind != EffectKind::physical || (options_.skip_unimplemented && !info->implemented)) continue;
+    try {
+      const double key_value = scene_key_value(*info, input_.scene_values);
+      const double baseline = model_value(*info, input_.scene_values);
+      for (std::size_t p = 0; p < piles_.size(); ++p)
+        for (double probe : probe_values_for(*info, baseline))
+          out.push_back(on_pile(p, {scene_override(*info, probe, key_value)}));
+      references = references || !info->other_grains;
+    } catch (const std::exception&) {  // the screening reports it
+    }
+  }
+  if (references)
+    for (std::size_t p = 0; p < piles_.size(); ++p) out.push_back(on_pile(p, {}));
+  return out;
+}
+
 std::vector<std::string> DiagnosisStages::on_pile(std::size_t pile, std::vector<std::string> overrides) const {
   overrides.insert(overrides.begin(), piles_[pile].begin(), piles_[pile].end());
   return overrides;
@@ -399,6 +428,9 @@ ModelFit DiagnosisStages::extended_fit(const std::string& name, const std::vecto
     const int runs_before = d_.runs_spent;
     try {
       const double key_value = scene_key_value(*info, input_.scene_values);
+      std::vector<std::vector<std::string>> batch;
+      for (std::size_t k = 0; k < piles_.size(); ++k) batch.push_back(on_pile(k, {scene_override(*info, *next, key_value)}));
+      prepare(batch);
       for (std::size_t k = 0; k < piles_.size(); ++k)
         per_pile[k].add(*next, force_difference(simulate(on_pile(k, {scene_override(*info, *next, key_value)})),
                                                 reference_for(*info, k)));
@@ -690,6 +722,9 @@ Record DiagnosisStages::extend_and_confirm() {
   const EffectInfo* unpaired = nullptr;
   for (const std::string& s : physical)
     if (find_effect(s)->other_grains) unpaired = find_effect(s);
+  std::vector<std::vector<std::string>> batch;
+  for (std::size_t p = 0; p < piles_.size(); ++p) batch.push_back(on_pile(p, d_.extended_overrides));
+  prepare(batch);
   Record reference_run = centre_;
   const double share = 1.0 / static_cast<double>(piles_.size());
   for (std::size_t p = 0; p < piles_.size(); ++p) {
@@ -761,6 +796,7 @@ Diagnosis DiagnosisStages::run() {
   std::vector<std::string> names = input_.candidates;
   if (names.empty())
     for (const EffectInfo& e : effect_catalogue()) names.push_back(e.name);
+  prepare(screening_runs(names));
   for (const std::string& name : names) screen_candidate(name);
   forward_selection();
   finish(extend_and_confirm());

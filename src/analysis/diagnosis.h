@@ -107,6 +107,7 @@ struct DiagnosisInput {
   // within this and the lab's uncertainty together
   double simulated_bulk_unit_weight_scatter_kN_m3 = 0.0;
   Simulator simulator;                           // empty: physical candidates are skipped
+  RunBatch prepare_runs;                         // empty: each run is made when the simulator is called
   // the piles a physical candidate is probed on, each as overrides added to every run of it
   // (e.g. {"seed=2"}); their responses are averaged (response_scatter.h). Empty: one pile,
   // the simulator's own

@@ -22,6 +22,9 @@ namespace analysis {
 
 // Runs the scene with these `--set` overrides and returns its forces.csv record.
 using Simulator = std::function<Record(const std::vector<std::string>& overrides)>;
+// Makes the runs of these override sets at once (side by side, or on a cluster), so that
+// the Simulator's later calls for them find them made. The records do not depend on it.
+using RunBatch = std::function<void(const std::vector<std::vector<std::string>>& requests)>;
 
 struct PhysicalResponse {
   std::string effect;

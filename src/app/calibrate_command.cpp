@@ -14,6 +14,7 @@
 #include "analysis/validation_error.h"
 #include "app/analysis_command_support.h"
 #include "app/cached_scene_simulator.h"
+#include "app/executor_options.h"
 #include "app/exit_codes.h"
 #include "app/options.h"
 #include "app/scene_effect_values.h"
@@ -28,6 +29,8 @@ namespace {
 constexpr const char* kHelp = R"(usage: bucketdem calibrate --measured M.csv [--measured M2.csv ...] --scene S [--scene S2 ...]
                            --param NAME[=LO:HI[:START]] [--param ...] [--max-runs N]
                            [--set key=value ...] [--out DIR] [--json FILE] [--threads N] [--cache DIR]
+                           [--executor local|slurm] [--jobs N] [--retry] [--partition P]
+                           [--time-limit T] [--sbatch-arg ARG ...] [--poll-s S]
 
 Fits physical parameters of the effect catalogue (docs/analysis.md) to the measured
 records together, by re-simulating the scene at trial values chosen by NLopt's
@@ -51,7 +54,8 @@ inflated for the time-correlation of DEM residuals (effective sample count).
   --out DIR          calibration.json, report.md, calibrated.yaml and runs/run-HASH/
                      (default output/calibrate/<name of the first M>)
   --json FILE        also write the calibration JSON to FILE ("-": stdout)
-  --threads N        OpenMP threads per run (default: all cores)
+  --threads N        OpenMP threads per run (default: all cores; with --jobs N: the cores / N;
+                     slurm: 1)
   --cache DIR        where piles are cached (default: output/cache)
 
 Each run is a `bucketdem run` of the scene with the --set overrides plus the trial's,
@@ -59,6 +63,9 @@ in DIR/runs/run-HASH/, reused when complete: a run at the same values is never
 repeated, within one calibration or across invocations. calibrated.yaml extends the
 scene with the fitted values (with several scenes: calibrated-<scene name>.yaml each).
 
+Where the runs are made (the calibration does not depend on it); a trial's runs (one per
+scene) and the uncertainty's runs are made at once:
+{executor options}
 Exit codes: 0 calibration written (a fit at a bound is a result, see its notes), 2 bad
 command line (unknown or non-calibratable parameter, bounds outside the catalogue
 range), 3 bad input file (measured record, scene), 4 a simulation blew up.
@@ -72,14 +79,18 @@ int calibrate_command(const Args& raw) {
   const std::vector<std::string> scenes = take_repeated(args, "--scene");
   const std::vector<std::string> param_specs = take_repeated(args, "--param");
   const std::vector<std::string> sets = take_repeated(args, "--set");
-  Options o(args, kHelp);
+  ExecutorOptions run_on;
+  run_on.sbatch_extra = take_sbatch_args(args);
+  const std::string help = with_executor_help(kHelp);
+  Options o(args, help.c_str());
   if (o.help()) return kExitOk;
   const long long max_runs = o.integer("--max-runs", 12, 1, 1000);
   const std::string out_text = o.text("--out", "");
   const std::string json_path = o.text("--json", "");
   const long long threads = o.integer("--threads", 0, 0, 1024);
   const std::string cache_dir = o.text("--cache", "output/cache");
-  if (!o.finish()) return kExitUsage;
+  const bool executor_ok = read_executor_options(o, run_on);
+  if (!o.finish() || !executor_ok) return kExitUsage;
   if (measured_paths.empty()) return std::fprintf(stderr, "bucketdem: calibrate needs --measured M.csv\n"), kExitUsage;
   if (scenes.empty()) return std::fprintf(stderr, "bucketdem: calibrate needs --scene S\n"), kExitUsage;
   if (scenes.size() != 1 && scenes.size() != measured_paths.size())
@@ -120,6 +131,12 @@ int calibrate_command(const Args& raw) {
     // one simulator per distinct scene: records of one scene share its runs
     std::map<std::string, std::size_t> simulator_of;
     std::vector<std::string> record_scenes, simulator_scenes;
+    std::vector<SceneRequests> requests;
+    const int run_threads = run_on.spawns_runs() ? threads_per_run(run_on, static_cast<int>(threads)) : static_cast<int>(threads);
+    std::shared_ptr<ExecutorRuns> runs;
+    if (run_on.spawns_runs())
+      runs = std::make_shared<ExecutorRuns>(make_executor(run_on, run_threads, out_dir / "runs" / "slurm"), run_threads,
+                                            out_dir / "runs", run_on.retry);
     for (std::size_t k = 0; k < measured.size(); ++k) {
       const std::string& s = scenes.size() == 1 ? scenes.front() : scenes[k];
       record_scenes.push_back(s);
@@ -128,11 +145,18 @@ int calibrate_command(const Args& raw) {
         simulator_scenes.push_back(s);
         // the scene's own values: the start, and the base of a relative effect (particle_size)
         problem.scene_values.push_back(scene_effect_values(s, sets));
-        problem.simulators.push_back(
-            cached_scene_simulator(s, sets, out_dir / "runs", cache_dir, static_cast<int>(threads), true));
+        requests.push_back({s, sets, out_dir / "runs", cache_dir, run_threads, true, {}});
+        problem.simulators.push_back(runs ? executor_scene_simulator(requests.back(), runs)
+                                          : cached_scene_simulator(requests.back()));
       }
       problem.records.push_back({measured_paths[k], &measured[k], simulator_of[s]});
     }
+    if (runs)
+      problem.prepare_runs = [&requests, runs](const std::vector<std::pair<std::size_t, std::vector<std::string>>>& batch) {
+        std::vector<RunOptions> todo;
+        for (const auto& [simulator, overrides] : batch) todo.push_back(requests[simulator].request(overrides));
+        runs->make(todo);
+      };
     analysis::CalibrationOptions options;
     options.max_runs = static_cast<int>(max_runs);
     int trial = 0;

@@ -9,7 +9,10 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/executor_options.h"
+#include "app/executor_runs.h"
 #include "app/exit_codes.h"
+#include "app/run_tasks.h"
 #include "app/options.h"
 #include "app/run_settings.h"
 #include "app/pile_cache.h"
@@ -28,6 +31,8 @@ namespace {
 constexpr const char* kHelp = R"(usage: bucketdem calibrate-repose SCENE [--target-deg A] [--tolerance-deg T]
                                   [--key KEY] [--max-trials N] [--step-deg S]
                                   [--set key=value ...] [--cache DIR] [--json FILE] [--threads N]
+                                  [--executor local|slurm] [--retry] [--partition P] [--time-limit T]
+                                  [--sbatch-arg ARG ...] [--poll-s S]
 
 Makes the scene's pile (pile protocol, docs/scene-format.md) with different friction
 angles until its slope lies within the tolerance of the target, as the paper did by
@@ -42,30 +47,61 @@ hand (31 deg reached with phi = 35 deg). Prints every trial and the angle found.
   --set key=value    scene overrides (repeatable), applied before the trials' friction
   --cache DIR        pile cache (default output/cache): trials already made are reused
   --json FILE        write the trials and the result as JSON
-  --threads N        OpenMP threads (default: all cores)
+  --threads N        OpenMP threads (default: all cores; slurm: 1)
+  --executor local   the piles made in this process (default)
+  --executor slurm   each trial's pile a Slurm task (`bucketdem run --pile-only`; the cache
+                     on a filesystem the nodes share, the tasks' logs in CACHE/tasks/logs).
+                     The trials depend on each other: one runs at a time
+  --retry            a failed task once more
+  --partition P, --time-limit T, --sbatch-arg ARG, --poll-s S   as for campaign
 
 Exit codes: 0 converged, 1 not converged (the closest trial is reported), 2 bad
 command line, 3 bad scene, 4 a pile blew up.
 )";
 
+RunOptions trial_request(const std::string& scene_file, std::vector<std::string> overrides, const std::string& key,
+                         double phi_deg, const std::filesystem::path& cache) {
+  overrides.push_back(key + "=" + scene::format_number(phi_deg));
+  RunOptions r;
+  r.scene = scene_file;
+  r.overrides = overrides;
+  r.cache_dir = cache;
+  return r;
+}
+
+// the trial's pile made by a `run --pile-only` task (then found in the cache); a failed
+// task throws, naming its log
+void make_pile_as_task(RunExecutor& executor, const RunOptions& r, int threads, bool retry) {
+  const std::filesystem::path work = r.cache_dir / "tasks";
+  std::filesystem::create_directories(work / "logs");
+  for (const TaskOutcome& o : run_tasks(executor, pile_tasks({r}, work / "piles", work / "logs", threads), retry))
+    if (!o.succeeded) throw std::runtime_error(o.name + ": " + o.state + ", log " + o.log.string());
+  if (interrupted()) throw RunsInterrupted{};
+}
+
 }  // namespace
 
 int calibrate_repose_command(const Args& all) {
-  static const std::set<std::string> kValued = {"--target-deg", "--tolerance-deg", "--key", "--max-trials",
-                                                "--step-deg", "--cache", "--json", "--threads"};
+  static const std::set<std::string> kValued = {"--target-deg", "--tolerance-deg", "--key",       "--max-trials",
+                                                "--step-deg",   "--cache",         "--json",      "--threads",
+                                                "--executor",   "--partition",     "--time-limit", "--poll-s",
+                                                "--jobs"};
+  ExecutorOptions run_on;
+  Args args = all;
+  run_on.sbatch_extra = take_sbatch_args(args);
   Args rest;
   std::string scene_file;
   std::vector<std::string> overrides;
-  for (size_t i = 0; i < all.size(); ++i) {
-    if (all[i] == "--set" && i + 1 < all.size()) {
-      overrides.push_back(all[++i]);
-    } else if (kValued.contains(all[i]) && i + 1 < all.size()) {
-      rest.push_back(all[i]);
-      rest.push_back(all[++i]);
-    } else if (!all[i].starts_with("-") && scene_file.empty()) {
-      scene_file = all[i];
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--set" && i + 1 < args.size()) {
+      overrides.push_back(args[++i]);
+    } else if (kValued.contains(args[i]) && i + 1 < args.size()) {
+      rest.push_back(args[i]);
+      rest.push_back(args[++i]);
+    } else if (!args[i].starts_with("-") && scene_file.empty()) {
+      scene_file = args[i];
     } else {
-      rest.push_back(all[i]);
+      rest.push_back(args[i]);
     }
   }
   Options o(rest, kHelp);
@@ -78,7 +114,11 @@ int calibrate_repose_command(const Args& all) {
   const std::filesystem::path cache = o.text("--cache", "output/cache");
   const std::string json_file = o.text("--json", "");
   const int threads = static_cast<int>(o.integer("--threads", 0, 0, 1024));
-  if (!o.finish()) return kExitUsage;
+  const bool executor_ok = read_executor_options(o, run_on);
+  if (!o.finish() || !executor_ok) return kExitUsage;
+  if (run_on.jobs != 1)
+    return std::fprintf(stderr, "bucketdem calibrate-repose: --jobs: the trials depend on each other, one at a time\n"),
+           kExitUsage;
   if (scene_file.empty()) return std::fprintf(stderr, "bucketdem calibrate-repose: no SCENE (see --help)\n"), kExitUsage;
   try {
     search.target_deg = std::stod(target);
@@ -111,9 +151,14 @@ int calibrate_repose_command(const Args& all) {
     std::vector<std::string> with_key = overrides;
     with_key.push_back(key + "=" + scene::format_number(search.start_deg));
     (void)read_run_settings(scene::Config::load(scene_file, with_key));
+    const int task_threads = threads_per_run(run_on, threads);
+    const std::unique_ptr<RunExecutor> executor =
+        run_on.spawns_runs() ? make_executor(run_on, task_threads, cache / "tasks" / "slurm") : nullptr;
     ProgressLine progress(true);
     const ReposeCalibration c = calibrate_repose(search, [&](double phi_deg) {
       const auto [cfg, ps] = pile_scene(phi_deg);
+      if (executor) make_pile_as_task(*executor, trial_request(scene_file, overrides, key, phi_deg, cache), task_threads,
+                                      run_on.retry);
       const Pile pile = obtain_pile(ps, {cache, 60.0, false}, progress);
       progress.note("trial: " + key + " = " + scene::format_number(phi_deg) + " deg -> slope " +
                     std::to_string(pile.figures.slope.angle_deg) + " deg (" + std::to_string(pile.figures.particles) +

@@ -7,15 +7,16 @@
 #include <map>
 #include <set>
 #include <string>
-#include <thread>
 
 #include <yaml-cpp/yaml.h>
 
 #include "app/commands.h"
+#include "app/executor_options.h"
 #include "app/exit_codes.h"
 #include "app/options.h"
 #include "app/output_paths.h"
 #include "app/run_executor.h"
+#include "app/run_tasks.h"
 #include "app/run_scene.h"
 #include "app/run_settings.h"
 #include "scene/config.h"
@@ -59,12 +60,10 @@ Exit codes: 0 every run complete, 1 a run failed (its log named), 2 bad command 
 
 struct CampaignOptions {
   std::vector<std::filesystem::path> scenes;
-  std::vector<std::string> overrides, sbatch_extra;
+  std::vector<std::string> overrides;
   std::filesystem::path out_dir = "output/campaign", cache_dir = "output/cache";
-  std::string executor = "local", partition, time_limit;
-  int jobs = 1, threads = 0;
-  bool retry = false;
-  double poll_s = 5.0;
+  ExecutorOptions run_on;
+  int threads = 0;
 };
 
 // a scene's run: its request and what became of it
@@ -74,64 +73,6 @@ struct SceneRun {
   std::filesystem::path log;
   bool complete = false;
 };
-
-Args run_arguments(const RunOptions& r, int threads, bool pile_only) {
-  if (!pile_only && std::filesystem::exists(r.out_dir / "checkpoint.bin"))  // a run stopped part-way: continued
-    return {"run", "--resume", std::filesystem::absolute(r.out_dir).string(), "--cache",
-            std::filesystem::absolute(r.cache_dir).string(), "--threads", std::to_string(threads), "--quiet"};
-  Args a{"run", std::filesystem::absolute(r.scene).string(), "--out", std::filesystem::absolute(r.out_dir).string(),
-         "--cache", std::filesystem::absolute(r.cache_dir).string(), "--threads", std::to_string(threads), "--quiet"};
-  if (pile_only) a.push_back("--pile-only");
-  // the campaign's own folder, holding a failed run or another request: made again
-  if (std::filesystem::exists(r.out_dir)) a.push_back("--force");
-  for (const std::string& o : r.overrides) a.insert(a.end(), {"--set", o});
-  return a;
-}
-
-// the tasks' outcomes, with one more try of the failed ones if asked
-std::vector<TaskOutcome> run_tasks(RunExecutor& executor, const std::vector<RunTask>& tasks, bool retry) {
-  std::vector<TaskOutcome> out = executor.run(tasks);
-  if (!retry || interrupted()) return out;
-  std::vector<RunTask> again;
-  std::vector<size_t> where;
-  for (size_t k = 0; k < out.size(); ++k)
-    if (!out[k].succeeded) again.push_back(tasks[k]), where.push_back(k);
-  if (again.empty()) return out;
-  std::printf("campaign: %zu task(s) failed; running them once more\n", again.size());
-  const std::vector<TaskOutcome> second = executor.run(again);
-  for (size_t k = 0; k < where.size(); ++k) out[where[k]] = second[k];
-  return out;
-}
-
-// one --pile-only task per distinct pile of the runs that is not in the cache yet
-std::vector<RunTask> pile_tasks(const std::vector<SceneRun>& runs, const CampaignOptions& c, int threads) {
-  std::set<std::string> keys;
-  std::vector<RunTask> tasks;
-  for (const SceneRun& r : runs) {
-    if (r.complete) continue;
-    const scene::Config cfg = scene::Config::load(r.request.scene, r.request.overrides);
-    const std::string key = scene::hex_key(read_run_settings(cfg).pile.key);
-    if (std::filesystem::exists(c.cache_dir / "piles" / ("pile-" + key + ".ckpt")) || !keys.insert(key).second)
-      continue;
-    RunOptions pile = r.request;
-    pile.out_dir = c.out_dir / "piles" / key;
-    tasks.push_back({"pile " + key + " (" + r.name + ")", run_arguments(pile, threads, true),
-                     c.out_dir / "logs" / ("pile-" + key + ".log")});
-  }
-  return tasks;
-}
-
-std::unique_ptr<RunExecutor> make_executor(const CampaignOptions& c, int threads) {
-  if (c.executor == "local") return local_executor(c.jobs);
-  SlurmSettings s;
-  s.cpus_per_task = threads;
-  s.partition = c.partition;
-  s.time_limit = c.time_limit;
-  s.extra = c.sbatch_extra;
-  s.poll_s = c.poll_s;
-  s.work_dir = std::filesystem::absolute(c.out_dir / "slurm");
-  return slurm_executor(s);
-}
 
 void write_campaign_json(const CampaignOptions& c, const std::vector<SceneRun>& runs) {
   auto list = scene::JsonValue::array();
@@ -149,14 +90,13 @@ void write_campaign_json(const CampaignOptions& c, const std::vector<SceneRun>& 
     list.push(item);
   }
   scene::write_file_atomically(c.out_dir / "campaign.json",
-                               scene::JsonValue::object().set("executor", c.executor).set("runs", list).dump() + "\n");
+                               scene::JsonValue::object().set("executor", c.run_on.executor).set("runs", list).dump() + "\n");
 }
 
 int run_campaign(const CampaignOptions& c) {
   require_folder_path("--out", c.out_dir);
   require_folder_path("--cache", c.cache_dir);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = c.threads > 0 ? c.threads : c.executor == "local" ? std::max(1, cores / c.jobs) : 1;
+  const int threads = threads_per_run(c.run_on, c.threads);
   std::vector<SceneRun> runs;
   for (const std::filesystem::path& scene : c.scenes) {
     SceneRun r;
@@ -170,9 +110,13 @@ int run_campaign(const CampaignOptions& c) {
     runs.push_back(r);
   }
   std::filesystem::create_directories(c.out_dir / "logs");
-  const std::unique_ptr<RunExecutor> executor = make_executor(c, threads);
+  const std::unique_ptr<RunExecutor> executor = make_executor(c.run_on, threads, c.out_dir / "slurm");
   bool piles_ok = true;
-  for (const TaskOutcome& o : run_tasks(*executor, pile_tasks(runs, c, threads), c.retry)) {
+  std::vector<RunOptions> to_run;
+  for (const SceneRun& r : runs)
+    if (!r.complete) to_run.push_back(r.request);
+  for (const TaskOutcome& o : run_tasks(*executor, pile_tasks(to_run, c.out_dir / "piles", c.out_dir / "logs", threads),
+                                        c.run_on.retry)) {
     std::printf("campaign: %s: %s\n", o.name.c_str(), o.state.c_str());
     if (!o.succeeded) std::printf("campaign:   log %s\n", o.log.string().c_str()), piles_ok = false;
   }
@@ -180,12 +124,12 @@ int run_campaign(const CampaignOptions& c) {
   std::vector<size_t> of_run;
   for (size_t k = 0; k < runs.size(); ++k) {
     if (runs[k].complete) continue;
-    runs[k].log = c.out_dir / "logs" / (runs[k].name + ".log");
-    digs.push_back({runs[k].name, run_arguments(runs[k].request, threads, false), runs[k].log});
+    digs.push_back(dig_task(runs[k].request, c.out_dir / "logs", threads));
+    runs[k].log = digs.back().log;
     of_run.push_back(k);
   }
   if (piles_ok && !interrupted()) {
-    const std::vector<TaskOutcome> done = run_tasks(*executor, digs, c.retry);
+    const std::vector<TaskOutcome> done = run_tasks(*executor, digs, c.run_on.retry);
     for (size_t k = 0; k < done.size(); ++k) {
       SceneRun& r = runs[of_run[k]];
       r.state = done[k].state;
@@ -208,40 +152,31 @@ int run_campaign(const CampaignOptions& c) {
 
 int campaign_command(const Args& all) {
   // positional scenes and the repeatable options are taken out before the strict parser
-  static const std::set<std::string> kValued = {"--out",       "--executor",   "--jobs",   "--threads-per-run",
-                                                "--cache",     "--partition",  "--time-limit", "--poll-s"};
+  static const std::set<std::string> kValued = {"--out",   "--executor",  "--jobs",       "--threads-per-run",
+                                                "--cache", "--partition", "--time-limit", "--poll-s"};
   CampaignOptions c;
+  Args args = all;
+  c.run_on.sbatch_extra = take_sbatch_args(args);
   Args rest;
-  for (size_t i = 0; i < all.size(); ++i) {
-    const bool repeatable = all[i] == "--set" || all[i] == "--sbatch-arg";
-    if (repeatable || kValued.contains(all[i])) {
-      if (i + 1 >= all.size()) return std::fprintf(stderr, "bucketdem campaign: %s needs a value\n", all[i].c_str()), kExitUsage;
-      if (all[i] == "--set") c.overrides.push_back(all[++i]);
-      else if (all[i] == "--sbatch-arg") c.sbatch_extra.push_back(all[++i]);
-      else rest.push_back(all[i]), rest.push_back(all[++i]);
-    } else if (all[i].starts_with("--sbatch-arg=")) {
-      c.sbatch_extra.push_back(all[i].substr(std::string("--sbatch-arg=").size()));
-    } else if (!all[i].starts_with("-")) {
-      c.scenes.push_back(all[i]);
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--set" || kValued.contains(args[i])) {
+      if (i + 1 >= args.size())
+        return std::fprintf(stderr, "bucketdem campaign: %s needs a value\n", args[i].c_str()), kExitUsage;
+      if (args[i] == "--set") c.overrides.push_back(args[++i]);
+      else rest.push_back(args[i]), rest.push_back(args[++i]);
+    } else if (!args[i].starts_with("-")) {
+      c.scenes.push_back(args[i]);
     } else {
-      rest.push_back(all[i]);
+      rest.push_back(args[i]);
     }
   }
   Options o(rest, kHelp);
   if (o.help()) return kExitOk;
   c.out_dir = o.text("--out", c.out_dir.string());
   c.cache_dir = o.text("--cache", c.cache_dir.string());
-  c.executor = o.text("--executor", c.executor);
-  c.jobs = static_cast<int>(o.integer("--jobs", 1, 1, 256));
   c.threads = static_cast<int>(o.integer("--threads-per-run", 0, 1, 1024));
-  c.retry = o.flag("--retry");
-  c.partition = o.text("--partition", "");
-  c.time_limit = o.text("--time-limit", "");
-  c.poll_s = static_cast<double>(o.integer("--poll-s", 5, 1, 3600));
-  if (!o.finish()) return kExitUsage;
-  if (c.executor != "local" && c.executor != "slurm")
-    return std::fprintf(stderr, "bucketdem campaign: --executor must be local or slurm, got '%s'\n", c.executor.c_str()),
-           kExitUsage;
+  const bool executor_ok = read_executor_options(o, c.run_on);
+  if (!o.finish() || !executor_ok) return kExitUsage;
   if (c.scenes.empty()) return std::fprintf(stderr, "bucketdem campaign: no SCENE given (see --help)\n"), kExitUsage;
   std::set<std::string> names;
   for (const std::filesystem::path& scene : c.scenes)

@@ -15,6 +15,7 @@
 #include "app/analysis_command_support.h"
 #include "app/cached_scene_simulator.h"
 #include "app/commands.h"
+#include "app/executor_options.h"
 #include "app/exit_codes.h"
 #include "app/scene_effect_values.h"
 #include "scene/input_error.h"
@@ -31,7 +32,8 @@ namespace {
 constexpr const char* kHelp = R"(usage: bucketdem diagnose --measured M.csv [M2.csv ...] --runs RUN_DIR [RUN_DIR ...] [--scene S]
                           [--candidates A,B,...] [--max-effects N] [--out DIR] [--json FILE]
                           [--runs-dir DIR] [--cache DIR] [--threads N] [--probe-piles N]
-                          [--probe-extensions N] [--unweighted]
+                          [--probe-extensions N] [--unweighted] [--executor local|slurm] [--jobs N]
+                          [--retry] [--partition P] [--time-limit T] [--sbatch-arg ARG ...] [--poll-s S]
 
 Names the cause of a disagreement between a measurement and the simulation, from the
 catalogue of effects (docs/analysis.md). The baseline runs (replicates with different
@@ -64,7 +66,8 @@ more larger than any random transient of the runs, at times where none has one.
   --runs-dir DIR     where the re-simulations go (default OUT/runs); diagnoses sharing it
                      reuse each other's runs
   --cache DIR        the pile cache of the re-simulations (default output/cache)
-  --threads N        threads of each re-simulation (default: all)
+  --threads N        threads of each re-simulation (default: all; with --jobs N: the
+                     cores / N; slurm: 1)
   --probe-piles N    probe each physical candidate on the piles (seeds) of the first N
                      baseline runs and average the responses (default 3, at most the
                      runs given): on one pile the difference a parameter makes is mostly
@@ -82,6 +85,9 @@ more larger than any random transient of the runs, at times where none has one.
                      noise), so that a quiet phase (the bucket in the air) pins an offset
                      that the dig's chaos hides (docs/analysis.md)
 
+Where the re-simulations are made (the diagnosis does not depend on it: each is a
+`bucketdem run` of the same request); a screening's runs are made at once:
+{executor options}
 Without --scene, physical candidates are listed as skipped (they need re-simulation).
 With it, each re-simulation is a `bucketdem run` of the scene with the first baseline
 run's overrides, a probe pile's seed and the candidate's, in RUNS_DIR/run-HASH/ (reused
@@ -99,13 +105,30 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
+// the re-simulations: in this process, or through the executor (made at once where the
+// diagnosis knows them in advance)
+void set_simulator(analysis::DiagnosisInput& input, SceneRequests requests, const ExecutorOptions& run_on) {
+  if (!run_on.spawns_runs()) {
+    input.simulator = cached_scene_simulator(requests);
+    return;
+  }
+  requests.threads = threads_per_run(run_on, requests.threads);
+  auto runs = std::make_shared<ExecutorRuns>(make_executor(run_on, requests.threads, requests.runs_dir / "slurm"),
+                                             requests.threads, requests.runs_dir, run_on.retry);
+  input.simulator = executor_scene_simulator(requests, runs);
+  input.prepare_runs = executor_scene_batch(requests, runs);
+}
+
 }  // namespace
 
 int diagnose_command(const Args& raw) {
   Args args = raw;
   const std::vector<std::string> runs = take_list(args, "--runs");
   const std::vector<std::string> measured_paths = take_list(args, "--measured");
-  Options o(args, kHelp);
+  ExecutorOptions run_on;
+  run_on.sbatch_extra = take_sbatch_args(args);
+  const std::string help = with_executor_help(kHelp);
+  Options o(args, help.c_str());
   if (o.help()) return kExitOk;
   const std::string scene = o.text("--scene", "");
   const std::string candidates_text = o.text("--candidates", "");
@@ -118,7 +141,8 @@ int diagnose_command(const Args& raw) {
   const long long probe_piles = o.integer("--probe-piles", 3, 1, 100);
   const long long probe_extensions = o.integer("--probe-extensions", 1, 0, 10);
   const bool weighted = !o.flag("--unweighted");
-  if (!o.finish()) return kExitUsage;
+  const bool executor_ok = read_executor_options(o, run_on);
+  if (!o.finish() || !executor_ok) return kExitUsage;
   if (measured_paths.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --measured M.csv\n"), kExitUsage;
   if (runs.empty()) return std::fprintf(stderr, "bucketdem: diagnose needs --runs RUN_DIR [...]\n"), kExitUsage;
   const std::vector<std::string> candidates = split_list(candidates_text);
@@ -167,10 +191,12 @@ int diagnose_command(const Args& raw) {
     // physical candidates: the scene re-run with the first baseline run's overrides and
     // seed plus the candidate's; each run in its own folder, reused when complete
     if (!scene.empty()) input.scene_values = scene_effect_values(scene, baseline_overrides);
-    if (!scene.empty())
-      input.simulator = cached_scene_simulator(scene, baseline_overrides,
-                                               runs_dir_text.empty() ? out_dir / "runs" : std::filesystem::path(runs_dir_text), cache_dir, threads,
-                                               true, std::vector<std::filesystem::path>(runs.begin(), runs.end()));
+    if (!scene.empty()) {
+      const SceneRequests requests{scene, baseline_overrides,
+                                   runs_dir_text.empty() ? out_dir / "runs" : std::filesystem::path(runs_dir_text),
+                                   cache_dir, threads, true, std::vector<std::filesystem::path>(runs.begin(), runs.end())};
+      set_simulator(input, requests, run_on);
+    }
     analysis::DiagnosisOptions options;
     options.max_effects = static_cast<std::size_t>(max_effects);
     options.max_probe_extensions = static_cast<std::size_t>(probe_extensions);

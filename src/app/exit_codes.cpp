@@ -8,6 +8,7 @@
 
 #include "analysis/validation_error.h"
 #include "app/commands.h"
+#include "app/executor_runs.h"
 #include "dem/step.h"
 #include "render/png_io.h"
 #include "scene/atomic_file.h"
@@ -26,6 +27,9 @@ int fail(const char* command, int code, const std::string& what) {
 int report_current_exception(const char* command) {
   try {
     throw;
+  } catch (const RunsInterrupted&) {
+    return fail(command, kExitFailure, "interrupted (Ctrl-C): the runs finished so far are kept, and the same command "
+                                       "goes on from them");
   } catch (const scene::OutputError& e) {
     return fail(command, kExitOutput, e.what());
   } catch (const render::ImageWriteError& e) {

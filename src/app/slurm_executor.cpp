@@ -58,8 +58,7 @@ class SlurmExecutor : public RunExecutor {
     watch_interrupts();
     const std::filesystem::path script = write_script(tasks);
     const std::string job = submit(script, tasks.size());
-    std::printf("campaign: %zu task(s) submitted as Slurm job array %s\n", tasks.size(), job.c_str());
-    std::fflush(stdout);
+    std::fprintf(stderr, "bucketdem: %zu task(s) submitted as Slurm job array %s\n", tasks.size(), job.c_str());
     const bool cancelled = !wait_for(job);
     std::map<int, std::pair<std::string, std::string>> states = final_states(job);
     std::vector<TaskOutcome> out;

@@ -206,6 +206,53 @@ TEST(Calibration, AHiddenValueBeyondABoundGivesAFitAtTheBound) {
   EXPECT_NE(calibration_summary(c).find("at the upper bound"), std::string::npos);
 }
 
+// Every run is announced before it is simulated: a trial's runs of its two scenes together,
+// the uncertainty's finite differences (two parameters x two scenes) in one batch; the
+// calibration is the same with the batches as without.
+TEST(Calibration, EveryRunIsAnnouncedInABatchBeforeItIsSimulated) {
+  const std::vector<std::string> narrow = {"bin.width_m=0.6"}, wide = {"bin.width_m=0.9"};
+  const MeasuredData a = measured_at({narrow[0], friction(31.0), "contact.particle_particle.rolling_resistance=0.1"});
+  const MeasuredData b = measured_at({wide[0], friction(31.0), "contact.particle_particle.rolling_resistance=0.1"}, 7);
+  auto calibrated = [&](bool batched, std::size_t* largest, int* unannounced) {
+    CountingSurrogate scene_a{narrow, {}}, scene_b{wide, {}};
+    std::set<std::pair<std::size_t, std::vector<std::string>>> announced;
+    CalibrationProblem problem;
+    const Simulator sa = scene_a.simulator(), sb = scene_b.simulator();
+    problem.simulators = {[&, sa](const std::vector<std::string>& o) {
+                            *unannounced += announced.contains({0, o}) ? 0 : 1;
+                            return sa(o);
+                          },
+                          [&, sb](const std::vector<std::string>& o) {
+                            *unannounced += announced.contains({1, o}) ? 0 : 1;
+                            return sb(o);
+                          }};
+    if (batched)
+      problem.prepare_runs = [&](const std::vector<std::pair<std::size_t, std::vector<std::string>>>& batch) {
+        *largest = std::max(*largest, batch.size());
+        announced.insert(batch.begin(), batch.end());
+      };
+    problem.records = {{"a.csv", &a, 0}, {"b.csv", &b, 1}};
+    problem.parameters = {parse_calibration_parameter("interface_friction"),
+                          parse_calibration_parameter("rolling_resistance")};
+    CalibrationOptions options;
+    options.max_runs = 12;
+    return calibrate(problem, options);
+  };
+  std::size_t largest = 0;
+  int unannounced_plain = 0, unannounced = 0;
+  const Calibration plain = calibrated(false, &largest, &unannounced_plain);
+  const Calibration batched = calibrated(true, &largest, &unannounced);
+  EXPECT_GT(unannounced_plain, 0) << "without batches no run is announced";
+  EXPECT_EQ(unannounced, 0);
+  EXPECT_EQ(largest, 4u) << "the uncertainty: two parameters on two scenes";
+  ASSERT_EQ(plain.trials.size(), batched.trials.size());
+  for (std::size_t k = 0; k < plain.trials.size(); ++k) {
+    EXPECT_EQ(plain.trials[k].values, batched.trials[k].values);
+    EXPECT_EQ(plain.trials[k].objective, batched.trials[k].objective);
+  }
+  EXPECT_EQ(plain.parameters[0].sigma, batched.parameters[0].sigma);
+}
+
 TEST(Calibration, RespectsTheRunBudgetAndNeverRepeatsARun) {
   const MeasuredData m1 = measured_at({friction(30.0), "contact.particle_particle.rolling_resistance=0.1"});
   const MeasuredData m2 = measured_at({friction(30.0), "contact.particle_particle.rolling_resistance=0.1"}, 5);

@@ -17,7 +17,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
+#include <functional>
+#include <set>
 
 #include "analysis/aligned_comparison.h"
 #include "analysis/diagnosis.h"
@@ -44,6 +47,8 @@ struct Case {
   double unit_weight_scale = 1.0;  // the lab's unit weight times this: a pile unlike the simulated ones
   std::size_t spikes = 0;
   std::vector<std::string> candidates;  // empty: the whole catalogue
+  RunBatch prepare_runs;                                         // given to the diagnosis
+  std::function<void(const std::vector<std::string>&)> on_simulate;  // sees each simulator call
 };
 
 struct Outcome {
@@ -110,9 +115,11 @@ Outcome run_case(const Case& c, DiagnosisOptions options = {}) {
   in.simulated_bulk_unit_weight_kN_m3 = unit_weight.mean;
   in.simulated_bulk_unit_weight_scatter_kN_m3 = unit_weight.next_sigma;
   in.candidates = c.candidates;
-  in.simulator = [](const std::vector<std::string>& overrides) {
+  in.simulator = [&c](const std::vector<std::string>& overrides) {
+    if (c.on_simulate) c.on_simulate(overrides);
     return testing::surrogate_run(testing::parameters_from_overrides(overrides), 1);  // the reference seed
   };
+  in.prepare_runs = c.prepare_runs;
   out.diagnosis = diagnose(in, options);
   if (std::getenv("BUCKETDEM_DEBUG_DIAGNOSIS")) {
     DiagnosisReportInput report{"m.csv", {}, &out.aligned, &out.diagnosis};
@@ -231,6 +238,37 @@ TEST(Diagnosis, FindsAHiddenPhysicalEffectByResimulation) {
   EXPECT_EQ(d.effects.front().evidence.component, Component::horizontal);
   EXPECT_GT(d.runs_spent, 0);
   expect_gain(d);
+}
+
+// Every run a diagnosis spends is announced in a batch before it is simulated (the
+// screening's at once), so that an executor can make them side by side; the diagnosis is
+// the same with the batches as without.
+TEST(Diagnosis, EveryRunIsAnnouncedInABatchBeforeItIsSimulated) {
+  Case c;
+  c.truth.friction_deg = 43.0;
+  c.truth_overrides = {"contact.particle_bucket.friction_deg=43"};
+  c.candidates = {"sensor_offset", "interface_friction", "rolling_resistance"};
+  const Outcome plain = run_case(c);
+  std::set<std::vector<std::string>> announced;
+  std::size_t largest = 0, batches = 0, calls = 0, unannounced = 0;
+  c.prepare_runs = [&](const std::vector<std::vector<std::string>>& batch) {
+    largest = std::max(largest, batch.size());
+    ++batches;
+    announced.insert(batch.begin(), batch.end());
+  };
+  c.on_simulate = [&](const std::vector<std::string>& overrides) {
+    ++calls;
+    if (!announced.contains(overrides)) ++unannounced;
+  };
+  const Outcome batched = run_case(c);
+  EXPECT_GT(calls, 0u);
+  EXPECT_EQ(unannounced, 0u) << "of " << calls << " simulator calls";
+  EXPECT_GE(largest, 4u) << "the screening's probes of two physical candidates, in one batch";
+  EXPECT_GE(batches, 2u) << "the screening and the confirmation";
+  ASSERT_EQ(plain.diagnosis.runs_spent, batched.diagnosis.runs_spent);
+  const DiagnosisReportInput a{"m.csv", {}, &plain.aligned, &plain.diagnosis};
+  const DiagnosisReportInput b{"m.csv", {}, &batched.aligned, &batched.diagnosis};
+  EXPECT_EQ(diagnosis_json(a).dump(), diagnosis_json(b).dump());
 }
 
 // The paper's case: the model's particles are larger than the real ones; the

@@ -20,7 +20,7 @@ for name in small-dig small-dig-fine; do
   [ "$(grep state_hash "$work/local/$name/run.json")" = "$(grep state_hash "$work/slurm/$name/run.json")" ]
 done
 echo "local and slurm: the same forces.csv and state hashes"
-again=$("$bin" campaign "${scenes[@]}" "${short[@]}" --executor slurm --poll-s 1 --out "$work/slurm" --cache "$work/cache-slurm")
+again=$("$bin" campaign "${scenes[@]}" "${short[@]}" --executor slurm --poll-s 1 --out "$work/slurm" --cache "$work/cache-slurm" 2>&1)
 if grep -q submitted <<< "$again"; then echo "a complete campaign was submitted again: $again"; exit 1; fi
 # a local campaign stopped by SIGINT part-way stops its run (which keeps its checkpoint);
 # the same command resumes it, and the record is the uninterrupted one's
@@ -45,7 +45,7 @@ mkdir -p "$work/failing"
 echo "not a folder" > "$work/failing/small-dig"
 set +e
 failed=$("$bin" campaign "${scenes[0]}" "${short[@]}" --executor slurm --poll-s 1 --retry \
-  --out "$work/failing" --cache "$work/cache-slurm")
+  --out "$work/failing" --cache "$work/cache-slurm" 2>&1)
 code=$?
 set -e
 echo "$failed"
