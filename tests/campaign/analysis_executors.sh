@@ -7,10 +7,7 @@
 # Usage: analysis_executors.sh BUCKETDEM SOURCE_DIR WORK
 set -euo pipefail
 bin=$1 src=$2 work=$3
-rm -rf "$work"
-mkdir -p "$work"
-trap '"$src/scripts/slurm-one-node.sh" stop "$work/cluster"' EXIT
-eval "$("$src/scripts/slurm-one-node.sh" start "$work/cluster")"
+source "$(dirname "$0")/one_node_cluster.sh"
 scene=$src/scenes/small-dig.yaml
 dig=(--set dig.duration_s=2)
 for seed in 1 2; do

@@ -7,10 +7,7 @@
 # Usage: campaign_executors.sh BUCKETDEM SOURCE_DIR WORK
 set -euo pipefail
 bin=$1 src=$2 work=$3
-rm -rf "$work"
-mkdir -p "$work"
-trap '"$src/scripts/slurm-one-node.sh" stop "$work/cluster"' EXIT
-eval "$("$src/scripts/slurm-one-node.sh" start "$work/cluster")"
+source "$(dirname "$0")/one_node_cluster.sh"
 scenes=("$src/scenes/small-dig.yaml" "$src/scenes/small-dig-fine.yaml")
 short=(--set dig.duration_s=0.5)
 "$bin" campaign "${scenes[@]}" "${short[@]}" --jobs 2 --out "$work/local" --cache "$work/cache-local"
