@@ -16,7 +16,16 @@ for name in small-dig small-dig-fine; do
   cmp "$work/local/$name/forces.csv" "$work/slurm/$name/forces.csv"
   [ "$(grep state_hash "$work/local/$name/run.json")" = "$(grep state_hash "$work/slurm/$name/run.json")" ]
 done
-echo "local and slurm: the same forces.csv and state hashes"
+# campaign.json: the same runs, states and hashes (the folders and the executor's name differ)
+python3 - "$work/local/campaign.json" "$work/slurm/campaign.json" <<'PY'
+import json, sys
+def runs(path):
+    return [(r["scene"], r["state"], r["complete"], r.get("state_hash")) for r in json.load(open(path))["runs"]]
+local, slurm = runs(sys.argv[1]), runs(sys.argv[2])
+assert len(local) == 2 and all(r[2] and r[3] for r in local), local
+assert local == slurm, (local, slurm)
+PY
+echo "local and slurm: the same forces.csv, state hashes and campaign.json runs"
 again=$("$bin" campaign "${scenes[@]}" "${short[@]}" --executor slurm --poll-s 1 --out "$work/slurm" --cache "$work/cache-slurm" 2>&1)
 if grep -q submitted <<< "$again"; then echo "a complete campaign was submitted again: $again"; exit 1; fi
 # a local campaign stopped by SIGINT part-way stops its run (which keeps its checkpoint);
