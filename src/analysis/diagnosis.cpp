@@ -766,11 +766,11 @@ void DiagnosisStages::finish(const Record& extended) {
 void DiagnosisStages::conclude(bool spikes_or_lag) {
   const bool named = std::any_of(d_.effects.begin(), d_.effects.end(),
                                  [](const NamedEffect& n) { return n.effect != "spikes"; });
-  d_.verdict = named || spikes_or_lag ? "cause found" : "unexplained residual";
+  d_.verdict = named || spikes_or_lag ? Verdict::cause_found : Verdict::unexplained_residual;
   const std::size_t unexamined = static_cast<std::size_t>(std::count_if(
       d_.screening.begin(), d_.screening.end(),
       [](const CandidateResult& r) { return r.kind == EffectKind::physical && !r.fit; }));
-  if (unexamined > 0 && (named || d_.verdict == "unexplained residual"))
+  if (unexamined > 0 && (named || d_.verdict == Verdict::unexplained_residual))
     d_.messages.insert(d_.messages.begin(), std::to_string(unexamined) + " physical candidate(s) were not examined (see "
                                             "below): the named cause is only the best of those that were");
   if (named && d_.extended_comparison && d_.extended_comparison->any_significant)
@@ -788,7 +788,7 @@ Diagnosis DiagnosisStages::run() {
   d_.extended = centre_;
   if (spikes) d_.effects.push_back(*spikes);
   if (!d_.baseline_comparison.any_significant) {
-    d_.verdict = spikes || time_lag ? "cause found" : "no significant discrepancy";
+    d_.verdict = spikes || time_lag ? Verdict::cause_found : Verdict::no_significant_discrepancy;
     d_.messages.push_back("the measurement lies within the baseline's scatter and the noise: no candidate is fitted");
     finish(centre_);
     return std::move(d_);
@@ -805,6 +805,15 @@ Diagnosis DiagnosisStages::run() {
 }
 
 }  // namespace
+
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::cause_found: return "cause found";
+    case Verdict::unexplained_residual: return "unexplained residual";
+    case Verdict::no_significant_discrepancy: break;
+  }
+  return "no significant discrepancy";
+}
 
 Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisOptions& options) {
   DiagnosisStages stages(input, options);

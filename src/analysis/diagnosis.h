@@ -161,8 +161,13 @@ struct ErrorCell {
   double gain_percent() const;
 };
 
+// What a diagnosis concludes; its name (verdict_name) is what the reports print
+enum class Verdict { no_significant_discrepancy, cause_found, unexplained_residual };
+// "no significant discrepancy", "cause found", "unexplained residual"
+const char* verdict_name(Verdict v);
+
 struct Diagnosis {
-  std::string verdict;  // "cause found", "no significant discrepancy", "unexplained residual"
+  Verdict verdict = Verdict::no_significant_discrepancy;
   std::vector<NamedEffect> effects;
   std::optional<Ambiguity> ambiguity;
   std::vector<CandidateResult> screening;  // every candidate alone

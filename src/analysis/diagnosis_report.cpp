@@ -46,7 +46,7 @@ std::string parameter_text(const ParameterEstimate& p) {
 
 std::string diagnosis_summary(const Diagnosis& d) {
   std::ostringstream out;
-  out << "verdict: " << d.verdict;
+  out << "verdict: " << verdict_name(d.verdict);
   for (const NamedEffect& n : d.effects) {
     out << "\n  " << n.effect;
     for (const ParameterEstimate& p : n.parameters) out << "; " << parameter_text(p);
@@ -111,7 +111,7 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
   j.set("measured", in.measured_file)
       .set("measured_records", static_cast<std::int64_t>(in.aligned ? in.aligned->measured_records : 1))
       .set("baseline_runs", runs)
-      .set("verdict", d.verdict)
+      .set("verdict", verdict_name(d.verdict))
       .set("effects", effects)
       .set("ambiguity", d.ambiguity ? scene::JsonValue(d.ambiguity->message) : scene::JsonValue())
       .set("screening", screening)
@@ -128,8 +128,8 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
 std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector<std::string>& plot_files) {
   const Diagnosis& d = *in.diagnosis;
   std::ostringstream md;
-  md << "# Diagnosis: " << in.measured_file << "\n\n**Verdict: " << d.verdict << "** (simulation runs spent: "
-     << d.runs_spent << ")\n\n";
+  md << "# Diagnosis: " << in.measured_file << "\n\n**Verdict: " << verdict_name(d.verdict)
+     << "** (simulation runs spent: " << d.runs_spent << ")\n\n";
   if (in.aligned && in.aligned->measured_records > 1) {
     md << "The measurement is the mean of a series of " << in.aligned->measured_records
        << " records (each on its own pile, on the first one's clock): the band, the weights and the sigmas count "
@@ -206,7 +206,8 @@ std::vector<std::string> write_diagnosis_plots(const DiagnosisReportInput& in, c
       re[i] = a.measured.force(k)[i] - d.extended.force(k)[i];
     }
     plot::Figure f;
-    f.title = std::string(component_name(k)) + " force: measured, baseline and extended model (" + d.verdict + ")";
+    f.title = std::string(component_name(k)) + " force: measured, baseline and extended model (" +
+              verdict_name(d.verdict) + ")";
     f.phases = plot::phase_shades(a.phases, t);
     plot::Panel top;
     top.y_title = std::string(component_name(k)) + " force (N)";

@@ -144,7 +144,7 @@ double away_from(SeededRandom& draw, double centre, double min_step, double max_
 
 TEST(Diagnosis, NullCaseFindsNoSignificantDiscrepancy) {
   const Outcome o = run_case({});
-  EXPECT_EQ(o.diagnosis.verdict, "no significant discrepancy") << diagnosis_summary(o.diagnosis);
+  EXPECT_EQ(o.diagnosis.verdict, Verdict::no_significant_discrepancy) << diagnosis_summary(o.diagnosis);
   EXPECT_TRUE(o.diagnosis.effects.empty());
   EXPECT_EQ(o.diagnosis.runs_spent, 0) << "nothing to explain, nothing simulated";
 }
@@ -168,7 +168,7 @@ TEST(Diagnosis, FindsAHiddenInstrumentalEffect) {
     const Outcome o = run_case(c);
     const Diagnosis& d = o.diagnosis;
     SCOPED_TRACE(effect + " = " + std::to_string(value) + "\n" + diagnosis_summary(d));
-    EXPECT_EQ(d.verdict, "cause found");
+    EXPECT_EQ(d.verdict, Verdict::cause_found);
     ASSERT_FALSE(d.effects.empty());
     EXPECT_EQ(d.effects.front().effect, effect);
     EXPECT_FALSE(d.ambiguity.has_value());
@@ -228,7 +228,7 @@ TEST(Diagnosis, FindsAHiddenPhysicalEffectByResimulation) {
   const Outcome o = run_case(c);
   const Diagnosis& d = o.diagnosis;
   SCOPED_TRACE("friction " + std::to_string(friction) + "\n" + diagnosis_summary(d));
-  EXPECT_EQ(d.verdict, "cause found");
+  EXPECT_EQ(d.verdict, Verdict::cause_found);
   ASSERT_FALSE(d.effects.empty());
   EXPECT_EQ(d.effects.front().effect, "interface_friction");
   const ParameterEstimate* p = estimate(d.effects.front(), "interface_friction");
@@ -411,7 +411,7 @@ TEST(Diagnosis, SpikesAreNamedAndRemoved) {
   c.spikes = 25;
   const Outcome o = run_case(c);
   SCOPED_TRACE(diagnosis_summary(o.diagnosis));
-  EXPECT_EQ(o.diagnosis.verdict, "cause found");
+  EXPECT_EQ(o.diagnosis.verdict, Verdict::cause_found);
   ASSERT_NE(named(o.diagnosis, "spikes"), nullptr);
   EXPECT_GE(named(o.diagnosis, "spikes")->parameters.front().value, 20.0);
   EXPECT_EQ(o.diagnosis.effects.size(), 1u) << "after removal the forces agree: nothing else is named";
@@ -448,7 +448,7 @@ TEST(Diagnosis, WithoutASimulatorPhysicalCandidatesAreSkippedWithAMessage) {
     if (r.kind == EffectKind::physical) {
       EXPECT_NE(r.status.find("needs re-simulation"), std::string::npos) << r.effect;
     }
-  EXPECT_NE(d.verdict, "no significant discrepancy");
+  EXPECT_NE(d.verdict, Verdict::no_significant_discrepancy);
 }
 
 }  // namespace
