@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <csignal>
 #include <cstring>
 #include <map>
@@ -26,7 +27,7 @@ class LocalExecutor : public RunExecutor {
     std::vector<TaskOutcome> out(tasks.size());
     for (size_t k = 0; k < tasks.size(); ++k) out[k] = {tasks[k].name, false, "cancelled", tasks[k].log};
     std::map<pid_t, size_t> running;
-    size_t next = 0;
+    size_t next = 0, ended = 0;
     bool stopping = false;
     while (next < tasks.size() || !running.empty()) {
       while (!interrupted() && next < tasks.size() && static_cast<int>(running.size()) < jobs_) {
@@ -55,6 +56,8 @@ class LocalExecutor : public RunExecutor {
                 : WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
                                       : "ended";
       running.erase(it);
+      std::fprintf(stderr, "bucketdem: %s: %s (%zu of %zu tasks ended)\n", o.name.c_str(), o.state.c_str(),
+                   ++ended, tasks.size());
     }
     return out;
   }

@@ -59,7 +59,7 @@ class SlurmExecutor : public RunExecutor {
     const std::filesystem::path script = write_script(tasks);
     const std::string job = submit(script, tasks.size());
     std::fprintf(stderr, "bucketdem: %zu task(s) submitted as Slurm job array %s\n", tasks.size(), job.c_str());
-    const bool cancelled = !wait_for(job);
+    const bool cancelled = !wait_for(job, tasks.size());
     std::map<int, std::pair<std::string, std::string>> states = final_states(job);
     std::vector<TaskOutcome> out;
     for (size_t k = 0; k < tasks.size(); ++k) {
@@ -110,14 +110,19 @@ class SlurmExecutor : public RunExecutor {
   }
 
   // false if interrupted (the array then cancelled)
-  bool wait_for(const std::string& job) {
+  bool wait_for(const std::string& job, size_t tasks) {
+    size_t reported = tasks;
     for (;;) {
       if (interrupted()) {
         capture("scancel " + job);
         return false;
       }
-      const Captured c = capture("squeue -h -j " + job + " -o %T");
-      if (c.status != 0 || lines_of(c.text).empty()) return true;  // none pending or running (or purged)
+      const Captured c = capture("squeue -h -r -j " + job + " -o %T");  // -r: a line per array task
+      const size_t left = c.status == 0 ? lines_of(c.text).size() : 0;
+      if (left == 0) return true;  // none pending or running (or purged)
+      if (left != reported)
+        std::fprintf(stderr, "bucketdem: job array %s: %zu of %zu tasks done\n", job.c_str(), tasks - left, tasks);
+      reported = left;
       for (double waited = 0.0; waited < s_.poll_s && !interrupted(); waited += 0.1)
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
