@@ -10,7 +10,8 @@
 namespace app {
 
 Args run_arguments(const RunOptions& r, int threads, bool pile_only) {
-  const std::string cache = std::filesystem::absolute(r.cache_dir).string(), out = std::filesystem::absolute(r.out_dir).string();
+  const std::string cache = std::filesystem::absolute(r.cache_dir).string();
+  const std::string out = std::filesystem::absolute(r.out_dir).string();
   if (!pile_only && std::filesystem::exists(r.out_dir / "checkpoint.bin"))  // a run stopped part-way: continued
     return {"run", "--resume", out, "--cache", cache, "--threads", std::to_string(threads), "--quiet"};
   Args a{"run", std::filesystem::absolute(r.scene).string(), "--out", out, "--cache", cache,
