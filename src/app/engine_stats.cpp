@@ -4,33 +4,36 @@
 
 namespace app {
 
-EngineStats::EngineStats(const dem::State& state)
+EngineStats::EngineStats(const dem::State& state, const EngineCounts& before)
     : neighbour_s0_(state.work.neighbour_s),
       detection_s0_(state.work.detection_s),
       force_s0_(state.work.force_s),
       integration_s0_(state.work.integration_s),
-      builds0_(state.neighbours.builds) {}
+      counts_(before) {
+  if (counts_.builds_at_start < 0) counts_.builds_at_start = state.neighbours.builds;
+}
 
 void EngineStats::sample(const dem::State& state) {
-  for (const dem::ContactGeometry& g : state.work.particle_contact) particle_contacts_ += g.touching ? 1.0 : 0.0;
-  for (const dem::ContactGeometry& g : state.work.part_contact) part_contacts_ += g.touching ? 1.0 : 0.0;
+  for (const dem::ContactGeometry& g : state.work.particle_contact) counts_.particle_contacts += g.touching ? 1.0 : 0.0;
+  for (const dem::ContactGeometry& g : state.work.part_contact) counts_.part_contacts += g.touching ? 1.0 : 0.0;
   const dem::SteadyFaceCount c = dem::count_steady_faces(state);
-  touching_ += static_cast<double>(c.touching);
-  steady_ += static_cast<double>(c.steady);
-  candidate_pairs_ += static_cast<double>(state.neighbours.particle_pairs.size());
-  ++samples_;
+  counts_.touching += static_cast<double>(c.touching);
+  counts_.steady += static_cast<double>(c.steady);
+  counts_.candidate_pairs += static_cast<double>(state.neighbours.particle_pairs.size());
+  ++counts_.samples;
 }
 
 EngineFigures EngineStats::figures(const dem::State& state) const {
-  const double n = samples_ > 0 ? samples_ : 1.0;
+  const EngineCounts& c = counts_;
+  const double n = c.samples > 0 ? c.samples : 1.0;
   const dem::Workspace& w = state.work;
   EngineFigures f;
-  f.samples = static_cast<int>(samples_);
-  f.particle_contacts_per_step = particle_contacts_ / n;
-  f.plate_contacts_per_step = part_contacts_ / n;
-  f.candidate_pairs_per_step = candidate_pairs_ / n;
-  f.steady_face_share = touching_ > 0 ? steady_ / touching_ : 0.0;
-  f.neighbour_rebuilds = state.neighbours.builds - builds0_;
+  f.samples = static_cast<int>(c.samples);
+  f.particle_contacts_per_step = c.particle_contacts / n;
+  f.plate_contacts_per_step = c.part_contacts / n;
+  f.candidate_pairs_per_step = c.candidate_pairs / n;
+  f.steady_face_share = c.touching > 0 ? c.steady / c.touching : 0.0;
+  f.neighbour_rebuilds = state.neighbours.builds - c.builds_at_start;
   f.neighbours_s = w.neighbour_s - neighbour_s0_;
   f.detection_s = w.detection_s - detection_s0_;
   f.forces_s = w.force_s - force_s0_;

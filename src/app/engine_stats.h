@@ -1,6 +1,7 @@
 // What the engine did during a dig, for run.json and `bench --workload dig`: contacts
 // per step and where the wall time went, so that a slow run can be told from a slow
-// engine. Covers this process's part of the dig (a resumed run: the part after the resume).
+// engine. The counts cover the whole dig (a resumed run goes on from the checkpoint's); the
+// stages' wall times cover this process's part of it.
 #pragma once
 
 #include <cstdint>
@@ -25,19 +26,25 @@ struct EngineFigures {
   scene::JsonValue time_split_json() const;  // the four stages' times (s)
 };
 
+// the samples' sums so far (plain data, kept in a dig checkpoint)
+struct EngineCounts {
+  double samples = 0, particle_contacts = 0, part_contacts = 0, candidate_pairs = 0;
+  double touching = 0, steady = 0;    // touching pairs, and those holding a steady face
+  std::int64_t builds_at_start = -1;  // neighbour-list builds when counting began; -1: the state's now
+};
+
 class EngineStats {
  public:
-  // starts counting from the state's stage timers as they are now
-  explicit EngineStats(const dem::State& state);
+  // starts timing from the state's stage timers as they are now, counting from before
+  explicit EngineStats(const dem::State& state, const EngineCounts& before = EngineCounts());
   // one sample of the contact counts (call at a fixed interval, e.g. each load-cell row)
   void sample(const dem::State& state);
   EngineFigures figures(const dem::State& state) const;
+  const EngineCounts& counts() const { return counts_; }
 
  private:
   double neighbour_s0_, detection_s0_, force_s0_, integration_s0_;
-  std::int64_t builds0_;
-  double samples_ = 0, particle_contacts_ = 0, part_contacts_ = 0, candidate_pairs_ = 0;
-  double touching_ = 0, steady_ = 0;  // touching pairs, and those holding a steady face
+  EngineCounts counts_;
 };
 
 }  // namespace app

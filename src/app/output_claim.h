@@ -1,6 +1,6 @@
-// A run's output folder is the run's alone: one that holds another run is refused, so
-// that no file of the old run (a snapshot past the new run's end, say) is read as the
-// new run's, unless the user asks for it to be cleared.
+// A run's output folder is the run's alone, and a render's the render's: one that holds
+// another run (or render) is refused, so that no file of the old one (a snapshot past the
+// new run's end, say) is read as the new one's, unless the user asks for it to be cleared.
 #pragma once
 
 #include <filesystem>
@@ -13,5 +13,10 @@ namespace app {
 // a folder that holds other files is refused either way (nothing is cleared that a run
 // did not write). Throws scene::OutputError naming the option and the folder.
 void claim_run_folder(const std::string& option, const std::filesystem::path& folder, bool force);
+
+// The same for `render --out`: a folder that holds only a render's images (dig-NNNN.png,
+// montage.png, dig.mp4) is cleared when force is set, else refused; one that holds any
+// other file is refused either way. Throws scene::OutputError naming the option and the folder.
+void claim_render_folder(const std::string& option, const std::filesystem::path& folder, bool force);
 
 }  // namespace app

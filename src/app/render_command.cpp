@@ -26,6 +26,7 @@
 #include "app/run_settings.h"
 #include "app/frame_of_state.h"
 #include "app/options.h"
+#include "app/output_claim.h"
 #include "app/run_renderer.h"
 #include "app/test_bed.h"
 #include "dem/particles.h"
@@ -48,7 +49,7 @@ namespace app {
 namespace {
 
 constexpr const char* kHelp = R"(usage: bucketdem render RUN_DIR [--out DIR] [--set render.KEY=VALUE ...]
-                        [--measured M.csv] [--snapshots] [--video] [--verbose]
+                        [--measured M.csv] [--snapshots] [--video] [--force] [--verbose]
 
 Draws a run again from the files it wrote (docs/run-output.md), without simulating:
 the particles of every RUN_DIR/snapshots/dig-NNNN.vtp, the bucket at the pose
@@ -56,7 +57,9 @@ forces.csv records for that time, the bin and the view from the run's scene (the
 and overrides in run-request.txt) and its render: section (docs/rendering.md). Works
 on a partial run: snapshots later than forces.csv's last row are skipped (no pose).
 
-  --out DIR         where the images go (default RUN_DIR/render)
+  --out DIR         where the images go (default RUN_DIR/render); a folder that
+                    holds an earlier render's images is refused (exit 5) unless --force,
+                    one that holds other files always
   --set render.KEY=VALUE
                     change a render key, e.g. --set render.camera=three_quarter
                     --set render.colour_by=speed --set render.width_px=640
@@ -69,10 +72,12 @@ on a partial run: snapshots later than forces.csv's last row are skipped (no pos
   --video           DIR/dig.mp4, one frame per snapshot with the force plot, at the
                     snapshots' rate (real time when 1/output.snapshot_interval_s is whole)
                     (neither flag: --snapshots)
+  --force           clear the earlier render's dig-NNNN.png, montage.png and dig.mp4
+                    from DIR first
   --verbose         the GL backend, renderer and version
 
-Exit codes: 0 done, 1 rendering or writing failed, 2 bad command line, 3 bad input
-file (the message names it).
+Exit codes: 0 done, 1 rendering failed, 2 bad command line, 3 bad input file (the
+message names it), 5 DIR cannot be written or holds other output.
 )";
 
 // --- the run's files ---------------------------------------------------------------------
@@ -183,7 +188,7 @@ std::vector<SnapshotFile> list_snapshots(const std::filesystem::path& run_dir) {
 struct Request {
   std::filesystem::path run_dir, out_dir, measured;
   std::vector<std::string> render_overrides;
-  bool snapshots = false, video = false, verbose = false;
+  bool snapshots = false, video = false, force = false, verbose = false;
 };
 
 // a snapshot's image written, with its time on the plot's axis (for the montage)
@@ -327,6 +332,7 @@ void RunRedraw::write_montage() const {
 
 int RunRedraw::run() {
   const RenderOutputSettings& settings = run_.render;
+  claim_render_folder("--out", request_.out_dir, request_.force);
   scene::create_output_folder(request_.out_dir);
   renderer_ = &render::shared_renderer(settings.view.backend);
   if (request_.verbose) std::printf("%s\n", render::describe_gl(*renderer_).c_str());
@@ -370,6 +376,7 @@ int render_command(const Args& raw) {
   const std::string out = o.text("--out", "");
   request.snapshots = o.flag("--snapshots");
   request.video = o.flag("--video");
+  request.force = o.flag("--force");
   request.verbose = o.flag("--verbose");
   if (!o.finish()) return kExitUsage;
   if (positionals.size() != 1)

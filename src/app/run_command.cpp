@@ -27,7 +27,8 @@ and records the load cells at 100 Hz. Writes DIR/forces.csv, run.json, pile.json
 snapshots/*.vtp (docs/run-output.md).
 
   --out DIR          run directory (default: output/<scene file name without .yaml>); one that
-                     holds another run is refused (exit 5) unless --force
+                     holds another run is refused (exit 5) unless --force, and so is one on a
+                     disk with less free space than the run's outputs take (estimated at start)
   --force            clear a run directory that holds another run (its files are deleted)
   --set key=value    override any scene value, e.g. --set contact.particle_bucket.friction_deg=25
                      (repeatable; applied after the scene and the files it extends)
@@ -35,7 +36,7 @@ snapshots/*.vtp (docs/run-output.md).
   --cache DIR        where piles are cached (default: output/cache)
   --regenerate-pile  make the pile again even if one is cached
   --resume DIR       continue a killed run from its last checkpoint; ends with the same
-                     files as an uninterrupted run (a complete run is left as it is)
+                     files as an uninterrupted run, videos aside (a complete run is left as it is)
   --quiet            no progress output
   --pile-only        make the pile (or find it in the cache), write DIR/pile.json, stop
   --measured M.csv   a measured record (M.meta.yaml beside it) drawn dashed in the video's

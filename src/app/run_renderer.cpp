@@ -223,11 +223,20 @@ void RunRenderer::after_step(const dem::Model& model, const dem::State& state, d
     started_ = true;
     // a resumed run starts mid-stage: its video restarts (stage-resumed.mp4) at the next frame time,
     // and snapshots already passed are not taken again (the first run's PNGs stay in images/)
-    // (the first call of a fresh stage comes one step in: frame 0 is still its own)
-    const double frames_in = stage_time_s * fps;
-    first_frame_ = next_frame_ = frames_in < 1.0 ? 0 : (long long)std::ceil(frames_in - 1e-6);
-    while (next_snapshot_ < snapshot_times_s_.size() && snapshot_times_s_[next_snapshot_] < plot_time_s - 1e-9)
-      ++next_snapshot_;
+    if (resumed_after_s_) {
+      // exactly what the uninterrupted run draws after the checkpoint's step
+      const auto [stage_s, plot_s] = *resumed_after_s_;
+      while (stage_s + 1e-9 >= double(next_frame_) / fps) ++next_frame_;
+      first_frame_ = next_frame_;
+      while (next_snapshot_ < snapshot_times_s_.size() && plot_s + 1e-9 >= snapshot_times_s_[next_snapshot_])
+        ++next_snapshot_;
+    } else {
+      // (the first call of a fresh stage comes one step in: frame 0 is still its own)
+      const double frames_in = stage_time_s * fps;
+      first_frame_ = next_frame_ = frames_in < 1.0 ? 0 : (long long)std::ceil(frames_in - 1e-6);
+      while (next_snapshot_ < snapshot_times_s_.size() && snapshot_times_s_[next_snapshot_] < plot_time_s - 1e-9)
+        ++next_snapshot_;
+    }
   }
   const bool frame_due = video_wanted_ && stage_time_s + 1e-9 >= double(next_frame_) / fps;
   const bool snapshot_due =
@@ -259,6 +268,10 @@ void RunRenderer::after_step(const dem::Model& model, const dem::State& state, d
       render::write_png(image, snapshot_path(snapshot_times_s_[next_snapshot_++]).string());
   }
   wall_s_ += seconds_since(start);
+}
+
+void RunRenderer::resume_after(double stage_time_s, double plot_time_s) {
+  resumed_after_s_ = std::array<double, 2>{stage_time_s, plot_time_s};
 }
 
 void RunRenderer::finish() {

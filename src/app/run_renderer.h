@@ -82,6 +82,11 @@ class RunRenderer {
   void after_step(const dem::Model& model, const dem::State& state, double stage_time_s, double plot_time_s,
                   std::span<const render::ForceSample> forces);
 
+  // a dig resumed from a checkpoint taken at these times (after that step's after_step):
+  // the frames and snapshots due by then were drawn before the resume. Call before the
+  // first after_step; without it a late first call skips what lies before its own times.
+  void resume_after(double stage_time_s, double plot_time_s);
+
   // closes the video, writes images/montage.png from every snapshot PNG present (those of
   // an interrupted run before a resume included); idempotent
   void finish();
@@ -107,6 +112,7 @@ class RunRenderer {
   std::optional<std::array<double, 2>> force_range_N_;  // only grows (doubling), see the settings
 
   bool started_ = false;             // first after_step seen
+  std::optional<std::array<double, 2>> resumed_after_s_;  // resume_after's stage and plot times
   long long first_frame_ = 0;        // video frame k shows stage time k / fps
   long long next_frame_ = 0;
   std::size_t next_snapshot_ = 0;   // index into the sorted snapshot times

@@ -6,12 +6,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
 
 #include "app/engine_stats.h"
+#include "app/kill_hook.h"
 #include "app/measured_plot_samples.h"
+#include "app/output_space.h"
 #include "app/pile_cache.h"
 #include "app/progress_line.h"
 #include "app/run_cost.h"
@@ -53,11 +56,17 @@ struct DigProgress {
   double hold_since_s = -1.0;     // dig time the hold (or the CSV's end) began; < 0: not yet
   double particle_steps = 0.0;
   double wall_s = 0.0;            // wall time of the dig before this checkpoint
+  EngineCounts engine;            // run.json's engine counts so far
   std::int32_t snapshots = 0;
 };
 
+// the dig's part of a checkpoint starts with its layout's tag: a checkpoint of a build whose
+// DigProgress differs is refused, not misread (2: with the engine's counts)
+constexpr char kDigLayout[8] = {'D', 'I', 'G', 'P', 'R', 'O', 'G', '2'};
+
 std::string dig_bytes(const DigProgress& p, const scene::OperatorModel* op, const scene::LoadCellRecorder& rec) {
   scene::BinaryWriter w;
+  for (char c : kDigLayout) w.pod(c);
   w.pod(p);
   w.vec(rec.rows());
   const std::vector<scene::PhaseSwitch> none;
@@ -75,6 +84,11 @@ std::string dig_bytes(const DigProgress& p, const scene::OperatorModel* op, cons
 void read_dig_bytes(const std::string& bytes, const std::filesystem::path& file, DigProgress& p,
                     std::vector<scene::LoadCellRow>& rows, std::vector<scene::PhaseSwitch>& switches) {
   scene::BinaryReader r{bytes, 0, file.string()};
+  char layout[sizeof kDigLayout] = {};
+  for (char& c : layout) r.pod(c);
+  if (std::memcmp(layout, kDigLayout, sizeof kDigLayout) != 0)
+    throw scene::InputError(file.string() + ": the dig's progress in this checkpoint has another layout (written by "
+                            "another build of bucketdem): it cannot be resumed by this one");
   r.pod(p);
   r.vec(rows);
   std::uint64_t n = 0;
@@ -305,12 +319,14 @@ class DigRun {
 
  private:
   double dig_time_s() const { return state_.time_s - dp_.dig_start_s; }
+  double since_contact_s() const;
   bool finished(double t) const;
   scene::RecordedPhase command_bucket(double t);
   void record(scene::RecordedPhase phase);
   void render_frame();
   void report_progress(double t, Clock::time_point now);
   void checkpoint_if_due(Clock::time_point now);
+  void checkpoint(Clock::time_point now);
   void snapshot();
   void refresh_plot();
   void save_outputs(bool complete, double wall_s);
@@ -336,6 +352,7 @@ class DigRun {
   bool contact_known_ = false;
   const std::filesystem::path checkpoint_;
   const double end_s_;
+  std::optional<double> kill_at_s_;  // the test hook's dig time (kill_hook.h); none: not killed
   // the dig's clocks (set as the loop starts): its wall time before this process, the loop's
   // start, the last checkpoint's and the speed meter's
   const double wall_before_;
@@ -354,9 +371,10 @@ DigRun::DigRun(RunContext& context, DigStart start)
       state_(std::move(start.state)),
       dp_(start.progress),
       recorder_(dp_.recorder, std::move(start.rows)),
-      engine_(state_),
+      engine_(state_, dp_.engine),
       checkpoint_(context.request.out / "checkpoint.bin"),
       end_s_(csv_ ? std::min(dig_.duration_s, csv_->end_time_s() + dig_.hold_s) : dig_.duration_s),
+      kill_at_s_(kill_at_dig_time_s()),
       wall_before_(dp_.wall_s) {
   if (!csv_) {
     op_.emplace(settings_.trajectory.operator_settings, dp_.start);
@@ -377,10 +395,13 @@ DigRun::DigRun(RunContext& context, DigStart start)
   if (renderer_ && !context.scene.measured_forces.empty()) renderer_->set_measured_forces(context.scene.measured_forces);
   refresh_plot();
   contact_known_ = recorder_.first_contact_s() >= 0.0;
+  if (renderer_ && start.resumed) renderer_->resume_after(dig_time_s(), since_contact_s());
 }
 
 RunResult DigRun::run() {
   dig_clock_ = last_checkpoint_ = speed_clock_ = Clock::now();
+  // a run resumed past the hook's time is not killed again
+  if (kill_at_s_ && dig_time_s() + 1e-9 >= *kill_at_s_) kill_at_s_.reset();
   while (true) {
     const double t = dig_time_s();
     if (dig_.snapshot_interval_s > 0 && t + 1e-9 >= dp_.snapshots * dig_.snapshot_interval_s) snapshot();
@@ -447,8 +468,12 @@ void DigRun::refresh_plot() {
 
 void DigRun::render_frame() {
   if (!renderer_) return;
-  const double since_contact_s = contact_known_ ? state_.time_s - dp_.dig_start_s - recorder_.first_contact_s() : -1e-6;
-  renderer_->after_step(model_, state_, state_.time_s - dp_.dig_start_s, since_contact_s, plot_forces_);
+  renderer_->after_step(model_, state_, dig_time_s(), since_contact_s(), plot_forces_);
+}
+
+// the renderer's plot time: since the first contact, just below 0 before it
+double DigRun::since_contact_s() const {
+  return contact_known_ ? state_.time_s - dp_.dig_start_s - recorder_.first_contact_s() : -1e-6;
 }
 
 // the progress line every 20 steps, its speed measured over at least a second
@@ -465,11 +490,20 @@ void DigRun::report_progress(double t, Clock::time_point now) {
 }
 
 // a checkpoint, forces.csv and run.json (not complete) every dig.checkpoint_interval_s of wall time
+// (the test hook: at its dig time, a checkpoint and SIGKILL)
 void DigRun::checkpoint_if_due(Clock::time_point now) {
-  if (std::chrono::duration<double>(now - last_checkpoint_).count() < dig_.checkpoint_interval_s) return;
+  if (kill_at_s_ && dig_time_s() + 1e-9 >= *kill_at_s_) {
+    checkpoint(now);
+    kill_this_process();
+  }
+  if (std::chrono::duration<double>(now - last_checkpoint_).count() >= dig_.checkpoint_interval_s) checkpoint(now);
+}
+
+void DigRun::checkpoint(Clock::time_point now) {
   dp_.wall_s = wall_before_ + std::chrono::duration<double>(now - dig_clock_).count();
   if (op_) dp_.op = op_->progress();
   dp_.recorder = recorder_.progress();
+  dp_.engine = engine_.counts();
   scene::save_checkpoint(checkpoint_, state_, context_.scene.scene_hash, dig_bytes(dp_, op_ ? &*op_ : nullptr, recorder_));
   save_outputs(false, std::chrono::duration<double>(now - context_.t_start).count());
   last_checkpoint_ = now;
@@ -589,9 +623,16 @@ RunResult run_scene(const RunOptions& options) {
   const LoadedScene loaded = load_scene(options, request);
   const std::filesystem::path& out = request.out;
   // a damaged checkpoint is refused before the pile is made or read
-  if (options.resume && std::filesystem::exists(out / "checkpoint.bin"))
-    (void)load_dig_checkpoint(out / "checkpoint.bin", loaded.scene_hash, nullptr);
+  if (options.resume && std::filesystem::exists(out / "checkpoint.bin")) {
+    std::string extra;
+    (void)load_dig_checkpoint(out / "checkpoint.bin", loaded.scene_hash, &extra);
+    DigProgress progress;
+    std::vector<scene::LoadCellRow> rows;
+    std::vector<scene::PhaseSwitch> switches;
+    read_dig_bytes(extra, out / "checkpoint.bin", progress, rows, switches);
+  }
   scene::create_output_folder(out);
+  check_output_space(out, options.pile_only ? 0.0 : estimated_output_bytes(loaded.settings));
   if (!options.resume) write_run_request(out, request.scene_file, request.overrides);
   ProgressLine progress(options.progress);
 

@@ -250,3 +250,26 @@ TEST_F(RenderCommand, ARunWhoseForcesCoverNoSnapshotDrawsNothingAndSaysWhy) {
   EXPECT_NE(r.output.find("forces.csv: no snapshot lies within its times"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(root_ / "none" / "dig.mp4"));
 }
+
+// an output folder that holds an earlier render's images is refused (exit 5) unless --force
+// clears them first, so that a render with fewer snapshots leaves none of the earlier one's
+// behind; a folder that holds any other file (a run's) is refused with --force too, untouched
+TEST_F(RenderCommand, AFolderWithAnEarlierRenderIsRefusedUnlessForced) {
+  const std::string command = "render " + run_.string() + " --out " + out("again") + " --snapshots";
+  ASSERT_EQ(run(command).code, 0);
+  write_text(root_ / "again" / "dig-0009.png", "an image of an earlier render with more snapshots");
+  Result r = run(command);
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("--out " + out("again") + ": the folder holds an earlier render's images"), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(std::filesystem::exists(root_ / "again" / "dig-0009.png"));
+  r = run(command + " --force");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(root_ / "again" / "dig-0009.png"));
+  EXPECT_TRUE(std::filesystem::exists(root_ / "again" / "montage.png"));
+
+  r = run("render " + run_.string() + " --out " + run_.string() + " --force");
+  EXPECT_EQ(r.code, 5) << r.output;
+  EXPECT_NE(r.output.find("which no render writes"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(run_ / "forces.csv"));
+}

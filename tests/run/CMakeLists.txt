@@ -25,6 +25,28 @@ add_test(NAME run.kill_and_resume_trajectory
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume_trajectory.sh $<TARGET_FILE:bucketdem>
           ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml ${CMAKE_CURRENT_BINARY_DIR}/work-trajectory)
 set_tests_properties(run.kill_and_resume_trajectory PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 600)
+# Resume is exact for every scene kind of the small dig: killed by the test hook after a
+# checkpoint at three dig times (four rendering), resumed on the other thread count, every
+# file compared (resume_exact.sh); the pile is made once for the kinds on the whole domain
+set(RESUME_WORK ${CMAKE_CURRENT_BINARY_DIR}/work-resume)
+add_test(NAME run.resume_exact_pile
+  COMMAND $<TARGET_FILE:bucketdem> run ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml --pile-only --quiet --force
+          --out ${RESUME_WORK}/pile --cache ${RESUME_WORK}/cache)
+set_tests_properties(run.resume_exact_pile PROPERTIES FIXTURES_SETUP resume_pile LABELS run
+  ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 300)
+foreach(kind csv operator render half)
+  add_test(NAME run.resume_exact.${kind}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_exact.sh ${kind} $<TARGET_FILE:bucketdem>
+            ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml ${RESUME_WORK}/cache ${RESUME_WORK}/${kind})
+  set_tests_properties(run.resume_exact.${kind} PROPERTIES FIXTURES_REQUIRED resume_pile LABELS run
+    ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 600)
+endforeach()
+# a run whose outputs do not fit on its disk is refused at its start (exit 5)
+add_test(NAME run.small_disk
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/small_disk.sh $<TARGET_FILE:bucketdem>
+          ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml ${RESUME_WORK}/cache ${CMAKE_CURRENT_BINARY_DIR}/work-small-disk)
+set_tests_properties(run.small_disk PROPERTIES FIXTURES_REQUIRED resume_pile LABELS run
+  ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
 # ParaView (pvpython) opens the snapshots' collections and the contact network: a documented
 # check (docs/run-output.md), skipped where ParaView is not installed (it is not a build dependency)
 add_test(NAME paraview.open_outputs
