@@ -26,6 +26,13 @@ find_package(PNG REQUIRED)
 
 file(GLOB DEM_SOURCES CONFIGURE_DEPENDS ${SRC}/dem/*.cpp)
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS ${SRC}/scene/*.cpp)
+# the scene layer's writers and the pile's and the dig's machinery: no target's link pulls
+# them in (the linker's map of every target; the four VTK and contact-network writers'
+# headers no other source here includes), so compiling them would only cost CI time
+foreach(unused contact_network csv_writer data_dir json_value load_cell_recorder operator_model output_folder
+        particle_fill pile_figures pile_protocol planar_pose pvd_collection settling vtk_contacts vtk_tool)
+  list(REMOVE_ITEM SCENE_SOURCES ${SRC}/scene/${unused}.cpp)
+endforeach()
 add_library(fuzz_readers STATIC ${DEM_SOURCES} ${SCENE_SOURCES}
   ${SRC}/analysis/measured_csv.cpp ${SRC}/analysis/measured_metadata.cpp ${SRC}/analysis/measured_data.cpp
   ${SRC}/analysis/record.cpp ${SRC}/analysis/record_checks.cpp ${SRC}/analysis/validation_error.cpp
