@@ -4,6 +4,19 @@
 #include "dem/neighbour_search.h"
 
 namespace scene {
+namespace {
+
+// a touching contact's point, normal and force (on its second body); the caller names the bodies
+ContactLink link_at(const dem::ContactGeometry& g, const dem::Vec3& force_on_b_N) {
+  ContactLink link;
+  link.point_m = g.point_m;
+  link.normal = g.normal;
+  link.force_on_b_N = force_on_b_N;
+  link.normal_force_N = force_on_b_N.dot(g.normal);
+  return link;
+}
+
+}  // namespace
 
 ContactNetwork contact_network(const dem::Model& model, const dem::State& state) {
   dem::State s = state;
@@ -20,13 +33,9 @@ ContactNetwork contact_network(const dem::Model& model, const dem::State& state)
     const dem::ContactGeometry& g = w.particle_contact[k];
     if (!g.touching) continue;
     const dem::ParticlePair& pair = s.neighbours.particle_pairs[k];
-    ContactLink link;
+    ContactLink link = link_at(g, w.particle_force[k].force_on_b_N);
     link.particle_a = pair.a;
     link.particle_b = pair.b;
-    link.point_m = g.point_m;
-    link.normal = g.normal;
-    link.force_on_b_N = w.particle_force[k].force_on_b_N;
-    link.normal_force_N = link.force_on_b_N.dot(g.normal);
     net.contact_force_N[static_cast<std::size_t>(pair.a)] -= link.force_on_b_N;
     net.contact_force_N[static_cast<std::size_t>(pair.b)] += link.force_on_b_N;
     net.links.push_back(link);
@@ -35,14 +44,10 @@ ContactNetwork contact_network(const dem::Model& model, const dem::State& state)
     const dem::ContactGeometry& g = w.part_contact[k];
     if (!g.touching) continue;
     const dem::PartPair& pair = s.neighbours.part_pairs[k];
-    ContactLink link;
+    ContactLink link = link_at(g, w.part_force[k].force_on_b_N);
     link.particle_a = pair.particle;
     link.body = pair.body;
     link.part = pair.part;
-    link.point_m = g.point_m;
-    link.normal = g.normal;
-    link.force_on_b_N = w.part_force[k].force_on_b_N;
-    link.normal_force_N = link.force_on_b_N.dot(g.normal);
     net.contact_force_N[static_cast<std::size_t>(pair.particle)] -= link.force_on_b_N;
     net.links.push_back(link);
   }

@@ -13,33 +13,15 @@
 #include "dem/step.h"
 #include "scene/input_error.h"
 #include "scene/prototype_library.h"
+#include "heap_fixture.h"
 #include "temp_dir.h"
 
 namespace scene {
 namespace {
 
-// a few particles falling into a corner of a floor slab, all touching by the end
-struct Heap {
-  dem::Model model;
-  dem::State state;
-};
-
-Heap falling_heap() {
-  Heap s;
-  s.model.shapes = load_prototype_library(std::filesystem::path(BUCKETDEM_SOURCE_DIR) / "assets/prototypes.yaml");
-  dem::KinematicBody floor;
-  std::vector<dem::Vec3> box;
-  for (int i = 0; i < 8; ++i) box.emplace_back(i & 1 ? 0.2 : -0.2, i & 2 ? 0.2 : -0.2, i & 4 ? 0.0 : -0.05);
-  floor.parts.push_back({"floor", dem::ConvexPolyhedron::hull(box), 1});
-  s.model.bodies.push_back(floor);
-  dem::init_bodies(s.model, s.state);
-  for (int i = 0; i < 60; ++i) {
-    const dem::Vec3 x(0.03 * (i % 4), 0.03 * ((i / 4) % 4), 0.02 + 0.03 * (i / 16));
-    const dem::Quat q(Eigen::AngleAxisd(6.0 * dem::random_uniform(5, 1, i), dem::Vec3(1, 2, 3).normalized()));
-    dem::add_particle(s.model, s.state, i % 6, 0.012, dem::Pose{x, q});
-  }
-  return s;
-}
+// the shared heap (heap_fixture.h): falling into a corner of the slab, all touching by the end
+using test_fixtures::Heap;
+using test_fixtures::falling_heap;
 
 std::string bytes_of(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
