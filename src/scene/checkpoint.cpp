@@ -124,6 +124,19 @@ void read_header(Reader& r, const std::filesystem::path& file, std::uint64_t& ha
   r.pod(hash);
 }
 
+// A bool read from arbitrary bytes may hold neither 0 nor 1, which is undefined
+// behaviour once used; its byte is inspected without reading it as a bool.
+bool is_bool_byte(const bool& b) {
+  unsigned char byte = 0;
+  std::memcpy(&byte, &b, 1);
+  return byte <= 1;
+}
+
+// a pair's plane cache: flags, a link of 0 to 3 vertex pairs, a finite normal
+bool plane_cache_readable(const dem::PlaneCache& c) {
+  return is_bool_byte(c.valid) && c.link_size >= 0 && c.link_size <= 3 && c.normal.allFinite();
+}
+
 // indices and sizes that the engine trusts without checking
 void check_consistent(const dem::State& s, const std::filesystem::path& file) {
   const auto& p = s.particles;
@@ -137,13 +150,20 @@ void check_consistent(const dem::State& s, const std::filesystem::path& file) {
   for (const int shape : p.shape)
     if (shape < 0) bad("a negative shape index");
   const int count = static_cast<int>(n);
-  for (const dem::ParticlePair& q : s.neighbours.particle_pairs)
+  for (const dem::ParticlePair& q : s.neighbours.particle_pairs) {
     if (q.a < 0 || q.b <= q.a || q.b >= count) bad("a particle pair names a missing particle");
+    if (!plane_cache_readable(q.plane)) bad("a particle pair's plane cache is not readable");
+  }
   const int bodies = static_cast<int>(s.bodies.size());
-  for (const dem::PartPair& q : s.neighbours.part_pairs)
+  for (const dem::PartPair& q : s.neighbours.part_pairs) {
     if (q.particle < 0 || q.particle >= count || q.body < 0 || q.body >= bodies || q.part < 0 ||
         static_cast<std::size_t>(q.part) >= s.bodies[static_cast<std::size_t>(q.body)].part_force_N.size())
       bad("a particle-part pair names a missing particle or part");
+    if (!plane_cache_readable(q.plane)) bad("a particle-part pair's plane cache is not readable");
+  }
+  if (!is_bool_byte(s.neighbours.valid)) bad("the neighbour lists' valid flag is neither 0 nor 1");
+  for (const dem::BodyState& b : s.bodies)
+    if (!is_bool_byte(b.active)) bad("a body's active flag is neither 0 nor 1");
   if (s.neighbours.valid && s.neighbours.reference_position_m.size() != n)
     bad("the neighbour lists' reference positions are not one per particle");
 }
@@ -203,6 +223,18 @@ void check_checkpoint_fits_model(const dem::State& s, const dem::Model& model, c
                         p.velocity_m_s[i].allFinite() && p.angular_momentum_kg_m2_s[i].allFinite();
     if (!finite || !(p.size_m[i] > 0.0) || !(p.mass_kg[i] > 0.0) || !(p.inertia_kg_m2[i].minCoeff() > 0.0))
       bad("particle " + std::to_string(i) + " is not finite or has no size, mass or inertia");
+    // the neighbour grid spans the particles: one far outside the domain (which the
+    // health check stops a run at) would overflow its cell indices
+    const bool inside = (p.position_m[i].array() >= model.domain_min_m.array()).all() &&
+                        (p.position_m[i].array() <= model.domain_max_m.array()).all();
+    if (!inside || !(p.size_m[i] <= (model.domain_max_m - model.domain_min_m).maxCoeff()))
+      bad("particle " + std::to_string(i) + " lies outside the scene's domain or is larger than it");
+  }
+  for (std::size_t b = 0; b < s.bodies.size(); ++b) {
+    const dem::BodyState& body = s.bodies[b];
+    if (!body.pose.position_m.allFinite() || !body.pose.orientation.coeffs().allFinite() ||
+        !body.velocity_m_s.allFinite() || !body.angular_velocity_rad_s.allFinite())
+      bad("body " + std::to_string(b) + " has a non-finite pose or velocity");
   }
   if (s.bodies.size() != model.bodies.size())
     bad(std::to_string(s.bodies.size()) + " bodies for " + std::to_string(model.bodies.size()));

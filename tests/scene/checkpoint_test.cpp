@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -128,6 +129,62 @@ TEST(Checkpoint, FlippedBytesOrAnOverwrittenStepAreRefusedNamingTheFile) {
 
   EXPECT_FALSE(load_error(dir.write("short.ckpt", bytes.substr(0, bytes.size() - 1))).empty());
   EXPECT_FALSE(load_error(dir.write("long.ckpt", bytes + "x")).empty());
+}
+
+
+// A bool holding a byte other than 0 or 1 is undefined behaviour once the engine reads
+// it; the fuzzer found such a plane cache flag behind a valid CRC-32
+// (fuzz/regressions/checkpoint/). Every stored flag is checked before the State is used.
+TEST(Checkpoint, AFlagThatIsNeitherZeroNorOneIsRefusedNamingTheFile) {
+  const scene_test::TempDir dir;
+  Heap a = falling_heap();
+  for (int i = 0; i < 300; ++i) dem::step(a.model, a.state);
+  ASSERT_FALSE(a.state.neighbours.particle_pairs.empty());
+  ASSERT_FALSE(a.state.bodies.empty());
+  const unsigned char two = 2;
+  const auto poke_and_load = [&](const std::string& name, auto&& flag_of) {
+    dem::State poked = a.state;
+    std::memcpy(static_cast<void*>(&flag_of(poked)), &two, 1);
+    const auto file = dir.path() / name;
+    save_checkpoint(file, poked, 7);
+    return load_error(file);
+  };
+  const std::string plane = poke_and_load("plane.ckpt", [](dem::State& s) -> bool& {
+    return s.neighbours.particle_pairs.front().plane.valid;
+  });
+  EXPECT_EQ(plane.rfind((dir.path() / "plane.ckpt").string() + ": ", 0), 0u) << plane;
+  EXPECT_NE(plane.find("plane cache"), std::string::npos) << plane;
+  const std::string body =
+      poke_and_load("body.ckpt", [](dem::State& s) -> bool& { return s.bodies.front().active; });
+  EXPECT_NE(body.find("active flag is neither 0 nor 1"), std::string::npos) << body;
+  const std::string lists = poke_and_load("lists.ckpt", [](dem::State& s) -> bool& { return s.neighbours.valid; });
+  EXPECT_NE(lists.find("valid flag is neither 0 nor 1"), std::string::npos) << lists;
+}
+
+// A particle far outside the domain overflowed the neighbour grid's cell index (the
+// fuzzer's second checkpoint finding); a body with a NaN pose gave NaN forces. Both are
+// refused against the model before the first step.
+TEST(Checkpoint, AStateOutsideTheModelsDomainOrWithANonFiniteBodyDoesNotFitIt) {
+  Heap a = falling_heap();
+  for (int i = 0; i < 50; ++i) dem::step(a.model, a.state);
+  ASSERT_NO_THROW(check_checkpoint_fits_model(a.state, a.model, "x.ckpt"));
+  const auto fit_error = [&](const dem::State& s) {
+    try {
+      check_checkpoint_fits_model(s, a.model, "x.ckpt");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  dem::State far = a.state;
+  far.particles.position_m[3].x() = 1e300;
+  EXPECT_NE(fit_error(far).find("particle 3 lies outside the scene's domain"), std::string::npos) << fit_error(far);
+  dem::State huge = a.state;
+  huge.particles.size_m[5] = 1e200;
+  EXPECT_NE(fit_error(huge).find("particle 5"), std::string::npos);
+  dem::State lost = a.state;
+  lost.bodies[0].pose.position_m.z() = std::nan("");
+  EXPECT_NE(fit_error(lost).find("body 0 has a non-finite pose"), std::string::npos) << fit_error(lost);
 }
 
 }  // namespace
