@@ -6,6 +6,9 @@
 # the first crash, leak, timeout or out-of-memory (the input is kept under
 # build-fuzz/artifacts/: minimise it with -minimize_crash=1, fix the cause and add it to
 # fuzz/regressions/TARGET/).
+# The mutation seed is BUCKETDEM_FUZZ_SEED, by default a number made from the commit's hash:
+# a run on one commit repeats the same inputs (no finding appears by chance on a rerun),
+# each new commit explores new ones.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET ...]   (default 30 s, all targets)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,6 +17,8 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(scene measured_csv trajectory_csv checkpoint hull_readers vtp png)
 out=build-fuzz
+commit=$(git rev-parse --short=7 HEAD 2>/dev/null || echo 1)
+seed=${BUCKETDEM_FUZZ_SEED:-$(( 16#${commit} % 2147483647 + 1 ))}
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 build_start=$(date +%s)
@@ -39,6 +44,7 @@ export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
+echo "fuzz: seed $seed"
 printf '%-16s %8s %10s %8s\n' target seconds execs exec/s
 for t in "${targets[@]}"; do
   corpus=$out/corpus/$t
@@ -46,7 +52,7 @@ for t in "${targets[@]}"; do
   log=$out/fuzz_$t.log
   start=$(date +%s.%N)
   if ! "$out/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -malloc_limit_mb=2048 \
-      -print_final_stats=1 -artifact_prefix="$out/artifacts/$t-" \
+      -print_final_stats=1 -seed="$seed" -artifact_prefix="$out/artifacts/$t-" \
       "$corpus" "fuzz/regressions/$t" "$seeds/$t" > "$log" 2>&1; then
     tail -60 "$log"
     echo "fuzz: $t failed; its input is in $out/artifacts/"

@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds and runs the test suite; with BUCKETDEM_FUZZ_SECONDS=N it
-# then fuzzes the input readers N s a target (scripts/fuzz.sh; default 0: off while the
-# checkpoint target's open finding, a bool field loaded from arbitrary bytes, is unfixed).
-# The cold sanitized build of the fuzz targets takes 88 s on two cores, 20 s a target 140 s more.
+# Installs what is missing, builds and runs the test suite, then fuzzes the input readers
+# BUCKETDEM_FUZZ_SECONDS s a target (scripts/fuzz.sh; default 15, 0: no fuzzing). The cold
+# sanitized build of the fuzz targets takes about 90 s on two cores, the seven targets 110 s more.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" -LE long "$@"
-seconds=${BUCKETDEM_FUZZ_SECONDS:-0}
+seconds=${BUCKETDEM_FUZZ_SECONDS:-15}
 [ "$seconds" = 0 ] || scripts/fuzz.sh "$seconds"

@@ -6,6 +6,22 @@
 
 namespace dem {
 
+void check_particles_in_domain(const Model& model, const State& state) {
+  const Particles& p = state.particles;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position_m[i];
+    const bool inside = (x.array() >= model.domain_min_m.array()).all() && (x.array() <= model.domain_max_m.array()).all();
+    if (inside) continue;  // false for a NaN too
+    std::ostringstream why;
+    if (x.allFinite())
+      why << "particle " << i << " left the domain at (" << x.x() << ", " << x.y() << ", " << x.z() << ") m";
+    else
+      why << "particle " << i << " has a non-finite position";
+    why << " at t = " << state.time_s << " s (step " << state.step << ")";
+    throw SimulationError(why.str());
+  }
+}
+
 void check_health(const Model& model, State& state) {
   const Particles& p = state.particles;
   for (size_t i = 0; i < p.size(); ++i) {

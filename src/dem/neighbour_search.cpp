@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include "dem/particle_order.h"
+#include "dem/step.h"
 #include "dem/separation_bound.h"
 #include "dem/parallel.h"
 
@@ -286,6 +287,7 @@ bool update_neighbour_lists(const Model& model, State& state) {
       build_adjacency(state.particles.size(), state.neighbours.particle_pairs, state.neighbours.part_pairs, w);
     return false;
   }
+  check_particles_in_domain(model, state);
   // neighbours in space become neighbours in memory (particle_order.h); a small
   // set fits in the cache whatever its order, and keeps its indices
   if (state.particles.size() >= kMinSortedParticles) sort_particles_along_curve(model, state);

@@ -22,4 +22,9 @@ void step(const Model& model, State& state);
 // throws SimulationError. Records the kinetic energy for the next check.
 void check_health(const Model& model, State& state);
 
+// throws SimulationError if a particle is outside the model's domain or not finite:
+// the neighbour grid and the particle order index cells by position, and a step can
+// carry a grain off between two health checks
+void check_particles_in_domain(const Model& model, const State& state);
+
 }  // namespace dem
