@@ -323,6 +323,13 @@ class DiagnosisStages {
   void name_effect(const Trial& best, bool decided_by_unit_weight, const std::optional<std::string>& tie_decided);
   bool selection_step(std::size_t step);
   void forward_selection();
+  std::vector<std::string> physical_overrides(const ModelFit& fit) const;
+  Record run_on_new_pile(std::size_t pile, const std::vector<std::string>& overrides);
+  std::vector<PilePredictions> new_pile_predictions(const ModelFit& without, const ModelFit& with);
+  std::vector<PilePredictions> left_out_predictions(const std::vector<std::string>& without_terms,
+                                                    const std::vector<std::string>& with_terms) const;
+  void confirm_selection();
+  void demote_unconfirmed(const std::vector<std::string>& kept, const std::vector<std::string>& kept_terms);
   Record extend_and_confirm();
   void finish(const Record& extended);
   void conclude(bool spikes_or_lag);
@@ -336,6 +343,7 @@ class DiagnosisStages {
   ModelContext context_;
   const std::vector<std::vector<std::string>> piles_;
   std::vector<Record> references_;  // the baseline re-simulated on each probe pile
+  std::map<std::vector<std::string>, Record> new_pile_runs_;  // the confirmation's, by request
   std::map<std::string, PhysicalResponse> responses_;  // the mean over the probe piles
   PileResponses learnt_;  // each pile's (response_scatter leaves an effect of one pile alone)
   std::map<std::string, std::size_t> extensions_;  // probes added outward, per candidate
@@ -706,6 +714,129 @@ void DiagnosisStages::forward_selection() {
   }
 }
 
+// the scene overrides of a fit's physical parameters at their fitted values
+std::vector<std::string> DiagnosisStages::physical_overrides(const ModelFit& fit) const {
+  std::vector<std::string> out;
+  for (const ParameterEstimate& p : fit.parameters)
+    if (const EffectInfo* e = find_effect(p.name); e && e->kind == EffectKind::physical)
+      out.push_back(scene_override(*e, p.value, scene_key_value(*e, input_.scene_values)));
+  return out;
+}
+
+Record DiagnosisStages::run_on_new_pile(std::size_t pile, const std::vector<std::string>& overrides) {
+  std::vector<std::string> request = input_.confirmation_piles[pile];
+  request.insert(request.end(), overrides.begin(), overrides.end());
+  auto found = new_pile_runs_.find(request);
+  if (found == new_pile_runs_.end()) found = new_pile_runs_.emplace(request, simulate(request)).first;
+  return found->second;
+}
+
+// each confirmation pile's run without and with the effect (the runs at the two models'
+// physical values), the models' instrumental terms applied at their fitted values
+std::vector<PilePredictions> DiagnosisStages::new_pile_predictions(const ModelFit& without, const ModelFit& with) {
+  const std::vector<std::string> before = physical_overrides(without), after = physical_overrides(with);
+  std::vector<std::vector<std::string>> batch;
+  for (const auto& pile : input_.confirmation_piles)
+    for (const auto* overrides : {&before, &after}) {
+      batch.push_back(pile);
+      batch.back().insert(batch.back().end(), overrides->begin(), overrides->end());
+    }
+  prepare(batch);
+  std::vector<PilePredictions> out;
+  for (std::size_t p = 0; p < input_.confirmation_piles.size(); ++p)
+    out.push_back({with_instrumental_terms(run_on_new_pile(p, before), without),
+                   with_instrumental_terms(run_on_new_pile(p, after), with)});
+  return out;
+}
+
+// Without a simulator the effects are instrumental: each replicate in turn is the new pile,
+// both models refitted on the mean of the others and applied to it
+std::vector<PilePredictions> DiagnosisStages::left_out_predictions(const std::vector<std::string>& without_terms,
+                                                                   const std::vector<std::string>& with_terms) const {
+  std::vector<PilePredictions> out;
+  const std::vector<Record>& runs = a_.replicates;
+  for (std::size_t left = 0; left < runs.size(); ++left) {
+    Record centre = runs[left];
+    for (Component c : centre.components()) {
+      std::vector<double>& f = centre.force(c);
+      std::fill(f.begin(), f.end(), 0.0);
+      for (std::size_t r = 0; r < runs.size(); ++r)
+        if (r != left)
+          for (std::size_t i = 0; i < f.size(); ++i) f[i] += runs[r].force(c)[i] / static_cast<double>(runs.size() - 1);
+    }
+    ModelContext context = context_;
+    context.centre = &centre;
+    const Record without = without_terms.empty() ? runs[left]
+                                                 : with_instrumental_terms(runs[left], fit_effect_model(context, without_terms));
+    out.push_back({without, with_instrumental_terms(runs[left], fit_effect_model(context, with_terms))});
+  }
+  return out;
+}
+
+// Each effect the selection chose, in the order it joined, against the model before it: on
+// the confirmation piles (or, without a simulator, each replicate left out in turn)
+void DiagnosisStages::confirm_selection() {
+  if (!options_.confirm_on_new_piles || selected_.empty()) return;
+  const bool simulated = static_cast<bool>(input_.simulator);
+  if ((simulated && input_.confirmation_piles.empty()) || (!simulated && a_.replicates.size() < 3)) {
+    d_.messages.push_back("the named effects were not confirmed on new piles: " +
+                          std::string(simulated ? "no confirmation piles were given" : "fewer than 3 baseline runs"));
+    return;
+  }
+  std::vector<std::string> kept, kept_terms;
+  ModelFit before = *d_.baseline_fit;
+  for (std::size_t j = 0; j < selected_.size(); ++j) {
+    const auto named = std::find_if(d_.effects.begin(), d_.effects.end(),
+                                    [&](const NamedEffect& n) { return n.effect == selected_[j]; });
+    // an offset on every cell that fails may hold on the cell it was named for alone (the
+    // other cells' part absorbed something else, which the new piles do not share)
+    std::vector<std::string> terms_tried{selected_terms_[j]};
+    if (selected_terms_[j] == "sensor_offset")
+      terms_tried.push_back("sensor_offset." + std::string(component_column(named->evidence.component)));
+    for (const std::string& term : terms_tried) {
+      std::vector<std::string> terms = kept_terms;
+      terms.push_back(term);
+      const ModelFit with = fit_effect_model(context_, terms);
+      Confirmation c = confirm_on_piles(a_.measured, simulated ? new_pile_predictions(before, with)
+                                                               : left_out_predictions(kept_terms, terms),
+                                        a_.phases, chaos_, named->evidence.phase, named->evidence.component,
+                                        options_.confirmation);
+      c.effect = selected_[j];
+      c.term = term;
+      c.method = simulated ? std::to_string(c.piles) + " new piles"
+                           : "each of the " + std::to_string(c.piles) + " baseline runs left out of the fit in turn";
+      const bool confirmed = c.confirmed;
+      d_.confirmations.push_back(std::move(c));
+      if (!confirmed) continue;
+      kept.push_back(selected_[j]);
+      kept_terms.push_back(term);
+      before = with;
+      break;
+    }
+  }
+  demote_unconfirmed(kept, kept_terms);
+}
+
+// the chosen effects the confirmation did not bear out become suspects; the model is the rest
+void DiagnosisStages::demote_unconfirmed(const std::vector<std::string>& kept, const std::vector<std::string>& kept_terms) {
+  for (const Confirmation& c : d_.confirmations) {
+    if (c.confirmed) continue;
+    d_.messages.push_back(c.term + " was chosen by the fit but not confirmed on " + c.method + ": " + c.reason);
+    if (std::find(kept.begin(), kept.end(), c.effect) != kept.end()) continue;  // another term of it was
+    const auto n = std::find_if(d_.effects.begin(), d_.effects.end(), [&](const NamedEffect& e) { return e.effect == c.effect; });
+    if (n == d_.effects.end()) continue;  // already a suspect
+    d_.messages.push_back(c.effect + " is a suspect, not a cause");
+    d_.suspects.push_back(*n);
+    d_.effects.erase(n);
+  }
+  selected_ = kept;
+  selected_terms_ = kept_terms;
+  current_ = kept.empty() ? *d_.baseline_fit : fit_terms(kept_terms);
+  d_.selected_fit = current_;
+  for (NamedEffect& n : d_.effects)
+    if (std::find(kept.begin(), kept.end(), n.effect) != kept.end()) n.parameters = effect_parameters(current_, n.effect);
+}
+
 // The selected model's forces; with physical effects among them and confirmation asked for, a
 // full run at their fitted values on every probe pile (the instrumental terms refitted on it)
 Record DiagnosisStages::extend_and_confirm() {
@@ -799,6 +930,7 @@ Diagnosis DiagnosisStages::run() {
   prepare(screening_runs(names));
   for (const std::string& name : names) screen_candidate(name);
   forward_selection();
+  confirm_selection();
   finish(extend_and_confirm());
   conclude(spikes || time_lag);
   return std::move(d_);

@@ -32,10 +32,13 @@
 //      every rival falls below min_significance is chosen (the rivals were its proxies);
 //      otherwise it says which candidates tie and what measurement would separate them,
 //      and names none.
-//   5. confirmation: the selected physical values are simulated once more on each
+//   5. extension: the selected physical values are simulated once more on each
 //      probe pile (full runs at the fitted values) and the extended model's forces
 //      are the centre plus their mean difference from the piles' references; its
 //      error per phase and component is compared with the baseline's.
+//   6. confirmation on new piles (confirmation.h): each chosen effect, its parameters fixed,
+//      must lower the error it was named for on piles the fit never saw and make no cell
+//      worse beyond their scatter; otherwise it is a suspect, not a cause.
 //   Nothing explains what stands out -> "unexplained residual".
 #pragma once
 
@@ -45,6 +48,7 @@
 
 #include "analysis/aligned_comparison.h"
 #include "analysis/comparison.h"
+#include "analysis/confirmation.h"
 #include "analysis/effect_catalogue.h"
 #include "analysis/effect_model_fit.h"
 #include "analysis/measured_metadata.h"
@@ -90,6 +94,10 @@ struct DiagnosisOptions {
   double unit_weight_relative_sigma = 0.03;
   bool skip_unimplemented = true;  // physical keys `bucketdem run` does not read yet
   bool confirm = true;             // full re-run at the fitted physical values
+  // every effect the selection names is confirmed on piles the fit never saw
+  // (confirmation.h): failing, it is a suspect and not named
+  bool confirm_on_new_piles = true;
+  ConfirmationOptions confirmation;
   // a physical fit at the edge of its probes (at least extension_significance sigma from the
   // model's value) is probed one step further out on every probe pile, at most this often
   // (physical_response.h: next_probe_outward); each costs one run per probe pile
@@ -112,6 +120,10 @@ struct DiagnosisInput {
   // (e.g. {"seed=2"}); their responses are averaged (response_scatter.h). Empty: one pile,
   // the simulator's own
   std::vector<std::vector<std::string>> probe_piles;
+  // the piles of the confirmation (confirmation.h), e.g. {"seed=100001"}: none of the baseline
+  // runs' or the probes'. Empty with a simulator: no confirmation; without one (instrumental
+  // effects only), each replicate left out of the fit in turn is the new pile
+  std::vector<std::vector<std::string>> confirmation_piles;
   std::vector<std::string> candidates;           // empty: the whole catalogue
   // the physical parameters' values in the baseline scene (default: catalogue baseline)
   std::vector<std::pair<std::string, double>> scene_values;
@@ -169,6 +181,9 @@ const char* verdict_name(Verdict v);
 struct Diagnosis {
   Verdict verdict = Verdict::no_significant_discrepancy;
   std::vector<NamedEffect> effects;
+  // effects the selection chose that the confirmation on new piles did not bear out
+  std::vector<NamedEffect> suspects;
+  std::vector<Confirmation> confirmations;  // one per effect the selection chose, in its order
   std::optional<Ambiguity> ambiguity;
   std::vector<CandidateResult> screening;  // every candidate alone
   std::optional<ModelFit> baseline_fit;

@@ -53,6 +53,10 @@ std::string diagnosis_summary(const Diagnosis& d) {
     if (!n.decided_by.empty()) out << " [" << n.decided_by << "]";
   }
   if (d.ambiguity) out << "\n  " << d.ambiguity->message;
+  for (const NamedEffect& n : d.suspects) {
+    out << "\n  suspect, not confirmed on new piles: " << n.effect;
+    for (const ParameterEstimate& p : n.parameters) out << "; " << parameter_text(p);
+  }
   if (!d.messages.empty() && d.messages.front().find("not examined") != std::string::npos)
     out << "\n  note: " << d.messages.front();
   for (const std::string& m : d.messages)
@@ -61,27 +65,58 @@ std::string diagnosis_summary(const Diagnosis& d) {
   return out.str();
 }
 
+namespace {
+
+scene::JsonValue effect_json(const NamedEffect& n) {
+  scene::JsonValue params = scene::JsonValue::array();
+  for (const ParameterEstimate& p : n.parameters) params.push(parameter_json(p));
+  return scene::JsonValue::object()
+      .set("effect", n.effect)
+      .set("kind", n.kind == EffectKind::physical ? "physical" : "instrumental")
+      .set("parameters", params)
+      .set("delta_bic", number(n.delta_bic))
+      .set("ambiguous", n.decided_by == "ambiguous")
+      .set("decided_by", n.decided_by)
+      .set("evidence", scene::JsonValue::object()
+                           .set("phase", phase_label(n.evidence.phase))
+                           .set("component", std::string(component_name(n.evidence.component)))
+                           .set("mean_residual_N", n.evidence.mean_residual_N)
+                           .set("sign", n.evidence.mean_residual_N > 0 ? "simulation too low" : "simulation too high")
+                           .set("rmse_before_N", n.evidence.rmse_baseline_N)
+                           .set("rmse_after_N", n.evidence.rmse_extended_N));
+}
+
+scene::JsonValue confirmation_json(const Confirmation& c) {
+  scene::JsonValue cells = scene::JsonValue::array();
+  for (const ConfirmedCell& cell : c.cells)
+    cells.push(scene::JsonValue::object()
+                   .set("phase", phase_label(cell.phase))
+                   .set("component", std::string(component_name(cell.component)))
+                   .set("rmse_without_N", cell.rmse_without_N)
+                   .set("rmse_with_N", cell.rmse_with_N)
+                   .set("change_sigma_N", cell.change_sigma_N)
+                   .set("worse", cell.worse));
+  return scene::JsonValue::object()
+      .set("effect", c.effect)
+      .set("term", c.term)
+      .set("method", c.method)
+      .set("piles", static_cast<std::int64_t>(c.piles))
+      .set("confirmed", c.confirmed)
+      .set("lowers_named_error", c.lowers_named_error)
+      .set("reason", c.reason)
+      .set("cells", cells);
+}
+
+}  // namespace
+
 scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
   const Diagnosis& d = *in.diagnosis;
   scene::JsonValue effects = scene::JsonValue::array();
-  for (const NamedEffect& n : d.effects) {
-    scene::JsonValue params = scene::JsonValue::array();
-    for (const ParameterEstimate& p : n.parameters) params.push(parameter_json(p));
-    effects.push(scene::JsonValue::object()
-                     .set("effect", n.effect)
-                     .set("kind", n.kind == EffectKind::physical ? "physical" : "instrumental")
-                     .set("parameters", params)
-                     .set("delta_bic", number(n.delta_bic))
-                     .set("ambiguous", n.decided_by == "ambiguous")
-                     .set("decided_by", n.decided_by)
-                     .set("evidence", scene::JsonValue::object()
-                                          .set("phase", phase_label(n.evidence.phase))
-                                          .set("component", std::string(component_name(n.evidence.component)))
-                                          .set("mean_residual_N", n.evidence.mean_residual_N)
-                                          .set("sign", n.evidence.mean_residual_N > 0 ? "simulation too low" : "simulation too high")
-                                          .set("rmse_before_N", n.evidence.rmse_baseline_N)
-                                          .set("rmse_after_N", n.evidence.rmse_extended_N)));
-  }
+  for (const NamedEffect& n : d.effects) effects.push(effect_json(n));
+  scene::JsonValue suspects = scene::JsonValue::array();
+  for (const NamedEffect& n : d.suspects) suspects.push(effect_json(n));
+  scene::JsonValue confirmations = scene::JsonValue::array();
+  for (const Confirmation& c : d.confirmations) confirmations.push(confirmation_json(c));
   scene::JsonValue screening = scene::JsonValue::array();
   for (const CandidateResult& c : d.screening) {
     scene::JsonValue j = scene::JsonValue::object();
@@ -114,6 +149,8 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
       .set("verdict", verdict_name(d.verdict))
       .set("effects", effects)
       .set("ambiguity", d.ambiguity ? scene::JsonValue(d.ambiguity->message) : scene::JsonValue())
+      .set("suspects", suspects)
+      .set("confirmations", confirmations)
       .set("screening", screening)
       .set("errors", errors)
       .set("extended_overrides", overrides)
@@ -124,6 +161,27 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
       .set("messages", messages);
   return j;
 }
+
+namespace {
+
+// each chosen effect against the model before it, on piles the fit never saw
+void confirmation_markdown(std::ostringstream& md, const Diagnosis& d) {
+  for (const Confirmation& c : d.confirmations) {
+    md << "\n## Confirmation of " << c.term << " on " << c.method << ": "
+       << (c.confirmed ? "confirmed" : "not confirmed (" + c.reason + ")")
+       << "\n\nRMSE against the measurement, mean over the piles, without and with the effect (its "
+          "parameters fixed at the fitted values); a cell is worse when the change exceeds "
+          "twice its standard error and 5 % of the error.\n\n"
+          "| phase | component | without (N) | with (N) | change (N) | worse |\n|---|---|---|---|---|---|\n";
+    for (const ConfirmedCell& cell : c.cells)
+      md << "| " << phase_label(cell.phase) << " | " << component_name(cell.component) << " | "
+         << format_number(cell.rmse_without_N, 3) << " | " << format_number(cell.rmse_with_N, 3) << " | "
+         << format_number(cell.change_N(), 3) << " +- " << format_number(cell.change_sigma_N, 2) << " | "
+         << (cell.worse ? "yes" : "") << " |\n";
+  }
+}
+
+}  // namespace
 
 std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector<std::string>& plot_files) {
   const Diagnosis& d = *in.diagnosis;
@@ -152,6 +210,12 @@ std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector
     md << "\n";
   }
   if (d.ambiguity) md << "\n" << d.ambiguity->message << "\n";
+  for (const NamedEffect& n : d.suspects) {
+    md << "- suspect, not confirmed on new piles: **" << n.effect << "**";
+    for (const ParameterEstimate& p : n.parameters) md << ": " << parameter_text(p);
+    md << "\n";
+  }
+  confirmation_markdown(md, d);
   md << "\n## Candidates (each alone against the baseline)\n\nA parameter is named only when it lies more than "
      << format_number(d.min_significance, 2)
      << " sigma from the model's value; sigma comes from the runs' scatter and the noise, so `named beyond` is "

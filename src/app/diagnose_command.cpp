@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -75,6 +76,13 @@ more larger than any random transient of the runs, at times where none has one.
                      made from this very scene and seed: it is used; none for
                      particle_size, whose probes make other grains and are compared with
                      the runs' mean) + 2 N runs per candidate + N confirmations
+  --confirm-piles N  confirm every effect the fit chooses on N piles that no baseline run
+                     or probe uses (seeds 100001, 100002, ...; default 3; 0: no
+                     confirmation): with its parameters fixed it must lower the error it
+                     was named for there and make no phase's error worse beyond those
+                     piles' scatter, or it is a suspect, not a cause. Costs N runs + N per
+                     model with physical effects. Without --scene each baseline run left
+                     out of the fit in turn is the new pile
   --probe-extensions N  a physical fit at the edge of its probes is probed one step further
                      out on every probe pile, at most N times per candidate (default 1; 0:
                      never). Each costs one run per probe pile; finer grains cost much more
@@ -140,6 +148,7 @@ int diagnose_command(const Args& raw) {
   const int threads = static_cast<int>(o.integer("--threads", 0, 0, 1024));
   const long long probe_piles = o.integer("--probe-piles", 3, 1, 100);
   const long long probe_extensions = o.integer("--probe-extensions", 1, 0, 10);
+  const long long confirm_piles = o.integer("--confirm-piles", 3, 0, 100);
   const bool weighted = !o.flag("--unweighted");
   const bool executor_ok = read_executor_options(o, run_on);
   if (!o.finish() || !executor_ok) return kExitUsage;
@@ -162,6 +171,7 @@ int diagnose_command(const Args& raw) {
     std::vector<std::string> baseline_overrides;  // the first run's, its seed left out
     std::vector<std::vector<std::string>> pile_seeds;  // "seed=N" of the first probe_piles runs
     auto is_seed = [](const std::string& o) { return o.rfind("seed=", 0) == 0; };
+    std::set<std::string> used_seeds;
     for (const std::string& r : runs) {
       analysis::SimulationRun run = analysis::load_run(r);
       const auto seed_override = std::find_if(run.metadata.overrides.begin(), run.metadata.overrides.end(), is_seed);
@@ -174,6 +184,7 @@ int diagnose_command(const Args& raw) {
       if (seed_override != run.metadata.overrides.end()) seed = *seed_override;
       else if (run.metadata.seed) seed = "seed=" + std::to_string(*run.metadata.seed);
       if (seed && static_cast<long long>(pile_seeds.size()) < probe_piles) pile_seeds.push_back({*seed});
+      if (seed) used_seeds.insert(*seed);
       if (run.metadata.pile.bulk_unit_weight_kN_m3) unit_weights.push_back(*run.metadata.pile.bulk_unit_weight_kN_m3);
       records.push_back(std::move(run.record));
     }
@@ -188,7 +199,8 @@ int diagnose_command(const Args& raw) {
     }
     input.candidates = candidates;
     input.probe_piles = pile_seeds;
-    // physical candidates: the scene re-run with the first baseline run's overrides and
+    for (long long s = 100001; static_cast<long long>(input.confirmation_piles.size()) < confirm_piles; ++s)
+      if (!used_seeds.contains("seed=" + std::to_string(s))) input.confirmation_piles.push_back({"seed=" + std::to_string(s)});    // physical candidates: the scene re-run with the first baseline run's overrides and
     // seed plus the candidate's; each run in its own folder, reused when complete
     if (!scene.empty()) input.scene_values = scene_effect_values(scene, baseline_overrides);
     if (!scene.empty()) {
@@ -201,6 +213,7 @@ int diagnose_command(const Args& raw) {
     options.max_effects = static_cast<std::size_t>(max_effects);
     options.max_probe_extensions = static_cast<std::size_t>(probe_extensions);
     options.weighted = weighted;
+    options.confirm_on_new_piles = confirm_piles > 0;
     analysis::Diagnosis d = analysis::diagnose(input, options);
 
     scene::create_output_folder(out_dir);

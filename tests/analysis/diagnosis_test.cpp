@@ -115,10 +115,18 @@ Outcome run_case(const Case& c, DiagnosisOptions options = {}) {
   in.simulated_bulk_unit_weight_kN_m3 = unit_weight.mean;
   in.simulated_bulk_unit_weight_scatter_kN_m3 = unit_weight.next_sigma;
   in.candidates = c.candidates;
-  in.simulator = [&c](const std::vector<std::string>& overrides) {
+  // a run's pile: the reference seed, or the confirmation pile's (seed=N, none of the
+  // replicates' seeds 1-6 nor the truth's)
+  in.simulator = [&c](std::vector<std::string> overrides) {
     if (c.on_simulate) c.on_simulate(overrides);
-    return testing::surrogate_run(testing::parameters_from_overrides(overrides), 1);  // the reference seed
+    std::uint64_t seed = 1;
+    if (!overrides.empty() && overrides.front().rfind("seed=", 0) == 0) {
+      seed = std::stoull(overrides.front().substr(5));
+      overrides.erase(overrides.begin());
+    }
+    return testing::surrogate_run(testing::parameters_from_overrides(overrides), seed);
   };
+  in.confirmation_piles = {{"seed=101"}, {"seed=102"}, {"seed=103"}};
   in.prepare_runs = c.prepare_runs;
   out.diagnosis = diagnose(in, options);
   if (std::getenv("BUCKETDEM_DEBUG_DIAGNOSIS")) {

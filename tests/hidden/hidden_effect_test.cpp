@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -86,6 +87,30 @@ void make_baselines(int first, int last, const std::string& scene = kScene, cons
   }
 }
 
+// No verdict names an effect whose confirmation on new piles made an error worse: every
+// effect the fit chose (not the spikes, which preprocessing finds) ends with a confirmation
+// of the last term tried that holds, with no cell worse
+void expect_every_named_effect_confirmed(const YAML::Node& diagnosis) {
+  for (const YAML::Node& e : diagnosis["effects"]) {
+    const std::string effect = e["effect"].as<std::string>();
+    std::optional<YAML::Node> last;
+    for (const YAML::Node& c : diagnosis["confirmations"])
+      if (c["effect"].as<std::string>() == effect) last = c;
+    if (effect == "spikes" || e["ambiguous"].as<bool>() || !last) continue;
+    EXPECT_TRUE((*last)["confirmed"].as<bool>()) << effect << ": " << (*last)["reason"].as<std::string>();
+    for (const YAML::Node& cell : (*last)["cells"])
+      EXPECT_FALSE(cell["worse"].as<bool>()) << effect << " makes the " << cell["phase"].as<std::string>() << " "
+                                             << cell["component"].as<std::string>() << " error worse";
+  }
+}
+
+// a diagnosis's diagnosis.json, its named effects checked against their confirmations
+YAML::Node read_diagnosis(const fs::path& out) {
+  const YAML::Node diagnosis = YAML::LoadFile(path(out / "diagnosis.json"));
+  expect_every_named_effect_confirmed(diagnosis);
+  return diagnosis;
+}
+
 // synthesize (a truth run per distinct set of physical effects) then diagnose; returns diagnosis.json
 YAML::Node synthesize_and_diagnose(const std::string& name, const std::vector<std::string>& effects,
                                    const std::string& truth_run, int spikes = 2,
@@ -103,7 +128,7 @@ YAML::Node synthesize_and_diagnose(const std::string& name, const std::vector<st
                                  path(kWork / "runs") + common());
   EXPECT_EQ(d.code, 0) << d.output;
   std::printf("%s: %s", name.c_str(), d.output.c_str());
-  return YAML::LoadFile(path(out / "diagnosis.json"));
+  return read_diagnosis(out);
 }
 
 // Where a series is made and diagnosed: the scene, the work directory (baselines base-1..,
@@ -147,7 +172,7 @@ YAML::Node synthesize_series_and_diagnose(const std::string& name, const std::ve
                                  path(setup.work / "runs") + common());
   EXPECT_EQ(d.code, 0) << d.output;
   std::printf("%s: %s", name.c_str(), d.output.c_str());
-  return YAML::LoadFile(path(out / "diagnosis.json"));
+  return read_diagnosis(out);
 }
 
 // NAME=VALUE for --effect
