@@ -269,6 +269,8 @@ std::optional<NamedEffect> time_lag_effect(const AlignedComparison& a, const Dia
     found = n;
   }
   d.messages.push_back("time_lag from the trajectory: " + fmt(lag.value, 3) + " +- " + fmt(sigma, 2) + " s");
+  d.detection_limits.push_back({"time_lag", "time_lag", "s", 0.0,
+                                std::max(options.min_significance * sigma, 2.0 * resolution)});
   return found;
 }
 
@@ -329,6 +331,7 @@ class DiagnosisStages {
   std::vector<PilePredictions> left_out_predictions(const std::vector<std::string>& without_terms,
                                                     const std::vector<std::string>& with_terms) const;
   void confirm_selection();
+  void collect_detection_limits(const std::vector<std::string>& names);
   void demote_unconfirmed(const std::vector<std::string>& kept, const std::vector<std::string>& kept_terms);
   Record extend_and_confirm();
   void finish(const Record& extended);
@@ -714,6 +717,31 @@ void DiagnosisStages::forward_selection() {
   }
 }
 
+// Each candidate's detection limit: from its screening fit where it was screened, otherwise
+// (instrumental, no run needed) from its fit alone; the trajectory's time lag from its scatter
+void DiagnosisStages::collect_detection_limits(const std::vector<std::string>& names) {
+  auto add = [&](const std::string& effect, const ParameterEstimate& p) {
+    d_.detection_limits.push_back({effect, p.name, p.unit, p.baseline, options_.min_significance * p.sigma});
+  };
+  for (const std::string& name : names) {
+    const EffectInfo* info = find_effect(name);
+    if (!info || name == "spikes") continue;
+    const auto screened = std::find_if(d_.screening.begin(), d_.screening.end(),
+                                       [&](const CandidateResult& r) { return r.effect == name && r.fit; });
+    if (screened != d_.screening.end() && name != "sensor_offset") {
+      for (const ParameterEstimate& p : screened->fit->parameters) add(name, p);
+    } else if (info->kind == EffectKind::instrumental && (name != "time_lag" || a_.aligned_by_path)) {
+      for (const ParameterEstimate& p : fit_terms({name}).parameters) add(name, p);
+    } else if (info->kind == EffectKind::physical) {
+      const auto r = std::find_if(d_.screening.begin(), d_.screening.end(),
+                                  [&](const CandidateResult& c) { return c.effect == name; });
+      d_.limits_missing.push_back(name + ": " + (r != d_.screening.end() ? r->status
+                                                                        : std::string("not screened (its probe runs: "
+                                                                                      "--detection-limits)")));
+    }
+  }
+}
+
 // the scene overrides of a fit's physical parameters at their fitted values
 std::vector<std::string> DiagnosisStages::physical_overrides(const ModelFit& fit) const {
   std::vector<std::string> out;
@@ -918,17 +946,23 @@ Diagnosis DiagnosisStages::run() {
   d_.baseline_fit = fit_effect_model(context_, {});
   d_.extended = centre_;
   if (spikes) d_.effects.push_back(*spikes);
-  if (!d_.baseline_comparison.any_significant) {
-    d_.verdict = spikes || time_lag ? Verdict::cause_found : Verdict::no_significant_discrepancy;
-    d_.messages.push_back("the measurement lies within the baseline's scatter and the noise: no candidate is fitted");
-    finish(centre_);
-    return std::move(d_);
-  }
   std::vector<std::string> names = input_.candidates;
   if (names.empty())
     for (const EffectInfo& e : effect_catalogue()) names.push_back(e.name);
+  if (!d_.baseline_comparison.any_significant) {
+    d_.verdict = spikes || time_lag ? Verdict::cause_found : Verdict::no_significant_discrepancy;
+    d_.messages.push_back("the measurement lies within the baseline's scatter and the noise: no candidate is fitted");
+    if (options_.detection_limits) {
+      prepare(screening_runs(names));
+      for (const std::string& name : names) screen_candidate(name);
+    }
+    collect_detection_limits(names);
+    finish(centre_);
+    return std::move(d_);
+  }
   prepare(screening_runs(names));
   for (const std::string& name : names) screen_candidate(name);
+  collect_detection_limits(names);
   forward_selection();
   confirm_selection();
   finish(extend_and_confirm());

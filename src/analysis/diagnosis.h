@@ -104,6 +104,10 @@ struct DiagnosisOptions {
   std::size_t max_probe_extensions = 1;
   double extension_significance = 2.0;
   SignificanceOptions significance;
+  // screen every candidate even when nothing stands out, for the detection limits of the
+  // physical ones (their probe runs); the instrumental ones' limits cost no run and are
+  // always given
+  bool detection_limits = false;
 };
 
 struct DiagnosisInput {
@@ -173,6 +177,19 @@ struct ErrorCell {
   double gain_percent() const;
 };
 
+// The smallest departure of a catalogue parameter from the model's value that this diagnosis
+// could name: min_significance sigma, sigma from the parameter's fit with at least the pile
+// scatter (each baseline run as the measurement against the others' mean) and the response
+// scatter, for this many records. Naming also asks a BIC gain, an RMS drop and the
+// confirmation on new piles: effects this small are necessary, not sufficient.
+struct DetectionLimit {
+  std::string effect;     // catalogue name
+  std::string parameter;  // "interface_friction", "sensor_offset.fz", ...
+  std::string unit;
+  double model_value = 0.0;
+  double limit = 0.0;     // |departure| below this cannot be told from the scatter
+};
+
 // What a diagnosis concludes; its name (verdict_name) is what the reports print
 enum class Verdict { no_significant_discrepancy, cause_found, unexplained_residual };
 // "no significant discrepancy", "cause found", "unexplained residual"
@@ -183,7 +200,9 @@ struct Diagnosis {
   std::vector<NamedEffect> effects;
   // effects the selection chose that the confirmation on new piles did not bear out
   std::vector<NamedEffect> suspects;
-  std::vector<Confirmation> confirmations;  // one per effect the selection chose, in its order
+  std::vector<Confirmation> confirmations;  // one per term confirmed, in the selection's order
+  std::vector<DetectionLimit> detection_limits;
+  std::vector<std::string> limits_missing;  // physical candidates without a limit, and why
   std::optional<Ambiguity> ambiguity;
   std::vector<CandidateResult> screening;  // every candidate alone
   std::optional<ModelFit> baseline_fit;

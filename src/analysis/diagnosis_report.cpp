@@ -61,6 +61,9 @@ std::string diagnosis_summary(const Diagnosis& d) {
     out << "\n  note: " << d.messages.front();
   for (const std::string& m : d.messages)
     if (m.find("but not named") != std::string::npos) out << "\n  note: " << m;
+  for (const DetectionLimit& l : d.detection_limits)
+    out << "\n  detection limit: " << l.parameter << " within " << format_number(l.limit, 3)
+        << (l.unit.empty() ? "" : " " + l.unit) << " of " << format_number(l.model_value, 4);
   out << "\n  simulation runs spent: " << d.runs_spent;
   return out.str();
 }
@@ -117,6 +120,16 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
   for (const NamedEffect& n : d.suspects) suspects.push(effect_json(n));
   scene::JsonValue confirmations = scene::JsonValue::array();
   for (const Confirmation& c : d.confirmations) confirmations.push(confirmation_json(c));
+  scene::JsonValue limits = scene::JsonValue::array();
+  for (const DetectionLimit& l : d.detection_limits)
+    limits.push(scene::JsonValue::object()
+                    .set("effect", l.effect)
+                    .set("parameter", l.parameter)
+                    .set("unit", l.unit)
+                    .set("model_value", l.model_value)
+                    .set("limit", l.limit));
+  scene::JsonValue missing = scene::JsonValue::array();
+  for (const std::string& m : d.limits_missing) missing.push(m);
   scene::JsonValue screening = scene::JsonValue::array();
   for (const CandidateResult& c : d.screening) {
     scene::JsonValue j = scene::JsonValue::object();
@@ -151,6 +164,8 @@ scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
       .set("ambiguity", d.ambiguity ? scene::JsonValue(d.ambiguity->message) : scene::JsonValue())
       .set("suspects", suspects)
       .set("confirmations", confirmations)
+      .set("detection_limits", limits)
+      .set("detection_limits_missing", missing)
       .set("screening", screening)
       .set("errors", errors)
       .set("extended_overrides", overrides)
@@ -179,6 +194,22 @@ void confirmation_markdown(std::ostringstream& md, const Diagnosis& d) {
          << format_number(cell.change_N(), 3) << " +- " << format_number(cell.change_sigma_N, 2) << " | "
          << (cell.worse ? "yes" : "") << " |\n";
   }
+}
+
+// what these runs and this many records cannot tell from the pile scatter and the noise
+void detection_limits_markdown(std::ostringstream& md, const Diagnosis& d, std::size_t records) {
+  if (d.detection_limits.empty() && d.limits_missing.empty()) return;
+  md << "\n## Detection limits\n\nWith " << records << " record" << (records == 1 ? "" : "s")
+     << " of this scene and these baseline runs, an effect smaller than its limit cannot be told from the "
+        "pile scatter and the noise (the limit: "
+     << format_number(d.min_significance, 2)
+     << " sigma of the parameter's fit, its sigma at least the scatter of the same fit with each baseline run as "
+        "the measurement against the others' mean, and the response's). Naming also asks a BIC gain, an RMS drop "
+        "and the confirmation on new piles, so an effect at its limit may still go unnamed.\n\n";
+  for (const DetectionLimit& l : d.detection_limits)
+    md << "- " << l.parameter << " within " << format_number(l.limit, 3) << (l.unit.empty() ? "" : " " + l.unit)
+       << " of the model's " << format_number(l.model_value, 4) << "\n";
+  for (const std::string& m : d.limits_missing) md << "- no limit for " << m << "\n";
 }
 
 }  // namespace
@@ -216,6 +247,7 @@ std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector
     md << "\n";
   }
   confirmation_markdown(md, d);
+  detection_limits_markdown(md, d, in.aligned ? in.aligned->measured_records : 1);
   md << "\n## Candidates (each alone against the baseline)\n\nA parameter is named only when it lies more than "
      << format_number(d.min_significance, 2)
      << " sigma from the model's value; sigma comes from the runs' scatter and the noise, so `named beyond` is "

@@ -76,6 +76,9 @@ more larger than any random transient of the runs, at times where none has one.
                      made from this very scene and seed: it is used; none for
                      particle_size, whose probes make other grains and are compared with
                      the runs' mean) + 2 N runs per candidate + N confirmations
+  --detection-limits  screen every candidate even when the measurement lies within the
+                     scatter, for the physical candidates' detection limits (their probe
+                     runs); the instrumental ones' are always given (no run)
   --confirm-piles N  confirm every effect the fit chooses on N piles that no baseline run
                      or probe uses (seeds 100001, 100002, ...; default 3; 0: no
                      confirmation): with its parameters fixed it must lower the error it
@@ -149,6 +152,7 @@ int diagnose_command(const Args& raw) {
   const long long probe_piles = o.integer("--probe-piles", 3, 1, 100);
   const long long probe_extensions = o.integer("--probe-extensions", 1, 0, 10);
   const long long confirm_piles = o.integer("--confirm-piles", 3, 0, 100);
+  const bool detection_limits = o.flag("--detection-limits");
   const bool weighted = !o.flag("--unweighted");
   const bool executor_ok = read_executor_options(o, run_on);
   if (!o.finish() || !executor_ok) return kExitUsage;
@@ -214,6 +218,7 @@ int diagnose_command(const Args& raw) {
     options.max_probe_extensions = static_cast<std::size_t>(probe_extensions);
     options.weighted = weighted;
     options.confirm_on_new_piles = confirm_piles > 0;
+    options.detection_limits = detection_limits;
     analysis::Diagnosis d = analysis::diagnose(input, options);
 
     scene::create_output_folder(out_dir);

@@ -248,6 +248,43 @@ TEST(Diagnosis, FindsAHiddenPhysicalEffectByResimulation) {
   expect_gain(d);
 }
 
+const DetectionLimit* limit_of(const Diagnosis& d, const std::string& parameter) {
+  for (const DetectionLimit& l : d.detection_limits)
+    if (l.parameter == parameter) return &l;
+  return nullptr;
+}
+
+// The detection limits of a null measurement, physical ones by their probes: an effect well
+// inside its limit is not named, and the surrogate's hidden friction of the test above
+// (6-10 deg from the model's) lies beyond the friction's limit
+TEST(Diagnosis, DetectionLimitsBoundWhatCanBeNamed) {
+  DiagnosisOptions with_limits;
+  with_limits.detection_limits = true;
+  const Outcome null = run_case({}, with_limits);
+  const Diagnosis& d = null.diagnosis;
+  SCOPED_TRACE(diagnosis_summary(d));
+  EXPECT_EQ(d.verdict, Verdict::no_significant_discrepancy);
+  for (const char* p : {"sensor_gain", "sensor_offset.fx", "sensor_offset.fz", "interface_friction", "density",
+                        "particle_size", "rolling_resistance", "bin_width"}) {
+    const DetectionLimit* l = limit_of(d, p);
+    ASSERT_NE(l, nullptr) << p;
+    EXPECT_GT(l->limit, 0.0) << p;
+  }
+  const DetectionLimit& friction = *limit_of(d, "interface_friction");
+  EXPECT_LT(friction.limit, 6.0) << "deg";
+  const DetectionLimit& gain = *limit_of(d, "sensor_gain");
+  Case small;
+  small.instrumental.push_back(parse_effect_assignment("sensor_gain=" + std::to_string(1.0 + 0.3 * gain.limit)));
+  const Outcome o = run_case(small);
+  EXPECT_EQ(named(o.diagnosis, "sensor_gain"), nullptr) << "a gain at 0.3 of its limit\n"
+                                                       << diagnosis_summary(o.diagnosis);
+  // without the option, the physical candidates are not screened and their limits are missing
+  const Outcome plain = run_case({});
+  EXPECT_EQ(limit_of(plain.diagnosis, "interface_friction"), nullptr);
+  EXPECT_NE(limit_of(plain.diagnosis, "sensor_gain"), nullptr);
+  EXPECT_FALSE(plain.diagnosis.limits_missing.empty());
+}
+
 // Every run a diagnosis spends is announced in a batch before it is simulated (the
 // screening's at once), so that an executor can make them side by side; the diagnosis is
 // the same with the batches as without.
