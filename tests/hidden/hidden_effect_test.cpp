@@ -114,11 +114,11 @@ YAML::Node read_diagnosis(const fs::path& out) {
 // synthesize (a truth run per distinct set of physical effects) then diagnose; returns diagnosis.json
 YAML::Node synthesize_and_diagnose(const std::string& name, const std::vector<std::string>& effects,
                                    const std::string& truth_run, int spikes = 2,
-                                   const std::string& candidates = kCandidates) {
+                                   const std::string& candidates = kCandidates, int truth_seed = kTruthSeed) {
   const fs::path measured = kWork / "measured" / (name + ".csv");
   std::string effect_args;
   for (const std::string& e : effects) effect_args += " --effect " + e;
-  const app_test::Result s = run("synthesize --scene " + kScene + " --seed " + std::to_string(kTruthSeed) + effect_args +
+  const app_test::Result s = run("synthesize --scene " + kScene + " --seed " + std::to_string(truth_seed) + effect_args +
                                  " --noise-N 0.5 --spikes " + std::to_string(spikes) + " --out " + path(measured) + " --truth-run " +
                                  path(kWork / truth_run) + common());
   EXPECT_EQ(s.code, 0) << s.output;
@@ -258,6 +258,32 @@ TEST(HiddenEffect, null_NoEffectIsNoSignificantDiscrepancy) {
   const YAML::Node d = synthesize_and_diagnose("null", {}, "truth-plain", 0);
   EXPECT_EQ(d["verdict"].as<std::string>(), "no significant discrepancy");
   EXPECT_TRUE(named_effects(d).empty());
+}
+
+// Twenty null records, each on its own new pile (truth seeds 201-220, noise only), each
+// diagnosed alone against the six baselines: an effect named in more than one of them (5 %)
+// is a diagnosis that invents causes. (Before the confirmation on new piles, truth seed 206
+// named a rolling resistance of 0.208 +- 0.034.)
+TEST(HiddenEffect, null_rate_NoEffectIsNamedInMoreThanOneOfTwentyNullRecords) {
+  int named = 0;
+  std::string which;
+  for (int seed = 201; seed <= 220; ++seed) {
+    const std::string name = "null-" + std::to_string(seed);
+    const YAML::Node d = synthesize_and_diagnose(name, {}, "truth-" + name, 0, kCandidates, seed);
+    if (named_effects(d).empty()) continue;
+    ++named;
+    which += " " + name + ":";
+    for (const std::string& e : named_effects(d)) which += " " + e;
+  }
+  EXPECT_LE(named, 1) << which;
+}
+
+// A load-cell offset alone on one record: the fit must not name a time lag beside it (a lag
+// at the edge of its range, 0.30 s, was once named next to a correct -6 N offset).
+TEST(HiddenEffect, offset_alone_AnOffsetBringsNoTimeLag) {
+  const YAML::Node d = synthesize_and_diagnose("offset-alone", {"sensor_offset=-6"}, "truth-offset-alone", 0,
+                                               kCandidates, 31);
+  EXPECT_FALSE(contains(named_effects(d), "time_lag")) << "no lag was hidden";
 }
 
 // A load-cell gain, drawn in [1.15, 1.35] (a mis-set calibration factor), with two spikes.
