@@ -4,7 +4,7 @@
 # (RESOURCE_LOCK: one at a time). Two scenes, one source (hidden_effect_test.cpp):
 # - label `hidden`: scenes/small-dig.yaml (170 grains of 30-60 mm). One record's pile-to-pile
 #   scatter swamps most hidden effects, so of the single-record tests only the null case and
-#   an offset alone (no time lag may be named beside it) run in CI; null_rate (twenty null
+#   an offset alone (no time lag may be named beside it) run in CI; rate_null (twenty null
 #   records on new piles, at most one may name an effect) is long. The series_* tests diagnose ten records of ten piles together against ten
 #   baselines (bucket friction, alone and with an offset, and a load-cell gain); they run in
 #   CI. series_paper_case is the paper's case on scenes/small-dig-through.yaml: ten records of
@@ -24,7 +24,7 @@ function(add_hidden_tests prefix scene label in_ci with_series)
   add_dependencies(${target} bucketdem)
 
   set(env OMP_WAIT_POLICY=PASSIVE)
-  foreach(name IN ITEMS baseline null null_rate offset_alone instrumental physical pair gain_and_offset
+  foreach(name IN ITEMS baseline null rate_null offset_alone instrumental physical pair gain_and_offset
                         series_baseline series_null series_instrumental series_physical series_pair)
     if(name IN_LIST in_ci)
       set(labels_${name} "${label}")
@@ -35,7 +35,7 @@ function(add_hidden_tests prefix scene label in_ci with_series)
   add_test(NAME ${prefix}.baseline COMMAND ${target} --gtest_filter=HiddenEffect.BaselineReplicates)
   set_tests_properties(${prefix}.baseline PROPERTIES FIXTURES_SETUP ${prefix}_baseline LABELS "${labels_baseline}"
     ENVIRONMENT "${env}" TIMEOUT 3600)
-  foreach(name IN ITEMS null null_rate offset_alone instrumental physical pair gain_and_offset)
+  foreach(name IN ITEMS null rate_null offset_alone instrumental physical pair gain_and_offset)
     add_test(NAME ${prefix}.${name} COMMAND ${target} --gtest_filter=HiddenEffect.${name}_*)
     set_tests_properties(${prefix}.${name} PROPERTIES FIXTURES_REQUIRED ${prefix}_baseline
       RESOURCE_LOCK ${prefix}_runs LABELS "${labels_${name}}" ENVIRONMENT "${env}" TIMEOUT 3600)

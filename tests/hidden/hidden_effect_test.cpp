@@ -264,7 +264,7 @@ TEST(HiddenEffect, null_NoEffectIsNoSignificantDiscrepancy) {
 // diagnosed alone against the six baselines: an effect named in more than one of them (5 %)
 // is a diagnosis that invents causes. (Before the confirmation on new piles, truth seed 206
 // named a rolling resistance of 0.208 +- 0.034.)
-TEST(HiddenEffect, null_rate_NoEffectIsNamedInMoreThanOneOfTwentyNullRecords) {
+TEST(HiddenEffect, rate_null_NoEffectIsNamedInMoreThanOneOfTwentyNullRecords) {
   int named = 0;
   std::string which;
   for (int seed = 201; seed <= 220; ++seed) {
