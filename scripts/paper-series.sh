@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The paper's nine series at full size (scenes/series/), their montages and videos, and the
+# validation table: `bucketdem campaign` makes the two piles and the digs, resuming what a
+# killed campaign left (docs/campaigns.md), then scripts/paper-validation.py reads the runs.
+# About 2.5 h a series on two cores (docs/benchmarks.md). Further arguments go to the
+# campaign (e.g. --jobs 2 --threads-per-run 1, or --executor slurm ...).
+# Usage: scripts/paper-series.sh [CAMPAIGN OPTIONS]   (BUCKETDEM_PAPER_DIR, default output/paper)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${BUCKETDEM_PAPER_DIR:-output/paper}
+build/bucketdem campaign scenes/series/*.yaml --out "$out" --set render.enabled=true "$@"
+python3 scripts/paper-validation.py "$out" --out "$out/validation-table.md"
+echo "paper-series: $out/validation-table.md, $out/series-N/images/montage.png and dig.mp4"

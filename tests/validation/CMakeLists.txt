@@ -1,0 +1,6 @@
+# The paper's validation table (scripts/paper-validation.py) on run folders of known figures.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME validation.paper_table
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/paper_validation_test.py
+          ${PROJECT_SOURCE_DIR}/scripts/paper-validation.py)
+set_tests_properties(validation.paper_table PROPERTIES LABELS code)
