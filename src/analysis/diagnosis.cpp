@@ -76,6 +76,15 @@ double new_parameter_significance(const ModelFit& fit, const std::string& effect
   return best;
 }
 
+// a lag within 3 % of the fit's bound: the fit would have gone further, and stands in for
+// something else (on the small dig, lags of 0.295 and 0.302 s against the 0.3 s bound came
+// from a load-cell gain and from a pile's chaos, with no lag or half that lag hidden)
+bool lag_at_its_bound(const ModelFit& fit, double max_lag_s) {
+  for (const ParameterEstimate& p : fit.parameters)
+    if (p.name == "time_lag" && std::abs(p.value) >= 0.97 * max_lag_s) return true;
+  return false;
+}
+
 const ParameterEstimate* parameter(const ModelFit& fit, const std::string& name) {
   for (const ParameterEstimate& p : fit.parameters)
     if (p.name == name) return &p;
@@ -559,6 +568,11 @@ std::vector<Trial> DiagnosisStages::acceptable_trials(std::size_t step) {
     ModelFit fit = step == 0 ? *c.fit : extended_fit(c.effect, model, fit_terms(model), nullptr);
     const double delta = delta_bic(current_, fit);
     const double significance = new_parameter_significance(fit, c.effect);
+    if (c.effect == "time_lag" && lag_at_its_bound(fit, options_.max_lag_s)) {
+      d_.messages.push_back("time_lag is fitted at the edge of its range (" + fmt(options_.max_lag_s) +
+                            " s): a term that runs to its bound stands in for something it does not model; not named");
+      continue;
+    }
     const double rms_drop = current_.score_rms() > 0.0 ? 1.0 - fit.score_rms() / current_.score_rms() : 0.0;
     const double cell_drop = best_cell_drop(a_.measured, fit.prediction, chaos_, standing);
     const bool strong = delta > options_.selection_delta_bic;

@@ -285,6 +285,25 @@ TEST(Diagnosis, DetectionLimitsBoundWhatCanBeNamed) {
   EXPECT_FALSE(plain.diagnosis.limits_missing.empty());
 }
 
+// A lag the fit runs to the edge of its range (max_lag_s) is not named: the fit would have gone
+// further, so the value is no measurement of a lag
+TEST(Diagnosis, ALagFittedAtTheEdgeOfItsRangeIsNotNamed) {
+  Case c;
+  c.instrumental.push_back(parse_effect_assignment("time_lag=0.5"));
+  c.candidates = {"time_lag"};
+  const Outcome o = run_case(c);
+  const Diagnosis& d = o.diagnosis;
+  SCOPED_TRACE(diagnosis_summary(d));
+  EXPECT_EQ(named(d, "time_lag"), nullptr);
+  EXPECT_TRUE(std::any_of(d.messages.begin(), d.messages.end(), [](const std::string& m) {
+    return m.find("edge of its range") != std::string::npos;
+  }));
+  Case within;
+  within.instrumental.push_back(parse_effect_assignment("time_lag=0.22"));
+  within.candidates = {"time_lag"};
+  EXPECT_NE(named(run_case(within).diagnosis, "time_lag"), nullptr) << "a lag inside the range is named";
+}
+
 // Every run a diagnosis spends is announced in a batch before it is simulated (the
 // screening's at once), so that an executor can make them side by side; the diagnosis is
 // the same with the batches as without.
