@@ -77,8 +77,8 @@ double new_parameter_significance(const ModelFit& fit, const std::string& effect
 }
 
 // a lag within 3 % of the fit's bound: the fit would have gone further, and stands in for
-// something else (on the small dig, lags of 0.295 and 0.302 s against the 0.3 s bound came
-// from a load-cell gain and from a pile's chaos, with no lag or half that lag hidden)
+// something else (on the small dig, single records were fitted with 0.302 s where no lag was
+// hidden and 0.295 s where 0.15 s was, beside a gain)
 bool lag_at_its_bound(const ModelFit& fit, double max_lag_s) {
   for (const ParameterEstimate& p : fit.parameters)
     if (p.name == "time_lag" && std::abs(p.value) >= 0.97 * max_lag_s) return true;
