@@ -6,9 +6,10 @@ stderr line "bucketdem ..." (stdout's, when stderr is empty) that holds the case
 and is at most MAX_FIRST_LINE characters long.
 
 cases.txt: one case a line, "CODE<TAB>SUBSTRING<TAB>ARGUMENTS"; '#' starts a comment line.
-ARGUMENTS are split as a shell would (shlex) after these are replaced: {in} this folder's
-inputs/, {gen} the large inputs that generated_inputs() writes (too big to keep in git),
-{scenes} and {assets} the repository's folders, {out} a fresh folder of the case's own. Cases run with one OpenMP thread, four at a time.
+ARGUMENTS are split as a shell would (shlex) after these are replaced: {in} a copy of this
+folder's inputs/ in which "{scenes}" inside the files (scenes extended, run folders' scene
+paths) is the repository's scenes/ folder, {gen} the large inputs that generated_inputs() writes (too big to keep in git),
+{scenes}, {assets} and {tests} the repository's folders, {out} a fresh folder of the case's own. Cases run with one OpenMP thread, four at a time.
 
 Usage: run_cases.py BUCKETDEM WORK_DIR"""
 import concurrent.futures
@@ -66,13 +67,23 @@ def read_cases():
     return cases
 
 
+def placed_inputs(folder):
+    """inputs/ copied to folder, "{scenes}" in every file replaced by the repository's scenes/
+    (the inputs name the scenes they extend without knowing where the checkout lies)"""
+    shutil.copytree(HERE / "inputs", folder)
+    scenes = str(ROOT / "scenes").encode()
+    for path in folder.rglob("*"):
+        if path.is_file() and b"{scenes}" in (data := path.read_bytes()):
+            path.write_bytes(data.replace(b"{scenes}", scenes))
+
+
 def run_case(binary, work, case):
     number, code, substring, arguments = case
     out = work / f"case-{number}"
     shutil.rmtree(out, ignore_errors=True)
     out.mkdir(parents=True)
-    text = (arguments.replace("{in}", str(HERE / "inputs")).replace("{gen}", str(work / "generated"))
-            .replace("{scenes}", str(ROOT / "scenes"))
+    text = (arguments.replace("{in}", str(work / "inputs")).replace("{gen}", str(work / "generated"))
+            .replace("{scenes}", str(ROOT / "scenes")).replace("{tests}", str(ROOT / "tests"))
             .replace("{assets}", str(ROOT / "assets")).replace("{out}", str(out)))
     argv = [binary] + shlex.split(text)
     env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
@@ -104,6 +115,7 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
     generated_inputs(work / "generated")
+    placed_inputs(work / "inputs")
     cases = read_cases()
     with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
         failures = [f for f in pool.map(lambda c: run_case(binary, work, c), cases) if f]

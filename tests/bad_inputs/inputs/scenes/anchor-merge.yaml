@@ -1,4 +1,4 @@
-extends: /work/wt23/scenes/small-dig.yaml
+extends: {scenes}/small-dig.yaml
 x: &x {height_m: 0.1}
 pile:
   <<: *x

@@ -1,3 +1,3 @@
-extends: /work/wt23/scenes/small-dig.yaml
+extends: {scenes}/small-dig.yaml
 pile:
   max_fill_batches: 2.5

@@ -1,2 +1,2 @@
-extends: /work/wt23/scenes/small-dig.yaml
+extends: {scenes}/small-dig.yaml
 seed: 99999999999999999999999

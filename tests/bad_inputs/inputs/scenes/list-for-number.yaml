@@ -1,3 +1,3 @@
-extends: /work/wt23/scenes/small-dig.yaml
+extends: {scenes}/small-dig.yaml
 pile:
   height_m: [0.1]

@@ -1,3 +1,3 @@
-extends: /work/wt23/scenes/small-dig.yaml
+extends: {scenes}/small-dig.yaml
 render:
   snapshot_times_s: &a [1, *a]

@@ -1,3 +1,3 @@
-extends: /work/wt23/scenes/small-dig.yaml
+extends: {scenes}/small-dig.yaml
 output:
   snapshot_interval_s: 1e-9

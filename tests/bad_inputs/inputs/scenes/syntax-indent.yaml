@@ -1,4 +1,4 @@
-extends: /work/wt23/scenes/small-dig.yaml
+extends: {scenes}/small-dig.yaml
 pile:
   height_m: 0.1
    cut_slope_deg: 20
