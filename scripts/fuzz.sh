@@ -6,9 +6,11 @@
 # the first crash, leak, timeout or out-of-memory (the input is kept under
 # build-fuzz/artifacts/: minimise it with -minimize_crash=1, fix the cause and add it to
 # fuzz/regressions/TARGET/).
-# The mutation seed is BUCKETDEM_FUZZ_SEED, by default a number made from the commit's hash:
-# a run on one commit repeats the same inputs (no finding appears by chance on a rerun),
-# each new commit explores new ones.
+# The mutation seed is BUCKETDEM_FUZZ_SEED, by default a number made from the commit's hash
+# (each commit explores other inputs). With BUCKETDEM_FUZZ_REPEATABLE=1 (scripts/test.sh, CI)
+# every target starts from an empty corpus with seed 1 and stops after a fixed number of
+# inputs (about 15 s each on two cores, SECONDS the cap): the same inputs on every machine
+# and rerun, so CI fails only where a rerun here fails too.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET ...]   (default 30 s, all targets)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,6 +21,15 @@ targets=("$@")
 out=build-fuzz
 commit=$(git rev-parse --short=7 HEAD 2>/dev/null || echo 1)
 seed=${BUCKETDEM_FUZZ_SEED:-$(( 16#${commit} % 2147483647 + 1 ))}
+repeatable=${BUCKETDEM_FUZZ_REPEATABLE:-0}
+[ "$repeatable" = 1 ] && seed=${BUCKETDEM_FUZZ_SEED:-1}
+# the inputs a repeatable run tries per target: about 15 s each at this machine's rates
+runs_of() {
+  case $1 in
+    scene) echo 500 ;; measured_csv) echo 8000 ;; trajectory_csv) echo 600000 ;; checkpoint) echo 20000 ;;
+    hull_readers) echo 700 ;; vtp) echo 15000 ;; png) echo 3000 ;;
+  esac
+}
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 build_start=$(date +%s)
@@ -48,11 +59,16 @@ echo "fuzz: seed $seed"
 printf '%-16s %8s %10s %8s\n' target seconds execs exec/s
 for t in "${targets[@]}"; do
   corpus=$out/corpus/$t
+  runs=()
+  if [ "$repeatable" = 1 ]; then
+    rm -rf "$corpus"
+    runs=(-runs="$(runs_of "$t")")
+  fi
   mkdir -p "$corpus" "fuzz/regressions/$t"
   log=$out/fuzz_$t.log
   start=$(date +%s.%N)
   if ! "$out/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -malloc_limit_mb=2048 \
-      -print_final_stats=1 -seed="$seed" -artifact_prefix="$out/artifacts/$t-" \
+      -print_final_stats=1 -seed="$seed" "${runs[@]}" -artifact_prefix="$out/artifacts/$t-" \
       "$corpus" "fuzz/regressions/$t" "$seeds/$t" > "$log" 2>&1; then
     tail -60 "$log"
     echo "fuzz: $t failed; its input is in $out/artifacts/"
