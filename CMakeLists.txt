@@ -21,6 +21,7 @@ target_compile_options(bucketdem_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CLI11 CONFIG REQUIRED)  # the subcommands' command lines (src/app/cli.h)
 
 enable_testing()
 

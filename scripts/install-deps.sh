@@ -9,6 +9,7 @@ packages=(
   libpng-dev libfreetype-dev fonts-dejavu-core zlib1g-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libnlopt-cxx-dev libboost-math-dev
+  libcli11-dev                         # the subcommands' command lines (src/app/cli.h)
   slurmctld slurmd slurm-client munge
   python3                              # tests/bad_inputs/run_cases.py
   clang libclang-rt-dev libomp-dev     # scripts/fuzz.sh: libFuzzer, ASan, UBSan, OpenMP for clang

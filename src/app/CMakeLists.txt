@@ -4,7 +4,7 @@ file(GLOB BUCKETDEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(REMOVE_ITEM BUCKETDEM_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(bucketdem_app STATIC ${BUCKETDEM_APP_SOURCES})
 target_include_directories(bucketdem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bucketdem_app PUBLIC bucketdem_dem bucketdem_scene bucketdem_render bucketdem_analysis
+target_link_libraries(bucketdem_app PUBLIC bucketdem_dem bucketdem_scene bucketdem_render bucketdem_analysis CLI11::CLI11
   PRIVATE bucketdem_warnings)
 target_compile_definitions(bucketdem_app PUBLIC BUCKETDEM_VERSION="${PROJECT_VERSION}")
 

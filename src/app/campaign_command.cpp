@@ -12,8 +12,7 @@
 
 #include "app/commands.h"
 #include "app/executor_options.h"
-#include "app/exit_codes.h"
-#include "app/options.h"
+#include "app/cli.h"
 #include "app/output_paths.h"
 #include "app/run_executor.h"
 #include "app/run_tasks.h"
@@ -27,33 +26,15 @@
 namespace app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: bucketdem campaign SCENE... [--out DIR] [--executor local|slurm] [--jobs N]
-                          [--threads-per-run T] [--cache DIR] [--set key=value ...] [--retry]
-                          [--partition P] [--time-limit T] [--sbatch-arg ARG ...] [--poll-s S]
-
-Runs every SCENE (e.g. scenes/series/*.yaml) as `bucketdem run SCENE --out DIR/NAME`, NAME
+constexpr const char* kDescription = R"(Runs every SCENE (e.g. scenes/series/*.yaml) as `bucketdem run SCENE --out DIR/NAME`, NAME
 the scene file's name without .yaml: first one --pile-only task for each distinct pile not
 yet in the cache, then the digs. A run folder that holds a complete run of the same request
 is left as it is, one stopped part-way is resumed, one that holds anything else (a failed
 run, another request) is cleared and run again. Writes DIR/campaign.json (each scene's run folder, state, log and
 state_hash) and DIR/logs/*.log. The results do not depend on the executor.
+)";
 
-  --out DIR            campaign folder (default: output/campaign)
-  --executor local     N runs side by side on this machine (default)
-  --executor slurm     each run a task of a Slurm job array (sbatch; needs the run folders
-                       and the cache on a filesystem the nodes share)
-  --jobs N             local: runs at once (default 1)
-  --threads-per-run T  OpenMP threads of each run (local default: the cores / N, at least 1;
-                       slurm default 1, also its --cpus-per-task)
-  --cache DIR          where piles are cached (default: output/cache)
-  --set key=value      an override for every scene (repeatable)
-  --retry              run the failed tasks once more
-  --partition P        slurm: sbatch --partition
-  --time-limit T       slurm: sbatch --time (e.g. 2:00:00)
-  --sbatch-arg ARG     slurm: a further sbatch argument, e.g. --sbatch-arg=--account=X (repeatable)
-  --poll-s S           slurm: seconds between squeue calls (default 5)
-
-Ctrl-C stops the campaign: local runs get the signal, a Slurm array is cancelled (scancel).
+constexpr const char* kFooter = R"(Ctrl-C stops the campaign: local runs get the signal, a Slurm array is cancelled (scancel).
 Exit codes: 0 every run complete, 1 a run failed (its log named), 2 bad command line,
 3 bad scene, 5 an output folder cannot be written.
 )";
@@ -65,6 +46,18 @@ struct CampaignOptions {
   ExecutorOptions run_on;
   int threads = 0;
 };
+
+void add_options(CLI::App& app, CampaignOptions& c) {
+  app.add_option("SCENE", c.scenes, "the scene files")->required()->type_name("");
+  add_path(app, "--out", c.out_dir, "DIR", "campaign folder");
+  add_integer(app, "--threads-per-run", c.threads, 1, 1024,
+              "OpenMP threads of each run (local default: the cores / --jobs, at least 1; slurm default 1, also "
+              "its --cpus-per-task)")
+      ->default_str("");
+  add_path(app, "--cache", c.cache_dir, "DIR", "where piles are cached");
+  add_repeatable(app, "--set", c.overrides, "KEY=VALUE", "an override for every scene");
+  add_executor_options(app, c.run_on);
+}
 
 // a scene's run: its request and what became of it
 struct SceneRun {
@@ -150,43 +143,17 @@ int run_campaign(const CampaignOptions& c) {
 
 }  // namespace
 
-int campaign_command(const Args& all) {
-  // positional scenes and the repeatable options are taken out before the strict parser
-  static const std::set<std::string> kValued = {"--out",   "--executor",  "--jobs",       "--threads-per-run",
-                                                "--cache", "--partition", "--time-limit", "--poll-s"};
+int campaign_command(const Args& args) {
   CampaignOptions c;
-  Args args = all;
-  c.run_on.sbatch_extra = take_sbatch_args(args);
-  Args rest;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--set" || kValued.contains(args[i])) {
-      if (i + 1 >= args.size())
-        return std::fprintf(stderr, "bucketdem campaign: %s needs a value\n", args[i].c_str()), kExitUsage;
-      if (args[i] == "--set") c.overrides.push_back(args[++i]);
-      else rest.push_back(args[i]), rest.push_back(args[++i]);
-    } else if (!args[i].starts_with("-")) {
-      c.scenes.push_back(args[i]);
-    } else {
-      rest.push_back(args[i]);
-    }
-  }
-  Options o(rest, kHelp);
-  if (o.help()) return kExitOk;
-  c.out_dir = o.text("--out", c.out_dir.string());
-  c.cache_dir = o.text("--cache", c.cache_dir.string());
-  c.threads = static_cast<int>(o.integer("--threads-per-run", 0, 1, 1024));
-  const bool executor_ok = read_executor_options(o, c.run_on);
-  if (!o.finish() || !executor_ok) return kExitUsage;
-  if (c.scenes.empty()) return std::fprintf(stderr, "bucketdem campaign: no SCENE given (see --help)\n"), kExitUsage;
+  CLI::App app(kDescription, "bucketdem campaign");
+  set_up_command(app, kFooter);
+  add_options(app, c);
+  if (parse_command_line(app, args)) return kExitOk;
   std::set<std::string> names;
   for (const std::filesystem::path& scene : c.scenes)
     if (!names.insert(scene.stem().string()).second)
-      return std::fprintf(stderr, "bucketdem campaign: two scenes named %s: their run folders would clash\n",
-                          scene.stem().string().c_str()),
-             kExitUsage;
-  if (c.out_dir.empty() || c.cache_dir.empty())
-    return std::fprintf(stderr, "bucketdem campaign: --out and --cache need a non-empty path\n"), kExitUsage;
-  return with_exit_codes("campaign", [&] { return run_campaign(c); });
+      throw usage_error("two scenes named " + scene.stem().string() + ": their run folders would clash");
+  return run_campaign(c);
 }
 
 }  // namespace app

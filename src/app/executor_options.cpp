@@ -1,41 +1,31 @@
 #include "app/executor_options.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <thread>
 
 namespace app {
 
-std::vector<std::string> take_sbatch_args(Args& args) {
-  static const std::string kFlag = "--sbatch-arg", kJoined = "--sbatch-arg=";
-  std::vector<std::string> values;
-  Args rest;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == kFlag && i + 1 < args.size()) values.push_back(args[++i]);
-    else if (args[i].starts_with(kJoined)) values.push_back(args[i].substr(kJoined.size()));
-    else rest.push_back(args[i]);
-  }
-  args = rest;
-  return values;
-}
-
-std::string with_executor_help(const char* help) {
-  static const std::string kPlace = "{executor options}\n";
-  std::string text = help;
-  if (const size_t at = text.find(kPlace); at != std::string::npos) text.replace(at, kPlace.size(), kExecutorHelp);
-  return text;
-}
-
-bool read_executor_options(Options& o, ExecutorOptions& e) {
-  e.executor = o.text("--executor", e.executor);
-  e.jobs = static_cast<int>(o.integer("--jobs", 1, 1, 256));
-  e.retry = o.flag("--retry");
-  e.partition = o.text("--partition", "");
-  e.time_limit = o.text("--time-limit", "");
-  e.poll_s = static_cast<double>(o.integer("--poll-s", 5, 1, 3600));
-  if (e.executor == "local" || e.executor == "slurm") return true;
-  std::fprintf(stderr, "bucketdem: --executor must be local or slurm, got '%s'\n", e.executor.c_str());
-  return false;
+void add_executor_options(CLI::App& app, ExecutorOptions& e) {
+  const std::string group = "Where the runs are made";
+  app.add_option("--executor", e.executor,
+                 "local: on this machine, --jobs N side by side; slurm: each run a task of a Slurm job array "
+                 "(sbatch; the run folders and the pile cache on a filesystem the nodes share; docs/campaigns.md)")
+      ->type_name("E")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->group(group);
+  add_integer(app, "--jobs", e.jobs, 1, 256,
+              "local: runs at once (diagnose, calibrate: 1 makes them in this process, one by one)")
+      ->group(group);
+  add_flag(app, "--retry", e.retry, "run the failed tasks once more")->group(group);
+  add_text(app, "--partition", e.partition, "P", "slurm: sbatch --partition")->group(group);
+  add_text(app, "--time-limit", e.time_limit, "T", "slurm: sbatch --time (e.g. 2:00:00)")->group(group);
+  add_repeatable(app, "--sbatch-arg", e.sbatch_extra, "ARG",
+                 "slurm: a further sbatch argument; one that starts with '-' joined by '=': --sbatch-arg=--account=X")
+      ->group(group);
+  app.add_option("--poll-s", e.poll_s, "slurm: seconds between squeue calls")
+      ->type_name("S")
+      ->transform(integer_in(1, 3600))
+      ->group(group);
 }
 
 int threads_per_run(const ExecutorOptions& e, int given) {

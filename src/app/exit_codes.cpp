@@ -1,5 +1,6 @@
 #include "app/exit_codes.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -27,6 +28,8 @@ int fail(const char* command, int code, const std::string& what) {
 int report_current_exception(const char* command) {
   try {
     throw;
+  } catch (const CLI::ParseError& e) {  // app/cli.h: the command line
+    return fail(command, kExitUsage, e.what());
   } catch (const RunsInterrupted&) {
     return fail(command, kExitFailure, "interrupted (Ctrl-C): the runs finished so far are kept, and the same command "
                                        "goes on from them");

@@ -1,11 +1,9 @@
 // bucketdem imgdiff A.png B.png [--out diff.png]: compares two rendered frames with the
 // renderer's jitter-tolerant metric (src/render/image_diff.h); exit 0 same, 1 different.
-#include <charconv>
-#include <cmath>
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 
+#include "app/cli.h"
 #include "app/commands.h"
 #include "app/output_paths.h"
 #include "render/image_diff.h"
@@ -15,79 +13,40 @@ namespace app {
 
 namespace {
 
-void print_usage() {
-  const render::ImageDiffSettings d;
-  std::printf(
-      "usage: bucketdem imgdiff A.png B.png [--out DIFF.png] [--tolerance N] [--max-fraction F] [--max-blob N]\n\n"
-      "Per pixel: the largest channel difference to the best match in the other image's 3x3\n"
-      "neighbourhood, both directions. A pixel is bad above --tolerance (0..255, default %d).\n"
-      "The images differ if bad pixels exceed --max-fraction (default %g) of the image or the\n"
-      "largest connected blob of bad pixels exceeds --max-blob pixels (default %d).\n"
-      "--out writes a heat map (bad pixels red). Exit 0: same, 1: different, 2/3: usage/input.\n",
-      d.pixel_tolerance, d.max_bad_fraction, d.max_blob_px);
-}
+constexpr const char* kDescription = R"(Compares two rendered frames. Per pixel: the largest channel difference to the best match
+in the other image's 3x3 neighbourhood, both directions. A pixel is bad above --tolerance.
+The images differ if bad pixels exceed --max-fraction of the image or the largest
+connected blob of bad pixels exceeds --max-blob pixels.
+)";
 
-// the whole of text as a number in [lo, hi] (an integer if asked); throws invalid_argument
-double number_in(const std::string& option, const std::string& text, double lo, double hi, bool integer) {
-  double x = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), x);
-  const bool whole = error == std::errc() && end == text.data() + text.size() && !text.empty();
-  if (!whole || !(x >= lo && x <= hi) || (integer && x != std::floor(x))) {
-    char range[64];
-    std::snprintf(range, sizeof range, "%s in [%g, %g]", integer ? "an integer" : "a number", lo, hi);
-    throw std::invalid_argument(option + " expects " + range + ", got '" + text + "'");
-  }
-  return x;
+struct ImgdiffCommandLine {
+  std::string a, b, out;
+  render::ImageDiffSettings settings;
+};
+
+void add_options(CLI::App& app, ImgdiffCommandLine& c) {
+  app.add_option("A.png", c.a, "the first image")->required()->type_name("");
+  app.add_option("B.png", c.b, "the second image")->required()->type_name("");
+  add_text(app, "--out", c.out, "DIFF.png", "write a heat map of the differences (bad pixels red)");
+  add_integer(app, "--tolerance", c.settings.pixel_tolerance, 0, 255, "largest channel difference of a good pixel");
+  add_number(app, "--max-fraction", c.settings.max_bad_fraction, number_in(0.0, 1.0), "F",
+             "largest share of bad pixels in images that are the same");
+  add_integer(app, "--max-blob", c.settings.max_blob_px, 0, 1'000'000'000,
+              "largest connected blob of bad pixels, in pixels, in images that are the same");
 }
 
 }  // namespace
 
 int imgdiff_command(const Args& args) {
-  render::ImageDiffSettings settings;
-  std::string inputs[2], out_path;
-  int n_inputs = 0;
-  try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto value = [&]() -> const std::string& {
-        if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-        return args[++i];
-      };
-      if (a == "--help" || a == "-h") {
-        print_usage();
-        return kExitOk;
-      } else if (a == "--out") {
-        out_path = value();
-      } else if (a == "--tolerance") {
-        settings.pixel_tolerance = static_cast<int>(number_in(a, value(), 0, 255, true));
-      } else if (a == "--max-fraction") {
-        settings.max_bad_fraction = number_in(a, value(), 0.0, 1.0, false);
-      } else if (a == "--max-blob") {
-        settings.max_blob_px = static_cast<int>(number_in(a, value(), 0, 1e9, true));
-      } else if (!a.empty() && a[0] == '-') {
-        throw std::invalid_argument("unknown option " + a);
-      } else if (n_inputs < 2) {
-        inputs[n_inputs++] = a;
-      } else {
-        throw std::invalid_argument("more than two images given");
-      }
-    }
-    if (n_inputs != 2) throw std::invalid_argument("two PNG files are needed");
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "bucketdem imgdiff: %s\n", e.what());
-    print_usage();
-    return kExitUsage;
-  }
-
-  if (!out_path.empty()) require_writable_file_path("--out", out_path);
-  render::Image a, b;
-  try {
-    a = render::read_png(inputs[0]);
-    b = render::read_png(inputs[1]);
-  } catch (const render::ImageFileError& e) {
-    std::fprintf(stderr, "bucketdem imgdiff: %s\n", e.what());
-    return kExitBadInput;
-  }
+  ImgdiffCommandLine c;
+  CLI::App app(kDescription, "bucketdem imgdiff");
+  set_up_command(app, "Exit codes: 0 the same, 1 different, 2 bad command line, 3 an unreadable PNG, 5 --out cannot "
+                      "be written.\n");
+  add_options(app, c);
+  if (parse_command_line(app, args)) return kExitOk;
+  const render::ImageDiffSettings& settings = c.settings;
+  if (!c.out.empty()) require_writable_file_path("--out", c.out);
+  const render::Image a = render::read_png(c.a), b = render::read_png(c.b);
   const render::ImageDiffResult r = render::compare_images(a, b, settings);
   if (!r.same_size) {
     std::printf("size: %d x %d vs %d x %d\nresult: DIFFERENT (sizes differ)\n", a.width, a.height, b.width, b.height);
@@ -99,14 +58,9 @@ int imgdiff_command(const Args& args) {
   std::printf("largest blob: %d px (limit %d)\n", r.largest_blob_px, settings.max_blob_px);
   std::printf("difference after 3x3 best match: max %d, mean %.4f (tolerance %d)\n", r.max_difference,
               r.mean_difference, settings.pixel_tolerance);
-  if (!out_path.empty()) {
-    try {
-      render::write_png(r.heat_map, out_path);
-      std::printf("heat map: %s\n", out_path.c_str());
-    } catch (const render::ImageWriteError& e) {
-      std::fprintf(stderr, "bucketdem imgdiff: %s\n", e.what());
-      return kExitOutput;
-    }
+  if (!c.out.empty()) {
+    render::write_png(r.heat_map, c.out);
+    std::printf("heat map: %s\n", c.out.c_str());
   }
   std::printf("result: %s\n", r.passed ? "SAME" : "DIFFERENT");
   return r.passed ? kExitOk : kExitFailure;

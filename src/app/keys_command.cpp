@@ -5,23 +5,17 @@
 #include <string>
 #include <vector>
 
-#include "app/analysis_command_support.h"
+#include "app/cli.h"
 #include "app/commands.h"
-#include "app/exit_codes.h"
-#include "app/options.h"
 #include "app/run_settings.h"
 #include "scene/config.h"
 
 namespace app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: bucketdem keys SCENE [SCENE ...]
-
-Prints every key a run reads from the scenes (docs/scene-format.md), as a markdown table:
+constexpr const char* kDescription = R"(Prints every key a run reads from the scenes (docs/scene-format.md), as a markdown table:
 key, type, default, range, unit and meaning, in the order the readers ask for them; keys
 that only some scenes read (a CSV trajectory's file) appear once, where first read.
-
-Exit codes: 0 done, 2 bad command line, 3 bad scene file (the message names it).
 )";
 
 // a table cell: pipes escaped, an empty value left empty
@@ -38,31 +32,28 @@ std::string code(const std::string& text) { return text.empty() ? "" : "`" + tex
 
 }  // namespace
 
-int keys_command(const Args& raw) {
-  Args args = raw;
-  const std::vector<std::string> scenes = take_positionals(args, {});
-  Options o(args, kHelp);
-  if (o.help()) return kExitOk;
-  if (!o.finish()) return kExitUsage;
-  if (scenes.empty()) return std::fprintf(stderr, "bucketdem keys: expected a SCENE (see --help)\n"), kExitUsage;
-  return with_exit_codes("keys", [&] {
-    std::vector<scene::KeyDoc> keys;
-    for (const std::string& file : scenes) {
-      const scene::Config cfg = scene::Config::load(file);
-      read_run_settings(cfg);
-      for (const scene::KeyDoc& k : cfg.documented_keys()) {
-        bool known = false;
-        for (const scene::KeyDoc& seen : keys) known = known || seen.path == k.path;
-        if (!known) keys.push_back(k);
-      }
+int keys_command(const Args& args) {
+  std::vector<std::string> scenes;
+  CLI::App app(kDescription, "bucketdem keys");
+  set_up_command(app, "Exit codes: 0 done, 2 bad command line, 3 bad scene file (the message names it).\n");
+  app.add_option("SCENE", scenes, "the scene files")->required()->type_name("");
+  if (parse_command_line(app, args)) return kExitOk;
+  std::vector<scene::KeyDoc> keys;
+  for (const std::string& file : scenes) {
+    const scene::Config cfg = scene::Config::load(file);
+    read_run_settings(cfg);
+    for (const scene::KeyDoc& k : cfg.documented_keys()) {
+      bool known = false;
+      for (const scene::KeyDoc& seen : keys) known = known || seen.path == k.path;
+      if (!known) keys.push_back(k);
     }
-    std::printf("| key | type | default | range | unit | meaning |\n|---|---|---|---|---|---|\n");
-    for (const scene::KeyDoc& k : keys)
-      std::printf("| %s | %s | %s | %s | %s | %s |\n", code(k.path).c_str(), cell(k.type).c_str(),
-                  cell(k.required ? "required" : k.default_value).c_str(), cell(k.range).c_str(),
-                  cell(k.unit).c_str(), cell(k.description).c_str());
-    return kExitOk;
-  });
+  }
+  std::printf("| key | type | default | range | unit | meaning |\n|---|---|---|---|---|---|\n");
+  for (const scene::KeyDoc& k : keys)
+    std::printf("| %s | %s | %s | %s | %s | %s |\n", code(k.path).c_str(), cell(k.type).c_str(),
+                cell(k.required ? "required" : k.default_value).c_str(), cell(k.range).c_str(),
+                cell(k.unit).c_str(), cell(k.description).c_str());
+  return kExitOk;
 }
 
 }  // namespace app

@@ -19,13 +19,12 @@
 
 #include "analysis/measured_data.h"
 #include "analysis/preprocessing.h"
-#include "app/analysis_command_support.h"
+#include "app/cli.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/measured_plot_samples.h"
 #include "app/run_settings.h"
 #include "app/frame_of_state.h"
-#include "app/options.h"
 #include "app/output_claim.h"
 #include "app/run_renderer.h"
 #include "app/test_bed.h"
@@ -48,35 +47,15 @@
 namespace app {
 namespace {
 
-constexpr const char* kHelp = R"(usage: bucketdem render RUN_DIR [--out DIR] [--set render.KEY=VALUE ...]
-                        [--measured M.csv] [--snapshots] [--video] [--force] [--verbose]
-
-Draws a run again from the files it wrote (docs/run-output.md), without simulating:
+constexpr const char* kDescription = R"(Draws a run again from the files it wrote (docs/run-output.md), without simulating:
 the particles of every RUN_DIR/snapshots/dig-NNNN.vtp, the bucket at the pose
 forces.csv records for that time, the bin and the view from the run's scene (the file
 and overrides in run-request.txt) and its render: section (docs/rendering.md). Works
 on a partial run: snapshots later than forces.csv's last row are skipped (no pose).
+Neither --snapshots nor --video: --snapshots.
+)";
 
-  --out DIR         where the images go (default RUN_DIR/render); a folder that
-                    holds an earlier render's images is refused (exit 5) unless --force,
-                    one that holds other files always
-  --set render.KEY=VALUE
-                    change a render key, e.g. --set render.camera=three_quarter
-                    --set render.colour_by=speed --set render.width_px=640
-                    (repeatable; only render.* keys: the physics is the run's)
-  --measured M.csv  a measured record (its metadata M.meta.yaml beside it), drawn
-                    dashed in the force plot, time 0 at its first contact
-  --snapshots       DIR/dig-NNNN.png for every snapshot (render.snapshot_plot: with
-                    the force plot) and DIR/montage.png of those nearest to
-                    render.snapshot_times_s, as in the paper's Figure 10
-  --video           DIR/dig.mp4, one frame per snapshot with the force plot, at the
-                    snapshots' rate (real time when 1/output.snapshot_interval_s is whole)
-                    (neither flag: --snapshots)
-  --force           clear the earlier render's dig-NNNN.png, montage.png and dig.mp4
-                    from DIR first
-  --verbose         the GL backend, renderer and version
-
-Exit codes: 0 done, 1 rendering failed, 2 bad command line, 3 bad input file (the
+constexpr const char* kFooter = R"(Exit codes: 0 done, 1 rendering failed, 2 bad command line, 3 bad input file (the
 message names it), 5 DIR cannot be written or holds other output.
 )";
 
@@ -358,42 +337,52 @@ int RunRedraw::run() {
   return kExitOk;
 }
 
-int render_run(const Request& request) {
-  RunRedraw redraw(request);
-  return redraw.run();
+// the command line into a Request
+struct RenderCommandLine {
+  std::string run_dir, out, measured;
+  Request request;
+};
+
+void add_options(CLI::App& app, RenderCommandLine& c) {
+  Request& r = c.request;
+  app.add_option("RUN_DIR", c.run_dir, "a `bucketdem run` output directory")->required()->type_name("");
+  add_text(app, "--out", c.out, "DIR",
+           "where the images go (default RUN_DIR/render); a folder that holds an earlier render's images is "
+           "refused (exit 5) unless --force, one that holds other files always");
+  add_repeatable(app, "--set", r.render_overrides, "render.KEY=VALUE",
+                 "change a render key, e.g. --set render.camera=three_quarter --set render.colour_by=speed --set "
+                 "render.width_px=640 (only render.* keys: the physics is the run's)");
+  add_text(app, "--measured", c.measured, "M.csv",
+           "a measured record (its metadata M.meta.yaml beside it), drawn dashed in the force plot, time 0 at its "
+           "first contact");
+  add_flag(app, "--snapshots", r.snapshots,
+           "DIR/dig-NNNN.png for every snapshot (render.snapshot_plot: with the force plot) and DIR/montage.png of "
+           "those nearest to render.snapshot_times_s, as in the paper's Figure 10");
+  add_flag(app, "--video", r.video,
+           "DIR/dig.mp4, one frame per snapshot with the force plot, at the snapshots' rate (real time when "
+           "1/output.snapshot_interval_s is whole)");
+  add_flag(app, "--force", r.force, "clear the earlier render's dig-NNNN.png, montage.png and dig.mp4 from DIR first");
+  add_flag(app, "--verbose", r.verbose, "the GL backend, renderer and version");
 }
 
 }  // namespace
 
-int render_command(const Args& raw) {
-  Args args = raw;
-  Request request;
-  request.render_overrides = take_repeated(args, "--set");
-  const std::vector<std::string> positionals = take_positionals(args, {"--measured", "--out"});
-  Options o(args, kHelp);
-  if (o.help()) return kExitOk;
-  request.measured = o.text("--measured", "");
-  const std::string out = o.text("--out", "");
-  request.snapshots = o.flag("--snapshots");
-  request.video = o.flag("--video");
-  request.force = o.flag("--force");
-  request.verbose = o.flag("--verbose");
-  if (!o.finish()) return kExitUsage;
-  if (positionals.size() != 1)
-    return std::fprintf(stderr, "bucketdem render: expected one RUN_DIR, got %zu (see --help)\n", positionals.size()),
-           kExitUsage;
+int render_command(const Args& args) {
+  RenderCommandLine c;
+  CLI::App app(kDescription, "bucketdem render");
+  set_up_command(app, kFooter);
+  add_options(app, c);
+  if (parse_command_line(app, args)) return kExitOk;
+  Request& request = c.request;
   for (const std::string& s : request.render_overrides)
     if (!s.starts_with("render.") || s.find('=') == std::string::npos)
-      return std::fprintf(stderr,
-                          "bucketdem render: --set %s: only render.KEY=VALUE can be changed (the physics is the run's)\n",
-                          s.c_str()),
-             kExitUsage;
-  if (o.given("--out") && out.empty())
-    return std::fprintf(stderr, "bucketdem render: --out needs a non-empty path\n"), kExitUsage;
+      throw usage_error("--set " + s + ": only render.KEY=VALUE can be changed (the physics is the run's)");
   if (!request.snapshots && !request.video) request.snapshots = true;
-  request.run_dir = positionals[0];
-  request.out_dir = out.empty() ? request.run_dir / "render" : std::filesystem::path(out);
-  return with_exit_codes("render", [&] { return render_run(request); });
+  request.run_dir = c.run_dir;
+  request.measured = c.measured;
+  request.out_dir = c.out.empty() ? request.run_dir / "render" : std::filesystem::path(c.out);
+  RunRedraw redraw(request);
+  return redraw.run();
 }
 
 }  // namespace app
