@@ -68,7 +68,7 @@ void add_options(CLI::App& app, SynthesizeCommandLine& c) {
                  "interface_friction, rolling_resistance, density, bucket_geometry, bin_width (the catalogue's "
                  "scene keys; with --from the run must show the override in its run.json)");
   add_number(app, "--noise-N", c.noise_N, non_negative_number(), "S", "white noise on every force component, N");
-  add_integer(app, "--spikes", c.spikes, 0, 100000, "K spikes in addition to any spikes=K effect");
+  add_integer(app, "--spikes", c.spikes, 0, 100000, "K spikes in addition to any spikes=K effect")->type_name("K");
   add_number(app, "--spike-amplitude-N", c.spike_amplitude_N, non_negative_number(), "A",
              "each spike's size is uniform in [0.5, 1] x A");
 }
