@@ -38,7 +38,7 @@ scene::PileProgress progress_of(const std::string& bytes, const std::filesystem:
 }  // namespace
 
 Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, ProgressLine& progress,
-                 const std::function<void(const dem::State&)>& on_step, bool watch_steps) {
+                 const PileHooks& hooks) {
   const dem::Model& model = scene.engine.model;
   const std::filesystem::path dir = request.cache_dir / "piles";
   const std::string name = "pile-" + scene::hex_key(scene.key);
@@ -67,6 +67,7 @@ Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, Prog
     start = progress_of(extra, partial);
     progress.note("pile: resuming its generation from " + partial.string() + " at t = " +
                   std::to_string(pile.state.time_s) + " s");
+    if (hooks.on_resume) hooks.on_resume(pile.state);
   } else {
     progress.note("pile: no pile in the cache for these inputs (key " + scene::hex_key(scene.key) +
                   "); making it, which takes a while");
@@ -80,7 +81,7 @@ Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, Prog
   Clock::time_point speed_clock = t0;
   double speed = 0.0;
   while (protocol.advance(pile.state)) {
-    if (watch_steps) on_step(pile.state);
+    if (hooks.after_step) hooks.after_step(pile.state);
     pile.particle_steps += static_cast<double>(pile.state.particles.size());
     steps_since += static_cast<double>(pile.state.particles.size());
     const Clock::time_point now = Clock::now();
@@ -95,6 +96,7 @@ Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, Prog
     }
     if (std::chrono::duration<double>(now - last_checkpoint).count() >= request.checkpoint_interval_wall_s) {
       scene::save_checkpoint(partial, pile.state, scene.key, progress_bytes(protocol.progress()));
+      if (hooks.after_checkpoint) hooks.after_checkpoint(pile.state);
       last_checkpoint = now;
     }
   }

@@ -31,8 +31,14 @@ struct PileRequest {
   bool regenerate = false;               // ignore a cached pile
 };
 
-// on_step (when watch_steps): called after every step while the pile is made (a pile video)
+// what watches the pile being made (its video); each hook may be empty
+struct PileHooks {
+  std::function<void(const dem::State&)> after_step;        // after every step
+  std::function<void(const dem::State&)> on_resume;         // a generation resumed from this State
+  std::function<void(const dem::State&)> after_checkpoint;  // its checkpoint just written
+};
+
 Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, ProgressLine& progress,
-                 const std::function<void(const dem::State&)>& on_step = {}, bool watch_steps = false);
+                 const PileHooks& hooks = {});
 
 }  // namespace app

@@ -172,13 +172,8 @@ RunRenderer::RunRenderer(const RenderOutputSettings& settings, const std::filesy
   }
 }
 
-RunRenderer::~RunRenderer() {
-  try {
-    finish();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bucketdem: rendering: %s\n", e.what());
-  }
-}
+// no finish(): a stage stopped short keeps its video's segments for a resume
+RunRenderer::~RunRenderer() = default;
 
 void RunRenderer::set_measured_forces(std::vector<render::ForceSample> measured) { measured_ = std::move(measured); }
 
@@ -215,43 +210,60 @@ render::Image RunRenderer::render_frame(const dem::Model& model, const dem::Stat
   return render::shared_renderer(v.backend).render(frame, v);
 }
 
+void RunRenderer::start(double stage_time_s, double plot_time_s) {
+  started_ = true;
+  const double fps = settings_.video_fps;
+  // a resumed run starts mid-stage: its video goes on from the frames drawn before the
+  // checkpoint, and snapshots already passed are not taken again (the first run's PNGs stay)
+  if (resumed_after_s_) {
+    // exactly what the uninterrupted run had drawn by the end of the checkpoint's step
+    const auto [stage_s, plot_s] = *resumed_after_s_;
+    while (stage_s + 1e-9 >= double(next_frame_) / fps) ++next_frame_;
+    while (next_snapshot_ < snapshot_times_s_.size() && plot_s + 1e-9 >= snapshot_times_s_[next_snapshot_])
+      ++next_snapshot_;
+  } else {
+    // (the first call of a fresh stage comes one step in: frame 0 is still its own)
+    const double frames_in = stage_time_s * fps;
+    first_frame_ = next_frame_ = frames_in < 1.0 ? 0 : (long long)std::ceil(frames_in - 1e-6);
+    while (next_snapshot_ < snapshot_times_s_.size() && snapshot_times_s_[next_snapshot_] < plot_time_s - 1e-9)
+      ++next_snapshot_;
+  }
+}
+
+// the stage's video writer: new, or going on after the frames drawn before a resume
+void RunRenderer::open_video() {
+  video_path_ = out_dir_ / (stage_ + ".mp4");
+  scene::create_output_folder(out_dir_);
+  const render::VideoSettings video{settings_.view.width_px, settings_.view.height_px, settings_.video_fps,
+                                    settings_.video_crf};
+  const int frames_per_segment = settings_.video_fps;  // one second of video
+  const int frames_drawn = static_cast<int>(next_frame_ - first_frame_);
+  if (frames_drawn > 0) {
+    try {
+      video_ = std::make_unique<render::SegmentedVideoWriter>(video_path_, video_work_dir(), video,
+                                                              frames_per_segment, frames_drawn);
+      return;
+    } catch (const render::VideoError& e) {
+      std::fprintf(stderr, "bucketdem: warning: %s; %s starts at the resume\n", e.what(), video_path_.string().c_str());
+      first_frame_ = next_frame_;
+    }
+  }
+  video_ = std::make_unique<render::SegmentedVideoWriter>(video_path_, video_work_dir(), video, frames_per_segment);
+}
+
 void RunRenderer::after_step(const dem::Model& model, const dem::State& state, double stage_time_s, double plot_time_s,
                              std::span<const render::ForceSample> forces) {
   if (!settings_.enabled || finished_) return;
   const double fps = settings_.video_fps;
-  if (!started_) {
-    started_ = true;
-    // a resumed run starts mid-stage: its video restarts (stage-resumed.mp4) at the next frame time,
-    // and snapshots already passed are not taken again (the first run's PNGs stay in images/)
-    if (resumed_after_s_) {
-      // exactly what the uninterrupted run draws after the checkpoint's step
-      const auto [stage_s, plot_s] = *resumed_after_s_;
-      while (stage_s + 1e-9 >= double(next_frame_) / fps) ++next_frame_;
-      first_frame_ = next_frame_;
-      while (next_snapshot_ < snapshot_times_s_.size() && plot_s + 1e-9 >= snapshot_times_s_[next_snapshot_])
-        ++next_snapshot_;
-    } else {
-      // (the first call of a fresh stage comes one step in: frame 0 is still its own)
-      const double frames_in = stage_time_s * fps;
-      first_frame_ = next_frame_ = frames_in < 1.0 ? 0 : (long long)std::ceil(frames_in - 1e-6);
-      while (next_snapshot_ < snapshot_times_s_.size() && snapshot_times_s_[next_snapshot_] < plot_time_s - 1e-9)
-        ++next_snapshot_;
-    }
-  }
+  if (!started_) start(stage_time_s, plot_time_s);
   const bool frame_due = video_wanted_ && stage_time_s + 1e-9 >= double(next_frame_) / fps;
   const bool snapshot_due =
       next_snapshot_ < snapshot_times_s_.size() && plot_time_s + 1e-9 >= snapshot_times_s_[next_snapshot_];
   if (!frame_due && !snapshot_due) return;  // the common case: no GL work at all
 
-  const auto start = std::chrono::steady_clock::now();
+  const auto clock = std::chrono::steady_clock::now();
   if (frame_due) {
-    if (!video_) {
-      video_path_ = out_dir_ / (stage_ + (first_frame_ > 0 ? "-resumed.mp4" : ".mp4"));
-      scene::create_output_folder(out_dir_);
-      video_ = std::make_unique<render::VideoWriter>(
-          video_path_.string(),
-          render::VideoSettings{settings_.view.width_px, settings_.view.height_px, settings_.video_fps, settings_.video_crf});
-    }
+    if (!video_) open_video();
     const render::Image image = render_frame(model, state, plot_time_s, forces, settings_.view);
     // a step longer than 1/fps: the frame repeats, so that video time stays simulated time
     while (stage_time_s + 1e-9 >= double(next_frame_) / fps) {
@@ -267,17 +279,24 @@ void RunRenderer::after_step(const dem::Model& model, const dem::State& state, d
     while (next_snapshot_ < snapshot_times_s_.size() && plot_time_s + 1e-9 >= snapshot_times_s_[next_snapshot_])
       render::write_png(image, snapshot_path(snapshot_times_s_[next_snapshot_++]).string());
   }
-  wall_s_ += seconds_since(start);
+  wall_s_ += seconds_since(clock);
 }
 
 void RunRenderer::resume_after(double stage_time_s, double plot_time_s) {
   resumed_after_s_ = std::array<double, 2>{stage_time_s, plot_time_s};
 }
 
+void RunRenderer::checkpoint_taken() {
+  if (video_) video_->checkpoint();
+}
+
 void RunRenderer::finish() {
   if (finished_) return;
   finished_ = true;
-  const auto start = std::chrono::steady_clock::now();
+  const auto clock = std::chrono::steady_clock::now();
+  // a run resumed at its end draws no frame more: its video is still joined
+  if (!started_ && resumed_after_s_) start(0.0, 0.0);
+  if (!video_ && video_wanted_ && next_frame_ > first_frame_) open_video();
   if (video_) video_->finish();
   std::vector<render::Image> panels;
   for (double t : snapshot_times_s_)
@@ -285,7 +304,7 @@ void RunRenderer::finish() {
   if (!panels.empty())
     render::write_png(render::montage(panels, {.columns = settings_.montage_columns}),
                       (out_dir_ / "images" / "montage.png").string());
-  wall_s_ += seconds_since(start);
+  wall_s_ += seconds_since(clock);
 }
 
 }  // namespace app

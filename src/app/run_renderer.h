@@ -2,11 +2,13 @@
 // a video of a stage (one frame each time simulated time passes 1/fps), PNG snapshots at
 // given dig times and their montage (the paper's Figure 10). Nothing is drawn, and no GL
 // context is created, until a frame or snapshot is due: between those after_step costs
-// two comparisons.
+// two comparisons. The video is written in one-second segments under DIR/.video
+// (segmented_video_writer.h) and joined into DIR/STAGE.mp4 by finish(), so that a run
+// resumed from a checkpoint ends with the uninterrupted run's video.
 //
 //   app::RunRenderer renderer(settings, out_dir, "dig", bucket_mesh, bucket_body);
 //   for (each step) renderer.after_step(model, state, stage_time_s, time_since_contact_s, forces);
-//   renderer.finish();  // closes dig.mp4, writes images/montage.png
+//   renderer.finish();  // joins dig.mp4, writes images/montage.png
 #pragma once
 
 #include <array>
@@ -23,7 +25,7 @@
 #include "render/frame.h"
 #include "render/image.h"
 #include "render/render_settings.h"
-#include "render/video_writer.h"
+#include "render/segmented_video_writer.h"
 #include "scene/config.h"
 
 namespace app {
@@ -82,23 +84,34 @@ class RunRenderer {
   void after_step(const dem::Model& model, const dem::State& state, double stage_time_s, double plot_time_s,
                   std::span<const render::ForceSample> forces);
 
-  // a dig resumed from a checkpoint taken at these times (after that step's after_step):
-  // the frames and snapshots due by then were drawn before the resume. Call before the
+  // a stage resumed from a checkpoint taken at these times (after that step's after_step):
+  // the frames and snapshots due by then were drawn before the resume. The video goes on
+  // from the frames and segments in DIR/.video (those drawn after the checkpoint dropped);
+  // where they are missing it starts again at the resume, with a warning. Call before the
   // first after_step; without it a late first call skips what lies before its own times.
   void resume_after(double stage_time_s, double plot_time_s);
 
-  // closes the video, writes images/montage.png from every snapshot PNG present (those of
-  // an interrupted run before a resume included); idempotent
+  // the run has just written a checkpoint (after this step's after_step): the video's kept
+  // frames that no resume from it needs are removed. Without it they stay until finish().
+  void checkpoint_taken();
+
+  // joins the video into DIR/STAGE.mp4, writes images/montage.png from every snapshot PNG
+  // present (those of an interrupted run before a resume included); idempotent. Without
+  // it (a run stopped by an error) the video's segments stay for a resume to go on from.
   void finish();
 
   double wall_seconds() const { return wall_s_; }              // time spent rendering and encoding
   int video_frames() const;                                     // frames written so far
   std::filesystem::path video_path() const { return video_path_; }  // empty until the first frame
+  // where the video's segments and the open segment's frames are kept until finish()
+  std::filesystem::path video_work_dir() const { return out_dir_ / ".video"; }
   std::filesystem::path snapshot_path(double plot_time_s) const;    // DIR/images/dig-T08.8s.png
   // the plot's force axis as last drawn (empty before the first frame with a plot)
   std::optional<std::array<double, 2>> plot_force_range_N() const { return force_range_N_; }
 
  private:
+  void start(double stage_time_s, double plot_time_s);
+  void open_video();
   render::Image render_frame(const dem::Model& model, const dem::State& state, double plot_time_s,
                              std::span<const render::ForceSample> forces, const render::RenderSettings& view);
 
@@ -117,7 +130,7 @@ class RunRenderer {
   long long next_frame_ = 0;
   std::size_t next_snapshot_ = 0;   // index into the sorted snapshot times
   std::vector<double> snapshot_times_s_;
-  std::unique_ptr<render::VideoWriter> video_;
+  std::unique_ptr<render::SegmentedVideoWriter> video_;
   std::filesystem::path video_path_;
   bool finished_ = false;
   double wall_s_ = 0.0;

@@ -213,9 +213,15 @@ Pile make_pile(const RunOptions& options, const RunSettings& settings, const std
   std::optional<RunRenderer> pile_renderer;
   if (render_settings.enabled && render_settings.pile_video)
     pile_renderer.emplace(render_settings, out, "pile", std::filesystem::path{}, -1);
-  Pile pile = obtain_pile(ps, pile_request, progress, [&](const dem::State& s) {
-    pile_renderer->after_step(ps.engine.model, s, s.time_s, s.time_s, {});
-  }, pile_renderer.has_value());
+  PileHooks hooks;
+  if (pile_renderer) {
+    hooks.after_step = [&](const dem::State& s) {
+      pile_renderer->after_step(ps.engine.model, s, s.time_s, s.time_s, {});
+    };
+    hooks.on_resume = [&](const dem::State& s) { pile_renderer->resume_after(s.time_s, s.time_s); };
+    hooks.after_checkpoint = [&](const dem::State&) { pile_renderer->checkpoint_taken(); };
+  }
+  Pile pile = obtain_pile(ps, pile_request, progress, hooks);
   if (pile_renderer) {
     if (!pile.generated) progress.note("render: the pile came from the cache, so there is no pile video");
     pile_renderer->finish();
@@ -505,6 +511,7 @@ void DigRun::checkpoint(Clock::time_point now) {
   dp_.recorder = recorder_.progress();
   dp_.engine = engine_.counts();
   scene::save_checkpoint(checkpoint_, state_, context_.scene.scene_hash, dig_bytes(dp_, op_ ? &*op_ : nullptr, recorder_));
+  if (renderer_) renderer_->checkpoint_taken();
   save_outputs(false, std::chrono::duration<double>(now - context_.t_start).count());
   last_checkpoint_ = now;
 }

@@ -10,7 +10,7 @@
 
 namespace render {
 
-void write_png(const Image& image, const std::string& path) {
+void write_png(const Image& image, const std::string& path, PngCompression compression) {
   // png_image wants top-down RGB; a negative row stride reads our bottom-up rows in order
   std::vector<std::uint8_t> rgb(std::size_t(image.width) * image.height * 3);
   for (std::size_t i = 0, j = 0; i < image.rgba.size(); i += 4, j += 3) {
@@ -23,6 +23,7 @@ void write_png(const Image& image, const std::string& path) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB;
+  if (compression == PngCompression::fast) png.flags |= PNG_IMAGE_FLAG_FAST;
   const std::string temp = path + ".tmp";
   const png_int_32 stride = -png_int_32(image.width * 3);
   if (!png_image_write_to_file(&png, temp.c_str(), 0, rgb.data(), stride, nullptr)) {

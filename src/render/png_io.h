@@ -17,9 +17,13 @@ struct ImageWriteError : ImageFileError {
   using ImageFileError::ImageFileError;
 };
 
+// how hard libpng compresses: small files, or fast writing (a few times faster, larger
+// files: for frames kept only until they are encoded)
+enum class PngCompression { small, fast };
+
 // written atomically (temp file, then rename); alpha dropped (rendered frames are opaque);
 // throws ImageWriteError naming the file
-void write_png(const Image& image, const std::string& path);
+void write_png(const Image& image, const std::string& path, PngCompression compression = PngCompression::small);
 
 // the largest width or height read_png accepts, checked before the pixels are allocated
 inline constexpr unsigned kMaxPngSide = 16384;

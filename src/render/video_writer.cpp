@@ -80,6 +80,7 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   if (!h264) throw VideoError("FFmpeg has no libx264 encoder (Debian: libavcodec59 with x264)");
   int rc = avformat_alloc_output_context2(&v.format, nullptr, "mp4", v.temp_path.c_str());
   if (rc < 0) throw VideoError("cannot create MP4 container: " + av_error(rc));
+  v.format->flags |= AVFMT_FLAG_BITEXACT;  // no "Lavf" version string in the file
   v.stream = avformat_new_stream(v.format, nullptr);
   v.codec = avcodec_alloc_context3(h264);
   v.codec->width = v.settings.width_px;
@@ -88,6 +89,7 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   v.codec->framerate = AVRational{settings.fps, 1};
   v.codec->pix_fmt = AV_PIX_FMT_YUV420P;
   v.codec->gop_size = 2 * settings.fps;
+  v.codec->thread_count = kVideoEncoderThreads;
   // tag what sws_scale produces: BT.709 primaries/matrix/transfer, limited (TV) range
   v.codec->color_range = AVCOL_RANGE_MPEG;
   v.codec->colorspace = AVCOL_SPC_BT709;

@@ -1,5 +1,7 @@
 // MP4 (H.264, yuv420p, BT.709 limited range) written frame by frame through
-// libavformat / libavcodec / libswscale while the simulation runs: no temporary PNGs.
+// libavformat / libavcodec / libswscale. The same frames and settings give the same bytes
+// on any machine: x264 runs on a fixed number of threads (its output depends on that
+// number) and the container holds no creation time nor library versions.
 //
 //   render::VideoWriter video("dig.mp4", {.width_px = 1280, .height_px = 720, .fps = 30});
 //   while (running) if (video.due(t_s)) video.push(renderer.render(frame(t_s), settings));
@@ -25,6 +27,9 @@ struct VideoSettings {
   int crf = 20;          // x264 constant rate factor: lower is better and larger
   std::string preset = "veryfast";
 };
+
+// x264's threads, fixed rather than one per core: its output depends on their number
+inline constexpr int kVideoEncoderThreads = 4;
 
 class VideoWriter {
  public:

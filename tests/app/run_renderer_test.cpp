@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "app/frame_of_state.h"
 #include "app/run_renderer.h"
@@ -69,16 +72,22 @@ std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-// the dig of one simulated second in steps of 10 ms; first contact at stage time 0.2 s
+// the dig of one simulated second in steps of 10 ms; first contact at stage time 0.2 s.
+// The renderer sees steps first_step to last_step, and the forces recorded since step 1.
 void drive(app::RunRenderer& renderer, Scene& s, int first_step, int last_step) {
   std::vector<render::ForceSample> forces;
-  for (int k = first_step; k <= last_step; ++k) {
+  for (int k = 1; k <= last_step; ++k) {
     const double t = 0.01 * k, plot_t = t - 0.2;
     s.state.bodies[std::size_t(s.bucket)].pose.position_m.x() = -0.35 + 0.3 * t;
     s.state.time_s = t;
     forces.push_back({plot_t, 100.0 * std::max(0.0, plot_t), 50.0 * std::max(0.0, plot_t)});
-    renderer.after_step(s.model, s.state, t, plot_t, forces);
+    if (k >= first_step) renderer.after_step(s.model, s.state, t, plot_t, forces);
   }
+}
+
+std::string bytes_of(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace
@@ -151,22 +160,64 @@ TEST(RunRenderer, NothingDueMeansNoRenderingAndNoFiles) {
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
-TEST(RunRenderer, ResumedRunWritesAResumedVideoAndKeepsEarlierSnapshots) {
+TEST(RunRenderer, ResumedRunEndsWithTheUninterruptedVideoAndKeepsEarlierSnapshots) {
   Scene s = small_scene();
+  const auto whole_dir = fresh_dir("resume-whole");
+  {
+    app::RunRenderer whole(small_settings(), whole_dir, "dig", kBucketMesh, s.bucket);
+    drive(whole, s, 1, 100);
+    whole.finish();
+  }
   const auto dir = fresh_dir("resume");
   {
     app::RunRenderer first(small_settings(), dir, "dig", kBucketMesh, s.bucket);
-    drive(first, s, 1, 50);  // "killed" at 0.5 s: snapshots 0 and 0.4 taken
+    drive(first, s, 1, 55);
+    first.checkpoint_taken();  // after step 55 (0.55 s)
+    drive(first, s, 56, 95);   // killed at 0.95 s, past a segment closed: no finish()
   }
+  EXPECT_FALSE(std::filesystem::exists(dir / "dig.mp4"));
+  EXPECT_TRUE(std::filesystem::exists(dir / ".video/dig-0000.mp4"));  // frames 0 ... 0.9 s
   const auto t00 = std::filesystem::last_write_time(dir / "images/dig-T00.0s.png");
   app::RunRenderer resumed(small_settings(), dir, "dig", kBucketMesh, s.bucket);
-  drive(resumed, s, 55, 100);  // resumed from a checkpoint at 0.55 s
+  resumed.resume_after(0.01 * 55, 0.01 * 55 - 0.2);
+  drive(resumed, s, 56, 100);
   resumed.finish();
-  EXPECT_EQ(resumed.video_path(), dir / "dig-resumed.mp4");
-  EXPECT_EQ(render::probe_video((dir / "dig-resumed.mp4").string()).frames, 5);  // 0.6 ... 1.0
+  EXPECT_EQ(resumed.video_path(), dir / "dig.mp4");
+  EXPECT_EQ(resumed.video_frames(), 11);
+  EXPECT_EQ(render::probe_video((dir / "dig.mp4").string()).frames, 11);
+  EXPECT_EQ(bytes_of(dir / "dig.mp4"), bytes_of(whole_dir / "dig.mp4"));
+  EXPECT_FALSE(std::filesystem::exists(dir / ".video"));
   EXPECT_EQ(std::filesystem::last_write_time(dir / "images/dig-T00.0s.png"), t00);  // not retaken
   EXPECT_TRUE(std::filesystem::exists(dir / "images/dig-T00.8s.png"));
   EXPECT_EQ(render::read_png((dir / "images/montage.png").string()).height, 2 * 240 + 3 * 6);  // all three panels
+}
+
+TEST(RunRenderer, ResumedRunWithoutItsVideoFramesStartsTheVideoAtTheResume) {
+  Scene s = small_scene();
+  const auto dir = fresh_dir("resume-lost");
+  {
+    app::RunRenderer first(small_settings(), dir, "dig", kBucketMesh, s.bucket);
+    drive(first, s, 1, 55);
+  }
+  std::filesystem::remove_all(dir / ".video");
+  app::RunRenderer resumed(small_settings(), dir, "dig", kBucketMesh, s.bucket);
+  resumed.resume_after(0.01 * 55, 0.01 * 55 - 0.2);
+  drive(resumed, s, 56, 100);
+  resumed.finish();
+  EXPECT_EQ(render::probe_video((dir / "dig.mp4").string()).frames, 5);  // 0.6 ... 1.0
+}
+
+TEST(RunRenderer, RunResumedAtItsEndStillJoinsItsVideo) {
+  Scene s = small_scene();
+  const auto dir = fresh_dir("resume-end");
+  {
+    app::RunRenderer first(small_settings(), dir, "dig", kBucketMesh, s.bucket);
+    drive(first, s, 1, 100);  // checkpoint after the last step, killed before finish()
+  }
+  app::RunRenderer resumed(small_settings(), dir, "dig", kBucketMesh, s.bucket);
+  resumed.resume_after(0.01 * 100, 0.01 * 100 - 0.2);
+  resumed.finish();
+  EXPECT_EQ(render::probe_video((dir / "dig.mp4").string()).frames, 11);
 }
 
 TEST(RunRenderer, PileStageWritesOnlyItsVideoWhenAsked) {
@@ -179,6 +230,18 @@ TEST(RunRenderer, PileStageWritesOnlyItsVideoWhenAsked) {
   renderer.finish();
   EXPECT_EQ(render::probe_video((dir / "pile.mp4").string()).frames, 4);  // 0, 0.1, 0.2, 0.3
   EXPECT_FALSE(std::filesystem::exists(dir / "images"));                 // snapshots belong to the dig
+
+  // the pile's generation resumed from its partial checkpoint (at 0.17 s; killed at 0.23 s)
+  const auto resumed_dir = fresh_dir("pile-resumed");
+  {
+    app::RunRenderer first(settings, resumed_dir, "pile", {}, -1);
+    for (int k = 1; k <= 23; ++k) first.after_step(s.model, s.state, 0.01 * k, 0.01 * k, {});
+  }
+  app::RunRenderer resumed(settings, resumed_dir, "pile", {}, -1);
+  resumed.resume_after(0.01 * 17, 0.01 * 17);
+  for (int k = 18; k <= 30; ++k) resumed.after_step(s.model, s.state, 0.01 * k, 0.01 * k, {});
+  resumed.finish();
+  EXPECT_EQ(bytes_of(resumed_dir / "pile.mp4"), bytes_of(dir / "pile.mp4"));
 }
 
 TEST(RenderOutputSettings, ReadsKeysAndRejectsBadOnes) {

@@ -5,6 +5,9 @@ target_link_libraries(run_tests PRIVATE bucketdem_app GTest::gtest_main bucketde
 target_compile_definitions(run_tests PRIVATE BUCKETDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BUCKETDEM_RUN_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
 add_dependencies(run_tests bucketdem)
+# the frames a video decodes to, for the shell tests (resume_exact.sh)
+add_executable(video_frames video_frames.cpp)
+target_link_libraries(video_frames PRIVATE bucketdem_render bucketdem_warnings)
 
 set(RUN_TEST_ENV OMP_WAIT_POLICY=PASSIVE)
 add_test(NAME run.reduced_pile COMMAND run_tests --gtest_filter=RunPipeline.ReducedPile*)
@@ -27,7 +30,7 @@ add_test(NAME run.kill_and_resume_trajectory
 set_tests_properties(run.kill_and_resume_trajectory PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 600)
 # Resume is exact for every scene kind of the small dig: killed by the test hook after a
 # checkpoint at three dig times (four rendering), resumed on the other thread count, every
-# file compared (resume_exact.sh); the pile is made once for the kinds on the whole domain
+# file compared, the video included (resume_exact.sh); the pile is made once for the kinds on the whole domain
 set(RESUME_WORK ${CMAKE_CURRENT_BINARY_DIR}/work-resume)
 add_test(NAME run.resume_exact_pile
   COMMAND $<TARGET_FILE:bucketdem> run ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml --pile-only --quiet --force
@@ -37,7 +40,8 @@ set_tests_properties(run.resume_exact_pile PROPERTIES FIXTURES_SETUP resume_pile
 foreach(kind csv operator render half)
   add_test(NAME run.resume_exact.${kind}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_exact.sh ${kind} $<TARGET_FILE:bucketdem>
-            ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml ${RESUME_WORK}/cache ${RESUME_WORK}/${kind})
+            ${PROJECT_SOURCE_DIR}/scenes/small-dig.yaml ${RESUME_WORK}/cache ${RESUME_WORK}/${kind}
+            $<TARGET_FILE:video_frames>)
   set_tests_properties(run.resume_exact.${kind} PROPERTIES FIXTURES_REQUIRED resume_pile LABELS run
     ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 600)
 endforeach()

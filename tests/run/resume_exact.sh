@@ -6,14 +6,15 @@
 # BUCKETDEM_KILL_AT_DIG_TIME_S, docs/run-output.md: just after first contact, midway, after
 # the last snapshot), besides its wall-clock checkpoints, and resumed on the other thread
 # count (1 and 2); every file the resumed run leaves must be the uninterrupted run's
-# (1 thread) byte for byte, run.json field by field but for its wall-clock figures and
-# thread count (compare_run_json.py). Videos are not compared: a resumed run writes its
-# video on from the resume in dig-resumed.mp4 (docs/rendering.md).
+# (1 thread) byte for byte, dig.mp4 included (its frames counted by decoding it too),
+# run.json field by field but for its wall-clock figures and thread count
+# (compare_run_json.py).
 # The pile comes from CACHE (the fixture run.resume_exact_pile); the half domain makes its
 # own pile in WORK.
-# Usage: resume_exact.sh KIND BUCKETDEM SCENE CACHE WORK
+# Usage: resume_exact.sh KIND BUCKETDEM SCENE CACHE WORK VIDEO_FRAMES
+# (VIDEO_FRAMES: tests/run/video_frames, which prints the frames a video decodes to)
 set -euo pipefail
-kind=$1 bin=$2 scene=$3 cache=$4 work=$5
+kind=$1 bin=$2 scene=$3 cache=$4 work=$5 video_frames=$6
 here=$(cd "$(dirname "$0")" && pwd)
 case $kind in
   csv) extra=() ;;
@@ -42,15 +43,26 @@ if [ "$kind" = render ]; then
     { echo "the uninterrupted run rendered too little: $(ls "$work/whole" "$work/whole/images")"; exit 1; }
 fi
 
-# every file of the uninterrupted run ($1) in the resumed one ($2), and no other (videos aside)
+decoded_frames() { "$video_frames" "$1"; }
+if [ "$kind" = render ]; then
+  whole_frames=$(decoded_frames "$work/whole/dig.mp4")
+  [ "$whole_frames" -gt 20 ] || { echo "the uninterrupted run's video has $whole_frames frames"; exit 1; }
+fi
+
+# every file of the uninterrupted run ($1) in the resumed one ($2), and no other
 same_outputs() {
   local whole=$1 dir=$2 f
-  diff <(cd "$whole" && find . -type f ! -name '*.mp4' | sort) <(cd "$dir" && find . -type f ! -name '*.mp4' | sort) ||
+  diff <(cd "$whole" && find . -type f | sort) <(cd "$dir" && find . -type f | sort) ||
     { echo "$dir: other files than the uninterrupted run's"; return 1; }
   while read -r f; do
     [ "$f" = ./run.json ] && continue
     cmp "$whole/$f" "$dir/$f" || { echo "$dir: $f differs from the uninterrupted run's"; return 1; }
-  done < <(cd "$whole" && find . -type f ! -name '*.mp4')
+  done < <(cd "$whole" && find . -type f)
+  if [ "$kind" = render ]; then
+    local frames
+    frames=$(decoded_frames "$dir/dig.mp4")
+    [ "$frames" = "$whole_frames" ] || { echo "$dir: dig.mp4 decodes to $frames frames, not $whole_frames"; return 1; }
+  fi
   python3 "$here/compare_run_json.py" "$whole/run.json" "$dir/run.json"
 }
 
@@ -80,6 +92,14 @@ assert not run["complete"], "the killed run says it is complete"
 assert run["dig_time_s"] + 1e-9 >= float(sys.argv[2]), f"killed at dig time {run['dig_time_s']}, before {sys.argv[2]} s"
 EOF
   [ -f "$dir/checkpoint.bin" ] || { echo "no checkpoint after the kill at $kill_s s"; exit 1; }
+  if [ "$kind" = render ]; then
+    # the killed run's video is in closed segments, each playable, and the open one's frames
+    [ ! -e "$dir/dig.mp4" ] || { echo "the killed run left a dig.mp4"; exit 1; }
+    for segment in "$dir"/.video/dig-[0-9][0-9][0-9][0-9].mp4; do
+      [ -e "$segment" ] || continue
+      [ "$(decoded_frames "$segment")" = 10 ] || { echo "$segment: not a closed segment of 10 frames"; exit 1; }
+    done
+  fi
   "$bin" run --resume "$dir" --cache "$cache" --threads "${threads_resumed[k]}" 2> "$dir.log" > /dev/null
   grep -q "resuming from .* at dig time" "$dir.log" ||
     { echo "the run did not resume from its checkpoint:"; cat "$dir.log"; exit 1; }
@@ -88,4 +108,3 @@ EOF
     "the uninterrupted run's files"
   k=$((k + 1))
 done
-[ "$kind" != render ] || [ -s "$dir/dig-resumed.mp4" ] || { echo "the resumed run wrote no dig-resumed.mp4"; exit 1; }
