@@ -23,13 +23,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB DEM_SOURCES CONFIGURE_DEPENDS ${SRC}/dem/*.cpp)
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS ${SRC}/scene/*.cpp)
 # the scene layer's writers and the pile's and the dig's machinery: no target's link pulls
 # them in (the linker's map of every target; the four VTK and contact-network writers'
 # headers no other source here includes), so compiling them would only cost CI time
-foreach(unused contact_network csv_writer data_dir json_value load_cell_recorder operator_model output_folder
+foreach(unused contact_network csv_writer data_dir json_file load_cell_recorder operator_model output_folder
         particle_fill pile_figures pile_protocol planar_pose pvd_collection settling vtk_contacts vtk_tool)
   list(REMOVE_ITEM SCENE_SOURCES ${SRC}/scene/${unused}.cpp)
 endforeach()
@@ -39,7 +40,7 @@ add_library(fuzz_readers STATIC ${DEM_SOURCES} ${SCENE_SOURCES}
   ${SRC}/render/png_io.cpp)
 target_include_directories(fuzz_readers PUBLIC ${SRC} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fuzz_readers PRIVATE BUCKETDEM_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp assimp::assimp ZLIB::ZLIB PNG::PNG)
+target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp assimp::assimp nlohmann_json::nlohmann_json ZLIB::ZLIB PNG::PNG)
 
 foreach(target scene measured_csv trajectory_csv checkpoint hull_readers vtp png)
   add_executable(fuzz_${target} fuzz_${target}.cpp)

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libassimp-dev
+  libyaml-cpp-dev libassimp-dev nlohmann-json3-dev
   libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri python3-glad
   libpng-dev libfreetype-dev fonts-dejavu-core zlib1g-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev

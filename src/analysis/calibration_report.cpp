@@ -10,8 +10,6 @@ namespace analysis {
 
 namespace {
 
-scene::JsonValue number(double v) { return std::isfinite(v) ? scene::JsonValue(v) : scene::JsonValue(); }
-
 std::string bound_text(const FittedParameter& f) {
   return f.at_lower ? "at the lower bound" : f.at_upper ? "at the upper bound" : "";
 }
@@ -23,91 +21,88 @@ std::pair<double, double> interval(const FittedParameter& f) {
 
 }  // namespace
 
-scene::JsonValue calibration_json(const CalibrationReportInput& in) {
+scene::Json calibration_json(const CalibrationReportInput& in) {
   const Calibration& c = *in.calibration;
-  scene::JsonValue params = scene::JsonValue::array();
+  scene::Json params = scene::Json::array();
   for (const FittedParameter& f : c.parameters) {
-    scene::JsonValue j = scene::JsonValue::object();
-    j.set("name", f.name).set("unit", f.unit).set("value", number(f.value)).set("sigma", number(f.sigma));
+    scene::Json j = scene::Json::object();
+    j["name"] = f.name;
+    j["unit"] = f.unit;
+    j["value"] = f.value;
+    j["sigma"] = f.sigma;
     if (std::isfinite(f.sigma)) {
       const auto [lo, hi] = interval(f);
-      j.set("interval95", scene::JsonValue::array({number(lo), number(hi)}));
+      j["interval95"] = scene::Json::array({lo, hi});
     }
-    j.set("start", number(f.start))
-        .set("lower", number(f.lower))
-        .set("upper", number(f.upper))
-        .set("at_lower_bound", f.at_lower)
-        .set("at_upper_bound", f.at_upper);
-    params.push(j);
+    j["start"] = f.start;
+    j["lower"] = f.lower;
+    j["upper"] = f.upper;
+    j["at_lower_bound"] = f.at_lower;
+    j["at_upper_bound"] = f.at_upper;
+    params.push_back(j);
   }
-  scene::JsonValue correlation = scene::JsonValue::array();
+  scene::Json correlation = scene::Json::array();
   for (const std::vector<double>& row : c.correlation) {
-    scene::JsonValue r = scene::JsonValue::array();
-    for (double v : row) r.push(number(v));
-    correlation.push(r);
+    scene::Json r = scene::Json::array();
+    for (double v : row) r.push_back(v);
+    correlation.push_back(r);
   }
-  scene::JsonValue records = scene::JsonValue::array();
+  scene::Json records = scene::Json::array();
   for (std::size_t k = 0; k < c.records.size(); ++k) {
     const RecordFit& r = c.records[k];
-    records.push(scene::JsonValue::object()
-                     .set("measured", k < in.measured_files.size() ? in.measured_files[k] : r.name)
-                     .set("scene", k < in.scenes.size() ? in.scenes[k] : "")
-                     .set("samples", static_cast<std::int64_t>(r.samples))
-                     .set("rmse_start_N", scene::JsonValue::object()
-                                              .set("fx", number(r.rmse_start_fx_N))
-                                              .set("fz", number(r.rmse_start_fz_N)))
-                     .set("rmse_fit_N",
-                          scene::JsonValue::object().set("fx", number(r.rmse_fit_fx_N)).set("fz", number(r.rmse_fit_fz_N)))
-                     .set("residual_lag1_autocorrelation", number(r.rho))
-                     .set("effective_samples", number(r.effective_samples)));
+    records.push_back(scene::Json{{"measured", k < in.measured_files.size() ? in.measured_files[k] : r.name},
+                                  {"scene", k < in.scenes.size() ? in.scenes[k] : ""},
+                                  {"samples", static_cast<std::int64_t>(r.samples)},
+                                  {"rmse_start_N", scene::Json{{"fx", r.rmse_start_fx_N}, {"fz", r.rmse_start_fz_N}}},
+                                  {"rmse_fit_N", scene::Json{{"fx", r.rmse_fit_fx_N}, {"fz", r.rmse_fit_fz_N}}},
+                                  {"residual_lag1_autocorrelation", r.rho},
+                                  {"effective_samples", r.effective_samples}});
   }
-  scene::JsonValue trials = scene::JsonValue::array();
+  scene::Json trials = scene::Json::array();
   for (std::size_t k = 0; k < c.trials.size(); ++k) {
     const CalibrationTrial& t = c.trials[k];
-    scene::JsonValue values = scene::JsonValue::object();
+    scene::Json values = scene::Json::object();
     for (std::size_t j = 0; j < t.values.size() && j < c.parameters.size(); ++j)
-      values.set(c.parameters[j].name, number(t.values[j]));
-    scene::JsonValue per_record = scene::JsonValue::array();
-    for (double v : t.record_objective) per_record.push(number(v));
-    trials.push(scene::JsonValue::object()
-                    .set("trial", static_cast<std::int64_t>(k + 1))
-                    .set("purpose", t.purpose)
-                    .set("values", values)
-                    .set("objective_N2", number(t.objective))
-                    .set("record_mean_square_N2", per_record)
-                    .set("new_runs", t.new_runs)
-                    .set("best", k == c.best_trial));
+      values[c.parameters[j].name] = t.values[j];
+    scene::Json per_record = scene::Json::array();
+    for (double v : t.record_objective) per_record.push_back(v);
+    trials.push_back(scene::Json{{"trial", static_cast<std::int64_t>(k + 1)},
+                                 {"purpose", t.purpose},
+                                 {"values", values},
+                                 {"objective_N2", t.objective},
+                                 {"record_mean_square_N2", per_record},
+                                 {"new_runs", t.new_runs},
+                                 {"best", k == c.best_trial}});
   }
-  scene::JsonValue overrides = scene::JsonValue::array();  // per scene
+  scene::Json overrides = scene::Json::array();  // per scene
   for (std::size_t s = 0; s < c.fitted_overrides.size(); ++s) {
-    scene::JsonValue list = scene::JsonValue::array();
-    for (const std::string& o : c.fitted_overrides[s]) list.push(o);
-    overrides.push(scene::JsonValue::object()
-                       .set("scene", s < in.simulator_scenes.size() ? in.simulator_scenes[s] : "")
-                       .set("overrides", list));
+    scene::Json list = scene::Json::array();
+    for (const std::string& o : c.fitted_overrides[s]) list.push_back(o);
+    overrides.push_back(
+        scene::Json{{"scene", s < in.simulator_scenes.size() ? in.simulator_scenes[s] : ""}, {"overrides", list}});
   }
-  scene::JsonValue notes = scene::JsonValue::array();
-  for (const std::string& n : c.notes) notes.push(n);
-  return scene::JsonValue::object()
-      .set("parameters", params)
-      .set("correlation", correlation)
-      .set("objective", scene::JsonValue::object()
-                            .set("definition", "sum over records of the mean squared fx, fz residual on the aligned grid")
-                            .set("unit", "N^2")
-                            .set("start", number(c.objective_start))
-                            .set("fit", number(c.objective)))
-      .set("records", records)
-      .set("algorithm", c.algorithm)
-      .set("stop_reason", c.stop_reason)
-      .set("converged", c.converged)
-      .set("runs", c.runs)
-      .set("max_runs", c.max_runs)
-      .set("uncertainty",
-           "sandwich from a Gauss-Newton J^T J of forward finite-difference residuals, "
-           "residual variance inflated by n/n_eff (lag-1 autocorrelation)")
-      .set("fitted_overrides", overrides)
-      .set("notes", notes)
-      .set("trials", trials);
+  scene::Json notes = scene::Json::array();
+  for (const std::string& n : c.notes) notes.push_back(n);
+  return scene::Json{
+      {"parameters", params},
+      {"correlation", correlation},
+      {"objective",
+       scene::Json{{"definition", "sum over records of the mean squared fx, fz residual on the aligned grid"},
+                   {"unit", "N^2"},
+                   {"start", c.objective_start},
+                   {"fit", c.objective}}},
+      {"records", records},
+      {"algorithm", c.algorithm},
+      {"stop_reason", c.stop_reason},
+      {"converged", c.converged},
+      {"runs", c.runs},
+      {"max_runs", c.max_runs},
+      {"uncertainty",
+       "sandwich from a Gauss-Newton J^T J of forward finite-difference residuals, "
+       "residual variance inflated by n/n_eff (lag-1 autocorrelation)"},
+      {"fitted_overrides", overrides},
+      {"notes", notes},
+      {"trials", trials}};
 }
 
 std::string calibration_markdown(const CalibrationReportInput& in) {

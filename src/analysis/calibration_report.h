@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "analysis/calibration.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 
 namespace analysis {
 
@@ -19,7 +19,7 @@ struct CalibrationReportInput {
   std::vector<std::string> simulator_scenes;  // per simulator (fitted_overrides' order)
 };
 
-scene::JsonValue calibration_json(const CalibrationReportInput& input);
+scene::Json calibration_json(const CalibrationReportInput& input);
 std::string calibration_markdown(const CalibrationReportInput& input);
 // a scene that extends `base_scene` (simulator `simulator`'s) with the overrides every run had
 // (`--set`) and the fitted values (nested keys), i.e. the model that was fitted

@@ -21,85 +21,85 @@ namespace {
 
 std::string phase_label(std::optional<Phase> p) { return p ? std::string(phase_name(*p)) : "whole record"; }
 
-scene::JsonValue number(double v) { return std::isfinite(v) ? scene::JsonValue(v) : scene::JsonValue(); }
-
-scene::JsonValue component_metrics_json(const ComponentMetrics& m) {
-  scene::JsonValue j = scene::JsonValue::object();
-  j.set("component", std::string(component_name(m.component)))
-      .set("samples", static_cast<std::int64_t>(m.samples))
-      .set("rmse_N", number(m.rmse_N))
-      .set("bias_N", number(m.bias_N))
-      .set("peak_measured_N", number(m.peak_measured_N))
-      .set("peak_simulated_N", number(m.peak_simulated_N))
-      .set("peak_ratio", number(m.peak_ratio))
-      .set("peak_time_measured_s", number(m.peak_time_measured_s))
-      .set("peak_time_simulated_s", number(m.peak_time_simulated_s))
-      .set("peak_shift_s", number(m.peak_shift_s));
+scene::Json component_metrics_json(const ComponentMetrics& m) {
+  scene::Json j = scene::Json::object();
+  j["component"] = std::string(component_name(m.component));
+  j["samples"] = static_cast<std::int64_t>(m.samples);
+  j["rmse_N"] = m.rmse_N;
+  j["bias_N"] = m.bias_N;
+  j["peak_measured_N"] = m.peak_measured_N;
+  j["peak_simulated_N"] = m.peak_simulated_N;
+  j["peak_ratio"] = m.peak_ratio;
+  j["peak_time_measured_s"] = m.peak_time_measured_s;
+  j["peak_time_simulated_s"] = m.peak_time_simulated_s;
+  j["peak_shift_s"] = m.peak_shift_s;
   return j;
 }
 
-scene::JsonValue phase_metrics_json(const PhaseMetrics& pm) {
-  scene::JsonValue j = scene::JsonValue::object();
-  j.set("phase", phase_label(pm.phase));
-  scene::JsonValue components = scene::JsonValue::array();
-  for (const ComponentMetrics& m : pm.components) components.push(component_metrics_json(m));
-  j.set("components", components);
+scene::Json phase_metrics_json(const PhaseMetrics& pm) {
+  scene::Json j = scene::Json::object();
+  j["phase"] = phase_label(pm.phase);
+  scene::Json components = scene::Json::array();
+  for (const ComponentMetrics& m : pm.components) components.push_back(component_metrics_json(m));
+  j["components"] = components;
   return j;
 }
 
 }  // namespace
 
-scene::JsonValue metrics_json(const MetricsTable& table) {
-  scene::JsonValue phases = scene::JsonValue::array();
-  phases.push(phase_metrics_json(table.whole));
-  for (const PhaseMetrics& pm : table.phases) phases.push(phase_metrics_json(pm));
-  scene::JsonValue payload = scene::JsonValue::object();
-  payload.set("window_s", table.payload.window_s)
-      .set("measured_N", number(table.payload.measured_N))
-      .set("simulated_N", number(table.payload.simulated_N))
-      .set("difference_N", number(table.payload.difference_N));
-  scene::JsonValue j = scene::JsonValue::object();
-  j.set("phases", phases).set("payload", payload);
+scene::Json metrics_json(const MetricsTable& table) {
+  scene::Json phases = scene::Json::array();
+  phases.push_back(phase_metrics_json(table.whole));
+  for (const PhaseMetrics& pm : table.phases) phases.push_back(phase_metrics_json(pm));
+  scene::Json payload = scene::Json::object();
+  payload["window_s"] = table.payload.window_s;
+  payload["measured_N"] = table.payload.measured_N;
+  payload["simulated_N"] = table.payload.simulated_N;
+  payload["difference_N"] = table.payload.difference_N;
+  scene::Json j = scene::Json::object();
+  j["phases"] = phases;
+  j["payload"] = payload;
   return j;
 }
 
-scene::JsonValue comparison_json(const ComparisonReportInput& in) {
+scene::Json comparison_json(const ComparisonReportInput& in) {
   const AlignedComparison& a = *in.aligned;
   const Comparison& c = *in.comparison;
-  scene::JsonValue runs = scene::JsonValue::array();
-  for (const std::string& r : in.run_dirs) runs.push(r);
-  scene::JsonValue log = scene::JsonValue::array();
-  for (const PreprocessStep& s : a.log.steps) log.push(s.name + ": " + s.description);
-  for (const std::string& n : a.notes) log.push(n);
-  scene::JsonValue noise = scene::JsonValue::object();
-  for (Component k : a.measured.components()) noise.set(std::string(component_column(k)), a.noise_sigma_N[static_cast<std::size_t>(k)]);
-  scene::JsonValue phases = scene::JsonValue::array();
+  scene::Json runs = scene::Json::array();
+  for (const std::string& r : in.run_dirs) runs.push_back(r);
+  scene::Json log = scene::Json::array();
+  for (const PreprocessStep& s : a.log.steps) log.push_back(s.name + ": " + s.description);
+  for (const std::string& n : a.notes) log.push_back(n);
+  scene::Json noise = scene::Json::object();
+  for (Component k : a.measured.components())
+    noise[std::string(component_column(k))] = a.noise_sigma_N[static_cast<std::size_t>(k)];
+  scene::Json phases = scene::Json::array();
   for (const PhaseInterval& p : a.phases.intervals)
-    phases.push(scene::JsonValue::object().set("phase", std::string(phase_name(p.phase))).set("begin_s", p.begin_s).set("end_s", p.end_s));
-  scene::JsonValue significance = scene::JsonValue::array();
+    phases.push_back(
+        scene::Json{{"phase", std::string(phase_name(p.phase))}, {"begin_s", p.begin_s}, {"end_s", p.end_s}});
+  scene::Json significance = scene::Json::array();
   for (const ComponentComparison& cc : c.components)
-    significance.push(scene::JsonValue::object()
-                          .set("phase", phase_label(cc.phase))
-                          .set("component", std::string(component_name(cc.component)))
-                          .set("samples", static_cast<std::int64_t>(cc.samples))
-                          .set("mean_residual_N", cc.mean_residual_N)
-                          .set("mean_tolerance_N", cc.mean_tolerance_N)
-                          .set("phase_mean_tolerance_N", cc.phase_mean_tolerance_N)
-                          .set("outside_fraction", cc.outside_fraction)
-                          .set("significant", cc.significant)
-                          .set("reason", cc.reason));
-  scene::JsonValue j = scene::JsonValue::object();
-  j.set("measured", in.measured_file)
-      .set("measured_records", static_cast<std::int64_t>(a.measured_records))
-      .set("runs", runs)
-      .set("replicates", static_cast<std::int64_t>(a.band.replicates))
-      .set("samples", static_cast<std::int64_t>(a.measured.size()))
-      .set("noise_sigma_N", noise)
-      .set("preprocessing", log)
-      .set("phases", phases)
-      .set("metrics", metrics_json(c.metrics))
-      .set("significance", significance)
-      .set("any_significant", c.any_significant);
+    significance.push_back(scene::Json{{"phase", phase_label(cc.phase)},
+                                       {"component", std::string(component_name(cc.component))},
+                                       {"samples", static_cast<std::int64_t>(cc.samples)},
+                                       {"mean_residual_N", cc.mean_residual_N},
+                                       {"mean_tolerance_N", cc.mean_tolerance_N},
+                                       {"phase_mean_tolerance_N", cc.phase_mean_tolerance_N},
+                                       {"outside_fraction", cc.outside_fraction},
+                                       {"significant", cc.significant},
+                                       {"reason", cc.reason}});
+  scene::Json j = scene::Json::object();
+  j["measured"] = in.measured_file;
+  j["measured_records"] = static_cast<std::int64_t>(a.measured_records);
+  j["runs"] = runs;
+  j["replicates"] = static_cast<std::int64_t>(a.band.replicates);
+  j["samples"] = static_cast<std::int64_t>(a.measured.size());
+  j["noise_sigma_N"] = noise;
+  j["preprocessing"] = log;
+  j["phases"] = phases;
+  j["metrics"] = metrics_json(c.metrics);
+  j["significance"] = significance;
+  j["any_significant"] = c.any_significant;
   return j;
 }
 
@@ -216,7 +216,7 @@ std::vector<std::filesystem::path> write_comparison_report(const ComparisonRepor
   const std::vector<std::string> plots = write_comparison_plots(in, dir);
   for (const std::string& p : plots) written.push_back(dir / p);
   scene::write_file_atomically(dir / "report.md", comparison_markdown(in, plots));
-  scene::write_file_atomically(dir / "report.json", comparison_json(in).dump(2) + "\n");
+  scene::write_file_atomically(dir / "report.json", scene::json_text(comparison_json(in)) + "\n");
   written.push_back(dir / "report.md");
   written.push_back(dir / "report.json");
   return written;

@@ -10,7 +10,7 @@
 
 #include "analysis/aligned_comparison.h"
 #include "analysis/comparison.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 
 namespace analysis {
 
@@ -22,7 +22,7 @@ struct ComparisonReportInput {
   SignificanceOptions significance;
 };
 
-scene::JsonValue comparison_json(const ComparisonReportInput& input);
+scene::Json comparison_json(const ComparisonReportInput& input);
 std::string comparison_markdown(const ComparisonReportInput& input, const std::vector<std::string>& plot_files);
 // one figure per component: top, measured with the band and its centre; bottom,
 // measured - centre with +-tau. Returns the file names written (relative to dir).
@@ -32,7 +32,7 @@ std::vector<std::filesystem::path> write_comparison_report(const ComparisonRepor
                                                            const std::filesystem::path& dir);
 
 // JSON of one metrics table / one comparison row, shared with the diagnosis report
-scene::JsonValue metrics_json(const MetricsTable& table);
+scene::Json metrics_json(const MetricsTable& table);
 std::string format_number(double value, int significant = 4);
 
 }  // namespace analysis

@@ -13,23 +13,19 @@ namespace analysis {
 namespace {
 
 std::string phase_label(std::optional<Phase> p) { return p ? std::string(phase_name(*p)) : "whole record"; }
-scene::JsonValue number(double v) { return std::isfinite(v) ? scene::JsonValue(v) : scene::JsonValue(); }
 
 // the detection limit: the parameter must lie this far from its baseline value to be named
 double named_beyond(const ParameterEstimate& p, double min_significance) { return min_significance * p.sigma; }
 
-scene::JsonValue parameter_json(const ParameterEstimate& p) {
-  return scene::JsonValue::object()
-      .set("name", p.name)
-      .set("value", number(p.value))
-      .set("sigma", number(p.sigma))
-      .set("baseline", number(p.baseline))
-      .set("unit", p.unit)
-      .set("extrapolated", p.extrapolated);
+scene::Json parameter_json(const ParameterEstimate& p) {
+  return scene::Json{{"name", p.name},         {"value", p.value}, {"sigma", p.sigma},
+                     {"baseline", p.baseline}, {"unit", p.unit},   {"extrapolated", p.extrapolated}};
 }
 
-scene::JsonValue screened_parameter_json(const ParameterEstimate& p, double min_significance) {
-  return parameter_json(p).set("named_beyond", number(named_beyond(p, min_significance)));
+scene::Json screened_parameter_json(const ParameterEstimate& p, double min_significance) {
+  scene::Json j = parameter_json(p);
+  j["named_beyond"] = named_beyond(p, min_significance);
+  return j;
 }
 
 std::string sign_text(double mean_residual_N) {
@@ -61,67 +57,71 @@ std::string diagnosis_summary(const Diagnosis& d) {
   return out.str();
 }
 
-scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
+scene::Json diagnosis_json(const DiagnosisReportInput& in) {
   const Diagnosis& d = *in.diagnosis;
-  scene::JsonValue effects = scene::JsonValue::array();
+  scene::Json effects = scene::Json::array();
   for (const NamedEffect& n : d.effects) {
-    scene::JsonValue params = scene::JsonValue::array();
-    for (const ParameterEstimate& p : n.parameters) params.push(parameter_json(p));
-    effects.push(scene::JsonValue::object()
-                     .set("effect", n.effect)
-                     .set("kind", n.kind == EffectKind::physical ? "physical" : "instrumental")
-                     .set("parameters", params)
-                     .set("delta_bic", number(n.delta_bic))
-                     .set("ambiguous", n.decided_by == "ambiguous")
-                     .set("decided_by", n.decided_by)
-                     .set("evidence", scene::JsonValue::object()
-                                          .set("phase", phase_label(n.evidence.phase))
-                                          .set("component", std::string(component_name(n.evidence.component)))
-                                          .set("mean_residual_N", n.evidence.mean_residual_N)
-                                          .set("sign", n.evidence.mean_residual_N > 0 ? "simulation too low" : "simulation too high")
-                                          .set("rmse_before_N", n.evidence.rmse_baseline_N)
-                                          .set("rmse_after_N", n.evidence.rmse_extended_N)));
+    scene::Json params = scene::Json::array();
+    for (const ParameterEstimate& p : n.parameters) params.push_back(parameter_json(p));
+    effects.push_back(scene::Json{
+        {"effect", n.effect},
+        {"kind", n.kind == EffectKind::physical ? "physical" : "instrumental"},
+        {"parameters", params},
+        {"delta_bic", n.delta_bic},
+        {"ambiguous", n.decided_by == "ambiguous"},
+        {"decided_by", n.decided_by},
+        {"evidence",
+         scene::Json{{"phase", phase_label(n.evidence.phase)},
+                     {"component", std::string(component_name(n.evidence.component))},
+                     {"mean_residual_N", n.evidence.mean_residual_N},
+                     {"sign", n.evidence.mean_residual_N > 0 ? "simulation too low" : "simulation too high"},
+                     {"rmse_before_N", n.evidence.rmse_baseline_N},
+                     {"rmse_after_N", n.evidence.rmse_extended_N}}}});
   }
-  scene::JsonValue screening = scene::JsonValue::array();
+  scene::Json screening = scene::Json::array();
   for (const CandidateResult& c : d.screening) {
-    scene::JsonValue j = scene::JsonValue::object();
-    j.set("effect", c.effect).set("status", c.status).set("runs", c.runs);
+    scene::Json j = scene::Json::object();
+    j["effect"] = c.effect;
+    j["status"] = c.status;
+    j["runs"] = c.runs;
     if (c.fit) {
-      scene::JsonValue params = scene::JsonValue::array();
-      for (const ParameterEstimate& p : c.fit->parameters) params.push(screened_parameter_json(p, d.min_significance));
-      j.set("delta_bic", number(c.delta_bic)).set("rms_N", c.fit->rms_N()).set("parameters", params);
+      scene::Json params = scene::Json::array();
+      for (const ParameterEstimate& p : c.fit->parameters)
+        params.push_back(screened_parameter_json(p, d.min_significance));
+      j["delta_bic"] = c.delta_bic;
+      j["rms_N"] = c.fit->rms_N();
+      j["parameters"] = params;
     }
-    screening.push(j);
+    screening.push_back(j);
   }
-  scene::JsonValue errors = scene::JsonValue::array();
+  scene::Json errors = scene::Json::array();
   for (const ErrorCell& e : d.errors)
-    errors.push(scene::JsonValue::object()
-                    .set("phase", phase_label(e.phase))
-                    .set("component", std::string(component_name(e.component)))
-                    .set("baseline_rmse_N", e.baseline_rmse_N)
-                    .set("extended_rmse_N", e.extended_rmse_N)
-                    .set("gain_percent", e.gain_percent()));
-  scene::JsonValue overrides = scene::JsonValue::array();
-  for (const std::string& o : d.extended_overrides) overrides.push(o);
-  scene::JsonValue messages = scene::JsonValue::array();
-  for (const std::string& m : d.messages) messages.push(m);
-  scene::JsonValue runs = scene::JsonValue::array();
-  for (const std::string& r : in.run_dirs) runs.push(r);
-  scene::JsonValue j = scene::JsonValue::object();
-  j.set("measured", in.measured_file)
-      .set("measured_records", static_cast<std::int64_t>(in.aligned ? in.aligned->measured_records : 1))
-      .set("baseline_runs", runs)
-      .set("verdict", verdict_name(d.verdict))
-      .set("effects", effects)
-      .set("ambiguity", d.ambiguity ? scene::JsonValue(d.ambiguity->message) : scene::JsonValue())
-      .set("screening", screening)
-      .set("errors", errors)
-      .set("extended_overrides", overrides)
-      .set("baseline_significant", d.baseline_comparison.any_significant)
-      .set("extended_significant", d.extended_comparison ? scene::JsonValue(d.extended_comparison->any_significant)
-                                                         : scene::JsonValue())
-      .set("simulation_runs", d.runs_spent)
-      .set("messages", messages);
+    errors.push_back(scene::Json{{"phase", phase_label(e.phase)},
+                                 {"component", std::string(component_name(e.component))},
+                                 {"baseline_rmse_N", e.baseline_rmse_N},
+                                 {"extended_rmse_N", e.extended_rmse_N},
+                                 {"gain_percent", e.gain_percent()}});
+  scene::Json overrides = scene::Json::array();
+  for (const std::string& o : d.extended_overrides) overrides.push_back(o);
+  scene::Json messages = scene::Json::array();
+  for (const std::string& m : d.messages) messages.push_back(m);
+  scene::Json runs = scene::Json::array();
+  for (const std::string& r : in.run_dirs) runs.push_back(r);
+  scene::Json j = scene::Json::object();
+  j["measured"] = in.measured_file;
+  j["measured_records"] = static_cast<std::int64_t>(in.aligned ? in.aligned->measured_records : 1);
+  j["baseline_runs"] = runs;
+  j["verdict"] = verdict_name(d.verdict);
+  j["effects"] = effects;
+  j["ambiguity"] = d.ambiguity ? scene::Json(d.ambiguity->message) : scene::Json();
+  j["screening"] = screening;
+  j["errors"] = errors;
+  j["extended_overrides"] = overrides;
+  j["baseline_significant"] = d.baseline_comparison.any_significant;
+  j["extended_significant"] =
+      d.extended_comparison ? scene::Json(d.extended_comparison->any_significant) : scene::Json();
+  j["simulation_runs"] = d.runs_spent;
+  j["messages"] = messages;
   return j;
 }
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "analysis/diagnosis.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 
 namespace analysis {
 
@@ -20,7 +20,7 @@ struct DiagnosisReportInput {
   const Diagnosis* diagnosis = nullptr;
 };
 
-scene::JsonValue diagnosis_json(const DiagnosisReportInput& input);
+scene::Json diagnosis_json(const DiagnosisReportInput& input);
 std::string diagnosis_markdown(const DiagnosisReportInput& input, const std::vector<std::string>& plot_files);
 std::vector<std::string> write_diagnosis_plots(const DiagnosisReportInput& input, const std::filesystem::path& dir);
 // a scene that extends `base_scene` with the overrides ("a.b.c=value" -> nested keys)

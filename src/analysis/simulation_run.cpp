@@ -3,12 +3,12 @@
 #include <cmath>
 #include <type_traits>
 
-#include <yaml-cpp/yaml.h>
-
+#include <fstream>
 #include <limits>
 
 #include "analysis/measured_csv.h"
 #include "analysis/record_checks.h"
+#include "scene/json_file.h"
 
 namespace analysis {
 
@@ -20,37 +20,38 @@ const std::vector<std::string>& simulation_extra_columns() {
 
 namespace {
 
-// JSON is a subset of YAML 1.2 (flow maps and lists, quoted strings), so run.json is
-// read with yaml-cpp, which the analysis already uses: no second parser to install.
+// a key's value as T; absent or null: nullopt; of another type (or not finite): an error
+// naming the key. Integers must be written as integers (nlohmann would truncate 2.5).
 template <typename T>
-std::optional<T> optional_value(const YAML::Node& map, const char* key, IssueList& issues) {
-  const YAML::Node node = map[key];
-  if (!node || node.IsNull()) return std::nullopt;
-  try {
-    const T value = node.as<T>();
-    if constexpr (std::is_floating_point_v<T>)
-      if (!std::isfinite(value)) throw YAML::Exception(node.Mark(), "not finite");
-    return value;
-  } catch (const YAML::Exception&) {
-    issues.error(node.Mark().line + 1, 0, key, std::string("unexpected value for '") + key + "'");
-    return std::nullopt;
-  }
+std::optional<T> optional_value(const scene::Json& object, const char* key, IssueList& issues) {
+  const auto it = object.find(key);
+  if (it == object.end() || it->is_null()) return std::nullopt;
+  bool fits = false;
+  if constexpr (std::is_same_v<T, bool>) fits = it->is_boolean();
+  else if constexpr (std::is_integral_v<T>) fits = it->is_number_integer();
+  else if constexpr (std::is_floating_point_v<T>) fits = it->is_number() && std::isfinite(it->template get<double>());
+  else fits = it->is_string();
+  if (fits) return it->template get<T>();
+  issues.error(0, 0, key, std::string("unexpected value for '") + key + "'");
+  return std::nullopt;
 }
 
 RunMetadata read_run_json(const std::filesystem::path& path) {
   IssueList issues(path.string());
   RunMetadata m;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
     issues.error(0, 0, "", "cannot open the file (every run directory has a run.json)");
     issues.throw_if_errors();
-  } catch (const YAML::Exception& e) {
-    issues.error(static_cast<std::size_t>(e.mark.line + 1), 0, "", "not valid JSON: " + e.msg);
+  }
+  scene::Json root;
+  try {
+    root = scene::Json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    issues.error(0, 0, "", "not valid JSON: " + scene::json_error_text(e));
     issues.throw_if_errors();
   }
-  if (!root.IsMap()) {
+  if (!root.is_object()) {
     issues.error(1, 0, "", "expected a JSON object");
     issues.throw_if_errors();
   }
@@ -62,19 +63,19 @@ RunMetadata read_run_json(const std::filesystem::path& path) {
   m.scene_hash = optional_value<std::string>(root, "scene_hash", issues).value_or("");
   m.seed = optional_value<std::int64_t>(root, "seed", issues);
   m.first_contact_time_s = optional_value<double>(root, "first_contact_time_s", issues);
-  if (const YAML::Node list = root["overrides"]; list && list.IsSequence())
-    for (const YAML::Node& item : list) {
-      if (item.IsScalar()) m.overrides.push_back(item.Scalar());
-      else issues.error(item.Mark().line + 1, 0, "overrides", "expected a list of \"key=value\" strings");
+  if (const auto list = root.find("overrides"); list != root.end() && list->is_array())
+    for (const scene::Json& item : *list) {
+      if (item.is_string()) m.overrides.push_back(item.get<std::string>());
+      else issues.error(0, 0, "overrides", "expected a list of \"key=value\" strings");
     }
-  if (const YAML::Node pile = root["pile"]; pile && pile.IsMap()) {
-    m.pile.height_m = optional_value<double>(pile, "height_m", issues);
-    m.pile.slope_deg = optional_value<double>(pile, "slope_deg", issues);
-    m.pile.bulk_unit_weight_kN_m3 = optional_value<double>(pile, "bulk_unit_weight_kN_m3", issues);
-    m.pile.particles = optional_value<std::int64_t>(pile, "particles", issues);
+  if (const auto pile = root.find("pile"); pile != root.end() && pile->is_object()) {
+    m.pile.height_m = optional_value<double>(*pile, "height_m", issues);
+    m.pile.slope_deg = optional_value<double>(*pile, "slope_deg", issues);
+    m.pile.bulk_unit_weight_kN_m3 = optional_value<double>(*pile, "bulk_unit_weight_kN_m3", issues);
+    m.pile.particles = optional_value<std::int64_t>(*pile, "particles", issues);
   }
-  if (const YAML::Node measured = root["measured_metadata"]; measured && measured.IsMap())
-    m.initial_elevation_m = optional_value<double>(measured, "initial_elevation_m", issues);
+  if (const auto measured = root.find("measured_metadata"); measured != root.end() && measured->is_object())
+    m.initial_elevation_m = optional_value<double>(*measured, "initial_elevation_m", issues);
   issues.throw_if_errors();
   return m;
 }

@@ -69,10 +69,10 @@ SyntheticMeasurement synthesize(const SimulationRun& truth, const SynthesisOptio
   double lag_s = 0.0, gain = 1.0;
   PerComponent offset_N{};
   std::size_t spike_count = options.spikes;
-  scene::JsonValue effects = scene::JsonValue::object();
+  scene::Json effects = scene::Json::object();
   for (const EffectAssignment& a : options.effects) {
     const EffectInfo& effect = *find_effect(a.name);
-    effects.set(a.component.empty() ? a.name : a.name + "." + a.component, a.value);
+    effects[a.component.empty() ? a.name : a.name + "." + a.component] = a.value;
     if (effect.kind == EffectKind::physical) {
       require_physical_in_run(truth, effect, a);
     } else if (a.name == "time_lag") {
@@ -125,16 +125,16 @@ SyntheticMeasurement synthesize(const SimulationRun& truth, const SynthesisOptio
         << "); the hidden effects are in the .truth.json file beside this record";
   m.notes = notes.str();
 
-  out.truth = scene::JsonValue::object();
-  out.truth.set("source_run", truth.directory.string())
-      .set("source_seed", truth.metadata.seed ? scene::JsonValue(*truth.metadata.seed) : scene::JsonValue())
-      .set("effects", effects)
-      .set("noise_sigma_N", scene::JsonValue::array({options.noise_sigma_N[0], options.noise_sigma_N[1],
-                                                     options.noise_sigma_N[2]}))
-      .set("spikes", static_cast<std::int64_t>(spike_count))
-      .set("spike_amplitude_N", options.spike_amplitude_N)
-      .set("seed", static_cast<std::int64_t>(options.seed))
-      .set("clock_shift_s", -t0);
+  out.truth = scene::Json::object();
+  out.truth["source_run"] = truth.directory.string();
+  out.truth["source_seed"] = truth.metadata.seed ? scene::Json(*truth.metadata.seed) : scene::Json();
+  out.truth["effects"] = effects;
+  out.truth["noise_sigma_N"] =
+      scene::Json::array({options.noise_sigma_N[0], options.noise_sigma_N[1], options.noise_sigma_N[2]});
+  out.truth["spikes"] = static_cast<std::int64_t>(spike_count);
+  out.truth["spike_amplitude_N"] = options.spike_amplitude_N;
+  out.truth["seed"] = static_cast<std::int64_t>(options.seed);
+  out.truth["clock_shift_s"] = -t0;
   return out;
 }
 

@@ -17,7 +17,7 @@
 #include "analysis/measured_metadata.h"
 #include "analysis/record.h"
 #include "analysis/simulation_run.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 
 namespace analysis {
 
@@ -33,7 +33,7 @@ struct SynthesisOptions {
 struct SyntheticMeasurement {
   Record record;
   MeasuredMetadata metadata;
-  scene::JsonValue truth;  // the hidden effects and seeds, for the test that checks a diagnosis
+  scene::Json truth;  // the hidden effects and seeds, for the test that checks a diagnosis
 };
 
 // Throws std::invalid_argument naming the problem, e.g. a physical effect the run

@@ -19,6 +19,8 @@
 #include "dem/state_hash.h"
 #include "dem/step.h"
 #include "render/renderer.h"
+#include "scene/json_file.h"
+#include "scene/pile_scene.h"
 
 namespace app {
 namespace {
@@ -159,16 +161,25 @@ int bench_command(const Args& args) {
   const MemoryUse mem = memory_use(s);
   const dem::Workspace& w = s.work;
   if (json) {
-    std::printf(
-        "{\"particles\": %d, \"threads\": %d, \"steps\": %d, \"seconds\": %.6f, \"particle_steps_per_s\": %.1f, "
-        "\"contacts_per_step\": %.1f, \"candidate_pairs\": %zu, \"neighbour_rebuilds\": %lld, \"dt_s\": %.4g, "
-        "\"time_split_s\": {\"neighbours\": %.4f, \"detection\": %.4f, \"forces\": %.4f, \"integration\": %.4f}, "
-        "\"steady_face_share\": %.3f, "
-        "\"state_bytes_per_particle\": %.0f, \"workspace_bytes_per_particle\": %.0f, \"state_hash\": \"%016llx\"}\n",
-        particles, threads, steps, seconds, rate, contacts / steps, s.neighbours.particle_pairs.size(),
-        static_cast<long long>(s.neighbours.builds - builds0), bed.model.dt_s, w.neighbour_s, w.detection_s, w.force_s,
-        w.integration_s, contacts > 0 ? steady / contacts : 0.0, mem.state_bytes / particles,
-        mem.workspace_bytes / particles, static_cast<unsigned long long>(dem::state_hash(s)));
+    const scene::Json time_split{{"neighbours", w.neighbour_s},
+                                 {"detection", w.detection_s},
+                                 {"forces", w.force_s},
+                                 {"integration", w.integration_s}};
+    const scene::Json result{{"particles", particles},
+                             {"threads", threads},
+                             {"steps", steps},
+                             {"seconds", seconds},
+                             {"particle_steps_per_s", rate},
+                             {"contacts_per_step", contacts / steps},
+                             {"candidate_pairs", s.neighbours.particle_pairs.size()},
+                             {"neighbour_rebuilds", s.neighbours.builds - builds0},
+                             {"dt_s", bed.model.dt_s},
+                             {"time_split_s", time_split},
+                             {"steady_face_share", contacts > 0 ? steady / contacts : 0.0},
+                             {"state_bytes_per_particle", mem.state_bytes / particles},
+                             {"workspace_bytes_per_particle", mem.workspace_bytes / particles},
+                             {"state_hash", scene::hex_key(dem::state_hash(s))}};
+    std::printf("%s\n", scene::json_text(result, 0).c_str());
   } else {
     std::printf("bench: %d particles, %d thread(s), %d steps of dt = %.4g s in %.3f s\n", particles, threads, steps,
                 bed.model.dt_s, seconds);

@@ -172,7 +172,7 @@ int calibrate_command(const Args& raw) {
     scene::create_output_folder(out_dir);
     const analysis::CalibrationReportInput report{measured_paths, record_scenes, &c, simulator_scenes};
     scene::write_file_atomically(out_dir / "report.md", analysis::calibration_markdown(report));
-    const std::string json = analysis::calibration_json(report).dump(2) + "\n";
+    const std::string json = scene::json_text(analysis::calibration_json(report)) + "\n";
     scene::write_file_atomically(out_dir / "calibration.json", json);
     std::vector<std::string> written;
     for (const auto& [s, index] : simulator_of) {

@@ -22,7 +22,7 @@
 #include "scene/atomic_file.h"
 #include "scene/config_range.h"
 #include "scene/input_error.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 #include "scene/pile_scene.h"
 
 namespace app {
@@ -172,20 +172,19 @@ int calibrate_repose_command(const Args& all) {
                 c.converged ? "found" : "closest", key.c_str(), c.friction_deg, c.slope_deg, search.target_deg,
                 search.tolerance_deg);
     if (!json_file.empty()) {
-      auto trials = scene::JsonValue::array();
+      auto trials = scene::Json::array();
       for (const ReposeTrial& t : c.trials)
-        trials.push(scene::JsonValue::object().set("friction_deg", t.friction_deg).set("slope_deg", t.slope_deg));
-      scene::write_file_atomically(json_file, scene::JsonValue::object()
-                                                  .set("scene", scene_file)
-                                                  .set("key", key)
-                                                  .set("target_deg", search.target_deg)
-                                                  .set("tolerance_deg", search.tolerance_deg)
-                                                  .set("converged", c.converged)
-                                                  .set("friction_deg", c.friction_deg)
-                                                  .set("slope_deg", c.slope_deg)
-                                                  .set("message", c.message)
-                                                  .set("trials", trials)
-                                                  .dump() + "\n");
+        trials.push_back(scene::Json{{"friction_deg", t.friction_deg}, {"slope_deg", t.slope_deg}});
+      scene::write_file_atomically(json_file, scene::json_text(scene::Json{{"scene", scene_file},
+                                                                           {"key", key},
+                                                                           {"target_deg", search.target_deg},
+                                                                           {"tolerance_deg", search.tolerance_deg},
+                                                                           {"converged", c.converged},
+                                                                           {"friction_deg", c.friction_deg},
+                                                                           {"slope_deg", c.slope_deg},
+                                                                           {"message", c.message},
+                                                                           {"trials", trials}}) +
+                                                  "\n");
     }
     return c.converged ? kExitOk : kExitFailure;
   });

@@ -8,8 +8,6 @@
 #include <set>
 #include <string>
 
-#include <yaml-cpp/yaml.h>
-
 #include "app/commands.h"
 #include "app/executor_options.h"
 #include "app/exit_codes.h"
@@ -21,7 +19,7 @@
 #include "app/run_settings.h"
 #include "scene/config.h"
 #include "scene/atomic_file.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 #include "scene/pile_scene.h"
 
 namespace app {
@@ -75,22 +73,21 @@ struct SceneRun {
 };
 
 void write_campaign_json(const CampaignOptions& c, const std::vector<SceneRun>& runs) {
-  auto list = scene::JsonValue::array();
+  auto list = scene::Json::array();
   for (const SceneRun& r : runs) {
-    auto item = scene::JsonValue::object()
-                    .set("scene", std::filesystem::absolute(r.request.scene).string())
-                    .set("run_dir", std::filesystem::absolute(r.request.out_dir).string())
-                    .set("state", r.state)
-                    .set("complete", r.complete)
-                    .set("log", r.log.empty() ? std::string() : std::filesystem::absolute(r.log).string());
+    auto item = scene::Json{{"scene", std::filesystem::absolute(r.request.scene).string()},
+                            {"run_dir", std::filesystem::absolute(r.request.out_dir).string()},
+                            {"state", r.state},
+                            {"complete", r.complete},
+                            {"log", r.log.empty() ? std::string() : std::filesystem::absolute(r.log).string()}};
     if (r.complete) {
-      const YAML::Node run = YAML::LoadFile((r.request.out_dir / "run.json").string());  // JSON is YAML
-      item.set("state_hash", run["state_hash"] ? run["state_hash"].as<std::string>() : std::string());
+      const scene::Json run = scene::read_json_file(r.request.out_dir / "run.json");
+      item["state_hash"] = run.value("state_hash", std::string());
     }
-    list.push(item);
+    list.push_back(item);
   }
   scene::write_file_atomically(c.out_dir / "campaign.json",
-                               scene::JsonValue::object().set("executor", c.run_on.executor).set("runs", list).dump() + "\n");
+                               scene::json_text(scene::Json{{"executor", c.run_on.executor}, {"runs", list}}) + "\n");
 }
 
 int run_campaign(const CampaignOptions& c) {

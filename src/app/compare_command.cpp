@@ -77,7 +77,7 @@ int compare_command(const Args& raw) {
     input.comparison = &comparison;
     analysis::write_comparison_report(input, out_dir);
     if (json) {
-      std::printf("%s\n", analysis::comparison_json(input).dump(2).c_str());
+      std::printf("%s\n", scene::json_text(analysis::comparison_json(input)).c_str());
     } else {
       std::printf("compare: %s against %zu run(s): %s\n", measured_text.c_str(), runs.size(),
                   comparison.any_significant ? "differences beyond the scatter and the noise"

@@ -207,7 +207,7 @@ int diagnose_command(const Args& raw) {
     analysis::DiagnosisReportInput report{joined(measured_paths), runs, &aligned, &d};
     const std::vector<std::string> plots = analysis::write_diagnosis_plots(report, out_dir);
     scene::write_file_atomically(out_dir / "report.md", analysis::diagnosis_markdown(report, plots));
-    const std::string json = analysis::diagnosis_json(report).dump(2) + "\n";
+    const std::string json = scene::json_text(analysis::diagnosis_json(report)) + "\n";
     scene::write_file_atomically(out_dir / "diagnosis.json", json);
     if (!scene.empty() && !d.extended_overrides.empty())
       scene::write_file_atomically(out_dir / "extended.yaml",

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "app/run_scene.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 #include "scene/pile_scene.h"
 
 namespace app {
@@ -36,26 +36,27 @@ RunOptions dig_run_options(const DigBenchOptions& options, const std::filesystem
   return r;
 }
 
-scene::JsonValue dig_json(const DigBenchOptions& options, const RunResult& r) {
+scene::Json dig_json(const DigBenchOptions& options, const RunResult& r) {
   const EngineFigures& e = r.engine;
   const double n = r.particles > 0 ? r.particles : 1;
-  return scene::JsonValue::object()
-      .set("workload", "dig")
-      .set("scene", options.scene.string())
-      .set("particles", r.particles)
-      .set("threads", options.threads)
-      .set("simulated_s", r.dig_simulated_s)
-      .set("wall_s", r.dig_wall_s)
-      .set("dt_s", r.dt_s)
-      .set("particle_steps", r.dig_particle_steps)
-      .set("particle_steps_per_s", r.particle_steps_per_s)
-      .set("wall_s_per_simulated_s", r.dig_simulated_s > 0 ? r.dig_wall_s / r.dig_simulated_s : 0.0)
-      .set("contacts_per_particle", e.particle_contacts_per_step / n)
-      .set("plate_contacts_per_particle", e.plate_contacts_per_step / n)
-      .set("neighbour_rebuilds", e.neighbour_rebuilds)
-      .set("steady_face_share", e.steady_face_share)
-      .set("time_split_s", e.time_split_json().set("other", r.dig_wall_s - e.stages_s()))
-      .set("state_hash", scene::hex_key(r.state_hash));
+  scene::Json time_split = e.time_split_json();
+  time_split["other"] = r.dig_wall_s - e.stages_s();
+  return scene::Json{{"workload", "dig"},
+                     {"scene", options.scene.string()},
+                     {"particles", r.particles},
+                     {"threads", options.threads},
+                     {"simulated_s", r.dig_simulated_s},
+                     {"wall_s", r.dig_wall_s},
+                     {"dt_s", r.dt_s},
+                     {"particle_steps", r.dig_particle_steps},
+                     {"particle_steps_per_s", r.particle_steps_per_s},
+                     {"wall_s_per_simulated_s", r.dig_simulated_s > 0 ? r.dig_wall_s / r.dig_simulated_s : 0.0},
+                     {"contacts_per_particle", e.particle_contacts_per_step / n},
+                     {"plate_contacts_per_particle", e.plate_contacts_per_step / n},
+                     {"neighbour_rebuilds", e.neighbour_rebuilds},
+                     {"steady_face_share", e.steady_face_share},
+                     {"time_split_s", time_split},
+                     {"state_hash", scene::hex_key(r.state_hash)}};
 }
 
 void print_text(const DigBenchOptions& options, const RunResult& r) {
@@ -80,7 +81,7 @@ void dig_bench(const DigBenchOptions& options) {
   run_scene(pile);
   const RunResult r = run_scene(dig_run_options(options, scratch.path));
   if (options.json)
-    std::printf("%s\n", dig_json(options, r).dump(0).c_str());
+    std::printf("%s\n", scene::json_text(dig_json(options, r), 0).c_str());
   else
     print_text(options, r);
 }

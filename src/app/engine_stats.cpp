@@ -41,23 +41,19 @@ EngineFigures EngineStats::figures(const dem::State& state) const {
   return f;
 }
 
-scene::JsonValue EngineFigures::json() const {
-  return scene::JsonValue::object()
-      .set("samples", samples)
-      .set("particle_contacts_per_step", particle_contacts_per_step)
-      .set("plate_contacts_per_step", plate_contacts_per_step)
-      .set("candidate_pairs_per_step", candidate_pairs_per_step)
-      .set("neighbour_rebuilds", neighbour_rebuilds)
-      .set("steady_face_share", steady_face_share)
-      .set("time_split_s", time_split_json());
+scene::Json EngineFigures::json() const {
+  return scene::Json{{"samples", samples},
+                     {"particle_contacts_per_step", particle_contacts_per_step},
+                     {"plate_contacts_per_step", plate_contacts_per_step},
+                     {"candidate_pairs_per_step", candidate_pairs_per_step},
+                     {"neighbour_rebuilds", neighbour_rebuilds},
+                     {"steady_face_share", steady_face_share},
+                     {"time_split_s", time_split_json()}};
 }
 
-scene::JsonValue EngineFigures::time_split_json() const {
-  return scene::JsonValue::object()
-      .set("neighbours", neighbours_s)
-      .set("detection", detection_s)
-      .set("forces", forces_s)
-      .set("integration", integration_s);
+scene::Json EngineFigures::time_split_json() const {
+  return scene::Json{
+      {"neighbours", neighbours_s}, {"detection", detection_s}, {"forces", forces_s}, {"integration", integration_s}};
 }
 
 }  // namespace app

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "dem/state.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 
 namespace app {
 
@@ -22,8 +22,8 @@ struct EngineFigures {
   double neighbours_s = 0.0, detection_s = 0.0, forces_s = 0.0, integration_s = 0.0;
 
   double stages_s() const { return neighbours_s + detection_s + forces_s + integration_s; }
-  scene::JsonValue json() const;
-  scene::JsonValue time_split_json() const;  // the four stages' times (s)
+  scene::Json json() const;
+  scene::Json time_split_json() const;  // the four stages' times (s)
 };
 
 // the samples' sums so far (plain data, kept in a dig checkpoint)

@@ -1,7 +1,5 @@
 #include "app/run_scene.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <omp.h>
 
 #include <chrono>
@@ -31,7 +29,7 @@
 #include "scene/csv_trajectory.h"
 #include "scene/dig_settings.h"
 #include "scene/input_error.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 #include "scene/load_cell_recorder.h"
 #include "scene/operator_model.h"
 #include "scene/pile_scene.h"
@@ -142,26 +140,26 @@ double start_x_in_front_of_pile(const scene::Bucket& bucket, const scene::Planar
   return front - clearance_m - front_rel;
 }
 
-scene::JsonValue pile_json(const Pile& pile, const scene::PileScene& ps) {
+scene::Json pile_json(const Pile& pile, const scene::PileScene& ps) {
   const scene::PileFigures& f = pile.figures;
-  auto json = scene::JsonValue::object();
-  json.set("height_m", f.height_m)
-      .set("particles", f.particles)
-      .set("slope_deg", f.slope.angle_deg)
-      .set("slope_points", f.slope.points)
-      .set("slope_rms_residual_m", f.slope.rms_residual_m)
-      .set("bulk_unit_weight_kN_m3", f.bulk_unit_weight_kN_m3)
-      .set("solid_fraction", f.solid_fraction)
-      .set("drops", pile.protocol.batches)
-      .set("removed_by_cut", pile.protocol.removed_by_cut)
-      .set("removed_by_trim", pile.protocol.removed_by_trim)
-      .set("unsettled_stages", pile.protocol.unsettled_stages)
-      .set("seed", ps.seed)
-      .set("key", scene::hex_key(ps.key))
-      .set("cache_file", pile.cache_file.string())
-      .set("generated", pile.generated)
-      .set("generation_wall_s", pile.generation_wall_s)
-      .set("simulated_time_s", pile.state.time_s);
+  auto json = scene::Json::object();
+  json["height_m"] = f.height_m;
+  json["particles"] = f.particles;
+  json["slope_deg"] = f.slope.angle_deg;
+  json["slope_points"] = f.slope.points;
+  json["slope_rms_residual_m"] = f.slope.rms_residual_m;
+  json["bulk_unit_weight_kN_m3"] = f.bulk_unit_weight_kN_m3;
+  json["solid_fraction"] = f.solid_fraction;
+  json["drops"] = pile.protocol.batches;
+  json["removed_by_cut"] = pile.protocol.removed_by_cut;
+  json["removed_by_trim"] = pile.protocol.removed_by_trim;
+  json["unsettled_stages"] = pile.protocol.unsettled_stages;
+  json["seed"] = ps.seed;
+  json["key"] = scene::hex_key(ps.key);
+  json["cache_file"] = pile.cache_file.string();
+  json["generated"] = pile.generated;
+  json["generation_wall_s"] = pile.generation_wall_s;
+  json["simulated_time_s"] = pile.state.time_s;
   return json;
 }
 
@@ -539,52 +537,48 @@ void DigRun::save_outputs(bool complete, double wall_s) {
   const scene::PileScene& ps = settings_.pile;
   const Pile& pile = context_.pile;
   recorder_.save_csv(request.out / "forces.csv");
-  auto json = scene::JsonValue::object();
-  auto list = scene::JsonValue::array();
-  for (const std::string& o : request.overrides) list.push(o);
-  auto sw = scene::JsonValue::array();
+  auto json = scene::Json::object();
+  auto list = scene::Json::array();
+  for (const std::string& o : request.overrides) list.push_back(o);
+  auto sw = scene::Json::array();
   if (op_)
     for (const scene::PhaseSwitch& s : op_->switches())
-      sw.push(scene::JsonValue::object()
-                  .set("time_s", s.time_s - std::max(0.0, recorder_.first_contact_s()))
-                  .set("absolute_time_s", s.time_s)
-                  .set("from", scene::phase_name(s.from))
-                  .set("to", scene::phase_name(s.to))
-                  .set("reason", s.reason));
+      sw.push_back(scene::Json{{"time_s", s.time_s - std::max(0.0, recorder_.first_contact_s())},
+                               {"absolute_time_s", s.time_s},
+                               {"from", scene::phase_name(s.from)},
+                               {"to", scene::phase_name(s.to)},
+                               {"reason", s.reason}});
   const double dig_s = state_.time_s - dp_.dig_start_s;
-  json.set("scene", std::filesystem::absolute(request.scene_file).string())
-      .set("scene_hash", scene::hex_key(context_.scene.scene_hash))
-      .set("overrides", list)
-      .set("complete", complete)
-      .set("seed", ps.seed)
-      .set("version", BUCKETDEM_VERSION)
-      .set("threads", omp_get_max_threads())
-      .set("dt_s", model_.dt_s)
-      .set("steps", state_.step)
-      .set("particles", static_cast<int>(state_.particles.size()))
-      .set("dig_time_s", dig_s)
-      .set("wall_time_s", wall_s)
-      .set("dig_wall_time_s", dp_.wall_s)
-      .set("particle_steps_per_s", dp_.wall_s > 0 ? dp_.particle_steps / dp_.wall_s : 0.0)
-      .set("wall_s_per_simulated_s", dig_s > 0 ? dp_.wall_s / dig_s : 0.0)
-      .set("engine", engine_.figures(state_).json())
-      .set("state_hash", scene::hex_key(dem::state_hash(state_)))
-      .set("first_contact_time_s", recorder_.first_contact_s())
-      .set("render_wall_time_s", context_.render_wall_s)
-      .set("half_domain", ps.pile.half_domain)
-      .set("trajectory", settings_.trajectory.kind)
-      .set("start_pose", scene::JsonValue::object()
-                             .set("x_m", dp_.start.x_m)
-                             .set("z_m", dp_.start.z_m)
-                             .set("pitch_deg", dp_.start.pitch_rad * 180.0 / 3.141592653589793))
-      .set("operator_switches", sw)
-      .set("pile", pile_json(pile, ps))
-      .set("measured_metadata", scene::JsonValue::object()
-                                    .set("pile_height_m", ps.pile.height_m)
-                                    .set("initial_elevation_m", dp_.start.z_m)
-                                    .set("slope_angle_deg", pile.figures.slope.angle_deg)
-                                    .set("bulk_unit_weight_kN_m3", pile.figures.bulk_unit_weight_kN_m3));
-  scene::write_file_atomically(request.out / "run.json", json.dump() + "\n");
+  json["scene"] = std::filesystem::absolute(request.scene_file).string();
+  json["scene_hash"] = scene::hex_key(context_.scene.scene_hash);
+  json["overrides"] = list;
+  json["complete"] = complete;
+  json["seed"] = ps.seed;
+  json["version"] = BUCKETDEM_VERSION;
+  json["threads"] = omp_get_max_threads();
+  json["dt_s"] = model_.dt_s;
+  json["steps"] = state_.step;
+  json["particles"] = static_cast<int>(state_.particles.size());
+  json["dig_time_s"] = dig_s;
+  json["wall_time_s"] = wall_s;
+  json["dig_wall_time_s"] = dp_.wall_s;
+  json["particle_steps_per_s"] = dp_.wall_s > 0 ? dp_.particle_steps / dp_.wall_s : 0.0;
+  json["wall_s_per_simulated_s"] = dig_s > 0 ? dp_.wall_s / dig_s : 0.0;
+  json["engine"] = engine_.figures(state_).json();
+  json["state_hash"] = scene::hex_key(dem::state_hash(state_));
+  json["first_contact_time_s"] = recorder_.first_contact_s();
+  json["render_wall_time_s"] = context_.render_wall_s;
+  json["half_domain"] = ps.pile.half_domain;
+  json["trajectory"] = settings_.trajectory.kind;
+  json["start_pose"] = scene::Json{
+      {"x_m", dp_.start.x_m}, {"z_m", dp_.start.z_m}, {"pitch_deg", dp_.start.pitch_rad * 180.0 / 3.141592653589793}};
+  json["operator_switches"] = sw;
+  json["pile"] = pile_json(pile, ps);
+  json["measured_metadata"] = scene::Json{{"pile_height_m", ps.pile.height_m},
+                                          {"initial_elevation_m", dp_.start.z_m},
+                                          {"slope_angle_deg", pile.figures.slope.angle_deg},
+                                          {"bulk_unit_weight_kN_m3", pile.figures.bulk_unit_weight_kN_m3}};
+  scene::write_file_atomically(request.out / "run.json", scene::json_text(json) + "\n");
 }
 
 // the renderer closed, the dig's figures, the final forces.csv and run.json; the checkpoint removed
@@ -638,7 +632,7 @@ RunResult run_scene(const RunOptions& options) {
 
   double render_wall_s = 0.0;
   const Pile pile = make_pile(options, loaded.settings, out, progress, render_wall_s);
-  scene::write_file_atomically(out / "pile.json", pile_json(pile, loaded.settings.pile).dump() + "\n");
+  scene::write_file_atomically(out / "pile.json", scene::json_text(pile_json(pile, loaded.settings.pile)) + "\n");
   if (options.pile_only) {
     progress.note("run: pile only, " + (out / "pile.json").string());
     RunResult pile_result;
@@ -660,22 +654,22 @@ RunResult run_scene(const RunOptions& options) {
 bool run_complete_for(const RunOptions& options) {
   const std::filesystem::path& dir = options.out_dir;
   if (!std::filesystem::exists(dir / kRunRequestFile) || !std::filesystem::exists(dir / "forces.csv")) return false;
-  YAML::Node run;  // run.json: JSON is a subset of YAML
+  scene::Json run;
   try {
-    run = YAML::LoadFile((dir / "run.json").string());
-  } catch (const YAML::Exception&) {
+    run = scene::read_json_file(dir / "run.json");
+  } catch (const scene::InputError&) {
     return false;  // missing or cut short: not a finished run
   }
-  if (!run.IsMap() || !run["complete"] || !run["complete"].as<bool>(false)) return false;  // written last
+  if (!run.is_object() || run.value("complete", scene::Json()) != true) return false;  // written last
   std::filesystem::path scene_file;
   const std::vector<std::string> overrides = read_run_request(dir, scene_file);
   if (scene_file != std::filesystem::absolute(options.scene) || overrides != options.overrides) return false;
   // the same request is not the same run if the scene file was edited since, or the engine
   // changed what it makes of it (the pile's key holds the pile recipe, bumped with the engine)
   const scene::Config cfg = scene::Config::load(scene_file, overrides);
-  const YAML::Node pile = run["pile"];
-  return run["scene_hash"] && run["scene_hash"].as<std::string>("") == scene::hex_key(scene_hash(cfg)) &&
-         pile.IsMap() && pile["key"] && pile["key"].as<std::string>("") == scene::hex_key(read_run_settings(cfg).pile.key);
+  const scene::Json pile = run.value("pile", scene::Json());
+  return run.value("scene_hash", scene::Json()) == scene::hex_key(scene_hash(cfg)) && pile.is_object() &&
+         pile.value("key", scene::Json()) == scene::hex_key(read_run_settings(cfg).pile.key);
 }
 
 bool resumed_run_is_complete(const RunOptions& options) {

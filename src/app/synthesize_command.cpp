@@ -144,7 +144,7 @@ int synthesize_command(const Args& raw) {
     if (csv.has_parent_path()) scene::create_output_folder(csv.parent_path());
     analysis::write_measured_csv(csv, m.record);
     analysis::write_measured_metadata(analysis::metadata_path_for(csv), m.metadata);
-    scene::write_file_atomically(analysis::truth_path_for(csv), m.truth.dump(2) + "\n");
+    scene::write_file_atomically(analysis::truth_path_for(csv), scene::json_text(m.truth) + "\n");
     std::printf("synthesize: %s (%zu samples at %g Hz), %s, %s\n", csv.string().c_str(), m.record.size(),
                 m.metadata.sampling_rate_Hz, analysis::metadata_path_for(csv).string().c_str(),
                 analysis::truth_path_for(csv).string().c_str());

@@ -179,11 +179,11 @@ TEST(Diagnosis, FindsAHiddenInstrumentalEffect) {
     expect_gain(d);
     // the report states each screened parameter's detection limit: min_significance sigma
     const DiagnosisReportInput report{"m.csv", {}, &o.aligned, &d};
-    const std::string json = diagnosis_json(report).dump();
+    const std::string json = scene::json_text(diagnosis_json(report));
     for (const CandidateResult& r : d.screening)
       if (r.fit && r.effect == effect)
         for (const ParameterEstimate& q : r.fit->parameters) {
-          EXPECT_NE(json.find("\"named_beyond\": " + scene::JsonValue(3.0 * q.sigma).dump()), std::string::npos)
+          EXPECT_NE(json.find("\"named_beyond\": " + scene::Json(3.0 * q.sigma).dump()), std::string::npos)
               << q.name << " sigma " << q.sigma;
         }
     EXPECT_NE(diagnosis_markdown(report, {}).find("named beyond"), std::string::npos);

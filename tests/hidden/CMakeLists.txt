@@ -13,10 +13,11 @@
 # Tests not in CI carry `long` too. The CI set costs about 8 min of one core, baselines included.
 # in_ci: the test names (baseline, null, ...) of this scene that run in CI; with_series: also
 # the series_* tests (ten records against ten baselines)
+find_package(nlohmann_json 3 REQUIRED)
 function(add_hidden_tests prefix scene label in_ci with_series)
   set(target ${prefix}_effect_tests)
   add_executable(${target} hidden_effect_test.cpp)
-  target_link_libraries(${target} PRIVATE GTest::gtest_main yaml-cpp bucketdem_warnings)
+  target_link_libraries(${target} PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json bucketdem_warnings)
   target_compile_definitions(${target} PRIVATE BUCKETDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BUCKETDEM_BINARY="$<TARGET_FILE:bucketdem>" HIDDEN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/${prefix}-work"
     HIDDEN_SCENE="${scene}")

@@ -12,12 +12,13 @@
 // 11-20), diagnosed together against ten baselines (seeds 1-10), the physical candidates
 // probed on five of them.
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -63,6 +64,14 @@ constexpr int kSeriesProbePiles = 5;
 constexpr double kSeriesFrictionRange[2] = {12.0, 16.0};  // deg
 
 std::string path(const fs::path& p) { return p.string(); }
+
+// diagnosis.json as written by `bucketdem diagnose` (a discarded value when missing or broken:
+// the test then fails on its keys)
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
 std::string common() { return " --cache " + path(kWork / "cache") + " --threads 1"; }
 
 // The hidden magnitude: from the test's own seeded generator, uniform in [lo, hi].
@@ -87,7 +96,7 @@ void make_baselines(int first, int last, const std::string& scene = kScene, cons
 }
 
 // synthesize (a truth run per distinct set of physical effects) then diagnose; returns diagnosis.json
-YAML::Node synthesize_and_diagnose(const std::string& name, const std::vector<std::string>& effects,
+nlohmann::json synthesize_and_diagnose(const std::string& name, const std::vector<std::string>& effects,
                                    const std::string& truth_run, int spikes = 2,
                                    const std::string& candidates = kCandidates) {
   const fs::path measured = kWork / "measured" / (name + ".csv");
@@ -103,7 +112,7 @@ YAML::Node synthesize_and_diagnose(const std::string& name, const std::vector<st
                                  path(kWork / "runs") + common());
   EXPECT_EQ(d.code, 0) << d.output;
   std::printf("%s: %s", name.c_str(), d.output.c_str());
-  return YAML::LoadFile(path(out / "diagnosis.json"));
+  return read_json(out / "diagnosis.json");
 }
 
 // Where a series is made and diagnosed: the scene, the work directory (baselines base-1..,
@@ -122,7 +131,7 @@ struct SeriesSetup {
 // The series: kSeriesRecords synthesized records (truth seeds 11, 12, ..., each with its own
 // noise and spikes), one truth run per seed and set of physical effects (truth_run-SEED),
 // diagnosed together against the setup's baselines
-YAML::Node synthesize_series_and_diagnose(const std::string& name, const std::vector<std::string>& effects,
+nlohmann::json synthesize_series_and_diagnose(const std::string& name, const std::vector<std::string>& effects,
                                           const std::string& truth_run, int spikes = 2,
                                           const SeriesSetup& setup = {}) {
   std::string effect_args, measured;
@@ -147,7 +156,7 @@ YAML::Node synthesize_series_and_diagnose(const std::string& name, const std::ve
                                  path(setup.work / "runs") + common());
   EXPECT_EQ(d.code, 0) << d.output;
   std::printf("%s: %s", name.c_str(), d.output.c_str());
-  return YAML::LoadFile(path(out / "diagnosis.json"));
+  return read_json(out / "diagnosis.json");
 }
 
 // NAME=VALUE for --effect
@@ -158,19 +167,19 @@ std::string assignment(const std::string& name, double value) {
   return text;
 }
 
-std::vector<std::string> named_effects(const YAML::Node& diagnosis) {
+std::vector<std::string> named_effects(const nlohmann::json& diagnosis) {
   std::vector<std::string> names;
-  for (const YAML::Node& e : diagnosis["effects"]) names.push_back(e["effect"].as<std::string>());
+  for (const nlohmann::json& e : diagnosis["effects"]) names.push_back(e["effect"].get<std::string>());
   return names;
 }
 
 // the fitted value of the named effect's parameter (the first, or the one called `parameter`);
 // NaN, with a failure, when the effect was not named
-double fitted(const YAML::Node& diagnosis, const std::string& effect, const std::string& parameter = "") {
-  for (const YAML::Node& e : diagnosis["effects"])
-    if (e["effect"].as<std::string>() == effect)
-      for (const YAML::Node& p : e["parameters"])
-        if (parameter.empty() || p["name"].as<std::string>() == parameter) return p["value"].as<double>();
+double fitted(const nlohmann::json& diagnosis, const std::string& effect, const std::string& parameter = "") {
+  for (const nlohmann::json& e : diagnosis["effects"])
+    if (e["effect"].get<std::string>() == effect)
+      for (const nlohmann::json& p : e["parameters"])
+        if (parameter.empty() || p["name"].get<std::string>() == parameter) return p["value"].get<double>();
   ADD_FAILURE() << effect << " " << parameter << " not among the named effects";
   return std::nan("");
 }
@@ -179,10 +188,10 @@ double fitted(const YAML::Node& diagnosis, const std::string& effect, const std:
 struct WholeError {
   double baseline_N = 0.0, extended_N = 0.0;
 };
-WholeError whole_error(const YAML::Node& diagnosis, const std::string& component) {
-  for (const YAML::Node& e : diagnosis["errors"])
-    if (e["phase"].as<std::string>() == "whole record" && e["component"].as<std::string>() == component)
-      return {e["baseline_rmse_N"].as<double>(), e["extended_rmse_N"].as<double>()};
+WholeError whole_error(const nlohmann::json& diagnosis, const std::string& component) {
+  for (const nlohmann::json& e : diagnosis["errors"])
+    if (e["phase"].get<std::string>() == "whole record" && e["component"].get<std::string>() == component)
+      return {e["baseline_rmse_N"].get<double>(), e["extended_rmse_N"].get<double>()};
   ADD_FAILURE() << "no whole-record error for " << component;
   return {};
 }
@@ -192,8 +201,8 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 }
 
 // a hidden load-cell gain: named with the spikes, fitted within the tolerance, fx's error lower
-void expect_gain_found(const YAML::Node& d, double gain) {
-  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+void expect_gain_found(const nlohmann::json& d, double gain) {
+  EXPECT_EQ(d["verdict"].get<std::string>(), "cause found");
   const std::vector<std::string> names = named_effects(d);
   EXPECT_TRUE(contains(names, "sensor_gain")) << "hidden: sensor_gain " << gain;
   EXPECT_TRUE(contains(names, "spikes"));
@@ -204,7 +213,7 @@ void expect_gain_found(const YAML::Node& d, double gain) {
 
 // a hidden bucket friction with a vertical offset: both named and fitted within their
 // tolerances, fz's error lower
-void expect_friction_and_offset_found(const YAML::Node& d, double friction, double offset) {
+void expect_friction_and_offset_found(const nlohmann::json& d, double friction, double offset) {
   const std::vector<std::string> names = named_effects(d);
   EXPECT_TRUE(contains(names, "interface_friction")) << "hidden: interface_friction " << friction;
   EXPECT_TRUE(contains(names, "sensor_offset")) << "hidden: sensor_offset.fz " << offset;
@@ -215,8 +224,8 @@ void expect_friction_and_offset_found(const YAML::Node& d, double friction, doub
 }
 
 // a hidden bucket friction: named, fitted within the tolerance, fx's error lower
-void expect_friction_found(const YAML::Node& d, double friction) {
-  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+void expect_friction_found(const nlohmann::json& d, double friction) {
+  EXPECT_EQ(d["verdict"].get<std::string>(), "cause found");
   EXPECT_TRUE(contains(named_effects(d), "interface_friction")) << "hidden: interface_friction " << friction;
   EXPECT_NEAR(fitted(d, "interface_friction"), friction, kFrictionTolerance_deg) << "hidden friction " << friction;
   const WholeError fx = whole_error(d, "horizontal");
@@ -230,8 +239,8 @@ TEST(HiddenEffect, SeriesBaselineReplicates) { make_baselines(kReplicates + 1, k
 
 // No effect (noise only, no spikes): the truth differs from the baseline by its pile alone.
 TEST(HiddenEffect, null_NoEffectIsNoSignificantDiscrepancy) {
-  const YAML::Node d = synthesize_and_diagnose("null", {}, "truth-plain", 0);
-  EXPECT_EQ(d["verdict"].as<std::string>(), "no significant discrepancy");
+  const nlohmann::json d = synthesize_and_diagnose("null", {}, "truth-plain", 0);
+  EXPECT_EQ(d["verdict"].get<std::string>(), "no significant discrepancy");
   EXPECT_TRUE(named_effects(d).empty());
 }
 
@@ -254,7 +263,7 @@ TEST(HiddenEffect, physical_InterfaceFrictionIsFoundAndFitted) {
 TEST(HiddenEffect, pair_FrictionAndOffsetAreBothFound) {
   const double friction = secret_draw(0xf51c, kFrictionRange[0], kFrictionRange[1]);
   const double offset = secret_draw(0x0ff5, kOffsetRange[0], kOffsetRange[1]);
-  const YAML::Node d = synthesize_and_diagnose(
+  const nlohmann::json d = synthesize_and_diagnose(
       "pair", {assignment("interface_friction", friction), assignment("sensor_offset.fz", offset)},
       "truth-friction");
   expect_friction_and_offset_found(d, friction, offset);
@@ -269,9 +278,9 @@ TEST(HiddenEffect, pair_FrictionAndOffsetAreBothFound) {
 TEST(HiddenEffect, gain_and_offset_BothAreFoundAndFitted) {
   const double gain = secret_draw(0x9a17, kGainRange[0], kGainRange[1]);
   const double offset = secret_draw(0x0ff7, kOffsetRange[0], kOffsetRange[1]);
-  const YAML::Node d = synthesize_and_diagnose(
+  const nlohmann::json d = synthesize_and_diagnose(
       "gain_and_offset", {assignment("sensor_gain", gain), assignment("sensor_offset.fz", offset)}, "truth-plain");
-  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+  EXPECT_EQ(d["verdict"].get<std::string>(), "cause found");
   const std::vector<std::string> names = named_effects(d);
   EXPECT_TRUE(contains(names, "sensor_gain")) << "hidden: sensor_gain " << gain;
   EXPECT_TRUE(contains(names, "sensor_offset")) << "hidden: sensor_offset.fz " << offset;
@@ -287,13 +296,13 @@ TEST(HiddenEffect, gain_and_offset_BothAreFoundAndFitted) {
 // while the bucket penetrates.
 TEST(HiddenEffect, paper_case_SmallerParticlesAreFoundInThePenetrationsVerticalForce) {
   const double factor = secret_draw(0x5123, 0.6, 0.75);
-  const YAML::Node d = synthesize_and_diagnose("paper_case", {assignment("particle_size", factor)}, "truth-size",
+  const nlohmann::json d = synthesize_and_diagnose("paper_case", {assignment("particle_size", factor)}, "truth-size",
                                                2, std::string(kCandidates) + ",particle_size");
   EXPECT_TRUE(contains(named_effects(d), "particle_size")) << "hidden: particle_size " << factor;
   EXPECT_NEAR(fitted(d, "particle_size"), factor, 0.15);
-  for (const YAML::Node& e : d["errors"]) {
-    if (e["phase"].as<std::string>() == "penetration" && e["component"].as<std::string>() == "vertical") {
-      EXPECT_GT(e["gain_percent"].as<double>(), 100.0 * kMinGain);
+  for (const nlohmann::json& e : d["errors"]) {
+    if (e["phase"].get<std::string>() == "penetration" && e["component"].get<std::string>() == "vertical") {
+      EXPECT_GT(e["gain_percent"].get<double>(), 100.0 * kMinGain);
     }
   }
 }
@@ -301,9 +310,9 @@ TEST(HiddenEffect, paper_case_SmallerParticlesAreFoundInThePenetrationsVerticalF
 // A series of ten records with no effect (noise only, no spikes): their mean differs from the
 // baselines' by the chaos of ten piles against ten, which the series' narrower band must hold.
 TEST(HiddenEffect, series_null_NoEffectIsNoSignificantDiscrepancy) {
-  const YAML::Node d = synthesize_series_and_diagnose("series_null", {}, "truth-series-plain", 0);
-  EXPECT_EQ(d["measured_records"].as<int>(), kSeriesRecords);
-  EXPECT_EQ(d["verdict"].as<std::string>(), "no significant discrepancy");
+  const nlohmann::json d = synthesize_series_and_diagnose("series_null", {}, "truth-series-plain", 0);
+  EXPECT_EQ(d["measured_records"].get<int>(), kSeriesRecords);
+  EXPECT_EQ(d["verdict"].get<std::string>(), "no significant discrepancy");
   EXPECT_TRUE(named_effects(d).empty());
 }
 
@@ -336,7 +345,7 @@ TEST(HiddenEffect, series_physical_InterfaceFrictionIsFoundInASeriesOfRecords) {
 TEST(HiddenEffect, series_pair_FrictionAndOffsetAreBothFoundInASeries) {
   const double friction = secret_draw(0x5e71, kSeriesFrictionRange[0], kSeriesFrictionRange[1]);
   const double offset = secret_draw(0x0ff9, kOffsetRange[0], kOffsetRange[1]);
-  const YAML::Node d = synthesize_series_and_diagnose(
+  const nlohmann::json d = synthesize_series_and_diagnose(
       "series_pair", {assignment("interface_friction", friction), assignment("sensor_offset.fz", offset)},
       "truth-series-friction");
   expect_friction_and_offset_found(d, friction, offset);
@@ -364,21 +373,21 @@ TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThe
   through.first_truth_seed = 31;
   make_baselines(1, through.replicates, through.scene, through.work);
   const double factor = secret_draw(0x5124, 0.55, 0.7);
-  const YAML::Node d = synthesize_series_and_diagnose("series_paper_case", {assignment("particle_size", factor)},
+  const nlohmann::json d = synthesize_series_and_diagnose("series_paper_case", {assignment("particle_size", factor)},
                                                       "truth-size", 2, through);
-  EXPECT_EQ(d["verdict"].as<std::string>(), "cause found");
+  EXPECT_EQ(d["verdict"].get<std::string>(), "cause found");
   EXPECT_TRUE(contains(named_effects(d), "particle_size")) << "hidden: particle_size " << factor;
-  for (const YAML::Node& e : d["effects"]) {
-    if (e["effect"].as<std::string>() == "particle_size") {
-      EXPECT_NEAR(e["parameters"][0]["value"].as<double>(), factor, 3.0 * e["parameters"][0]["sigma"].as<double>())
+  for (const nlohmann::json& e : d["effects"]) {
+    if (e["effect"].get<std::string>() == "particle_size") {
+      EXPECT_NEAR(e["parameters"][0]["value"].get<double>(), factor, 3.0 * e["parameters"][0]["sigma"].get<double>())
           << "hidden particle_size " << factor;
     }
   }
   bool penetration_seen = false;
-  for (const YAML::Node& e : d["errors"])
-    if (e["phase"].as<std::string>() == "penetration" && e["component"].as<std::string>() == "vertical") {
+  for (const nlohmann::json& e : d["errors"])
+    if (e["phase"].get<std::string>() == "penetration" && e["component"].get<std::string>() == "vertical") {
       penetration_seen = true;
-      EXPECT_GT(e["gain_percent"].as<double>(), 100.0 * kMinGain);
+      EXPECT_GT(e["gain_percent"].get<double>(), 100.0 * kMinGain);
     }
   EXPECT_TRUE(penetration_seen);
 }

@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "scene/csv_writer.h"
-#include "scene/json_value.h"
+#include "scene/input_error.h"
+#include "scene/json_file.h"
 #include "temp_dir.h"
 
 namespace {
@@ -26,23 +28,39 @@ TEST(CsvWriter, HeaderCommentsAndExactNumbers) {
   EXPECT_THROW(csv.row({1.0}), std::invalid_argument);
 }
 
-TEST(JsonValue, DumpsNestedValuesInOrder) {
-  auto run = scene::JsonValue::object();
-  run.set("scene", "scenes/demo.yaml")
-      .set("seed", std::uint64_t{42})
-      .set("threads", 2)
-      .set("wall_time_s", 12.5)
-      .set("ok", true)
-      .set("note", "a \"quoted\"\nline")
-      .set("nan", std::nan(""))
-      .set("pile", scene::JsonValue::object().set("particles", 15144).set("slope_deg", 31.0))
-      .set("switches", scene::JsonValue::array({1.5, 9.25}));
-  EXPECT_EQ(run.dump(0),
-            "{\"scene\":\"scenes/demo.yaml\",\"seed\":42,\"threads\":2,\"wall_time_s\":12.5,\"ok\":true,"
-            "\"note\":\"a \\\"quoted\\\"\\nline\",\"nan\":null,\"pile\":{\"particles\":15144,\"slope_deg\":31},"
+TEST(JsonText, KeepsKeyOrderExactNumbersAndWritesNonFiniteAsNull) {
+  scene::Json run{{"scene", "scenes/demo.yaml"}, {"seed", std::uint64_t{42}}, {"threads", 2}};
+  run["wall_time_s"] = 0.1 + 0.2;
+  run["ok"] = true;
+  run["note"] = "a \"quoted\"\nline";
+  run["nan"] = std::nan("");
+  run["pile"] = scene::Json{{"particles", 15144}, {"slope_deg", 31.5}};
+  run["switches"] = scene::Json::array({1.5, 9.25});
+  EXPECT_EQ(scene::json_text(run, 0),
+            "{\"scene\":\"scenes/demo.yaml\",\"seed\":42,\"threads\":2,\"wall_time_s\":0.30000000000000004,\"ok\":true,"
+            "\"note\":\"a \\\"quoted\\\"\\nline\",\"nan\":null,\"pile\":{\"particles\":15144,\"slope_deg\":31.5},"
             "\"switches\":[1.5,9.25]}");
-  EXPECT_EQ(scene::JsonValue::object().set("a", scene::JsonValue::array({1})).dump(2), "{\n  \"a\": [\n    1\n  ]\n}\n");
-  EXPECT_THROW(scene::JsonValue(1.0).set("x", 1), std::logic_error);
+  EXPECT_EQ(scene::json_text(scene::Json{{"a", scene::Json::array({1})}}), "{\n  \"a\": [\n    1\n  ]\n}");
+  // a path that is not UTF-8 is written with U+FFFD, not refused
+  EXPECT_EQ(scene::json_text(scene::Json("dir\xff")), "\"dir\xef\xbf\xbd\"");
+}
+
+TEST(ReadJsonFile, ReadsBackWhatWasWrittenAndNamesTheFileInErrors) {
+  scene_test::TempDir dir;
+  const std::filesystem::path file = dir.path() / "run.json";
+  const scene::Json written{{"state_hash", "00ff00ff00ff00ff"}, {"dt_s", 1.0 / 3.0}, {"steps", 12}};
+  std::ofstream(file) << scene::json_text(written) << "\n";
+  EXPECT_EQ(scene::read_json_file(file), written);
+  std::ofstream(file) << "{\"complete\": tru";
+  try {
+    scene::read_json_file(file);
+    FAIL() << "broken JSON must be refused";
+  } catch (const scene::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": not valid JSON: parse error at line 1, column 17"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(scene::read_json_file(dir.path() / "missing.json"), scene::InputError);
 }
 
 }  // namespace
