@@ -11,6 +11,7 @@
 #include <ostream>
 
 #include "scene/atomic_file.h"
+#include "scene/csv_reader.h"
 
 namespace analysis {
 
@@ -34,26 +35,6 @@ const std::array<std::vector<UnitChoice>, kQuantityCount> kUnits = {{
 
 constexpr std::array<const char*, kQuantityCount> kNames = {"time", "fx", "fz", "fy", "x", "z", "pitch"};
 
-std::string trim(std::string_view text) {
-  const char* space = " \t\r";
-  const std::size_t first = text.find_first_not_of(space);
-  if (first == std::string_view::npos) return {};
-  const std::size_t last = text.find_last_not_of(space);
-  return std::string(text.substr(first, last - first + 1));
-}
-
-std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(trim(std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
-
 std::string accepted_units(Quantity q) {
   std::string list;
   for (const UnitChoice& u : kUnits[static_cast<std::size_t>(q)])
@@ -69,9 +50,8 @@ std::optional<Quantity> quantity_from_name(const std::string& name) {
 
 // Parses the header; returns, per file column, the quantity it holds (or none
 // for an ignored extra column).
-std::vector<std::optional<Quantity>> parse_header(const std::string& line, MeasuredCsv& csv, IssueList& issues,
-                                                  const CsvReadOptions& options) {
-  const std::vector<std::string> cells = split_cells(line);
+std::vector<std::optional<Quantity>> parse_header(const std::vector<std::string>& cells, MeasuredCsv& csv,
+                                                  IssueList& issues, const CsvReadOptions& options) {
   std::vector<std::optional<Quantity>> layout(cells.size());
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const std::string& header = cells[i];
@@ -117,12 +97,10 @@ std::vector<std::optional<Quantity>> parse_header(const std::string& line, Measu
   return layout;
 }
 
-// a cell as quoted in a message: at most 40 characters, so that a huge cell is not echoed whole
 std::string quoted_cell(const std::string& cell) {
-  constexpr std::size_t kShown = 40;
   std::string out(1, '\'');
-  if (cell.size() <= kShown) return out.append(cell).append("'");
-  return out.append(cell, 0, kShown).append("...' (").append(std::to_string(cell.size())).append(" characters)");
+  out.append(scene::csv_cell_shown(cell)).push_back('\'');
+  return out;
 }
 
 // a finite number or an explanation of why the cell is not one
@@ -177,30 +155,39 @@ MeasuredCsv parse_measured_csv(std::istream& in, const std::string& file_label, 
   MeasuredCsv csv;
   csv.file = file_label;
   IssueList issues(file_label);
-  std::string line;
-  if (!std::getline(in, line) || trim(line).empty()) {
+  scene::CsvReader reader(in);  // no comment lines in this format (docs/measured-data.md)
+  scene::CsvRow row;
+  if (!reader.next(row) || row.blank) {
     issues.error(1, 0, "", "no header row (expected e.g. time_s,fx_N,fz_N,x_m,z_m,pitch_deg)");
     issues.throw_if_errors();
   }
-  const std::vector<std::optional<Quantity>> layout = parse_header(line, csv, issues, options);
+  const std::vector<std::string> header = row.cells;
+  // a syntax error names the cell by its column's header
+  auto syntax_error = [&](const scene::CsvRow& bad) {
+    issues.error(bad.line, bad.error_cell, bad.error_cell <= header.size() ? header[bad.error_cell - 1] : "", bad.error);
+  };
+  if (!row.error.empty()) syntax_error(row);
+  const std::vector<std::optional<Quantity>> layout = parse_header(header, csv, issues, options);
   issues.throw_if_errors();  // cells cannot be read against a broken header
 
-  std::size_t row = 1;
   std::size_t blank_row = 0;  // a blank row is only allowed at the end of the file
-  while (std::getline(in, line)) {
-    ++row;
-    if (trim(line).empty()) {
-      if (blank_row == 0) blank_row = row;
+  while (reader.next(row)) {
+    if (row.blank) {
+      if (blank_row == 0) blank_row = row.line;
       continue;
     }
     if (blank_row != 0) {
       issues.error(blank_row, 0, "", "empty row");
       blank_row = 0;
     }
-    const std::vector<std::string> cells = split_cells(line);
+    if (!row.error.empty()) {
+      syntax_error(row);
+      continue;
+    }
+    const std::vector<std::string>& cells = row.cells;
     if (cells.size() != layout.size()) {
-      issues.error(row, 0, "", "expected " + std::to_string(layout.size()) + " cells, found " +
-                                   std::to_string(cells.size()));
+      issues.error(row.line, 0, "", "expected " + std::to_string(layout.size()) + " cells, found " +
+                                        std::to_string(cells.size()));
       continue;
     }
     for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -208,7 +195,7 @@ MeasuredCsv parse_measured_csv(std::istream& in, const std::string& file_label, 
       const CsvColumn& column = *csv.columns[static_cast<std::size_t>(*layout[i])];
       std::string why;
       const std::optional<double> value = parse_number(cells[i], why);
-      if (!value) issues.error(row, column.column, column.header, why);
+      if (!value) issues.error(row.line, column.column, column.header, why);
       series_for(csv.record, *layout[i])->push_back(value.value_or(0.0) * column.to_si);
     }
   }

@@ -38,6 +38,7 @@
 #include "scene/bucket_settings.h"
 #include "scene/config.h"
 #include "scene/dig_settings.h"
+#include "scene/csv_reader.h"
 #include "scene/input_error.h"
 #include "scene/pile_scene.h"
 #include "scene/planar_pose.h"
@@ -97,16 +98,15 @@ ForcesTable read_forces_csv(const std::filesystem::path& file) {
                                           &t.x_m,    &t.z_m,             &t.pitch_deg};
   const char* const names[] = {"time_s", "absolute_time_s", "fx_N", "fz_N", "x_m", "z_m", "pitch_deg"};
   std::vector<std::vector<double>*> column_target;  // per file column: where it goes (or null)
-  std::string line;
-  std::size_t line_no = 0;
+  scene::CsvReader reader(in, {.comment_lines = true});
   bool header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream cells_in(line);
-    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+  for (scene::CsvRow row; reader.next(row);) {
+    if (row.blank) continue;
+    const std::size_t line_no = row.line;
+    if (!row.error.empty())
+      throw scene::InputError(file.string() + ":" + std::to_string(line_no) + ": column " +
+                              std::to_string(row.error_cell) + ": " + row.error);
+    const std::vector<std::string>& cells = row.cells;
     if (!header) {
       header = true;
       column_target.assign(cells.size(), nullptr);
@@ -128,7 +128,7 @@ ForcesTable read_forces_csv(const std::filesystem::path& file) {
       const auto [ptr, ec] = std::from_chars(cells[c].data(), end, v);
       if (cells[c].empty() || ec != std::errc() || ptr != end || !std::isfinite(v))
         throw scene::InputError(file.string() + ":" + std::to_string(line_no) + ": column " + std::to_string(c + 1) +
-                                ": not a number: '" + cells[c] + "'");
+                                ": not a number: '" + scene::csv_cell_shown(cells[c]) + "'");
       column_target[c]->push_back(v);
     }
     if (t.absolute_time_s.size() >= 2 && !(t.absolute_time_s.back() > t.absolute_time_s[t.absolute_time_s.size() - 2]))

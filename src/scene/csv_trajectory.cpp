@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "scene/csv_reader.h"
 #include "scene/input_error.h"
 
 namespace scene {
@@ -15,34 +16,9 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kColumns{"time_s", "x_m", "z_m", "pitch_deg"};
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> split_fields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
-
-// a cell as shown in a message: at most 40 characters, so that a huge cell is not echoed whole
-std::string shown(std::string_view cell) {
-  constexpr size_t kShown = 40;
-  if (cell.size() <= kShown) return std::string(cell);
-  return std::string(cell.substr(0, kShown)) + "... (" + std::to_string(cell.size()) + " characters)";
-}
-
-std::string quoted(std::string_view cell) {
+std::string double_quoted(std::string_view cell) {
   std::string out(1, '"');
-  out.append(shown(cell)).push_back('"');
+  out.append(csv_cell_shown(cell)).push_back('"');
   return out;
 }
 
@@ -73,41 +49,40 @@ CsvTrajectory CsvTrajectory::load(const std::filesystem::path& file) {
 }
 
 CsvTrajectory CsvTrajectory::parse(std::string_view text, const std::string& file_label) {
+  std::istringstream in{std::string(text)};
+  CsvReader reader(in, {.comment_lines = true});
   std::vector<Knot> knots;
   bool header_seen = false;
-  size_t row = 0;
-  for (size_t start = 0; start < text.size();) {
-    const size_t end = std::min(text.find('\n', start), text.size());
-    const std::string_view line = trim(text.substr(start, end - start));
-    start = end + 1;
-    ++row;
-    if (line.empty() || line.front() == '#') continue;  // blank lines and comments
-    const auto fields = split_fields(line);
+  for (CsvRow row; reader.next(row);) {
+    if (row.blank) continue;
+    if (!row.error.empty()) fail(file_label, row.line, row.error_cell <= kColumns.size() ? row.error_cell : 0, row.error);
+    const std::vector<std::string>& fields = row.cells;
     if (!header_seen) {
       const bool header_ok = fields.size() == kColumns.size() && std::equal(fields.begin(), fields.end(), kColumns.begin());
-      if (!header_ok) fail(file_label, row, 0, "expected the header row time_s,x_m,z_m,pitch_deg");
+      if (!header_ok) fail(file_label, row.line, 0, "expected the header row time_s,x_m,z_m,pitch_deg");
       header_seen = true;
       continue;
     }
     if (fields.size() != kColumns.size())
-      fail(file_label, row, 0, "expected 4 values (time_s,x_m,z_m,pitch_deg), got " + std::to_string(fields.size()));
+      fail(file_label, row.line, 0,
+           "expected 4 values (time_s,x_m,z_m,pitch_deg), got " + std::to_string(fields.size()));
     std::array<double, 4> v{};
     for (size_t c = 0; c < fields.size(); ++c) {
       const auto parsed = std::from_chars(fields[c].data(), fields[c].data() + fields[c].size(), v[c]);
       if (fields[c].empty() || parsed.ec != std::errc() || parsed.ptr != fields[c].data() + fields[c].size() ||
           !std::isfinite(v[c]))
-        fail(file_label, row, c + 1, "expected a number, got " + quoted(fields[c]));
+        fail(file_label, row.line, c + 1, "expected a number, got " + double_quoted(fields[c]));
     }
     if (v[2] < 0.0)
-      fail(file_label, row, 3, "the cutting edge at z = " + shown(fields[2]) +
-                                   " m would lie below the bin's floor (z = 0)");
+      fail(file_label, row.line, 3,
+           "the cutting edge at z = " + csv_cell_shown(fields[2]) + " m would lie below the bin's floor (z = 0)");
     if (!knots.empty() && !(v[0] > knots.back().time_s))
-      fail(file_label, row, 1, "times must increase: " + shown(fields[0]) + " follows " +
-                                   std::to_string(knots.back().time_s));
+      fail(file_label, row.line, 1,
+           "times must increase: " + csv_cell_shown(fields[0]) + " follows " + std::to_string(knots.back().time_s));
     knots.push_back({v[0], PlanarPose{v[1], v[2], v[3] * std::numbers::pi / 180.0}});
   }
   if (!header_seen) fail(file_label, 1, 0, "empty file: expected the header row time_s,x_m,z_m,pitch_deg");
-  if (knots.empty()) fail(file_label, row, 0, "no data rows after the header");
+  if (knots.empty()) fail(file_label, reader.lines(), 0, "no data rows after the header");
   return CsvTrajectory(std::move(knots));
 }
 

@@ -65,6 +65,18 @@ TEST(MeasuredCsv, ColumnWithoutUnitIsRejected) {
   EXPECT_NE(error_for(join_lines(lines)).find("row 1, column 1 (time): no unit"), std::string::npos);
 }
 
+TEST(MeasuredCsv, QuotedCellsAreReadAndABrokenQuoteIsNamed) {
+  auto lines = csv_lines(dig());
+  set_cell(lines, 1, 2, "\"fx_N\"");
+  set_cell(lines, 3, 2, "\"" + testing::split_commas(lines[2])[1] + "\"");
+  EXPECT_EQ(validate_text(join_lines(lines)).record.force(Component::horizontal),
+            dig().force(Component::horizontal));
+  set_cell(lines, 5, 3, "\"1\"x");
+  EXPECT_NE(error_for(join_lines(lines)).find("M.csv row 5, column 3 (fz_N): text after the closing quote"),
+            std::string::npos)
+      << error_for(join_lines(lines));
+}
+
 TEST(MeasuredCsv, UnknownColumnIsAWarningNotAnError) {
   auto lines = csv_lines(dig());
   for (std::size_t i = 0; i < lines.size(); ++i) lines[i] += i == 0 ? ",operator_note" : ",1";
