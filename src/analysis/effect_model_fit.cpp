@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
+
+#include <boost/math/tools/minima.hpp>
 
 #include "analysis/effect_catalogue.h"
 #include "analysis/resampling.h"
@@ -102,22 +105,6 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
   return e;
 }
 
-// golden-section minimum of f on [lo, hi]
-template <typename F>
-double golden_minimum(F f, double lo, double hi, int iterations = 30) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double a = lo, b = hi, c = b - g * (b - a), d = a + g * (b - a);
-  double fc = f(c), fd = f(d);
-  for (int i = 0; i < iterations; ++i) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
-    }
-  }
-  return fc < fd ? c : d;
-}
-
 // Weighted fits: each sigma from its white-noise value (the fit's, less the one inflation
 // for all) times its own correlation inflation, the chaos seen through that parameter's
 // sensitivity d prediction / d parameter (sample_weights.h).
@@ -208,7 +195,7 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
   }
   if (s.samples.size() < 20) throw std::invalid_argument("model fit: too few samples");
 
-  // physical thetas: grid over the catalogue range, then golden sections around the best
+  // physical thetas: grid over the catalogue range, then Brent (Boost.Math) around the best
   // grid point; two thetas by coordinate descent (three sweeps)
   std::vector<double> thetas;
   std::vector<const EffectInfo*> infos;
@@ -231,7 +218,11 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
         const double r = rss_at(theta);
         if (r < best_rss) best = theta, best_rss = r;
       }
-      const double refined = golden_minimum(rss_at, std::max(lo, best - step), std::min(hi, best + step));
+      std::uintmax_t iterations = 100;
+      const double refined = boost::math::tools::brent_find_minima(rss_at, std::max(lo, best - step),
+                                                                   std::min(hi, best + step),
+                                                                   std::numeric_limits<double>::digits / 2, iterations)
+                                 .first;
       thetas[j] = rss_at(refined) < best_rss ? refined : best;
     }
 

@@ -3,7 +3,7 @@
 // with the instrumental parameters present only when their effect is in the
 // model, delta_j the physical responses (physical_response.h) and centre the
 // baseline band's centre. Physical thetas are found by a grid search refined by
-// golden sections (coordinate descent for two); gain, offsets and lag by
+// Brent's method (Boost.Math; coordinate descent for two); gain, offsets and lag by
 // fit_instrumental at each theta.
 //
 // Score: BIC on the effective sample count. The residuals of a DEM comparison

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
+
+#include <boost/math/tools/minima.hpp>
 
 #include "analysis/resampling.h"
 
@@ -47,7 +51,7 @@ std::optional<PathShift> best_path_shift(const Record& measured, const Record& s
   const auto [z_lo, z_hi] = std::minmax_element(measured.z_m.begin(), measured.z_m.end());
   if (*x_hi - *x_lo < 1e-3 && *z_hi - *z_lo < 1e-3) return std::nullopt;  // a path that never moves
 
-  // coarse scan at the simulation's sampling step, then a golden-section refinement in
+  // coarse scan at the simulation's sampling step, then a Brent refinement (Boost.Math) in
   // the bracket around the best: the mismatch is smooth in the shift for linear
   // interpolants away from its kinks
   const double step_s = median_time_step_s(simulated);
@@ -58,14 +62,12 @@ std::optional<PathShift> best_path_shift(const Record& measured, const Record& s
     if (m.samples >= kMinSamples && m.rms_m < best.rms_m) best = m, best_shift = s;
   }
   if (best.samples < kMinSamples) return std::nullopt;
-  double a = best_shift - step_s, b = best_shift + step_s;
-  const double golden = (std::sqrt(5.0) - 1.0) / 2.0;
-  for (int k = 0; k < 40; ++k) {
-    const double c = b - golden * (b - a), d = a + golden * (b - a);
-    if (mismatch(measured, simulated, c).rms_m < mismatch(measured, simulated, d).rms_m) b = d;
-    else a = c;
-  }
-  const double refined = 0.5 * (a + b);
+  std::uintmax_t iterations = 100;
+  const double refined =
+      boost::math::tools::brent_find_minima([&](double shift) { return mismatch(measured, simulated, shift).rms_m; },
+                                            best_shift - step_s, best_shift + step_s,
+                                            std::numeric_limits<double>::digits / 2, iterations)
+          .first;
   const Mismatch m = mismatch(measured, simulated, refined);
   if (m.samples >= kMinSamples && m.rms_m <= best.rms_m) best = m, best_shift = refined;
   return PathShift{best_shift, best.rms_m, best.samples};
