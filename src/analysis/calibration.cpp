@@ -56,7 +56,7 @@ CalibrationParameter parse_calibration_parameter(std::string_view spec) {
     throw std::invalid_argument("--param " + name + ": an instrumental effect acts on the recorded forces, not on the " +
                                 "simulation, so re-simulating cannot calibrate it; fit it with `bucketdem diagnose " +
                                 "--candidates " + name + "`");
-  if (effect->scene_key == "bucket.mesh")
+  if (effect->id == Effect::bucket_geometry)
     throw std::invalid_argument("--param " + name + ": a choice between two meshes, not a continuous parameter; " +
                                 "compare the two with `bucketdem diagnose --candidates " + name + "`");
   if (!effect->implemented)

@@ -18,20 +18,21 @@ double ErrorCell::gain_percent() const {
 }
 
 std::string separating_measurement(const std::string& effect) {
-  static const std::map<std::string, std::string> table = {
-      {"particle_size", "a sieve analysis of the gravel (its D50)"},
-      {"interface_friction", "a sliding test of the gravel on the bucket's steel (friction angle)"},
-      {"rolling_resistance", "the pile's angle of repose (metadata slope_angle_deg)"},
-      {"density", "the pile's bulk unit weight (metadata bulk_unit_weight_kN_m3)"},
-      {"bucket_geometry", "the bucket's drawings"},
-      {"bin_width", "the bin's width between the side plates"},
-      {"sensor_offset", "the load cells' reading with the bucket in the air (their zero)"},
-      {"sensor_gain", "a calibration of the load cells with a known weight"},
-      {"time_lag", "a synchronisation mark recorded by both the force and the trajectory channels"},
-      {"spikes", "the raw record"},
-  };
-  const auto it = table.find(effect);
-  return it == table.end() ? "" : it->second;
+  const std::optional<Effect> id = effect_from_name(effect);
+  if (!id) return "";
+  switch (*id) {
+    case Effect::particle_size: return "a sieve analysis of the gravel (its D50)";
+    case Effect::interface_friction: return "a sliding test of the gravel on the bucket's steel (friction angle)";
+    case Effect::rolling_resistance: return "the pile's angle of repose (metadata slope_angle_deg)";
+    case Effect::density: return "the pile's bulk unit weight (metadata bulk_unit_weight_kN_m3)";
+    case Effect::bucket_geometry: return "the bucket's drawings";
+    case Effect::bin_width: return "the bin's width between the side plates";
+    case Effect::sensor_offset: return "the load cells' reading with the bucket in the air (their zero)";
+    case Effect::sensor_gain: return "a calibration of the load cells with a known weight";
+    case Effect::time_lag: return "a synchronisation mark recorded by both the force and the trajectory channels";
+    case Effect::spikes: return "the raw record";
+  }
+  return "";
 }
 
 namespace {
@@ -220,8 +221,8 @@ std::optional<NamedEffect> spikes_effect(const AlignedComparison& a, const Diagn
   const bool beyond_model = a.spikes_beyond_model >= options.min_spikes_beyond_model;
   if (!many && !beyond_model) return std::nullopt;
   NamedEffect s;
-  s.effect = "spikes";
-  s.parameters.push_back({"spikes", static_cast<double>(a.spikes_removed), std::sqrt(expected_false), 0.0, "", false});
+  s.effect = effect_name(Effect::spikes);
+  s.parameters.push_back({s.effect, static_cast<double>(a.spikes_removed), std::sqrt(expected_false), 0.0, "", false});
   s.decided_by = "the Hampel filter replaced " + std::to_string(a.spikes_removed) + " samples, where noise alone would "
                  "touch about " + fmt(noise_expected, 2) + " and the model's own transients about " +
                  fmt(model_expected, 2) + "; " + std::to_string(a.spikes_beyond_model) +
@@ -254,15 +255,15 @@ std::optional<NamedEffect> time_lag_effect(const AlignedComparison& a, const Dia
       std::sqrt(var * new_draws_variance_factor(shifts.size(), a.measured_records) + resolution * resolution);
   // forces delayed by L against the trajectory: after zeroing on the forces the
   // trajectory runs L early, x_meas(t) = x_sim(t + L), a shift of -L
-  const ParameterEstimate lag{"time_lag", -(*measured_shift - mean), sigma, 0.0, "s", false};
+  const ParameterEstimate lag{std::string(effect_name(Effect::time_lag)), -(*measured_shift - mean), sigma, 0.0, "s", false};
   CandidateResult r;
-  r.effect = "time_lag";
+  r.effect = effect_name(Effect::time_lag);
   r.status = "fitted from the trajectory (forces and trajectory zeroed at the force contact)";
   d.screening.push_back(r);
   std::optional<NamedEffect> found;
   if (lag.significance() > options.min_significance && std::abs(lag.value) > 2.0 * resolution) {
     NamedEffect n;
-    n.effect = "time_lag";
+    n.effect = effect_name(Effect::time_lag);
     n.parameters.push_back(lag);
     n.decided_by = "the measured trajectory runs " + fmt(lag.value, 3) + " s against the forces, the replicates' "
                    "scatter is " + fmt(std::sqrt(var), 2) + " s";
@@ -479,7 +480,7 @@ void DiagnosisStages::screen_candidate(const std::string& name) {
   const EffectInfo* info = find_effect(name);
   if (!info) throw std::invalid_argument(unknown_effect_message(name));
   // from preprocessing and (unless aligned by the path) the trajectory
-  if (name == "spikes" || (name == "time_lag" && !a_.aligned_by_path)) return;
+  if (info->id == Effect::spikes || (info->id == Effect::time_lag && !a_.aligned_by_path)) return;
   CandidateResult result;
   result.effect = name;
   result.kind = info->kind;
@@ -499,7 +500,7 @@ void DiagnosisStages::screen_candidate(const std::string& name) {
   result.term = name;
   result.fit = extended_fit(name, {name}, fit_terms({name}), &result.runs);
   result.delta_bic = delta_bic(*d_.baseline_fit, *result.fit);
-  if (name == "sensor_offset")
+  if (info->id == Effect::sensor_offset)
     for (Component c : a_.measured.components()) {
       if (!centre_.has(c)) continue;
       const std::string one = name + "." + std::string(component_column(c));
@@ -518,8 +519,8 @@ std::optional<bool> DiagnosisStages::unit_weight_check(const std::string& effect
   const std::optional<double> gamma_simulated = input_.simulated_bulk_unit_weight_kN_m3;
   if (!gamma_measured || !gamma_simulated) return std::nullopt;
   double predicted = *gamma_simulated;
-  if (effect == "density")
-    if (const ParameterEstimate* p = parameter(fit, "density")) predicted *= p->value / p->baseline;
+  if (is_effect(effect, Effect::density))
+    if (const ParameterEstimate* p = parameter(fit, effect)) predicted *= p->value / p->baseline;
   // the lab's uncertainty and the simulated piles' own scatter (scaled with the prediction)
   const double lab = options_.unit_weight_relative_sigma * *gamma_measured;
   const double piles = input_.simulated_bulk_unit_weight_scatter_kN_m3 * predicted / *gamma_simulated;
@@ -585,7 +586,7 @@ std::vector<Trial> DiagnosisStages::consistent_with_unit_weight(std::vector<Tria
   std::string unexplained;  // the first disagreement kept
   for (std::size_t k = 0; k < acceptable.size(); ++k) {
     if (agrees[k] && !*agrees[k]) {
-      if (acceptable[k].effect == "density" || any_agrees) {
+      if (is_effect(acceptable[k].effect, Effect::density) || any_agrees) {
         d_.messages.push_back("rejected " + acceptable[k].effect + ": " + why[k]);
         continue;
       }
@@ -701,7 +702,9 @@ void DiagnosisStages::forward_selection() {
   d_.selected_fit = current_;
   // later joins refit earlier parameters: report the final model's values
   for (NamedEffect& n : d_.effects) {
-    if (n.effect == "spikes" || (n.effect == "time_lag" && !a_.aligned_by_path) || n.decided_by == "ambiguous") continue;
+    if (is_effect(n.effect, Effect::spikes) || (is_effect(n.effect, Effect::time_lag) && !a_.aligned_by_path) ||
+        n.decided_by == "ambiguous")
+      continue;
     n.parameters = effect_parameters(current_, n.effect);
   }
 }
@@ -765,7 +768,7 @@ void DiagnosisStages::finish(const Record& extended) {
 // the verdict, and the notes that qualify it
 void DiagnosisStages::conclude(bool spikes_or_lag) {
   const bool named = std::any_of(d_.effects.begin(), d_.effects.end(),
-                                 [](const NamedEffect& n) { return n.effect != "spikes"; });
+                                 [](const NamedEffect& n) { return !is_effect(n.effect, Effect::spikes); });
   d_.verdict = named || spikes_or_lag ? Verdict::cause_found : Verdict::unexplained_residual;
   const std::size_t unexamined = static_cast<std::size_t>(std::count_if(
       d_.screening.begin(), d_.screening.end(),

@@ -142,7 +142,7 @@ std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector
   for (const NamedEffect& n : d.effects) {
     md << "- **" << n.effect << "**";
     for (const ParameterEstimate& p : n.parameters) md << ": " << parameter_text(p);
-    if (n.effect != "spikes")
+    if (!is_effect(n.effect, Effect::spikes))
       md << "; strongest in the " << component_name(n.evidence.component) << " force during "
          << phase_label(n.evidence.phase) << ", where " << sign_text(n.evidence.mean_residual_N) << " by "
          << format_number(std::abs(n.evidence.mean_residual_N), 3) << " N on average; RMSE there "

@@ -18,8 +18,30 @@ namespace analysis {
 
 enum class EffectKind { physical, instrumental };
 
+// the catalogue's effects; their names (effect_name) are what the CLI, scene keys and
+// reports use
+enum class Effect {
+  particle_size,
+  interface_friction,
+  rolling_resistance,
+  density,
+  bucket_geometry,
+  bin_width,
+  sensor_offset,
+  sensor_gain,
+  time_lag,
+  spikes,
+};
+
+// "particle_size", ...: the one table of the names
+std::string_view effect_name(Effect effect);
+// nullopt when the name is no catalogue effect's
+std::optional<Effect> effect_from_name(std::string_view name);
+// name is effect's name (false for an unknown name)
+bool is_effect(std::string_view name, Effect effect);
+
 struct EffectInfo {
-  std::string name;         // catalogue name, e.g. "interface_friction"
+  Effect id;
   EffectKind kind;
   std::string meaning;      // physical meaning, one sentence
   std::string parameter;    // what the value is, e.g. "bucket-soil friction angle"
@@ -42,6 +64,7 @@ struct EffectInfo {
   // particle_size 0.5, since a run costs about size^-4 (grains x steps): on small-dig-through
   // 0.6 makes 840 grains and 45 s of dig, 0.4 2 983 grains and 15 min
   double probe_floor = -std::numeric_limits<double>::infinity();
+  std::string name{};  // effect_name(id), e.g. "interface_friction"
   std::string scene_value(double value) const;  // the --set value, e.g. "0.5" (bucket_geometry: a file)
 };
 

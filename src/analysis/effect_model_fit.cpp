@@ -144,11 +144,11 @@ void inflate_by_sensitivity(const Setup& s, const Evaluation& e, const std::vect
       const auto ci = static_cast<std::size_t>(c);
       const std::vector<double>& pred = fit.prediction.force(c);
       std::vector<double>& out = sensitivity[ci];
-      if (p.name == "sensor_gain") {
+      if (is_effect(p.name, Effect::sensor_gain)) {
         const double offset = s.offset ? e.instrumental.offset_N[ci].value : 0.0;
         out.resize(size);
         for (std::size_t i = 0; i < size; ++i) out[i] = gain != 0.0 ? (pred[i] - offset) / gain : 0.0;
-      } else if (p.name == "time_lag") {
+      } else if (is_effect(p.name, Effect::time_lag)) {
         out.assign(size, 0.0);  // d prediction / d lag = - d prediction / dt
         for (std::size_t i = 1; i + 1 < size; ++i)
           out[i] = -(pred[i + 1] - pred[i - 1]) / (fit.prediction.time_s[i + 1] - fit.prediction.time_s[i - 1]);
@@ -183,11 +183,11 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
     if (e->kind == EffectKind::physical) {
       if (!context.responses.contains(name)) throw std::invalid_argument(name + ": no simulated response");
       s.physical.push_back(name);
-    } else if (name == "sensor_offset") {
+    } else if (e->id == Effect::sensor_offset) {
       s.offset = true;
-    } else if (name == "sensor_gain") {
+    } else if (e->id == Effect::sensor_gain) {
       s.gain = true;
-    } else if (name == "time_lag") {
+    } else if (e->id == Effect::time_lag) {
       s.lag = true;
     } else {
       throw std::invalid_argument(name + " is not fitted as a model term (spikes are removed in preprocessing)");
@@ -268,8 +268,8 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
     fit.parameters.push_back(p);
   }
   // the instrumental uncertainties are fit_instrumental's (at the fitted thetas)
-  if (s.gain) fit.parameters.push_back({"sensor_gain", e.instrumental.gain.value, e.instrumental.gain.sigma, 1.0, "", false});
-  if (s.lag) fit.parameters.push_back({"time_lag", e.instrumental.lag_s.value, e.instrumental.lag_s.sigma, 0.0, "s", false});
+  if (s.gain) fit.parameters.push_back({std::string(effect_name(Effect::sensor_gain)), e.instrumental.gain.value, e.instrumental.gain.sigma, 1.0, "", false});
+  if (s.lag) fit.parameters.push_back({std::string(effect_name(Effect::time_lag)), e.instrumental.lag_s.value, e.instrumental.lag_s.sigma, 0.0, "s", false});
   if (s.offset)
     for (Component c : s.components) {
       const FittedValue& v = e.instrumental.offset_N[static_cast<std::size_t>(c)];

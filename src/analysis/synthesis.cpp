@@ -75,14 +75,14 @@ SyntheticMeasurement synthesize(const SimulationRun& truth, const SynthesisOptio
     effects[a.component.empty() ? a.name : a.name + "." + a.component] = a.value;
     if (effect.kind == EffectKind::physical) {
       require_physical_in_run(truth, effect, a);
-    } else if (a.name == "time_lag") {
+    } else if (effect.id == Effect::time_lag) {
       lag_s = a.value;
-    } else if (a.name == "sensor_gain") {
+    } else if (effect.id == Effect::sensor_gain) {
       gain = a.value;
-    } else if (a.name == "sensor_offset") {
+    } else if (effect.id == Effect::sensor_offset) {
       for (Component c : kAllComponents)
         if (a.component.empty() || a.component == component_column(c)) offset_N[static_cast<std::size_t>(c)] = a.value;
-    } else if (a.name == "spikes") {
+    } else if (effect.id == Effect::spikes) {
       spike_count += static_cast<std::size_t>(std::lround(a.value));
     }
   }

@@ -102,6 +102,20 @@ TEST(SimulationRun, BadFilesNameTheFileRowAndColumn) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(EffectCatalogue, NamesEachEffectOnceAndReadsTheNamesBack) {
+  ASSERT_EQ(effect_catalogue().size(), 10u);
+  for (const EffectInfo& e : effect_catalogue()) {
+    EXPECT_EQ(e.name, effect_name(e.id));
+    EXPECT_EQ(effect_from_name(e.name), e.id) << e.name;
+    EXPECT_EQ(find_effect(e.name), &e);
+  }
+  EXPECT_EQ(effect_name(Effect::interface_friction), "interface_friction");
+  EXPECT_TRUE(is_effect("time_lag", Effect::time_lag));
+  EXPECT_FALSE(is_effect("time_lag", Effect::sensor_gain));
+  EXPECT_FALSE(effect_from_name("sensor_offset.fx"));
+  EXPECT_FALSE(is_effect("", Effect::spikes));
+}
+
 TEST(EffectCatalogue, HasTheIssueNamesAndParsesAssignments) {
   for (const char* name : {"particle_size", "interface_friction", "rolling_resistance", "density", "bucket_geometry",
                            "bin_width", "sensor_offset", "sensor_gain", "time_lag", "spikes"})
