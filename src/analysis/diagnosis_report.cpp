@@ -13,23 +13,19 @@ namespace analysis {
 namespace {
 
 std::string phase_label(std::optional<Phase> p) { return p ? std::string(phase_name(*p)) : "whole record"; }
-scene::JsonValue number(double v) { return std::isfinite(v) ? scene::JsonValue(v) : scene::JsonValue(); }
 
 // the detection limit: the parameter must lie this far from its baseline value to be named
 double named_beyond(const ParameterEstimate& p, double min_significance) { return min_significance * p.sigma; }
 
-scene::JsonValue parameter_json(const ParameterEstimate& p) {
-  return scene::JsonValue::object()
-      .set("name", p.name)
-      .set("value", number(p.value))
-      .set("sigma", number(p.sigma))
-      .set("baseline", number(p.baseline))
-      .set("unit", p.unit)
-      .set("extrapolated", p.extrapolated);
+scene::Json parameter_json(const ParameterEstimate& p) {
+  return scene::Json{{"name", p.name},         {"value", p.value}, {"sigma", p.sigma},
+                     {"baseline", p.baseline}, {"unit", p.unit},   {"extrapolated", p.extrapolated}};
 }
 
-scene::JsonValue screened_parameter_json(const ParameterEstimate& p, double min_significance) {
-  return parameter_json(p).set("named_beyond", number(named_beyond(p, min_significance)));
+scene::Json screened_parameter_json(const ParameterEstimate& p, double min_significance) {
+  scene::Json j = parameter_json(p);
+  j["named_beyond"] = named_beyond(p, min_significance);
+  return j;
 }
 
 std::string sign_text(double mean_residual_N) {
@@ -40,6 +36,74 @@ std::string parameter_text(const ParameterEstimate& p) {
   return p.name + " = " + format_number(p.value, 4) + " +- " + format_number(p.sigma, 2) +
          (p.unit.empty() ? "" : " " + p.unit) + " (model: " + format_number(p.baseline, 4) + ")" +
          (p.extrapolated ? ", extrapolated beyond the probe runs" : "");
+}
+
+scene::Json effect_json(const NamedEffect& n) {
+  scene::Json params = scene::Json::array();
+  for (const ParameterEstimate& p : n.parameters) params.push_back(parameter_json(p));
+  return scene::Json{{"effect", n.effect},
+                     {"kind", n.kind == EffectKind::physical ? "physical" : "instrumental"},
+                     {"parameters", params},
+                     {"delta_bic", n.delta_bic},
+                     {"ambiguous", n.decided_by == "ambiguous"},
+                     {"decided_by", n.decided_by},
+                     {"evidence",
+                      scene::Json{{"phase", phase_label(n.evidence.phase)},
+                                  {"component", std::string(component_name(n.evidence.component))},
+                                  {"mean_residual_N", n.evidence.mean_residual_N},
+                                  {"sign", n.evidence.mean_residual_N > 0 ? "simulation too low" : "simulation too high"},
+                                  {"rmse_before_N", n.evidence.rmse_baseline_N},
+                                  {"rmse_after_N", n.evidence.rmse_extended_N}}}};
+}
+
+scene::Json confirmation_json(const Confirmation& c) {
+  scene::Json cells = scene::Json::array();
+  for (const ConfirmedCell& cell : c.cells)
+    cells.push_back(scene::Json{{"phase", phase_label(cell.phase)},
+                                {"component", std::string(component_name(cell.component))},
+                                {"rmse_without_N", cell.rmse_without_N},
+                                {"rmse_with_N", cell.rmse_with_N},
+                                {"change_sigma_N", cell.change_sigma_N},
+                                {"scatter_N", cell.scatter_N},
+                                {"worse", cell.worse}});
+  return scene::Json{{"effect", c.effect},     {"term", c.term},   {"method", c.method},
+                     {"piles", c.piles},       {"confirmed", c.confirmed},
+                     {"lowers_named_error", c.lowers_named_error}, {"reason", c.reason},
+                     {"cells", cells}};
+}
+
+// each chosen effect against the model before it, on piles the fit never saw
+void confirmation_markdown(std::ostringstream& md, const Diagnosis& d) {
+  for (const Confirmation& c : d.confirmations) {
+    md << "\n## Confirmation of " << c.term << " on " << c.method << ": "
+       << (c.confirmed ? "confirmed" : "not confirmed (" + c.reason + ")")
+       << "\n\nRMSE against the measurement, mean over the piles, without and with the effect (its "
+          "parameters fixed at the fitted values); a cell is worse when the change exceeds twice its "
+          "standard error, 5 % of the error and a pile's scatter there.\n\n"
+          "| phase | component | without (N) | with (N) | change (N) | a pile's scatter (N) | worse |\n"
+          "|---|---|---|---|---|---|---|\n";
+    for (const ConfirmedCell& cell : c.cells)
+      md << "| " << phase_label(cell.phase) << " | " << component_name(cell.component) << " | "
+         << format_number(cell.rmse_without_N, 3) << " | " << format_number(cell.rmse_with_N, 3) << " | "
+         << format_number(cell.change_N(), 3) << " +- " << format_number(cell.change_sigma_N, 2) << " | "
+         << format_number(cell.scatter_N, 3) << " | " << (cell.worse ? "yes" : "") << " |\n";
+  }
+}
+
+// what these runs and this many records cannot tell from the pile scatter and the noise
+void detection_limits_markdown(std::ostringstream& md, const Diagnosis& d, std::size_t records) {
+  if (d.detection_limits.empty() && d.limits_missing.empty()) return;
+  md << "\n## Detection limits\n\nWith " << records << " record" << (records == 1 ? "" : "s")
+     << " of this scene and these baseline runs, an effect smaller than its limit cannot be told from the "
+        "pile scatter and the noise (the limit: "
+     << format_number(d.min_significance, 2)
+     << " sigma of the parameter's fit, its sigma at least the scatter of the same fit with each baseline run as "
+        "the measurement against the others' mean, and the response's). Naming also asks a BIC gain, an RMS drop "
+        "and the confirmation on new piles, so an effect at its limit may still go unnamed.\n\n";
+  for (const DetectionLimit& l : d.detection_limits)
+    md << "- " << l.parameter << " within " << format_number(l.limit, 3) << (l.unit.empty() ? "" : " " + l.unit)
+       << " of the model's " << format_number(l.model_value, 4) << "\n";
+  for (const std::string& m : d.limits_missing) md << "- no limit for " << m << "\n";
 }
 
 }  // namespace
@@ -68,151 +132,73 @@ std::string diagnosis_summary(const Diagnosis& d) {
   return out.str();
 }
 
-namespace {
-
-scene::JsonValue effect_json(const NamedEffect& n) {
-  scene::JsonValue params = scene::JsonValue::array();
-  for (const ParameterEstimate& p : n.parameters) params.push(parameter_json(p));
-  return scene::JsonValue::object()
-      .set("effect", n.effect)
-      .set("kind", n.kind == EffectKind::physical ? "physical" : "instrumental")
-      .set("parameters", params)
-      .set("delta_bic", number(n.delta_bic))
-      .set("ambiguous", n.decided_by == "ambiguous")
-      .set("decided_by", n.decided_by)
-      .set("evidence", scene::JsonValue::object()
-                           .set("phase", phase_label(n.evidence.phase))
-                           .set("component", std::string(component_name(n.evidence.component)))
-                           .set("mean_residual_N", n.evidence.mean_residual_N)
-                           .set("sign", n.evidence.mean_residual_N > 0 ? "simulation too low" : "simulation too high")
-                           .set("rmse_before_N", n.evidence.rmse_baseline_N)
-                           .set("rmse_after_N", n.evidence.rmse_extended_N));
-}
-
-scene::JsonValue confirmation_json(const Confirmation& c) {
-  scene::JsonValue cells = scene::JsonValue::array();
-  for (const ConfirmedCell& cell : c.cells)
-    cells.push(scene::JsonValue::object()
-                   .set("phase", phase_label(cell.phase))
-                   .set("component", std::string(component_name(cell.component)))
-                   .set("rmse_without_N", cell.rmse_without_N)
-                   .set("rmse_with_N", cell.rmse_with_N)
-                   .set("change_sigma_N", cell.change_sigma_N)
-                   .set("worse", cell.worse));
-  return scene::JsonValue::object()
-      .set("effect", c.effect)
-      .set("term", c.term)
-      .set("method", c.method)
-      .set("piles", static_cast<std::int64_t>(c.piles))
-      .set("confirmed", c.confirmed)
-      .set("lowers_named_error", c.lowers_named_error)
-      .set("reason", c.reason)
-      .set("cells", cells);
-}
-
-}  // namespace
-
-scene::JsonValue diagnosis_json(const DiagnosisReportInput& in) {
+scene::Json diagnosis_json(const DiagnosisReportInput& in) {
   const Diagnosis& d = *in.diagnosis;
-  scene::JsonValue effects = scene::JsonValue::array();
-  for (const NamedEffect& n : d.effects) effects.push(effect_json(n));
-  scene::JsonValue suspects = scene::JsonValue::array();
-  for (const NamedEffect& n : d.suspects) suspects.push(effect_json(n));
-  scene::JsonValue confirmations = scene::JsonValue::array();
-  for (const Confirmation& c : d.confirmations) confirmations.push(confirmation_json(c));
-  scene::JsonValue limits = scene::JsonValue::array();
+  scene::Json effects = scene::Json::array();
+  for (const NamedEffect& n : d.effects) effects.push_back(effect_json(n));
+  scene::Json suspects = scene::Json::array();
+  for (const NamedEffect& n : d.suspects) suspects.push_back(effect_json(n));
+  scene::Json confirmations = scene::Json::array();
+  for (const Confirmation& c : d.confirmations) confirmations.push_back(confirmation_json(c));
+  scene::Json limits = scene::Json::array();
   for (const DetectionLimit& l : d.detection_limits)
-    limits.push(scene::JsonValue::object()
-                    .set("effect", l.effect)
-                    .set("parameter", l.parameter)
-                    .set("unit", l.unit)
-                    .set("model_value", l.model_value)
-                    .set("limit", l.limit));
-  scene::JsonValue missing = scene::JsonValue::array();
-  for (const std::string& m : d.limits_missing) missing.push(m);
-  scene::JsonValue screening = scene::JsonValue::array();
+    limits.push_back(scene::Json{{"effect", l.effect},
+                                 {"parameter", l.parameter},
+                                 {"unit", l.unit},
+                                 {"model_value", l.model_value},
+                                 {"limit", l.limit}});
+  scene::Json missing = scene::Json::array();
+  for (const std::string& m : d.limits_missing) missing.push_back(m);
+  scene::Json screening = scene::Json::array();
   for (const CandidateResult& c : d.screening) {
-    scene::JsonValue j = scene::JsonValue::object();
-    j.set("effect", c.effect).set("status", c.status).set("runs", c.runs);
+    scene::Json j = scene::Json::object();
+    j["effect"] = c.effect;
+    j["status"] = c.status;
+    j["runs"] = c.runs;
     if (c.fit) {
-      scene::JsonValue params = scene::JsonValue::array();
-      for (const ParameterEstimate& p : c.fit->parameters) params.push(screened_parameter_json(p, d.min_significance));
-      j.set("delta_bic", number(c.delta_bic)).set("rms_N", c.fit->rms_N()).set("parameters", params);
+      scene::Json params = scene::Json::array();
+      for (const ParameterEstimate& p : c.fit->parameters)
+        params.push_back(screened_parameter_json(p, d.min_significance));
+      j["delta_bic"] = c.delta_bic;
+      j["rms_N"] = c.fit->rms_N();
+      j["parameters"] = params;
     }
-    screening.push(j);
+    screening.push_back(j);
   }
-  scene::JsonValue errors = scene::JsonValue::array();
+  scene::Json errors = scene::Json::array();
   for (const ErrorCell& e : d.errors)
-    errors.push(scene::JsonValue::object()
-                    .set("phase", phase_label(e.phase))
-                    .set("component", std::string(component_name(e.component)))
-                    .set("baseline_rmse_N", e.baseline_rmse_N)
-                    .set("extended_rmse_N", e.extended_rmse_N)
-                    .set("gain_percent", e.gain_percent()));
-  scene::JsonValue overrides = scene::JsonValue::array();
-  for (const std::string& o : d.extended_overrides) overrides.push(o);
-  scene::JsonValue messages = scene::JsonValue::array();
-  for (const std::string& m : d.messages) messages.push(m);
-  scene::JsonValue runs = scene::JsonValue::array();
-  for (const std::string& r : in.run_dirs) runs.push(r);
-  scene::JsonValue j = scene::JsonValue::object();
-  j.set("measured", in.measured_file)
-      .set("measured_records", static_cast<std::int64_t>(in.aligned ? in.aligned->measured_records : 1))
-      .set("baseline_runs", runs)
-      .set("verdict", verdict_name(d.verdict))
-      .set("effects", effects)
-      .set("ambiguity", d.ambiguity ? scene::JsonValue(d.ambiguity->message) : scene::JsonValue())
-      .set("suspects", suspects)
-      .set("confirmations", confirmations)
-      .set("detection_limits", limits)
-      .set("detection_limits_missing", missing)
-      .set("screening", screening)
-      .set("errors", errors)
-      .set("extended_overrides", overrides)
-      .set("baseline_significant", d.baseline_comparison.any_significant)
-      .set("extended_significant", d.extended_comparison ? scene::JsonValue(d.extended_comparison->any_significant)
-                                                         : scene::JsonValue())
-      .set("simulation_runs", d.runs_spent)
-      .set("messages", messages);
+    errors.push_back(scene::Json{{"phase", phase_label(e.phase)},
+                                 {"component", std::string(component_name(e.component))},
+                                 {"baseline_rmse_N", e.baseline_rmse_N},
+                                 {"extended_rmse_N", e.extended_rmse_N},
+                                 {"gain_percent", e.gain_percent()}});
+  scene::Json overrides = scene::Json::array();
+  for (const std::string& o : d.extended_overrides) overrides.push_back(o);
+  scene::Json messages = scene::Json::array();
+  for (const std::string& m : d.messages) messages.push_back(m);
+  scene::Json runs = scene::Json::array();
+  for (const std::string& r : in.run_dirs) runs.push_back(r);
+  scene::Json j = scene::Json::object();
+  j["measured"] = in.measured_file;
+  j["measured_records"] = static_cast<std::int64_t>(in.aligned ? in.aligned->measured_records : 1);
+  j["baseline_runs"] = runs;
+  j["verdict"] = verdict_name(d.verdict);
+  j["effects"] = effects;
+  j["ambiguity"] = d.ambiguity ? scene::Json(d.ambiguity->message) : scene::Json();
+  j["suspects"] = suspects;
+  j["confirmations"] = confirmations;
+  j["detection_limits"] = limits;
+  j["detection_limits_missing"] = missing;
+  j["screening"] = screening;
+  j["errors"] = errors;
+  j["extended_overrides"] = overrides;
+  j["baseline_significant"] = d.baseline_comparison.any_significant;
+  j["extended_significant"] =
+      d.extended_comparison ? scene::Json(d.extended_comparison->any_significant) : scene::Json();
+  j["simulation_runs"] = d.runs_spent;
+  j["messages"] = messages;
   return j;
 }
-
-namespace {
-
-// each chosen effect against the model before it, on piles the fit never saw
-void confirmation_markdown(std::ostringstream& md, const Diagnosis& d) {
-  for (const Confirmation& c : d.confirmations) {
-    md << "\n## Confirmation of " << c.term << " on " << c.method << ": "
-       << (c.confirmed ? "confirmed" : "not confirmed (" + c.reason + ")")
-       << "\n\nRMSE against the measurement, mean over the piles, without and with the effect (its "
-          "parameters fixed at the fitted values); a cell is worse when the change exceeds "
-          "twice its standard error and 5 % of the error.\n\n"
-          "| phase | component | without (N) | with (N) | change (N) | worse |\n|---|---|---|---|---|---|\n";
-    for (const ConfirmedCell& cell : c.cells)
-      md << "| " << phase_label(cell.phase) << " | " << component_name(cell.component) << " | "
-         << format_number(cell.rmse_without_N, 3) << " | " << format_number(cell.rmse_with_N, 3) << " | "
-         << format_number(cell.change_N(), 3) << " +- " << format_number(cell.change_sigma_N, 2) << " | "
-         << (cell.worse ? "yes" : "") << " |\n";
-  }
-}
-
-// what these runs and this many records cannot tell from the pile scatter and the noise
-void detection_limits_markdown(std::ostringstream& md, const Diagnosis& d, std::size_t records) {
-  if (d.detection_limits.empty() && d.limits_missing.empty()) return;
-  md << "\n## Detection limits\n\nWith " << records << " record" << (records == 1 ? "" : "s")
-     << " of this scene and these baseline runs, an effect smaller than its limit cannot be told from the "
-        "pile scatter and the noise (the limit: "
-     << format_number(d.min_significance, 2)
-     << " sigma of the parameter's fit, its sigma at least the scatter of the same fit with each baseline run as "
-        "the measurement against the others' mean, and the response's). Naming also asks a BIC gain, an RMS drop "
-        "and the confirmation on new piles, so an effect at its limit may still go unnamed.\n\n";
-  for (const DetectionLimit& l : d.detection_limits)
-    md << "- " << l.parameter << " within " << format_number(l.limit, 3) << (l.unit.empty() ? "" : " " + l.unit)
-       << " of the model's " << format_number(l.model_value, 4) << "\n";
-  for (const std::string& m : d.limits_missing) md << "- no limit for " << m << "\n";
-}
-
-}  // namespace
 
 std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector<std::string>& plot_files) {
   const Diagnosis& d = *in.diagnosis;
@@ -231,7 +217,7 @@ std::string diagnosis_markdown(const DiagnosisReportInput& in, const std::vector
   for (const NamedEffect& n : d.effects) {
     md << "- **" << n.effect << "**";
     for (const ParameterEstimate& p : n.parameters) md << ": " << parameter_text(p);
-    if (n.effect != "spikes")
+    if (!is_effect(n.effect, Effect::spikes))
       md << "; strongest in the " << component_name(n.evidence.component) << " force during "
          << phase_label(n.evidence.phase) << ", where " << sign_text(n.evidence.mean_residual_N) << " by "
          << format_number(std::abs(n.evidence.mean_residual_N), 3) << " N on average; RMSE there "

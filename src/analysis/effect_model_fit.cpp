@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
+
+#include <boost/math/tools/minima.hpp>
 
 #include "analysis/effect_catalogue.h"
 #include "analysis/resampling.h"
@@ -102,22 +105,6 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
   return e;
 }
 
-// golden-section minimum of f on [lo, hi]
-template <typename F>
-double golden_minimum(F f, double lo, double hi, int iterations = 30) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double a = lo, b = hi, c = b - g * (b - a), d = a + g * (b - a);
-  double fc = f(c), fd = f(d);
-  for (int i = 0; i < iterations; ++i) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
-    }
-  }
-  return fc < fd ? c : d;
-}
-
 // Weighted fits: each sigma from its white-noise value (the fit's, less the one inflation
 // for all) times its own correlation inflation, the chaos seen through that parameter's
 // sensitivity d prediction / d parameter (sample_weights.h).
@@ -157,11 +144,11 @@ void inflate_by_sensitivity(const Setup& s, const Evaluation& e, const std::vect
       const auto ci = static_cast<std::size_t>(c);
       const std::vector<double>& pred = fit.prediction.force(c);
       std::vector<double>& out = sensitivity[ci];
-      if (p.name == "sensor_gain") {
+      if (is_effect(p.name, Effect::sensor_gain)) {
         const double offset = s.offset ? e.instrumental.offset_N[ci].value : 0.0;
         out.resize(size);
         for (std::size_t i = 0; i < size; ++i) out[i] = gain != 0.0 ? (pred[i] - offset) / gain : 0.0;
-      } else if (p.name == "time_lag") {
+      } else if (is_effect(p.name, Effect::time_lag)) {
         out.assign(size, 0.0);  // d prediction / d lag = - d prediction / dt
         for (std::size_t i = 1; i + 1 < size; ++i)
           out[i] = -(pred[i + 1] - pred[i - 1]) / (fit.prediction.time_s[i + 1] - fit.prediction.time_s[i - 1]);
@@ -196,11 +183,11 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
     if (e->kind == EffectKind::physical) {
       if (!context.responses.contains(name)) throw std::invalid_argument(name + ": no simulated response");
       s.physical.push_back(name);
-    } else if (name == "sensor_offset") {
+    } else if (e->id == Effect::sensor_offset) {
       s.offset = true;
-    } else if (name == "sensor_gain") {
+    } else if (e->id == Effect::sensor_gain) {
       s.gain = true;
-    } else if (name == "time_lag") {
+    } else if (e->id == Effect::time_lag) {
       s.lag = true;
     } else {
       throw std::invalid_argument(name + " is not fitted as a model term (spikes are removed in preprocessing)");
@@ -208,7 +195,7 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
   }
   if (s.samples.size() < 20) throw std::invalid_argument("model fit: too few samples");
 
-  // physical thetas: grid over the catalogue range, then golden sections around the best
+  // physical thetas: grid over the catalogue range, then Brent (Boost.Math) around the best
   // grid point; two thetas by coordinate descent (three sweeps)
   std::vector<double> thetas;
   std::vector<const EffectInfo*> infos;
@@ -231,7 +218,11 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
         const double r = rss_at(theta);
         if (r < best_rss) best = theta, best_rss = r;
       }
-      const double refined = golden_minimum(rss_at, std::max(lo, best - step), std::min(hi, best + step));
+      std::uintmax_t iterations = 100;
+      const double refined = boost::math::tools::brent_find_minima(rss_at, std::max(lo, best - step),
+                                                                   std::min(hi, best + step),
+                                                                   std::numeric_limits<double>::digits / 2, iterations)
+                                 .first;
       thetas[j] = rss_at(refined) < best_rss ? refined : best;
     }
 
@@ -277,8 +268,8 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
     fit.parameters.push_back(p);
   }
   // the instrumental uncertainties are fit_instrumental's (at the fitted thetas)
-  if (s.gain) fit.parameters.push_back({"sensor_gain", e.instrumental.gain.value, e.instrumental.gain.sigma, 1.0, "", false});
-  if (s.lag) fit.parameters.push_back({"time_lag", e.instrumental.lag_s.value, e.instrumental.lag_s.sigma, 0.0, "s", false});
+  if (s.gain) fit.parameters.push_back({std::string(effect_name(Effect::sensor_gain)), e.instrumental.gain.value, e.instrumental.gain.sigma, 1.0, "", false});
+  if (s.lag) fit.parameters.push_back({std::string(effect_name(Effect::time_lag)), e.instrumental.lag_s.value, e.instrumental.lag_s.sigma, 0.0, "s", false});
   if (s.offset)
     for (Component c : s.components) {
       const FittedValue& v = e.instrumental.offset_N[static_cast<std::size_t>(c)];

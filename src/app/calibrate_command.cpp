@@ -17,6 +17,7 @@
 #include "app/cli.h"
 #include "app/scene_effect_values.h"
 #include "dem/step.h"
+#include "scene/json_file.h"
 #include "scene/atomic_file.h"
 #include "scene/input_error.h"
 #include "scene/output_folder.h"
@@ -150,7 +151,7 @@ void write_calibration(const CalibrateCommandLine& c, const CalibrationSetup& s,
   scene::create_output_folder(out_dir);
   const analysis::CalibrationReportInput report{c.measured, s.record_scenes, &fit, s.simulator_scenes};
   scene::write_file_atomically(out_dir / "report.md", analysis::calibration_markdown(report));
-  const std::string json = analysis::calibration_json(report).dump(2) + "\n";
+  const std::string json = scene::json_text(analysis::calibration_json(report)) + "\n";
   scene::write_file_atomically(out_dir / "calibration.json", json);
   std::vector<std::string> written;
   for (const auto& [scene, index] : s.simulator_of) {

@@ -20,7 +20,7 @@
 #include "scene/atomic_file.h"
 #include "scene/config_range.h"
 #include "scene/input_error.h"
-#include "scene/json_value.h"
+#include "scene/json_file.h"
 #include "scene/pile_scene.h"
 
 namespace app {
@@ -100,20 +100,19 @@ void print_result(const ReposeCommandLine& c, const ReposeCalibration& r) {
 }
 
 void write_json(const ReposeCommandLine& c, const ReposeCalibration& r) {
-  auto trials = scene::JsonValue::array();
+  auto trials = scene::Json::array();
   for (const ReposeTrial& t : r.trials)
-    trials.push(scene::JsonValue::object().set("friction_deg", t.friction_deg).set("slope_deg", t.slope_deg));
-  scene::write_file_atomically(c.json, scene::JsonValue::object()
-                                           .set("scene", c.scene)
-                                           .set("key", c.key)
-                                           .set("target_deg", c.search.target_deg)
-                                           .set("tolerance_deg", c.search.tolerance_deg)
-                                           .set("converged", r.converged)
-                                           .set("friction_deg", r.friction_deg)
-                                           .set("slope_deg", r.slope_deg)
-                                           .set("message", r.message)
-                                           .set("trials", trials)
-                                           .dump() + "\n");
+    trials.push_back(scene::Json{{"friction_deg", t.friction_deg}, {"slope_deg", t.slope_deg}});
+  scene::write_file_atomically(c.json, scene::json_text(scene::Json{{"scene", c.scene},
+                                                                    {"key", c.key},
+                                                                    {"target_deg", c.search.target_deg},
+                                                                    {"tolerance_deg", c.search.tolerance_deg},
+                                                                    {"converged", r.converged},
+                                                                    {"friction_deg", r.friction_deg},
+                                                                    {"slope_deg", r.slope_deg},
+                                                                    {"message", r.message},
+                                                                    {"trials", trials}}) +
+                                           "\n");
 }
 
 }  // namespace

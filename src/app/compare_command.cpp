@@ -12,6 +12,7 @@
 #include "app/cli.h"
 #include "render/font.h"
 #include "render/png_io.h"
+#include "scene/json_file.h"
 #include "scene/atomic_file.h"
 
 namespace app {
@@ -95,7 +96,7 @@ int compare_command(const Args& args) {
   input.comparison = &comparison;
   analysis::write_comparison_report(input, out_dir);
   if (c.json)
-    std::printf("%s\n", analysis::comparison_json(input).dump(2).c_str());
+    std::printf("%s\n", scene::json_text(analysis::comparison_json(input)).c_str());
   else
     print_summary(comparison, measured_text, c.runs.size(), out_dir);
   return kExitOk;

@@ -19,6 +19,7 @@
 #include "app/executor_options.h"
 #include "app/cli.h"
 #include "app/scene_effect_values.h"
+#include "scene/json_file.h"
 #include "scene/input_error.h"
 #include "dem/step.h"
 #include "render/font.h"
@@ -173,7 +174,7 @@ void write_diagnosis(const DiagnoseCommandLine& c, const analysis::DiagnosisRepo
   scene::create_output_folder(out_dir);
   const std::vector<std::string> plots = analysis::write_diagnosis_plots(report, out_dir);
   scene::write_file_atomically(out_dir / "report.md", analysis::diagnosis_markdown(report, plots));
-  const std::string json = analysis::diagnosis_json(report).dump(2) + "\n";
+  const std::string json = scene::json_text(analysis::diagnosis_json(report)) + "\n";
   scene::write_file_atomically(out_dir / "diagnosis.json", json);
   if (!c.scene.empty() && !d.extended_overrides.empty())
     scene::write_file_atomically(out_dir / "extended.yaml",
