@@ -18,6 +18,7 @@
 #include "dem/contact_stage.h"
 #include "dem/state_hash.h"
 #include "dem/step.h"
+#include "scene/run_driver.h"
 #include "render/renderer.h"
 
 namespace app {
@@ -140,17 +141,21 @@ int bench_command(const Args& args) {
   double contacts = 0.0, steady = 0.0;
   // only the steps are timed: the counting below is the bench's own (serial) bookkeeping
   double seconds = 0.0;
-  try {
-  dem::check_health(bed.model, s);
-  for (int i = 0; i < steps; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    dem::step(bed.model, s);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    dem::check_health(bed.model, s);  // untimed: no figure from a bed that blew up (a --dt too large)
-    const dem::SteadyFaceCount c = dem::count_steady_faces(s);
+  std::chrono::steady_clock::time_point step_start;
+  const auto time_step = [&](dem::State&) { step_start = std::chrono::steady_clock::now(); };
+  const auto timed_and_checked = [&](dem::State& state) {
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+    dem::check_health(bed.model, state);  // untimed: no figure from a bed that blew up (a --dt too large)
+  };
+  scene::RunDriver driver({{"timed", &bed.model, scene::until_step(s.step + steps), time_step, timed_and_checked}});
+  driver.add_hook([&](const dem::State& state) {
+    const dem::SteadyFaceCount c = dem::count_steady_faces(state);
     contacts += static_cast<double>(c.touching);
     steady += static_cast<double>(c.steady);
-  }
+  });
+  try {
+    dem::check_health(bed.model, s);
+    driver.run(s);
   } catch (const dem::SimulationError& e) {
     std::fprintf(stderr, "bucketdem bench: the simulation blew up: %s\n", e.what());
     return kExitSimulation;

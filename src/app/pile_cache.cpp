@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstring>
 
+#include "app/speed_meter.h"
 #include "dem/particles.h"
 #include "scene/binary_io.h"
 #include "scene/checkpoint.h"
@@ -76,28 +77,26 @@ Pile obtain_pile(const scene::PileScene& scene, const PileRequest& request, Prog
   scene::PileProtocol protocol(model, scene.bin, scene.engine.gsd, scene.pile, scene.seed, start);
   const Clock::time_point t0 = Clock::now();
   Clock::time_point last_checkpoint = t0;
-  double steps_since = 0.0;
-  Clock::time_point speed_clock = t0;
-  double speed = 0.0;
-  while (protocol.advance(pile.state)) {
-    if (watch_steps) on_step(pile.state);
-    pile.particle_steps += static_cast<double>(pile.state.particles.size());
-    steps_since += static_cast<double>(pile.state.particles.size());
+  SpeedMeter speed;
+  speed.start(t0);
+  // after each step: the video's frame, the speed meter, the progress line, the checkpoint
+  scene::RunDriver& driver = protocol.driver();
+  if (watch_steps) driver.add_hook(on_step);
+  driver.add_hook([&](const dem::State& s) {
+    pile.particle_steps += static_cast<double>(s.particles.size());
+    speed.count(static_cast<double>(s.particles.size()));
+  });
+  driver.add_hook([&](const dem::State& s) {
+    if (s.step % 50 == 0)
+      progress.update("pile " + protocol.describe(), s.time_s, -1.0, speed.particle_steps_per_s(Clock::now()));
+  });
+  driver.add_hook([&](const dem::State& s) {
     const Clock::time_point now = Clock::now();
-    if (pile.state.step % 50 == 0) {
-      const double dt_wall = std::chrono::duration<double>(now - speed_clock).count();
-      if (dt_wall > 1.0) {
-        speed = steps_since / dt_wall;
-        steps_since = 0.0;
-        speed_clock = now;
-      }
-      progress.update("pile " + protocol.describe(), pile.state.time_s, -1.0, speed);
-    }
-    if (std::chrono::duration<double>(now - last_checkpoint).count() >= request.checkpoint_interval_wall_s) {
-      scene::save_checkpoint(partial, pile.state, scene.key, progress_bytes(protocol.progress()));
-      last_checkpoint = now;
-    }
-  }
+    if (std::chrono::duration<double>(now - last_checkpoint).count() < request.checkpoint_interval_wall_s) return;
+    scene::save_checkpoint(partial, s, scene.key, progress_bytes(protocol.progress()));
+    last_checkpoint = now;
+  });
+  driver.run(pile.state);
   pile.generation_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   pile.protocol = protocol.progress();
   pile.generated = true;

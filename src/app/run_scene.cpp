@@ -20,9 +20,9 @@
 #include "app/run_cost.h"
 #include "app/run_renderer.h"
 #include "app/run_settings.h"
+#include "app/speed_meter.h"
 #include "app/test_bed.h"
 #include "dem/state_hash.h"
-#include "dem/step.h"
 #include "scene/atomic_file.h"
 #include "scene/binary_io.h"
 #include "scene/bucket_settings.h"
@@ -37,6 +37,7 @@
 #include "scene/pile_scene.h"
 #include "scene/trajectory_settings.h"
 #include "scene/pvd_collection.h"
+#include "scene/run_driver.h"
 #include "scene/vtk_contacts.h"
 #include "scene/vtk_particles.h"
 #include "scene/vtk_tool.h"
@@ -306,9 +307,10 @@ struct RunContext {
 };
 
 // The dig: the bucket driven by the operator model or the CSV trajectory through the pile,
-// one named stage after another each step (command the bucket, step the engine, record the
-// load cells, render, report progress, checkpoint), with the snapshots between steps. Built on a
-// fresh or resumed start; run() steps it to its end and writes forces.csv and run.json.
+// a scene::RunDriver stage (command the bucket, step the engine, hold the bucket on its
+// pose) with hooks after each step (record the load cells, render, report progress,
+// checkpoint, snapshot). Built on a fresh or resumed start; run() steps it to its end and
+// writes forces.csv and run.json.
 class DigRun {
  public:
   DigRun(RunContext& context, DigStart start);
@@ -321,12 +323,15 @@ class DigRun {
   double dig_time_s() const { return state_.time_s - dp_.dig_start_s; }
   double since_contact_s() const;
   bool finished(double t) const;
-  scene::RecordedPhase command_bucket(double t);
-  void record(scene::RecordedPhase phase);
+  void command_bucket();
+  void hold_pose();
+  void record();
   void render_frame();
-  void report_progress(double t, Clock::time_point now);
-  void checkpoint_if_due(Clock::time_point now);
+  void count_steps();
+  void report_progress();
+  void checkpoint_if_due();
   void checkpoint(Clock::time_point now);
+  void snapshot_if_due();
   void snapshot();
   void refresh_plot();
   void save_outputs(bool complete, double wall_s);
@@ -343,7 +348,9 @@ class DigRun {
   DigProgress dp_;
   std::optional<scene::OperatorModel> op_;  // none: the CSV trajectory
   scene::LoadCellRecorder recorder_;
-  scene::PlanarPose pose_;
+  scene::PlanarPose pose_;                // the bucket's after this step
+  double step_start_s_ = 0.0;             // dig time at this step's start
+  scene::RecordedPhase step_phase_ = scene::RecordedPhase::prescribed;  // the operator's in this step
   EngineStats engine_;
   std::vector<dem::ConvexPolyhedron> prototypes_;  // for the snapshots
   std::vector<double> snapshot_times_s_;  // dig time of each snapshot so far (the .pvd's)
@@ -354,10 +361,10 @@ class DigRun {
   const double end_s_;
   std::optional<double> kill_at_s_;  // the test hook's dig time (kill_hook.h); none: not killed
   // the dig's clocks (set as the loop starts): its wall time before this process, the loop's
-  // start, the last checkpoint's and the speed meter's
+  // start, the last checkpoint's; the progress line's speed meter
   const double wall_before_;
-  Clock::time_point dig_clock_, last_checkpoint_, speed_clock_;
-  double speed_ = 0.0, steps_since_ = 0.0;
+  Clock::time_point dig_clock_, last_checkpoint_;
+  SpeedMeter speed_;
 };
 
 DigRun::DigRun(RunContext& context, DigStart start)
@@ -399,25 +406,20 @@ DigRun::DigRun(RunContext& context, DigStart start)
 }
 
 RunResult DigRun::run() {
-  dig_clock_ = last_checkpoint_ = speed_clock_ = Clock::now();
+  dig_clock_ = last_checkpoint_ = Clock::now();
+  speed_.start(dig_clock_);
   // a run resumed past the hook's time is not killed again
   if (kill_at_s_ && dig_time_s() + 1e-9 >= *kill_at_s_) kill_at_s_.reset();
-  while (true) {
-    const double t = dig_time_s();
-    if (dig_.snapshot_interval_s > 0 && t + 1e-9 >= dp_.snapshots * dig_.snapshot_interval_s) snapshot();
-    if (finished(t)) break;
-    const scene::RecordedPhase phase = command_bucket(t);
-    dem::step(model_, state_);
-    // the trajectory's pose, not the integrated one: no drift
-    state_.bodies[static_cast<size_t>(bucket_body_)].pose = pose_.to_pose();
-    record(phase);
-    render_frame();
-    dp_.particle_steps += static_cast<double>(state_.particles.size());
-    steps_since_ += static_cast<double>(state_.particles.size());
-    const Clock::time_point now = Clock::now();
-    report_progress(t, now);
-    checkpoint_if_due(now);
-  }
+  scene::RunDriver driver({{"dig", &model_, [this](dem::State&) { return finished(dig_time_s()); },
+                            [this](dem::State&) { command_bucket(); }, [this](dem::State&) { hold_pose(); }}});
+  driver.add_hook([this](const dem::State&) { record(); });
+  driver.add_hook([this](const dem::State&) { render_frame(); });
+  driver.add_hook([this](const dem::State&) { count_steps(); });
+  driver.add_hook([this](const dem::State&) { report_progress(); });
+  driver.add_hook([this](const dem::State&) { checkpoint_if_due(); });
+  driver.add_hook([this](const dem::State&) { snapshot_if_due(); });
+  snapshot_if_due();  // at the dig's start (resumed: the one due at the checkpoint's time)
+  driver.run(state_);
   return finish();
 }
 
@@ -428,14 +430,15 @@ bool DigRun::finished(double t) const {
 }
 
 // the bucket's velocity for this step and (in pose_) its pose after it
-scene::RecordedPhase DigRun::command_bucket(double t) {
+void DigRun::command_bucket() {
+  const double t = step_start_s_ = dig_time_s();
   scene::PlanarVelocity velocity;
-  scene::RecordedPhase phase = scene::RecordedPhase::prescribed;
+  step_phase_ = scene::RecordedPhase::prescribed;
   if (op_) {
     const scene::OperatorCommand c = op_->step(model_.dt_s, recorder_.last_horizontal_force_N());
     velocity = c.velocity;
     pose_ = c.pose;
-    phase = recorded(c.phase);
+    step_phase_ = recorded(c.phase);
     if (c.phase == scene::OperatorPhase::Hold && dp_.hold_since_s < 0.0) dp_.hold_since_s = t;
   } else {
     velocity = csv_->velocity_at(t);
@@ -444,12 +447,14 @@ scene::RecordedPhase DigRun::command_bucket(double t) {
   dem::BodyState& body = state_.bodies[static_cast<size_t>(bucket_body_)];
   body.velocity_m_s = velocity.linear_m_s();
   body.angular_velocity_rad_s = velocity.angular_rad_s();
-  return phase;
 }
 
+// the trajectory's pose, not the integrated one: no drift
+void DigRun::hold_pose() { state_.bodies[static_cast<size_t>(bucket_body_)].pose = pose_.to_pose(); }
+
 // the load cells' row when one is due, with the engine's sample and the live plot's point
-void DigRun::record(scene::RecordedPhase phase) {
-  if (!recorder_.after_step(state_, bucket_body_, bucket_, pose_, phase)) return;
+void DigRun::record() {
+  if (!recorder_.after_step(state_, bucket_body_, bucket_, pose_, step_phase_)) return;
   engine_.sample(state_);
   if (!contact_known_ && recorder_.first_contact_s() >= 0.0) {
     contact_known_ = true;
@@ -476,22 +481,23 @@ double DigRun::since_contact_s() const {
   return contact_known_ ? state_.time_s - dp_.dig_start_s - recorder_.first_contact_s() : -1e-6;
 }
 
-// the progress line every 20 steps, its speed measured over at least a second
-void DigRun::report_progress(double t, Clock::time_point now) {
+void DigRun::count_steps() {
+  dp_.particle_steps += static_cast<double>(state_.particles.size());
+  speed_.count(static_cast<double>(state_.particles.size()));
+}
+
+// the progress line every 20 steps, with the step's start time
+void DigRun::report_progress() {
   if (state_.step % 20 != 0) return;
-  const double wall = std::chrono::duration<double>(now - speed_clock_).count();
-  if (wall > 1.0) {
-    speed_ = steps_since_ / wall;
-    steps_since_ = 0.0;
-    speed_clock_ = now;
-  }
+  const double t = step_start_s_;
   const std::string stage = op_ ? std::string("dig ") + scene::phase_name(op_->phase()) : "dig csv";
-  context_.progress.update(stage, t, t / end_s_, speed_);
+  context_.progress.update(stage, t, t / end_s_, speed_.particle_steps_per_s(Clock::now()));
 }
 
 // a checkpoint, forces.csv and run.json (not complete) every dig.checkpoint_interval_s of wall time
 // (the test hook: at its dig time, a checkpoint and SIGKILL)
-void DigRun::checkpoint_if_due(Clock::time_point now) {
+void DigRun::checkpoint_if_due() {
+  const Clock::time_point now = Clock::now();
   if (kill_at_s_ && dig_time_s() + 1e-9 >= *kill_at_s_) {
     checkpoint(now);
     kill_this_process();
@@ -507,6 +513,10 @@ void DigRun::checkpoint(Clock::time_point now) {
   scene::save_checkpoint(checkpoint_, state_, context_.scene.scene_hash, dig_bytes(dp_, op_ ? &*op_ : nullptr, recorder_));
   save_outputs(false, std::chrono::duration<double>(now - context_.t_start).count());
   last_checkpoint_ = now;
+}
+
+void DigRun::snapshot_if_due() {
+  if (dig_.snapshot_interval_s > 0 && dig_time_s() + 1e-9 >= dp_.snapshots * dig_.snapshot_interval_s) snapshot();
 }
 
 // snapshots/dig-NNNN.vtp (the grains), contacts-NNNN.vtp (the contact network) and

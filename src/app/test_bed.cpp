@@ -9,13 +9,13 @@
 #include "dem/grain_size_distribution.h"
 #include "dem/particles.h"
 #include "dem/random.h"
-#include "dem/step.h"
 #include "dem/time_step.h"
 #include "scene/bin_settings.h"
 #include "scene/checkpoint.h"
 #include "scene/data_dir.h"
 #include "scene/input_error.h"
 #include "scene/prototype_library.h"
+#include "scene/run_driver.h"
 #include "scene/output_folder.h"
 
 namespace app {
@@ -91,18 +91,18 @@ TestBed make_settled_bed(const std::filesystem::path& asset_dir, int particles, 
     dem::add_particle(bed.model, s, i % static_cast<int>(bed.model.shapes.size()), gsd.sample_size_m(u(5)), pose);
   }
   // settle fast: strong gravity and damping, then relax under normal gravity
-  dem::Model settle = bed.model;
-  settle.global_damping = 0.3;
-  const auto run = [&](double seconds, double g) {
-    settle.gravity_m_s2 = dem::Vec3(0, 0, -g);
-    const int n = static_cast<int>(seconds / settle.dt_s);
-    for (int k = 0; k < n; ++k) {
-      dem::step(settle, s);
-      if (verbose && k % 1000 == 0) std::fprintf(stderr, "\rbench: settling bed, t = %.3f s   ", s.time_s);
-    }
-  };
-  run(0.25, 4 * 9.81);
-  run(0.10, 9.81);
+  dem::Model settle = bed.model, relax = bed.model;
+  settle.global_damping = relax.global_damping = 0.3;
+  settle.gravity_m_s2 = dem::Vec3(0, 0, -4 * 9.81);
+  relax.gravity_m_s2 = dem::Vec3(0, 0, -9.81);
+  const std::int64_t settle_steps = static_cast<int>(0.25 / settle.dt_s), relax_steps = static_cast<int>(0.10 / relax.dt_s);
+  scene::RunDriver driver({{"settle", &settle, scene::until_step(s.step + settle_steps)},
+                           {"relax", &relax, scene::until_step(s.step + settle_steps + relax_steps)}});
+  driver.add_hook([&](const dem::State& state) {
+    if (verbose && (driver.stage_steps() - 1) % 1000 == 0)
+      std::fprintf(stderr, "\rbench: settling bed, t = %.3f s   ", state.time_s);
+  });
+  driver.run(s);
   if (verbose) std::fprintf(stderr, "\n");
   s.time_s = 0.0;
   s.step = 0;

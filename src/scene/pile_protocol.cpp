@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "dem/particles.h"
-#include "dem/step.h"
 #include "scene/config_range.h"
 #include "scene/input_error.h"
 #include "scene/particle_fill.h"
@@ -44,8 +43,10 @@ const char* pile_stage_name(PileStage stage) {
 
 PileProtocol::PileProtocol(const dem::Model& model, const BinBodies& bin, const dem::GrainSizeDistribution& gsd,
                            const PileSettings& settings, std::uint64_t seed, PileProgress progress)
-    : model_(model), fill_model_(model), bin_(bin), gsd_(gsd), settings_(settings), seed_(seed), progress_(progress) {
+    : model_(model), fill_model_(model), bin_(bin), gsd_(gsd), settings_(settings), seed_(seed), progress_(progress),
+      driver_(stages()) {
   fill_model_.global_damping = settings.fill_global_damping;
+  driver_.resume(static_cast<std::size_t>(progress_.stage));
 }
 
 double PileProtocol::box_surface_m(const dem::State& state) const {
@@ -102,65 +103,70 @@ void PileProtocol::cut_slope(dem::State& state) {
   }));
 }
 
-bool PileProtocol::advance(dem::State& state) {
+std::vector<RunStage> PileProtocol::stages() {
+  const auto in_stage = [this](PileStage stage) {
+    return [this, stage](dem::State&) { return progress_.stage != stage; };
+  };
+  return {{"fill", &fill_model_, [this](dem::State& s) { return fill_is_done(s); },
+           [this](dem::State& s) { drop_once_settled(s); }, [this](dem::State& s) { watch_drop(s); }},
+          {"flow", &model_, in_stage(PileStage::flow), {}, [this](dem::State& s) { trim_once_flowed(s); }},
+          {"trim", &model_, in_stage(PileStage::trim), {}, [this](dem::State& s) { end_once_trimmed(s); }}};
+}
+
+bool PileProtocol::fill_is_done(dem::State& state) {
   PileProgress& g = progress_;
-  const SettleCriteria& c = settings_.settle;
-  switch (g.stage) {
-    case PileStage::fill: {
-      if (!g.batch_settling) {
-        if (g.batches > 0) {
-          g.surface_m = box_surface_m(state);
-          // stop half-way into the margin: the last drop aimed at the full margin
-          const double stop_m = settings_.height_m * (1.0 + 0.5 * (settings_.fill_margin - 1.0));
-          if (g.surface_m >= stop_m) {
-            if (settings_.cut_slope_deg > 0.0) cut_slope(state);
-            g.stage = PileStage::flow;
-            state.bodies[static_cast<size_t>(bin_.gate_body)].active = false;
-            g.watch.start(state.time_s);
-            return true;
-          }
-        }
-        if (g.batches >= settings_.max_fill_batches)
-          throw std::runtime_error("pile: " + std::to_string(g.batches) + " drops filled the box to " +
-                                   std::to_string(g.surface_m) + " m only, below H = " +
-                                   std::to_string(settings_.height_m) + " m (pile.max_fill_batches)");
-        drop_batch(state);
-        ++g.batches;
-        g.batch_settling = 1;
-        g.watch.start(state.time_s);
-      }
-      dem::step(fill_model_, state);
-      if (g.watch.done(settings_.drop_settle, state)) {
-        g.batch_settling = 0;
-        if (!g.watch.settled(settings_.drop_settle, state.time_s)) ++g.unsettled_stages;
-      }
-      return true;
-    }
-    case PileStage::flow: {
-      SettleCriteria flow = c;
-      flow.min_s = std::max(c.min_s, settings_.flow_min_s);
-      dem::step(model_, state);
-      if (g.watch.done(flow, state)) {
-        if (!g.watch.settled(flow, state.time_s)) ++g.unsettled_stages;
-        const double h = settings_.height_m;
-        g.removed_by_trim = static_cast<std::int32_t>(
-            dem::remove_particles(state, [&](int i) { return state.particles.position_m[static_cast<size_t>(i)].z() > h; }));
-        g.stage = PileStage::trim;
-        g.watch.start(state.time_s);
-      }
-      return true;
-    }
-    case PileStage::trim: {
-      dem::step(model_, state);
-      if (g.watch.done(c, state)) {
-        if (!g.watch.settled(c, state.time_s)) ++g.unsettled_stages;
-        g.stage = PileStage::done;
-      }
-      return g.stage != PileStage::done;
-    }
-    case PileStage::done: return false;
+  if (g.stage != PileStage::fill) return true;
+  if (g.batch_settling || g.batches == 0) return false;
+  g.surface_m = box_surface_m(state);
+  // stop half-way into the margin: the last drop aimed at the full margin
+  const double stop_m = settings_.height_m * (1.0 + 0.5 * (settings_.fill_margin - 1.0));
+  if (g.surface_m < stop_m) return false;
+  if (settings_.cut_slope_deg > 0.0) cut_slope(state);
+  g.stage = PileStage::flow;
+  state.bodies[static_cast<size_t>(bin_.gate_body)].active = false;
+  g.watch.start(state.time_s);
+  return true;
+}
+
+void PileProtocol::drop_once_settled(dem::State& state) {
+  PileProgress& g = progress_;
+  if (g.batch_settling) return;
+  if (g.batches >= settings_.max_fill_batches)
+    throw std::runtime_error("pile: " + std::to_string(g.batches) + " drops filled the box to " +
+                             std::to_string(g.surface_m) + " m only, below H = " +
+                             std::to_string(settings_.height_m) + " m (pile.max_fill_batches)");
+  drop_batch(state);
+  ++g.batches;
+  g.batch_settling = 1;
+  g.watch.start(state.time_s);
+}
+
+void PileProtocol::watch_drop(const dem::State& state) {
+  PileProgress& g = progress_;
+  if (g.watch.done(settings_.drop_settle, state)) {
+    g.batch_settling = 0;
+    if (!g.watch.settled(settings_.drop_settle, state.time_s)) ++g.unsettled_stages;
   }
-  return false;
+}
+
+void PileProtocol::trim_once_flowed(dem::State& state) {
+  PileProgress& g = progress_;
+  SettleCriteria flow = settings_.settle;
+  flow.min_s = std::max(flow.min_s, settings_.flow_min_s);
+  if (!g.watch.done(flow, state)) return;
+  if (!g.watch.settled(flow, state.time_s)) ++g.unsettled_stages;
+  const double h = settings_.height_m;
+  g.removed_by_trim = static_cast<std::int32_t>(
+      dem::remove_particles(state, [&](int i) { return state.particles.position_m[static_cast<size_t>(i)].z() > h; }));
+  g.stage = PileStage::trim;
+  g.watch.start(state.time_s);
+}
+
+void PileProtocol::end_once_trimmed(const dem::State& state) {
+  PileProgress& g = progress_;
+  if (!g.watch.done(settings_.settle, state)) return;
+  if (!g.watch.settled(settings_.settle, state.time_s)) ++g.unsettled_stages;
+  g.stage = PileStage::done;
 }
 
 std::string PileProtocol::describe() const {

@@ -8,18 +8,20 @@
 //   flow:  the gate goes (BodyState::active = false) and the pile flows until it settles;
 //   trim:  every particle whose centroid is above H is removed, the rest settles;
 //   done.
-// Its progress is plain data, saved with checkpoints, so a killed run resumes
-// exactly where it was.
+// fill, flow and trim are the stages of a scene::RunDriver; the protocol's progress is plain
+// data, saved with checkpoints, so a killed run resumes exactly where it was.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "dem/grain_size_distribution.h"
 #include "dem/model.h"
 #include "dem/state.h"
 #include "scene/bin_settings.h"
 #include "scene/pile_settings.h"
+#include "scene/run_driver.h"
 #include "scene/settling.h"
 
 namespace scene {
@@ -44,16 +46,28 @@ class PileProtocol {
   // holds the bodies. seed draws every particle.
   PileProtocol(const dem::Model& model, const BinBodies& bin, const dem::GrainSizeDistribution& gsd,
                const PileSettings& settings, std::uint64_t seed, PileProgress progress = {});
+  PileProtocol(const PileProtocol&) = delete;  // its stages refer to it
+  PileProtocol& operator=(const PileProtocol&) = delete;
+
+  // the run of the stages, resumed at progress.stage: hooks added to it are called after
+  // every step (a video, the progress line, checkpoints); run() makes the pile
+  RunDriver& driver() { return driver_; }
 
   // One step of the protocol (a drop or a trim happens between steps). Returns false
   // once done. Throws std::runtime_error when the box cannot hold enough particles.
-  bool advance(dem::State& state);
+  bool advance(dem::State& state) { return driver_.advance(state); }
 
   const PileProgress& progress() const { return progress_; }
   // "fill, drop 3 settling (surface 0.21 m of 0.25 m)", for progress lines
   std::string describe() const;
 
  private:
+  std::vector<RunStage> stages();
+  bool fill_is_done(dem::State& state);       // the surface high enough: the slope cut, the gate gone
+  void drop_once_settled(dem::State& state);  // the next batch, once the last one settled
+  void watch_drop(const dem::State& state);
+  void trim_once_flowed(dem::State& state);   // the flow settled: what stands above H removed
+  void end_once_trimmed(const dem::State& state);
   void drop_batch(dem::State& state);
   void cut_slope(dem::State& state);  // pile.cut_slope_deg: remove what stands above the slope
   double box_surface_m(const dem::State& state) const;
@@ -65,6 +79,7 @@ class PileProtocol {
   PileSettings settings_;
   std::uint64_t seed_;
   PileProgress progress_;
+  RunDriver driver_;  // last: its stages use the members above
 };
 
 }  // namespace scene
