@@ -33,6 +33,8 @@ add_subdirectory(src/app)
 # cmake --install build --prefix P: P/bin/bucketdem finds its data in P/share/bucketdem
 # (scene::data_dir() looks at <exe>/../share/bucketdem, so these two paths go together)
 install(TARGETS bucketdem RUNTIME DESTINATION bin)
+# P/bin/bucketdem-demo runs the demo with the bucketdem beside it (scripts/demo.sh calls it too)
+install(PROGRAMS scripts/bucketdem-demo DESTINATION bin)
 install(DIRECTORY assets scenes shaders DESTINATION share/bucketdem)
 install(FILES README.md LICENSE CITATION.cff DESTINATION share/doc/bucketdem)
 

@@ -103,14 +103,16 @@ void PileProtocol::cut_slope(dem::State& state) {
   }));
 }
 
+// fill ends before a step, when its last drop has settled high enough; flow and trim after
+// one, when their settle check moves progress_.stage on
 std::vector<RunStage> PileProtocol::stages() {
-  const auto in_stage = [this](PileStage stage) {
+  const auto left = [this](PileStage stage) {
     return [this, stage](dem::State&) { return progress_.stage != stage; };
   };
   return {{"fill", &fill_model_, [this](dem::State& s) { return fill_is_done(s); },
            [this](dem::State& s) { drop_once_settled(s); }, [this](dem::State& s) { watch_drop(s); }},
-          {"flow", &model_, in_stage(PileStage::flow), {}, [this](dem::State& s) { trim_once_flowed(s); }},
-          {"trim", &model_, in_stage(PileStage::trim), {}, [this](dem::State& s) { end_once_trimmed(s); }}};
+          {"flow", &model_, left(PileStage::flow), {}, [this](dem::State& s) { trim_once_flowed(s); }},
+          {"trim", &model_, left(PileStage::trim), {}, [this](dem::State& s) { end_once_trimmed(s); }}};
 }
 
 bool PileProtocol::fill_is_done(dem::State& state) {

@@ -39,30 +39,30 @@ grep -q "particle-steps" bench.txt || fail "bench printed no throughput: $(cat b
 # nothing was written into the prefix's share folder
 [ -z "$(find "$share" -newer "$work/installed" -type f)" ] || fail "a run wrote into $share"
 
-# The source tree and the build folder moved away: a private mount namespace lays an empty
-# folder over each (the real ones are untouched), so that every path the binary was built
-# with is gone. There the installed tool runs a short rendered dig of the installed scene
-# (the shaders, the bucket mesh and the prototypes must all come from the prefix).
-if ! unshare --mount --propagation private true 2>/dev/null; then
-  echo "install test: no mount namespace here (unshare --mount needs root): the moved-away dig is skipped"
-  exit 77
-fi
+# The source tree and the build folder moved away (without_source.sh: an empty folder laid
+# over each), so that every path the binary was built with is gone. There the installed tool
+# runs a short rendered dig of the installed scene (the shaders, the bucket mesh and the
+# prototypes must all come from the prefix), then the installed demo in its quick mode.
 mkdir "$work/empty"
-{
-  echo 'set -euo pipefail'
-  echo "mount --bind '$work/empty' '$source'"
-  case "$build" in "$source"/*) ;; *) echo "mount --bind '$work/empty' '$build'" ;; esac
-  echo "[ -z \"\$(ls -A '$source')\" ] || { echo 'the source tree is still visible'; exit 1; }"
-  echo "cd '$work/elsewhere'"
-  echo "'$exe' run '$share/scenes/small-dig.yaml' --quiet --threads 2 --out '$work/dig' --cache '$work/cache'" \
-       "--set dig.duration_s=0.3 --set output.snapshot_interval_s=0.1 --set render.enabled=true" \
-       "--set render.width_px=160 --set render.height_px=120"
-} >"$work/moved-away.sh"
-unshare --mount --propagation private bash "$work/moved-away.sh" >"$work/dig.txt" 2>&1 ||
+here=$(dirname "$(readlink -f "$0")")
+hidden() { bash "$here/without_source.sh" "$source" "$build" "$work/empty" "$@"; }
+status=0
+hidden "$exe" run "$share/scenes/small-dig.yaml" --quiet --threads 2 --out "$work/dig" --cache "$work/cache" \
+  --set dig.duration_s=0.3 --set output.snapshot_interval_s=0.1 --set render.enabled=true \
+  --set render.width_px=160 --set render.height_px=120 >"$work/dig.txt" 2>&1 || status=$?
+[ "$status" = 77 ] && { cat "$work/dig.txt"; exit 77; }
+[ "$status" = 0 ] ||
   fail "the installed tool did not run with the source and build folders moved away: $(cat "$work/dig.txt")"
 for f in forces.csv run.json dig.mp4 snapshots/dig-0000.vtp snapshots/dig.pvd; do
   [ -s "$work/dig/$f" ] || fail "the dig with the source moved away wrote no $f: $(cat "$work/dig.txt")"
 done
 grep -q '"complete": *true' "$work/dig/run.json" || fail "the dig's run.json is not complete"
 echo "the installed tool ran a rendered dig with $source and $build out of sight"
+
+# the installed demo's quick mode, into its default folder ./bucketdem-demo (the pile cached above)
+hidden "$prefix/bin/bucketdem-demo" --quick --threads 2 --cache "$work/cache" >"$work/demo.txt" 2>&1 ||
+  fail "the installed demo (--quick) failed with the source and build folders moved away: $(tail -20 "$work/demo.txt")"
+bash "$here/check_demo.sh" "$work/elsewhere/bucketdem-demo" quick || fail "the quick demo's outputs: $(tail -20 "$work/demo.txt")"
+echo "the installed demo (--quick) ran with $source and $build out of sight"
+[ -z "$(find "$share" -newer "$work/installed" -type f)" ] || fail "the demo wrote into $share"
 echo "install test: ok"

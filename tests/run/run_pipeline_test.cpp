@@ -14,6 +14,8 @@
 #include "app/pile_cache.h"
 #include "app/run_scene.h"
 #include "dem/particles.h"
+#include "dem/state_hash.h"
+#include "scene/checkpoint.h"
 #include "scene/config.h"
 #include "scene/input_error.h"
 #include "scene/pile_protocol.h"
@@ -83,7 +85,8 @@ TEST(RunPipeline, ReducedPileStandsAtASlopeWithThePapersUnitWeight) {
 // scenes/small-dig.yaml cuts its slope at 25 deg before the gate goes: at that moment no
 // centroid lies above the plane and the count removed is what the box lost; after the
 // gate goes the face, under the soil's repose, stands: no grain runs out beyond one
-// largest size in front of the gate's foot, none stands a largest size above the plane.
+// largest size in front of the gate's foot, none stands a largest size above the plane. A
+// protocol resumed from a checkpoint written as the flow begins ends with the same State.
 TEST(RunPipeline, ACutSlopeIsCutBeforeTheGateGoesAndStands) {
   const scene::Config cfg = scene::Config::load(kSource / "scenes/small-dig.yaml");
   const scene::PileScene ps = scene::read_pile_scene(cfg, kSource / "assets/prototypes.yaml");
@@ -103,8 +106,18 @@ TEST(RunPipeline, ACutSlopeIsCutBeforeTheGateGoesAndStands) {
   EXPECT_EQ(static_cast<size_t>(protocol.progress().removed_by_cut), before - state.particles.size());
   EXPECT_FALSE(state.bodies[static_cast<size_t>(ps.bin.gate_body)].active);
   for (const dem::Vec3& x : state.particles.position_m) ASSERT_LE(above_plane_m(x), 0.0);
+  const std::filesystem::path checkpoint = kWork / "cut-pile-flow.ckpt";
+  std::filesystem::create_directories(kWork);
+  scene::save_checkpoint(checkpoint, state, ps.key);
+  const scene::PileProgress at_flow = protocol.progress();
   while (protocol.advance(state)) {
   }
+  dem::State resumed_state = scene::load_checkpoint(checkpoint, ps.key);
+  scene::PileProtocol resumed(ps.engine.model, ps.bin, ps.engine.gsd, ps.pile, ps.seed, at_flow);
+  resumed.driver().run(resumed_state);
+  EXPECT_EQ(resumed.progress().stage, scene::PileStage::done);
+  EXPECT_EQ(resumed_state.step, state.step);
+  EXPECT_EQ(dem::state_hash(resumed_state), dem::state_hash(state));
   double highest_m = -1.0, front_x_m = 1e9;
   for (const dem::Vec3& x : state.particles.position_m) {
     highest_m = std::max(highest_m, above_plane_m(x));
