@@ -17,6 +17,7 @@
 #include "dem/contact_stage.h"
 #include "dem/state_hash.h"
 #include "dem/step.h"
+#include "scene/run_driver.h"
 #include "render/renderer.h"
 #include "scene/json_file.h"
 #include "scene/pile_scene.h"
@@ -101,16 +102,20 @@ BedTiming time_steps(TestBed& bed, int steps) {
   s.work.neighbour_s = s.work.detection_s = s.work.force_s = s.work.integration_s = 0.0;
   const std::int64_t builds0 = s.neighbours.builds;
   BedTiming t;
-  dem::check_health(bed.model, s);
-  for (int i = 0; i < steps; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    dem::step(bed.model, s);
-    t.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    dem::check_health(bed.model, s);  // untimed: no figure from a bed that blew up (a --dt too large)
-    const dem::SteadyFaceCount c = dem::count_steady_faces(s);
+  std::chrono::steady_clock::time_point step_start;
+  const auto start_clock = [&](dem::State&) { step_start = std::chrono::steady_clock::now(); };
+  const auto timed_and_checked = [&](dem::State& state) {
+    t.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+    dem::check_health(bed.model, state);  // untimed: no figure from a bed that blew up (a --dt too large)
+  };
+  scene::RunDriver driver({{"timed", &bed.model, scene::until_step(s.step + steps), start_clock, timed_and_checked}});
+  driver.add_hook([&](const dem::State& state) {
+    const dem::SteadyFaceCount c = dem::count_steady_faces(state);
     t.contacts += static_cast<double>(c.touching);
     t.steady += static_cast<double>(c.steady);
-  }
+  });
+  dem::check_health(bed.model, s);
+  driver.run(s);
   t.rebuilds = s.neighbours.builds - builds0;
   return t;
 }
