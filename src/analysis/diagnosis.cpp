@@ -738,7 +738,12 @@ void DiagnosisStages::forward_selection() {
 // (instrumental, no run needed) from its fit alone; the trajectory's time lag from its scatter
 void DiagnosisStages::collect_detection_limits(const std::vector<std::string>& names) {
   auto add = [&](const std::string& effect, const ParameterEstimate& p) {
-    d_.detection_limits.push_back({effect, p.name, p.unit, p.baseline, options_.min_significance * p.sigma});
+    const EffectInfo* info = find_effect(effect);
+    const double limit = options_.min_significance * p.sigma;
+    // a limit past both ends of the range a fit may take: no value there can be told
+    const bool whole_range = info && info->max > info->min && p.baseline - limit <= info->min &&
+                             p.baseline + limit >= info->max;
+    d_.detection_limits.push_back({effect, p.name, p.unit, p.baseline, limit, whole_range});
   };
   for (const std::string& name : names) {
     const EffectInfo* info = find_effect(name);

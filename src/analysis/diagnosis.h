@@ -188,6 +188,7 @@ struct DetectionLimit {
   std::string unit;
   double model_value = 0.0;
   double limit = 0.0;     // |departure| below this cannot be told from the scatter
+  bool whole_range = false;  // the limit spans the catalogue's whole range of the parameter
 };
 
 // What a diagnosis concludes; its name (verdict_name) is what the reports print

@@ -102,7 +102,8 @@ void detection_limits_markdown(std::ostringstream& md, const Diagnosis& d, std::
         "and the confirmation on new piles, so an effect at its limit may still go unnamed.\n\n";
   for (const DetectionLimit& l : d.detection_limits)
     md << "- " << l.parameter << " within " << format_number(l.limit, 3) << (l.unit.empty() ? "" : " " + l.unit)
-       << " of the model's " << format_number(l.model_value, 4) << "\n";
+       << " of the model's " << format_number(l.model_value, 4)
+       << (l.whole_range ? ": no value in the range a fit may take can be told" : "") << "\n";
   for (const std::string& m : d.limits_missing) md << "- no limit for " << m << "\n";
 }
 
@@ -127,7 +128,8 @@ std::string diagnosis_summary(const Diagnosis& d) {
     if (m.find("but not named") != std::string::npos) out << "\n  note: " << m;
   for (const DetectionLimit& l : d.detection_limits)
     out << "\n  detection limit: " << l.parameter << " within " << format_number(l.limit, 3)
-        << (l.unit.empty() ? "" : " " + l.unit) << " of " << format_number(l.model_value, 4);
+        << (l.unit.empty() ? "" : " " + l.unit) << " of " << format_number(l.model_value, 4)
+        << (l.whole_range ? " (its whole range)" : "");
   out << "\n  simulation runs spent: " << d.runs_spent;
   return out.str();
 }
@@ -146,7 +148,8 @@ scene::Json diagnosis_json(const DiagnosisReportInput& in) {
                                  {"parameter", l.parameter},
                                  {"unit", l.unit},
                                  {"model_value", l.model_value},
-                                 {"limit", l.limit}});
+                                 {"limit", l.limit},
+                                 {"whole_range", l.whole_range}});
   scene::Json missing = scene::Json::array();
   for (const std::string& m : d.limits_missing) missing.push_back(m);
   scene::Json screening = scene::Json::array();

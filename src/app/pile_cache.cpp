@@ -16,9 +16,25 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+static_assert(sizeof(scene::PileProgress) == 64, "a field was added to PileProgress: copy it in progress_bytes");
+
+// written from a copy with zeroed padding (after removed_by_trim and at the end), so that
+// equal piles give equal cache files
 std::string progress_bytes(const scene::PileProgress& p) {
+  scene::PileProgress c;
+  std::memset(static_cast<void*>(&c), 0, sizeof c);
+  c.stage = p.stage;
+  c.batches = p.batches;
+  c.batch_settling = p.batch_settling;
+  c.unsettled_stages = p.unsettled_stages;
+  c.removed_by_trim = p.removed_by_trim;
+  c.surface_m = p.surface_m;
+  c.watch.stage_start_s = p.watch.stage_start_s;
+  c.watch.quiet_since_s = p.watch.quiet_since_s;
+  c.watch.next_check_s = p.watch.next_check_s;
+  c.removed_by_cut = p.removed_by_cut;
   scene::BinaryWriter w;
-  w.pod(p);
+  w.pod(c);
   return w.out;
 }
 

@@ -45,6 +45,23 @@ void part_pairs_io(Writer& w, const std::vector<dem::PartPair>& pairs) {
 }
 void part_pairs_io(Reader& r, std::vector<dem::PartPair>& pairs) { r.vec(pairs); }
 
+// A Pose has padding after its position (the quaternion is 16-byte aligned): written from a
+// copy with zeroed padding, like the pairs
+dem::Pose zero_padded(const dem::Pose& p) {
+  dem::Pose c;
+  std::memset(static_cast<void*>(&c), 0, sizeof c);
+  c.position_m = p.position_m;
+  c.orientation = p.orientation;
+  return c;
+}
+void pose_io(Writer& w, const dem::Pose& p) { w.pod(zero_padded(p)); }
+void pose_io(Reader& r, dem::Pose& p) { r.pod(p); }
+void poses_io(Writer& w, const std::vector<dem::Pose>& poses) {
+  w.pod(static_cast<std::uint64_t>(poses.size()));
+  for (const dem::Pose& p : poses) pose_io(w, p);
+}
+void poses_io(Reader& r, std::vector<dem::Pose>& poses) { r.vec(poses); }
+
 template <class IO, class S>
 void fields(IO& io, S& s) {
   io.pod(s.time_s);
@@ -64,7 +81,7 @@ void fields(IO& io, S& s) {
   io.vec(nl.particle_pairs);
   part_pairs_io(io, nl.part_pairs);
   io.vec(nl.reference_position_m);
-  io.vec(nl.reference_body_pose);
+  poses_io(io, nl.reference_body_pose);
   io.vec(nl.reference_body_active);
   io.pod(nl.valid);
   io.pod(nl.builds);
@@ -72,7 +89,7 @@ void fields(IO& io, S& s) {
 
 template <class IO, class B>
 void body_fields(IO& io, B& b) {
-  io.pod(b.pose);
+  pose_io(io, b.pose);
   io.pod(b.velocity_m_s);
   io.pod(b.angular_velocity_rad_s);
   io.pod(b.active);

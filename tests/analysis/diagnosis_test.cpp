@@ -272,6 +272,7 @@ TEST(Diagnosis, DetectionLimitsBoundWhatCanBeNamed) {
   }
   const DetectionLimit& friction = *limit_of(d, "interface_friction");
   EXPECT_LT(friction.limit, 6.0) << "deg";
+  EXPECT_FALSE(friction.whole_range);
   const DetectionLimit& gain = *limit_of(d, "sensor_gain");
   Case small;
   small.instrumental.push_back(parse_effect_assignment("sensor_gain=" + std::to_string(1.0 + 0.3 * gain.limit)));

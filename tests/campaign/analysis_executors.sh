@@ -25,12 +25,14 @@ diagnose in-process --threads 1
 diagnose local --jobs 2 --threads 1
 diagnose slurm --executor slurm --poll-s 1
 grep -q "submitted as Slurm job array" "$work/diagnose-slurm.err"
+# the screening's four runs at once, then the confirmation's three new piles at once
 grep -q "making 4 runs" "$work/diagnose-local.err"
+grep -q "making 3 runs" "$work/diagnose-local.err"
 for name in local slurm; do
-  [ "$(ls -d "$work/diagnose-$name"/runs/run-* | wc -l)" -eq 4 ] || { echo "diagnose $name: not 4 runs made"; exit 1; }
+  [ "$(ls -d "$work/diagnose-$name"/runs/run-* | wc -l)" -eq 7 ] || { echo "diagnose $name: not 7 runs made"; exit 1; }
   cmp "$work/diagnose-in-process/diagnosis.json" "$work/diagnose-$name/diagnosis.json"
 done
-grep -q '"simulation_runs": 6' "$work/diagnose-slurm/diagnosis.json"
+grep -q '"simulation_runs": 9' "$work/diagnose-slurm/diagnosis.json"
 echo "diagnose: the same diagnosis.json in this process, side by side and on Slurm"
 
 "$bin" synthesize --scene "$scene" --seed 5 "${dig[@]}" --effect interface_friction=20 --out "$work/friction.csv" \

@@ -52,6 +52,30 @@ TEST(Checkpoint, EqualStatesGiveEqualFiles) {
   EXPECT_EQ(bytes_of(dir.path() / "clean.ckpt"), bytes_of(dir.path() / "poisoned.ckpt"));
 }
 
+// A Pose has padding after its position (its quaternion is 16-byte aligned): the bodies'
+// poses and the lists' reference poses, poisoned there, give the same file
+TEST(Checkpoint, EqualStatesGiveEqualFilesWhateverThePosesPaddingHeld) {
+  static_assert(sizeof(dem::Pose) > sizeof(dem::Vec3) + sizeof(dem::Quat), "no padding: this test would prove nothing");
+  const scene_test::TempDir dir;
+  Heap a = falling_heap();
+  for (int i = 0; i < 100; ++i) dem::step(a.model, a.state);
+  ASSERT_FALSE(a.state.neighbours.reference_body_pose.empty());
+  const auto poison = [](dem::Pose& pose, unsigned char byte) {
+    const dem::Pose keep = pose;
+    std::memset(static_cast<void*>(&pose), byte, sizeof pose);
+    pose.position_m = keep.position_m;
+    pose.orientation = keep.orientation;
+  };
+  dem::State b = a.state;
+  for (dem::BodyState& body : a.state.bodies) poison(body.pose, 0xAB);
+  for (dem::Pose& pose : a.state.neighbours.reference_body_pose) poison(pose, 0xAB);
+  for (dem::BodyState& body : b.bodies) poison(body.pose, 0xCD);
+  for (dem::Pose& pose : b.neighbours.reference_body_pose) poison(pose, 0xCD);
+  save_checkpoint(dir.path() / "ab.ckpt", a.state, 42);
+  save_checkpoint(dir.path() / "cd.ckpt", b, 42);
+  EXPECT_EQ(bytes_of(dir.path() / "ab.ckpt"), bytes_of(dir.path() / "cd.ckpt"));
+}
+
 TEST(Checkpoint, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   const scene_test::TempDir dir;
   Heap a = falling_heap();
