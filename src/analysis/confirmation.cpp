@@ -11,13 +11,19 @@ namespace analysis {
 
 namespace {
 
+// one cell's RMSE of a prediction against the measurement
+struct CellError {
+  std::optional<Phase> phase;  // empty: the whole record
+  Component component;
+  double rmse_N;
+};
+
 // every cell's RMSE of `prediction` against the measurement: the whole record, then each phase
-std::vector<ConfirmedCell> cell_errors(const Record& measured, const Record& prediction,
-                                       const PhaseSegmentation& phases) {
+std::vector<CellError> cell_errors(const Record& measured, const Record& prediction, const PhaseSegmentation& phases) {
   const MetricsTable t = compute_metrics(measured, prediction, phases);
-  std::vector<ConfirmedCell> cells;
+  std::vector<CellError> cells;
   auto add = [&](const PhaseMetrics& p) {
-    for (const ComponentMetrics& m : p.components) cells.push_back({p.phase, m.component, m.rmse_N, 0.0, 0.0, false});
+    for (const ComponentMetrics& m : p.components) cells.push_back({p.phase, m.component, m.rmse_N});
   };
   add(t.whole);
   for (const PhaseMetrics& p : t.phases) add(p);
@@ -64,17 +70,16 @@ Confirmation confirm_on_piles(const Record& measured, const std::vector<PilePred
   const auto k = static_cast<double>(piles.size());
   std::vector<std::vector<double>> changes;  // per cell, one per pile
   for (const PilePredictions& pile : piles) {
-    const std::vector<ConfirmedCell> without = cell_errors(measured, pile.without, phases);
-    const std::vector<ConfirmedCell> with = cell_errors(measured, pile.with, phases);
+    const std::vector<CellError> without = cell_errors(measured, pile.without, phases);
+    const std::vector<CellError> with = cell_errors(measured, pile.with, phases);
     if (out.cells.empty()) {
-      out.cells = without;
-      for (ConfirmedCell& c : out.cells) c.rmse_without_N = 0.0;
+      for (const CellError& e : without) out.cells.push_back({e.phase, e.component});
       changes.resize(out.cells.size());
     }
     for (std::size_t i = 0; i < out.cells.size() && i < without.size() && i < with.size(); ++i) {
-      out.cells[i].rmse_without_N += without[i].rmse_without_N / k;
-      out.cells[i].rmse_with_N += with[i].rmse_without_N / k;
-      changes[i].push_back(with[i].rmse_without_N - without[i].rmse_without_N);
+      out.cells[i].rmse_without_N += without[i].rmse_N / k;
+      out.cells[i].rmse_with_N += with[i].rmse_N / k;
+      changes[i].push_back(with[i].rmse_N - without[i].rmse_N);
     }
   }
   for (std::size_t i = 0; i < out.cells.size(); ++i) {

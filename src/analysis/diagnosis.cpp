@@ -806,14 +806,9 @@ std::vector<PilePredictions> DiagnosisStages::left_out_predictions(const std::ve
   std::vector<PilePredictions> out;
   const std::vector<Record>& runs = a_.replicates;
   for (std::size_t left = 0; left < runs.size(); ++left) {
-    Record centre = runs[left];
-    for (Component c : centre.components()) {
-      std::vector<double>& f = centre.force(c);
-      std::fill(f.begin(), f.end(), 0.0);
-      for (std::size_t r = 0; r < runs.size(); ++r)
-        if (r != left)
-          for (std::size_t i = 0; i < f.size(); ++i) f[i] += runs[r].force(c)[i] / static_cast<double>(runs.size() - 1);
-    }
+    std::vector<Record> others = runs;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(left));
+    const Record centre = band_from_replicates(others, BandKind::mean_std).centre_record();
     ModelContext context = context_;
     context.centre = &centre;
     const Record without = without_terms.empty() ? runs[left]

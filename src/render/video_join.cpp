@@ -11,15 +11,11 @@ extern "C" {
 #include <optional>
 #include <string>
 
+#include "render/av_error.h"
+
 namespace render {
 
 namespace {
-
-std::string av_error(int code) {
-  char buffer[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buffer, sizeof buffer);
-  return buffer;
-}
 
 // one part, open for reading, and its only video stream
 struct InputPart {

@@ -10,17 +10,9 @@ extern "C" {
 #include <cstdio>
 #include <filesystem>
 
+#include "render/av_error.h"
+
 namespace render {
-
-namespace {
-
-std::string av_error(int code) {
-  char buffer[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buffer, sizeof buffer);
-  return buffer;
-}
-
-}  // namespace
 
 struct VideoWriter::Impl {
   std::string path, temp_path;

@@ -7,18 +7,12 @@
 
 #include "analysis/instrumental_effects.h"
 #include "analysis/seeded_random.h"
+#include "two_phases.h"
 
 namespace analysis {
 namespace {
 
-// 10 samples at 1 Hz, two phases of 5 samples each
-PhaseSegmentation two_phases() {
-  PhaseSegmentation p;
-  p.labels.assign(5, Phase::penetration);
-  p.labels.resize(10, Phase::rotate_and_lift);
-  p.intervals = {{Phase::penetration, 0, 5, 0.0, 4.0}, {Phase::rotate_and_lift, 5, 10, 5.0, 9.0}};
-  return p;
-}
+using testing::two_phases;
 
 // a pile's run: the same dig with its own chaos (a seeded +-2 N on every sample)
 Record pile_run(std::uint64_t pile) {

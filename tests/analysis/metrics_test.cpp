@@ -5,6 +5,7 @@
 
 #include "analysis/comparison.h"
 #include "analysis/metrics.h"
+#include "two_phases.h"
 
 namespace analysis {
 namespace {
@@ -18,13 +19,7 @@ Record ten_samples(std::vector<double> fx, std::vector<double> fz) {
   return r;
 }
 
-PhaseSegmentation two_phases() {
-  PhaseSegmentation p;
-  p.labels.assign(5, Phase::penetration);
-  p.labels.resize(10, Phase::rotate_and_lift);
-  p.intervals = {{Phase::penetration, 0, 5, 0.0, 4.0}, {Phase::rotate_and_lift, 5, 10, 5.0, 9.0}};
-  return p;
-}
+using testing::two_phases;
 
 TEST(Metrics, HandComputedCase) {
   const Record measured = ten_samples({0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {-1, -2, -3, -2, -1, 10, 10, 10, 10, 10});
