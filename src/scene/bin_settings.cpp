@@ -9,8 +9,9 @@
 namespace scene {
 namespace {
 
-dem::KinematicPart plate(std::string name, const dem::Vec3& lo_m, const dem::Vec3& hi_m) {
-  return {std::move(name), box_slab(lo_m, hi_m), kPlateMaterial};
+dem::KinematicPart plate(std::string name, const dem::Vec3& lo_m, const dem::Vec3& hi_m,
+                         int material = kPlateMaterial) {
+  return {std::move(name), box_slab(lo_m, hi_m), material};
 }
 
 }  // namespace
@@ -37,6 +38,9 @@ BinBodies read_bin(const Config& cfg) {
   // a typo in mm (20 for 0.020) from building walls metres thick
   s.plate_thickness_m = bin.get<double>("plate_thickness_m", d.plate_thickness_m, Range{0.0, 0.1, false, true},
                                         "m", "thickness of every plate of the bin, floor, pile box and gate");
+  s.frictionless_sides =
+      bin.get<bool>("frictionless_sides", d.frictionless_sides, {}, "",
+                    "side plates without friction (the half domain's mirror material): a slice of a wide bin");
   const Config box = cfg.section("pile_box");
   s.box_length_m = box.get<double>("length_m", d.box_length_m, Range::positive(), "m",
                                    "distance between the inner faces of the pile box's two plates (paper: 0.40)");
@@ -72,8 +76,9 @@ BinBodies read_bin(const Config& cfg) {
   const double h = s.wall_height_m;
   dem::KinematicBody body{"bin", {}};
   body.parts.push_back(plate("floor", {x0 - t, y0 - t, -t}, {x1 + t, y1 + t, 0.0}));
-  body.parts.push_back(plate("side_minus_y", {x0 - t, y0 - t, 0.0}, {x1 + t, y0, h}));
-  body.parts.push_back(plate("side_plus_y", {x0 - t, y1, 0.0}, {x1 + t, y1 + t, h}));
+  const int side = s.frictionless_sides ? kSymmetryMaterial : kPlateMaterial;
+  body.parts.push_back(plate("side_minus_y", {x0 - t, y0 - t, 0.0}, {x1 + t, y0, h}, side));
+  body.parts.push_back(plate("side_plus_y", {x0 - t, y1, 0.0}, {x1 + t, y1 + t, h}, side));
   body.parts.push_back(plate("end_minus_x", {x0 - t, y0, 0.0}, {x0, y1, h}));
   body.parts.push_back(plate("end_plus_x", {x1, y0, 0.0}, {x1 + t, y1, h}));
   // the back plate never moves: part of the static bin

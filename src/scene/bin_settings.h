@@ -1,5 +1,5 @@
 // The soil bin of Nezami et al. (2007) (docs/scene-format.md, sections `bin` and
-// `pile_box`): a floor, two frictional side plates, two end walls and the pile box,
+// `pile_box`): a floor, two side plates (frictional, or frictionless for a slice), two end walls and the pile box,
 // built as kinematic bodies of thin convex slabs of material kPlateMaterial.
 //
 // World frame: x along the bin, y across it, z up; the floor's top face is z = 0 and
@@ -29,6 +29,9 @@ struct BinSettings {
   double plate_thickness_m = 0.02;  // every slab, floor included
   double box_length_m = 0.40;       // between the pile box plates' inner faces (paper)
   double box_start_x_m = 0.40;      // inner face of the box's back plate (+x side)
+  // side plates of the frictionless mirror material: a slice of an infinitely wide bin (the
+  // slope study's cheap piles, docs/validation.md) instead of the paper's frictional plates
+  bool frictionless_sides = false;
 };
 
 struct BinBodies {

@@ -73,7 +73,9 @@ PileFigures measure_pile(const dem::Model& model, const dem::State& state, const
   f.particles = static_cast<int>(state.particles.size());
   f.height_m = height_m;
   const double clear = 2.0 * largest_size_m;
-  const double y0 = half_domain ? 0.0 : bin.inner_min_y_m + clear, y1 = bin.inner_max_y_m - clear;
+  // frictionless side plates hold no grain back: the slice's whole width is measured
+  const double side_clear = bin.settings.frictionless_sides ? 0.0 : clear;
+  const double y0 = half_domain ? 0.0 : bin.inner_min_y_m + side_clear, y1 = bin.inner_max_y_m - side_clear;
   // the slope's face reaches back into the box (the crest recedes as the box empties), so the
   // profile runs from the end wall to the box's back plate and the height band picks the face
   const std::vector<SurfacePoint> profile =

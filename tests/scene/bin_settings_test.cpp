@@ -115,6 +115,16 @@ TEST(BinSettings, EveryPartIsAConvexThinPlateOfPlateMaterial) {
     }
 }
 
+TEST(BinSettings, FrictionlessSidesGiveOnlyTheSidePlatesTheMirrorMaterial) {
+  const scene::BinBodies bin = scene::read_bin(Config::parse("bin: {frictionless_sides: true}\n", "s.yaml"));
+  for (const auto& body : bin.bodies)
+    for (const auto& p : body.parts) {
+      SCOPED_TRACE(p.name);
+      const bool side = p.name == "side_minus_y" || p.name == "side_plus_y";
+      EXPECT_EQ(p.material, side ? scene::kSymmetryMaterial : scene::kPlateMaterial);
+    }
+}
+
 TEST(BinSettings, SetOverridesChangeTheBin) {
   scene_test::TempDir dir;
   const auto file = dir.write("s.yaml", "bin: {width_m: 0.60}\n");
@@ -180,7 +190,7 @@ TEST(BinSettings, EveryKeyIsDocumented) {
   const std::string doc = scene_test::read_text(kSource / "docs" / "scene-format.md");
   ASSERT_FALSE(doc.empty());
   const auto keys = cfg.documented_keys();
-  ASSERT_EQ(keys.size(), 6u);
+  ASSERT_EQ(keys.size(), 7u);
   for (const auto& k : keys)
     EXPECT_NE(doc.find("`" + k.path + "`"), std::string::npos) << k.path << " is not in docs/scene-format.md";
 }

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The slope study of docs/validation.md (section 1): piles of scenes/slope/slice-H023.yaml
+# (the paper's grains in a 0.06 m slice between frictionless side plates) for each arm and
+# seed, then a table of the slope (mean +- standard error over seeds) per arm.
+#
+#   scripts/slope-study.sh [--jobs N] [--seeds "1 2 3 4 5"] [--arms "base damping_0.3"] [--out DIR]
+#
+# Every pile is cached (output/cache/piles, keyed by everything that shapes it) and its
+# partial checkpoint is continued, so a killed study is resumed by running it again. Each
+# pile runs on one thread; --jobs piles run side by side (default 1). Writes
+# DIR/ARM/seed-S/pile.json and DIR/slope-study.md (default DIR: output/slope-study).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# arm name -> scene overrides (several separated by spaces)
+declare -A ARM_SETS=(
+  [base]=""
+  [damping_0.1]="contact.particle_particle.damping_ratio=0.1 contact.particle_plate.damping_ratio=0.1"
+  [damping_0.3]="contact.particle_particle.damping_ratio=0.3 contact.particle_plate.damping_ratio=0.3"
+  # ten times the Winkler stiffness (KN and KS) with the step over sqrt(10): vertices and edges stiffer
+  [stiff_x10]="contact.particle_particle.normal_stiffness_N_m=1.30e6 contact.particle_particle.shear_stiffness_N_m=1.02e6 contact.particle_plate.normal_stiffness_N_m=1.30e6 contact.particle_plate.shear_stiffness_N_m=1.02e6 time_step_s=3.845e-5"
+  [rolling_0.1]="contact.particle_particle.rolling_resistance=0.1 contact.particle_plate.rolling_resistance=0.1"
+)
+ARM_ORDER="base damping_0.1 damping_0.3 stiff_x10 rolling_0.1"
+
+jobs=1
+seeds="1 2 3 4 5"
+arms="$ARM_ORDER"
+out=output/slope-study
+bucketdem=${BUCKETDEM:-build/bucketdem}
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --jobs) jobs=$2; shift 2 ;;
+    --seeds) seeds=$2; shift 2 ;;
+    --arms) arms=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    -h|--help) sed -n 2,11p "$0"; exit 0 ;;
+    *) echo "slope-study.sh: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+for arm in $arms; do
+  [ -n "${ARM_SETS[$arm]+x}" ] || { echo "slope-study.sh: unknown arm '$arm' (arms: $ARM_ORDER)" >&2; exit 2; }
+done
+
+one_pile() {  # arm seed
+  local dir="$out/$1/seed-$2" sets=()
+  for s in ${ARM_SETS[$1]}; do sets+=(--set "$s"); done
+  [ -f "$dir/pile.json" ] && return 0
+  "$bucketdem" run scenes/slope/slice-H023.yaml --pile-only --threads 1 --force --out "$dir" \
+    --set seed="$2" "${sets[@]}" > "$dir.log" 2>&1 || { echo "pile $1 seed $2 failed: $dir.log" >&2; return 1; }
+  echo "pile $1 seed $2: $(python3 -c 'import json,sys; p=json.load(open(sys.argv[1])); print(p["particles"], "grains,", round(p["slope_deg"],2), "deg")' "$dir/pile.json")"
+}
+
+mkdir -p "$out"
+running=0
+status=0
+for arm in $arms; do
+  for seed in $seeds; do
+    mkdir -p "$out/$arm"
+    one_pile "$arm" "$seed" &
+    running=$((running + 1))
+    if [ "$running" -ge "$jobs" ]; then wait -n || status=1; running=$((running - 1)); fi
+  done
+done
+while [ "$running" -gt 0 ]; do wait -n || status=1; running=$((running - 1)); done
+python3 scripts/slope-study-table.py "$out" --arms $arms > "$out/slope-study.md"
+cat "$out/slope-study.md"
+exit "$status"
