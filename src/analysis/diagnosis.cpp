@@ -342,6 +342,7 @@ class DiagnosisStages {
                                                     const std::vector<std::string>& with_terms) const;
   void confirm_selection();
   void collect_detection_limits(const std::vector<std::string>& names);
+  void collect_profiles();
   void demote_unconfirmed(const std::vector<std::string>& kept, const std::vector<std::string>& kept_terms);
   Record extend_and_confirm();
   void finish(const Record& extended);
@@ -882,6 +883,23 @@ void DiagnosisStages::demote_unconfirmed(const std::vector<std::string>& kept, c
     if (std::find(kept.begin(), kept.end(), n.effect) != kept.end()) n.parameters = effect_parameters(current_, n.effect);
 }
 
+// Each physical candidate's profile, the record's confirmed instrumental terms refitted at
+// every value (options.profiles: a campaign's joint fit)
+void DiagnosisStages::collect_profiles() {
+  if (!options_.profiles) return;
+  auto model = std::make_shared<RecordModel>(a_, centre_, weights_, chaos_, responses_, context_);
+  std::vector<std::string> nuisance;
+  for (std::size_t k = 0; k < selected_.size(); ++k)
+    if (find_effect(selected_[k])->kind == EffectKind::instrumental) nuisance.push_back(selected_terms_[k]);
+  for (const CandidateResult& c : d_.screening) {
+    if (c.kind != EffectKind::physical || !c.fit) continue;
+    std::vector<std::string> terms{c.effect};
+    terms.insert(terms.end(), nuisance.begin(), nuisance.end());
+    const ModelFit fit = fit_terms(terms);
+    d_.profiles.push_back(make_profile(model, c.effect, nuisance, *parameter(fit, c.effect)));
+  }
+}
+
 // The selected model's forces; with physical effects among them and confirmation asked for, a
 // full run at their fitted values on every probe pile (the instrumental terms refitted on it)
 Record DiagnosisStages::extend_and_confirm() {
@@ -969,11 +987,12 @@ Diagnosis DiagnosisStages::run() {
   if (!d_.baseline_comparison.any_significant) {
     d_.verdict = spikes || time_lag ? Verdict::cause_found : Verdict::no_significant_discrepancy;
     d_.messages.push_back("the measurement lies within the baseline's scatter and the noise: no candidate is fitted");
-    if (options_.detection_limits) {
+    if (options_.detection_limits || options_.profiles) {
       prepare(screening_runs(names));
       for (const std::string& name : names) screen_candidate(name);
     }
     collect_detection_limits(names);
+    collect_profiles();
     finish(centre_);
     return std::move(d_);
   }
@@ -982,6 +1001,7 @@ Diagnosis DiagnosisStages::run() {
   collect_detection_limits(names);
   forward_selection();
   confirm_selection();
+  collect_profiles();
   finish(extend_and_confirm());
   conclude(spikes || time_lag);
   return std::move(d_);

@@ -51,6 +51,7 @@
 #include "analysis/confirmation.h"
 #include "analysis/effect_catalogue.h"
 #include "analysis/effect_model_fit.h"
+#include "analysis/effect_profile.h"
 #include "analysis/measured_metadata.h"
 #include "analysis/metrics.h"
 #include "analysis/physical_response.h"
@@ -108,6 +109,10 @@ struct DiagnosisOptions {
   // physical ones (their probe runs); the instrumental ones' limits cost no run and are
   // always given
   bool detection_limits = false;
+  // keep each screened physical candidate's fit profile (Diagnosis::profiles), with the
+  // instrumental terms the record's own diagnosis confirmed as its nuisance terms: what a
+  // campaign fits jointly (campaign_diagnosis.h). Screens every candidate like detection_limits
+  bool profiles = false;
 };
 
 struct DiagnosisInput {
@@ -218,6 +223,7 @@ struct Diagnosis {
   // with sigma from the scatter, the smallest effect this measurement and these runs can show
   double min_significance = 3.0;
   std::vector<std::string> messages;     // skipped candidates, notes
+  std::vector<EffectProfile> profiles;   // options.profiles: one per physical candidate fitted
 };
 
 // What measures an effect directly (for ambiguity messages).

@@ -10,17 +10,33 @@
 
 namespace analysis {
 
-namespace {
-
 std::string phase_label(std::optional<Phase> p) { return p ? std::string(phase_name(*p)) : "whole record"; }
-
-// the detection limit: the parameter must lie this far from its baseline value to be named
-double named_beyond(const ParameterEstimate& p, double min_significance) { return min_significance * p.sigma; }
 
 scene::Json parameter_json(const ParameterEstimate& p) {
   return scene::Json{{"name", p.name},         {"value", p.value}, {"sigma", p.sigma},
                      {"baseline", p.baseline}, {"unit", p.unit},   {"extrapolated", p.extrapolated}};
 }
+
+scene::Json confirmation_json(const Confirmation& c) {
+  scene::Json cells = scene::Json::array();
+  for (const ConfirmedCell& cell : c.cells)
+    cells.push_back(scene::Json{{"phase", phase_label(cell.phase)},
+                                {"component", std::string(component_name(cell.component))},
+                                {"rmse_without_N", cell.rmse_without_N},
+                                {"rmse_with_N", cell.rmse_with_N},
+                                {"change_sigma_N", cell.change_sigma_N},
+                                {"scatter_N", cell.scatter_N},
+                                {"worse", cell.worse}});
+  return scene::Json{{"effect", c.effect},     {"term", c.term},   {"method", c.method},
+                     {"piles", c.piles},       {"confirmed", c.confirmed},
+                     {"lowers_named_error", c.lowers_named_error}, {"reason", c.reason},
+                     {"cells", cells}};
+}
+
+namespace {
+
+// the detection limit: the parameter must lie this far from its baseline value to be named
+double named_beyond(const ParameterEstimate& p, double min_significance) { return min_significance * p.sigma; }
 
 scene::Json screened_parameter_json(const ParameterEstimate& p, double min_significance) {
   scene::Json j = parameter_json(p);
@@ -54,22 +70,6 @@ scene::Json effect_json(const NamedEffect& n) {
                                   {"sign", n.evidence.mean_residual_N > 0 ? "simulation too low" : "simulation too high"},
                                   {"rmse_before_N", n.evidence.rmse_baseline_N},
                                   {"rmse_after_N", n.evidence.rmse_extended_N}}}};
-}
-
-scene::Json confirmation_json(const Confirmation& c) {
-  scene::Json cells = scene::Json::array();
-  for (const ConfirmedCell& cell : c.cells)
-    cells.push_back(scene::Json{{"phase", phase_label(cell.phase)},
-                                {"component", std::string(component_name(cell.component))},
-                                {"rmse_without_N", cell.rmse_without_N},
-                                {"rmse_with_N", cell.rmse_with_N},
-                                {"change_sigma_N", cell.change_sigma_N},
-                                {"scatter_N", cell.scatter_N},
-                                {"worse", cell.worse}});
-  return scene::Json{{"effect", c.effect},     {"term", c.term},   {"method", c.method},
-                     {"piles", c.piles},       {"confirmed", c.confirmed},
-                     {"lowers_named_error", c.lowers_named_error}, {"reason", c.reason},
-                     {"cells", cells}};
 }
 
 // each chosen effect against the model before it, on piles the fit never saw

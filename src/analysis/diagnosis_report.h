@@ -26,6 +26,11 @@ std::vector<std::string> write_diagnosis_plots(const DiagnosisReportInput& input
 // a scene that extends `base_scene` with the overrides ("a.b.c=value" -> nested keys)
 std::string extended_scene_text(const std::filesystem::path& base_scene, const std::filesystem::path& written_to,
                                 const std::vector<std::string>& overrides);
+// pieces of the JSON, shared with the campaign's report (campaign_report.h)
+scene::Json parameter_json(const ParameterEstimate& p);
+scene::Json confirmation_json(const Confirmation& c);
+// "whole record" or the phase's name
+std::string phase_label(std::optional<Phase> p);
 // one line for the terminal: the verdict and the named effects
 std::string diagnosis_summary(const Diagnosis& diagnosis);
 

@@ -162,7 +162,9 @@ void inflate_by_sensitivity(const Setup& s, const Evaluation& e, const std::vect
 
 }  // namespace
 
-ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::string>& effects) {
+namespace {
+
+Setup make_setup(const ModelContext& context, const std::vector<std::string>& effects) {
   Setup s{context, scored_samples(context), {}, {}};
   for (Component c : context.measured->components())
     if (context.centre->has(c)) s.components.push_back(c);
@@ -194,15 +196,14 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
     }
   }
   if (s.samples.size() < 20) throw std::invalid_argument("model fit: too few samples");
+  return s;
+}
 
-  // physical thetas: grid over the catalogue range, then Brent (Boost.Math) around the best
-  // grid point; two thetas by coordinate descent (three sweeps)
+// physical thetas: grid over the catalogue range, then Brent (Boost.Math) around the best
+// grid point; two thetas by coordinate descent (three sweeps)
+std::vector<double> best_thetas(const Setup& s, const std::vector<const EffectInfo*>& infos) {
   std::vector<double> thetas;
-  std::vector<const EffectInfo*> infos;
-  for (const std::string& name : s.physical) {
-    infos.push_back(find_effect(name));
-    thetas.push_back(context.responses.at(name)->baseline);
-  }
+  for (const std::string& name : s.physical) thetas.push_back(s.context.responses.at(name)->baseline);
   for (int sweep = 0; sweep < (s.physical.size() > 1 ? 3 : 1); ++sweep)
     for (std::size_t j = 0; j < s.physical.size(); ++j) {
       auto rss_at = [&](double theta) {
@@ -211,9 +212,9 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
         return evaluate(s, t).rss;
       };
       const double lo = infos[j]->min, hi = infos[j]->max;
-      const double step = (hi - lo) / (context.grid_points - 1);
+      const double step = (hi - lo) / (s.context.grid_points - 1);
       double best = thetas[j], best_rss = rss_at(best);
-      for (int g = 0; g < context.grid_points; ++g) {
+      for (int g = 0; g < s.context.grid_points; ++g) {
         const double theta = lo + g * step;
         const double r = rss_at(theta);
         if (r < best_rss) best = theta, best_rss = r;
@@ -225,7 +226,14 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
                                  .first;
       thetas[j] = rss_at(refined) < best_rss ? refined : best;
     }
+  return thetas;
+}
 
+// the fit at these physical thetas: its score, and each parameter's value and sigma (the
+// physical ones' from the profiled RSS's curvature when `physical_sigmas`, otherwise 0: held)
+ModelFit describe_fit(const Setup& s, const std::vector<const EffectInfo*>& infos, const std::vector<double>& thetas,
+                      const std::vector<std::string>& effects, bool physical_sigmas) {
+  const ModelContext& context = s.context;
   Evaluation e = evaluate(s, thetas);
   ModelFit fit;
   fit.effects = effects;
@@ -250,18 +258,20 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
 
   for (std::size_t j = 0; j < s.physical.size(); ++j) {
     const PhysicalResponse& response = *context.responses.at(s.physical[j]);
-    // curvature of the profiled RSS, over 2 % of the range each side
-    const double h = 0.02 * (infos[j]->max - infos[j]->min);
-    auto rss_at = [&](double theta) {
-      std::vector<double> t = thetas;
-      t[j] = theta;
-      return evaluate(s, t).rss;
-    };
-    const double curvature = (rss_at(thetas[j] - h) - 2.0 * fit.rss + rss_at(thetas[j] + h)) / (h * h);
     ParameterEstimate p;
     p.name = s.physical[j];
     p.value = thetas[j];
-    p.sigma = curvature > 0.0 ? std::sqrt(2.0 * sigma2 / curvature * inflation) : std::numeric_limits<double>::infinity();
+    if (physical_sigmas) {
+      // curvature of the profiled RSS, over 2 % of the range each side
+      const double h = 0.02 * (infos[j]->max - infos[j]->min);
+      auto rss_at = [&](double theta) {
+        std::vector<double> t = thetas;
+        t[j] = theta;
+        return evaluate(s, t).rss;
+      };
+      const double curvature = (rss_at(thetas[j] - h) - 2.0 * fit.rss + rss_at(thetas[j] + h)) / (h * h);
+      p.sigma = curvature > 0.0 ? std::sqrt(2.0 * sigma2 / curvature * inflation) : std::numeric_limits<double>::infinity();
+    }
     p.baseline = response.baseline;
     p.unit = infos[j]->unit;
     p.extrapolated = thetas[j] < response.probe_min() - 1e-12 || thetas[j] > response.probe_max() + 1e-12;
@@ -278,6 +288,29 @@ ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::st
     }
   if (context.chaos != nullptr && context.weights != nullptr) inflate_by_sensitivity(s, e, infos, thetas, inflation, fit);
   return fit;
+}
+
+std::vector<const EffectInfo*> physical_infos(const Setup& s) {
+  std::vector<const EffectInfo*> infos;
+  for (const std::string& name : s.physical) infos.push_back(find_effect(name));
+  return infos;
+}
+
+}  // namespace
+
+ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::string>& effects) {
+  const Setup s = make_setup(context, effects);
+  const std::vector<const EffectInfo*> infos = physical_infos(s);
+  return describe_fit(s, infos, best_thetas(s, infos), effects, true);
+}
+
+ModelFit fit_effect_model_at(const ModelContext& context, const std::vector<std::string>& effects,
+                             const std::vector<double>& physical_values) {
+  const Setup s = make_setup(context, effects);
+  if (physical_values.size() != s.physical.size())
+    throw std::invalid_argument("model fit: " + std::to_string(physical_values.size()) + " values for " +
+                                std::to_string(s.physical.size()) + " physical effects");
+  return describe_fit(s, physical_infos(s), physical_values, effects, false);
 }
 
 }  // namespace analysis

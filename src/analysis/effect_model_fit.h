@@ -76,6 +76,12 @@ struct ModelContext {
 // Throws std::invalid_argument for an unknown or unavailable effect.
 ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::string>& effects);
 
+// The same model with its physical parameters held at `physical_values` (in the order of the
+// physical effects among `effects`) and only the instrumental ones fitted; the held
+// parameters' sigmas are 0 (a profile of the fit: campaign_diagnosis.h)
+ModelFit fit_effect_model_at(const ModelContext& context, const std::vector<std::string>& effects,
+                             const std::vector<double>& physical_values);
+
 // the samples scored (indices into the grid)
 std::vector<std::size_t> scored_samples(const ModelContext& context);
 

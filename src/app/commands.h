@@ -25,6 +25,7 @@ int render_command(const Args& args);   // render_command.cpp
 int compare_command(const Args& args);     // compare_command.cpp
 int synthesize_command(const Args& args);  // synthesize_command.cpp
 int diagnose_command(const Args& args);    // diagnose_command.cpp
+int diagnose_campaign_command(const Args& args);  // diagnose_campaign_command.cpp
 int campaign_command(const Args& args);    // campaign_command.cpp
 int keys_command(const Args& args);        // keys_command.cpp
 

@@ -14,11 +14,10 @@
 #include "analysis/measured_data.h"
 #include "analysis/prediction_band.h"
 #include "app/analysis_command_support.h"
-#include "app/cached_scene_simulator.h"
+#include "app/diagnosis_setup.h"
 #include "app/commands.h"
 #include "app/executor_options.h"
 #include "app/cli.h"
-#include "app/scene_effect_values.h"
 #include "scene/json_file.h"
 #include "scene/input_error.h"
 #include "dem/step.h"
@@ -115,59 +114,6 @@ void add_options(CLI::App& app, DiagnoseCommandLine& c) {
   add_executor_options(app, c.run_on);
 }
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-// the re-simulations: in this process, or through the executor (made at once where the
-// diagnosis knows them in advance)
-void set_simulator(analysis::DiagnosisInput& input, SceneRequests requests, const ExecutorOptions& run_on) {
-  if (!run_on.spawns_runs()) {
-    input.simulator = cached_scene_simulator(requests);
-    return;
-  }
-  requests.threads = threads_per_run(run_on, requests.threads);
-  auto runs = std::make_shared<ExecutorRuns>(make_executor(run_on, requests.threads, requests.runs_dir / "slurm"),
-                                             requests.threads, requests.runs_dir, run_on.retry);
-  input.simulator = executor_scene_simulator(requests, runs);
-  input.prepare_runs = executor_scene_batch(requests, runs);
-}
-
-// what the baseline runs give the diagnosis
-struct Baseline {
-  std::vector<analysis::Record> records;
-  std::vector<double> unit_weights;                   // the runs' piles
-  std::vector<std::string> overrides;                 // the first run's, its seed left out
-  std::vector<std::vector<std::string>> pile_seeds;  // "seed=N" of the first probe_piles runs
-  std::set<std::string> seeds;                       // "seed=N" of every run
-};
-
-Baseline load_baseline(const std::vector<std::string>& runs, long long probe_piles) {
-  Baseline b;
-  auto is_seed = [](const std::string& o) { return o.rfind("seed=", 0) == 0; };
-  for (const std::string& r : runs) {
-    analysis::SimulationRun run = analysis::load_run(r);
-    const auto seed_override = std::find_if(run.metadata.overrides.begin(), run.metadata.overrides.end(), is_seed);
-    if (b.records.empty()) {
-      b.overrides = run.metadata.overrides;
-      std::erase_if(b.overrides, is_seed);
-    }
-    // a run's seed: its override, else the one run.json records; a run without one is skipped as a probe pile
-    std::optional<std::string> seed;
-    if (seed_override != run.metadata.overrides.end()) seed = *seed_override;
-    else if (run.metadata.seed) seed = "seed=" + std::to_string(*run.metadata.seed);
-    if (seed && static_cast<long long>(b.pile_seeds.size()) < probe_piles) b.pile_seeds.push_back({*seed});
-    if (seed) b.seeds.insert(*seed);
-    if (run.metadata.pile.bulk_unit_weight_kN_m3) b.unit_weights.push_back(*run.metadata.pile.bulk_unit_weight_kN_m3);
-    b.records.push_back(std::move(run.record));
-  }
-  return b;
-}
-
 void write_diagnosis(const DiagnoseCommandLine& c, const analysis::DiagnosisReportInput& report,
                      const std::filesystem::path& out_dir) {
   const analysis::Diagnosis& d = *report.diagnosis;
@@ -196,48 +142,22 @@ int diagnose_command(const Args& args) {
   set_up_command(app, kFooter);
   add_options(app, c);
   if (parse_command_line(app, args)) return kExitOk;
-  const std::vector<std::string> candidates = split_list(c.candidates);
-  for (const std::string& name : candidates)
-    if (!analysis::find_effect(name)) throw usage_error("--candidates: " + analysis::unknown_effect_message(name));
-  if (!c.scene.empty() && !std::filesystem::exists(c.scene))
-    throw scene::InputError("--scene " + c.scene + ": no such file");
+  const std::vector<std::string> candidates = split_candidates(c.candidates);
   const std::filesystem::path out_dir =
       c.out.empty() ? std::filesystem::path("output/diagnose") / std::filesystem::path(c.measured.front()).stem()
                     : std::filesystem::path(c.out);
-  std::vector<analysis::MeasuredData> series;
-  for (const std::string& m : c.measured) series.push_back(analysis::load_measured(m));
-  const Baseline baseline = load_baseline(c.runs, c.probe_piles);
-  const analysis::AlignedComparison aligned = analysis::align_for_comparison(series, baseline.records);
-  analysis::DiagnosisInput input;
-  input.aligned = &aligned;
-  input.metadata = analysis::series_metadata(series);
-  if (!baseline.unit_weights.empty()) {
-    const analysis::ReplicateSpread spread = analysis::replicate_spread(baseline.unit_weights, series.size());
-    input.simulated_bulk_unit_weight_kN_m3 = spread.mean;
-    input.simulated_bulk_unit_weight_scatter_kN_m3 = spread.next_sigma;
-  }
-  input.candidates = candidates;
-  input.probe_piles = baseline.pile_seeds;
-  for (long long seed = 100001; static_cast<long long>(input.confirmation_piles.size()) < c.confirm_piles; ++seed)
-    if (!baseline.seeds.contains("seed=" + std::to_string(seed)))
-      input.confirmation_piles.push_back({"seed=" + std::to_string(seed)});
-  // physical candidates: the scene re-run with the first baseline run's overrides and
-  // seed plus the candidate's; each run in its own folder, reused when complete
-  if (!c.scene.empty()) {
-    input.scene_values = scene_effect_values(c.scene, baseline.overrides);
-    const SceneRequests requests{c.scene, baseline.overrides,
-                                 c.runs_dir.empty() ? out_dir / "runs" : std::filesystem::path(c.runs_dir), c.cache,
-                                 c.threads, true, std::vector<std::filesystem::path>(c.runs.begin(), c.runs.end())};
-    set_simulator(input, requests, c.run_on);
-  }
+  DiagnosisSetup setup{c.measured, c.runs, c.scene,
+                       c.runs_dir.empty() ? out_dir / "runs" : std::filesystem::path(c.runs_dir), c.cache, c.threads,
+                       c.probe_piles, c.confirm_piles, candidates, c.run_on};
+  const std::unique_ptr<PreparedDiagnosis> prepared = prepare_diagnosis(setup);
   analysis::DiagnosisOptions options;
   options.max_effects = static_cast<std::size_t>(c.max_effects);
   options.max_probe_extensions = static_cast<std::size_t>(c.probe_extensions);
   options.weighted = !c.unweighted;
   options.confirm_on_new_piles = c.confirm_piles > 0;
   options.detection_limits = c.detection_limits;
-  const analysis::Diagnosis d = analysis::diagnose(input, options);
-  write_diagnosis(c, {joined(c.measured), c.runs, &aligned, &d}, out_dir);
+  const analysis::Diagnosis d = analysis::diagnose(prepared->input, options);
+  write_diagnosis(c, {joined(c.measured), c.runs, &prepared->aligned, &d}, out_dir);
   return kExitOk;
 }
 

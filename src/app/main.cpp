@@ -28,6 +28,8 @@ const Command kCommands[] = {
     {"compare", "a measured record against simulation runs: metrics, scatter band, report", app::compare_command},
     {"synthesize", "measured-format data from a run with hidden instrumental effects", app::synthesize_command},
     {"diagnose", "name the cause of a disagreement from the effect catalogue", app::diagnose_command},
+    {"diagnose-campaign", "diagnose records of several series together: shared physical effects",
+     app::diagnose_campaign_command},
     {"calibrate", "fit physical parameters to measured records by re-simulation (NLopt)", app::calibrate_command},
     {"keys", "list the keys a scene may set: type, default, range, unit, meaning (markdown)", app::keys_command},
 };

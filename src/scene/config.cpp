@@ -293,6 +293,24 @@ std::string Config::get_choice(std::string_view path, const std::string& fallbac
           "expected one of " + listed + ", got \"" + value + "\"" + (near.empty() ? "" : " (did you mean " + near + "?)"));
 }
 
+namespace {
+
+// a path as written at `n`, relative to the file that says it (so a scene and its assets move
+// together); it must exist as a file, or as a directory
+fs::path resolved_path(const ConfigNode& n, const std::string& path, bool directory) {
+  const std::string text = convert<std::string>(n, path, {});
+  const fs::path written(text);
+  const fs::path resolved = (written.is_absolute() || n.origin.file.empty())
+                                ? written
+                                : (fs::path(n.origin.file).parent_path() / written).lexically_normal();
+  if (directory ? !fs::is_directory(resolved) : !fs::is_regular_file(resolved))
+    fail_at(n.origin, path, std::string("cannot find the ") + (directory ? "directory" : "file") + " '" + text +
+                                "' (looked for " + resolved.string() + ")");
+  return resolved;
+}
+
+}  // namespace
+
 std::optional<fs::path> Config::get_file(std::string_view path, std::string_view description) const {
   return resolve_file(path, description, false);
 }
@@ -310,16 +328,23 @@ std::optional<fs::path> Config::resolve_file(std::string_view path, std::string_
     return std::nullopt;
   }
   found.node->used = true;
-  const std::string text = convert<std::string>(*found.node, full_path(path), {});
-  const fs::path written(text);
-  // relative to the file that says it, so a scene and its assets move together
-  const fs::path resolved = (written.is_absolute() || found.node->origin.file.empty())
-                                ? written
-                                : (fs::path(found.node->origin.file).parent_path() / written).lexically_normal();
-  if (!fs::is_regular_file(resolved))
-    fail_at(found.node->origin, full_path(path),
-            "cannot find the file '" + text + "' (looked for " + resolved.string() + ")");
-  return resolved;
+  return resolved_path(*found.node, full_path(path), false);
+}
+
+std::vector<fs::path> Config::require_paths(std::string_view path, bool directories,
+                                            std::string_view description) const {
+  record({join(doc_prefix_, path), directories ? "directory path or list of them" : "file path or list of them", "",
+          "", "", std::string(description), true});
+  const Lookup found = lookup(path);
+  const char* what = directories ? "a directory path or a list of them" : "a file path or a list of them";
+  if (!found.node) fail_at(found.nearest, full_path(path), std::string("missing required key (") + what + ")");
+  found.node->used = true;
+  if (found.node->kind != ConfigNode::Kind::Sequence) return {resolved_path(*found.node, full_path(path), directories)};
+  if (found.node->items.empty()) fail_at(found.node->origin, full_path(path), std::string("expected ") + what + ", got an empty list");
+  std::vector<fs::path> out;
+  for (std::size_t i = 0; i < found.node->items.size(); ++i)
+    out.push_back(resolved_path(found.node->items[i], full_path(path) + "[" + std::to_string(i) + "]", directories));
+  return out;
 }
 
 bool Config::has(std::string_view path) const {

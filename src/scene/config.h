@@ -69,6 +69,10 @@ class Config {
   // (relative to the working directory when it came from the command line).
   std::optional<std::filesystem::path> get_file(std::string_view path, std::string_view description = {}) const;
   std::filesystem::path require_file(std::string_view path, std::string_view description = {}) const;
+  // One path or a list of them (at least one), each resolved like get_file; each must be an
+  // existing file, or with `directories` an existing directory.
+  std::vector<std::filesystem::path> require_paths(std::string_view path, bool directories,
+                                                   std::string_view description = {}) const;
 
   bool has(std::string_view path) const;
   // A view of the map at path (absent: an empty section whose gets return defaults).
