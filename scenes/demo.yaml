@@ -20,5 +20,6 @@ dig:
 output:
   snapshot_interval_s: 0.5   # s
 render:
+  camera: dig_window         # the pile and the bucket's path, fixed (docs/rendering.md)
   snapshot_times_s: [0, 2, 4, 6, 8, 10]   # s since first contact: the demo's Figure 10
   video_fps: 20

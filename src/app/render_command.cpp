@@ -21,6 +21,7 @@
 #include "analysis/preprocessing.h"
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/dig_window.h"
 #include "app/exit_codes.h"
 #include "app/measured_plot_samples.h"
 #include "app/run_settings.h"
@@ -243,6 +244,9 @@ RunRedraw::RunRedraw(const Request& request) : request_(request), run_(redraw_se
   t1_ = simulated_.back().time_s;
   if (!measured_.empty()) t0_ = std::min(t0_, measured_.front().time_s), t1_ = std::max(t1_, measured_.back().time_s);
   force_range_ = starting_plot_force_range_N(run_.render, model_, bucket_body_);
+  // the dig's start: the line through forces.csv's first rows at dig time 0, where the run began
+  if (const std::optional<scene::PlanarPose> start = bucket_pose_at(forces_, 0.0))
+    run_.render = with_dig_window(run_.render, run_, *start);
   force_range_ = render::grow_force_range_N(render::grow_force_range_N(force_range_, simulated_), measured_);
 }
 

@@ -66,9 +66,11 @@ RenderOutputSettings read_render_output_settings(const scene::Config& cfg) {
                     {{"side", render::CameraPreset::side},
                      {"three_quarter", render::CameraPreset::three_quarter},
                      {"follow_tool", render::CameraPreset::follow_tool},
+                     {"dig_window", render::CameraPreset::window},
                      {"free", render::CameraPreset::free}},
-                    "side: along y, orthographic (Figure 10); three_quarter; follow_tool: side view around the bucket; "
-                    "free: render.free_camera");
+                    "side: along y, orthographic, the whole bin; three_quarter; follow_tool: side view around the "
+                    "bucket; dig_window: side view of the pile and the bucket's path, fixed (Figure 10; the pile "
+                    "stage: as side); free: render.free_camera");
   const scene::Config cam = cfg.section("free_camera");
   v.free_camera.eye_m = cam.get<dem::Vec3>("eye_m", dv.free_camera.eye_m, {}, "m", "camera position (camera: free)");
   v.free_camera.target_m = cam.get<dem::Vec3>("target_m", dv.free_camera.target_m, {}, "m", "point looked at");
@@ -109,7 +111,9 @@ RenderOutputSettings read_render_output_settings(const scene::Config& cfg) {
   v.plot_fraction = cfg.get<double>("plot_fraction", dv.plot_fraction, Range::closed(0.1, 0.6), {},
                                     "share of the image height (bottom) or width (right) given to the plot");
   v.time_stamp = cfg.get<bool>("time_stamp", dv.time_stamp, {}, {}, "\"T = 8.8 s\" (time since first contact)");
-  v.scale_bar = cfg.get<bool>("scale_bar", dv.scale_bar, {}, {}, "10 cm scale bar");
+  v.scale_bar = cfg.get<bool>("scale_bar", dv.scale_bar, {}, {},
+                             "scale bar of 1, 2 or 5 x 10^k m (at most 15 % of the view's width), labelled in m; "
+                             "orthographic views only");
   v.legend = cfg.get<bool>("legend", dv.legend, {}, {}, "legend of shapes or colour bar");
   if (const auto font = cfg.get_file("font", "TrueType font of all text (default: DejaVu Sans)")) v.font_path = font->string();
   v.backend = choice(cfg, "gl_backend", dv.backend,

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <optional>
 
+#include "app/dig_window.h"
 #include "app/engine_stats.h"
 #include "app/kill_hook.h"
 #include "app/measured_plot_samples.h"
@@ -402,7 +403,8 @@ DigRun::DigRun(RunContext& context, DigStart start)
         scene::read_vtp_time(context.request.out / "snapshots" / snapshot_name("dig", k)));
   const RenderOutputSettings& render_settings = settings_.render;
   if (render_settings.enabled)
-    renderer_.emplace(render_settings, context.request.out, "dig", bucket_.mesh_file, bucket_body_);
+    renderer_.emplace(with_dig_window(render_settings, settings_, dp_.start), context.request.out, "dig",
+                      bucket_.mesh_file, bucket_body_);
   if (renderer_ && !context.scene.measured_forces.empty()) renderer_->set_measured_forces(context.scene.measured_forces);
   refresh_plot();
   contact_known_ = recorder_.first_contact_s() >= 0.0;

@@ -25,15 +25,35 @@ void draw_time_stamp(OverlayPainter& painter, double time_s, const Rect& view) {
   painter.text(time_stamp_text(time_s), view.x + 0.6 * px, view.y + 1.3 * px, px, kInk);
 }
 
+double scale_bar_length_m(double view_width_m) {
+  if (!(view_width_m > 0.0) || !std::isfinite(view_width_m)) return 0.0;
+  const double most_m = 0.15 * view_width_m;
+  const double decade_m = std::pow(10.0, std::floor(std::log10(most_m)));
+  for (double m : {5.0, 2.0})
+    if (m * decade_m <= most_m * (1.0 + 1e-9)) return m * decade_m;
+  return decade_m;
+}
+
+std::string scale_bar_label(double length_m) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g m", length_m);
+  return buffer;
+}
+
 void draw_scale_bar(OverlayPainter& painter, double pixels_per_metre, const Rect& view) {
   const int px = text_size(view);
-  const double length = 0.1 * pixels_per_metre;
-  if (!(length > 4.0) || length > 0.8 * view.width) return;
-  const double x = view.x + 0.8 * px, y = view.bottom() - 0.9 * px, thick = std::max(2.0, px / 5.0);
+  const double length_m = scale_bar_length_m(view.width / pixels_per_metre);
+  const double length = length_m * pixels_per_metre;
+  if (!(length > 4.0)) return;
+  // top left, under the time stamp: air in every frame of a dig (the bucket starts low and
+  // lifts near the pile), where the bottom left is the floor's front edge in a close view
+  const int stamp_px = int(px * 1.3);
+  const double thick = std::max(2.0, px / 5.0), x = view.x + 0.6 * stamp_px;
+  const double y = view.y + 1.3 * stamp_px + 1.6 * px + 3.6 * thick;  // the bar's lower edge
   painter.fill_rect({x, y - thick, length, thick}, kInk);
   painter.fill_rect({x, y - 3.0 * thick, thick, 3.0 * thick}, kInk);
   painter.fill_rect({x + length - thick, y - 3.0 * thick, thick, 3.0 * thick}, kInk);
-  painter.text("10 cm", x + 0.5 * length, y - 3.6 * thick, px, kInk, Anchor::centre);
+  painter.text(scale_bar_label(length_m), x + 0.5 * length, y - 3.6 * thick, px, kInk, Anchor::centre);
 }
 
 void draw_legend(OverlayPainter& painter, const ParticleColouring& colouring, const FrameScene& scene,

@@ -65,6 +65,14 @@ Camera side_camera(const Bounds& b, double aspect, double margin) {
   return c;
 }
 
+// the side view of a rectangle of the x-z plane; y (the eye's distance) from the scene
+Camera window_camera(const ViewWindow& w, const Bounds& scene, double aspect, double margin) {
+  Bounds b;
+  b.add(dem::Vec3(w.x_min_m, scene.min_m.y(), w.z_min_m));
+  b.add(dem::Vec3(w.x_max_m, scene.max_m.y(), w.z_max_m));
+  return side_camera(b, aspect, margin);
+}
+
 }  // namespace
 
 Camera choose_camera(const RenderSettings& settings, const Bounds& scene, const Bounds& first_tool,
@@ -82,6 +90,9 @@ Camera choose_camera(const RenderSettings& settings, const Bounds& scene, const 
       c.eye_m = side_eye(c.target_m, b.size().y() + 1.0);
       return c;
     }
+    case CameraPreset::window:
+      if (!settings.window_m) return side_camera(b, aspect, settings.view_margin);
+      return window_camera(*settings.window_m, b, aspect, settings.view_margin);
     case CameraPreset::three_quarter: {
       Camera c;
       const double radius = 0.5 * b.size().norm();

@@ -27,7 +27,7 @@ Mat4f look_at(const dem::Vec3& eye, const dem::Vec3& target, const dem::Vec3& up
 Mat4f perspective(double vertical_fov_deg, double aspect, double near_m, double far_m);
 Mat4f orthographic(double left, double right, double bottom, double top, double near_m, double far_m);
 
-// a preset framed on the scene (or the tool); `free` returns settings.free_camera
+// a preset framed on the scene (or the tool, or settings.window_m); `free` returns settings.free_camera
 Camera choose_camera(const RenderSettings& settings, const Bounds& scene, const Bounds& first_tool,
                      double aspect);
 

@@ -12,10 +12,17 @@
 namespace render {
 
 enum class CameraPreset {
-  side,           // along the lateral axis (y), orthographic: the paper's Figure 10
+  side,           // along the lateral axis (y), orthographic, the whole scene
   three_quarter,  // perspective from the front-left, above
   follow_tool,    // side view centred on the first tool
+  window,         // side view of RenderSettings::window_m, the same whatever the frame shows
   free            // RenderSettings::free_camera
+};
+
+// a rectangle of the side view's x-z plane (m): what the `window` preset frames
+struct ViewWindow {
+  double x_min_m = 0.0, x_max_m = 0.0;
+  double z_min_m = 0.0, z_max_m = 0.0;
 };
 
 struct Camera {
@@ -43,6 +50,9 @@ struct RenderSettings {
 
   CameraPreset camera = CameraPreset::side;
   Camera free_camera;                     // used when camera == free
+  // used when camera == window: a fixed frame, so that a video or a montage does not move
+  // with what the scene holds (app/dig_window.h: the dig's region); absent: as side
+  std::optional<ViewWindow> window_m;
   double view_margin = 0.08;              // presets: empty border around the scene, fraction
 
   ColourBy colour_by = ColourBy::shape;
@@ -65,7 +75,7 @@ struct RenderSettings {
   PlotPlacement plot = PlotPlacement::none;
   double plot_fraction = 0.32;            // share of the image height (bottom) or width (right)
   bool time_stamp = true;
-  bool scale_bar = true;                  // 10 cm
+  bool scale_bar = true;                  // orthographic views: a round length, labelled in m
   bool legend = true;                     // when colour encodes a value or a shape
 
   std::string font_path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";

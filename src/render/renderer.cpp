@@ -144,7 +144,8 @@ Image Renderer::render(const FrameScene& scene, const RenderSettings& settings) 
   glViewport(0, 0, settings.width_px, settings.height_px);
 
   if (settings.time_stamp) draw_time_stamp(painter, scene.time_s, l.view);
-  if (settings.scale_bar) draw_scale_bar(painter, matrices.pixels_per_metre_at_target, l.view);
+  // a perspective view has no one scale: no bar
+  if (settings.scale_bar && camera.orthographic) draw_scale_bar(painter, matrices.pixels_per_metre_at_target, l.view);
   if (settings.legend) draw_legend(painter, colouring, scene, settings, l.view);
   if (settings.plot != PlotPlacement::none) draw_force_plot(painter, scene, l.plot);
   painter.flush(settings.width_px, settings.height_px);

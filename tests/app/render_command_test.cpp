@@ -5,6 +5,7 @@
 // the bucket pushing 25 cm towards the heap. No simulation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -103,6 +104,7 @@ class RenderCommand : public ::testing::Test {
 struct Mask {
   int pixels = 0;
   double mean_x_px = 0.0;
+  int min_x_px = 1 << 30;
 };
 Mask bucket_pixels(const render::Image& image) {
   Mask m;
@@ -112,6 +114,7 @@ Mask bucket_pixels(const render::Image& image) {
       if (p[0] > 90 && p[1] > 0.6 * p[0] && p[1] < 0.95 * p[0] && p[2] < 0.35 * p[0]) {
         ++m.pixels;
         m.mean_x_px += x;
+        m.min_x_px = std::min(m.min_x_px, x);
       }
     }
   if (m.pixels) m.mean_x_px /= m.pixels;
@@ -164,6 +167,23 @@ TEST_F(RenderCommand, RendersEverySnapshotWithAPoseTheMontageAndTheVideo) {
   EXPECT_GT(at1.mean_x_px - at0.mean_x_px, 0.5 * 0.25 * px_per_m);
   EXPECT_LT(at1.mean_x_px - at0.mean_x_px, 2.0 * 0.25 * px_per_m);
   EXPECT_NE(snapshots[0].rgba, snapshots[1].rgba);
+}
+
+// render.camera: dig_window from the run's scene and forces.csv's start: the bucket's back
+// at the frame's left margin, the bucket drawn larger than in the whole-bin side view
+TEST_F(RenderCommand, TheDigWindowFramesTheBucketFromItsStart) {
+  const std::string view = " --set render.colour_by=palette --set render.legend=false";
+  const Result window = run("render " + run_.string() + " --out " + out("window") + view +
+                            " --set render.camera=dig_window");
+  ASSERT_EQ(window.code, 0) << window.output;
+  const Result side = run("render " + run_.string() + " --out " + out("side") + view);
+  ASSERT_EQ(side.code, 0) << side.output;
+  const Mask framed = bucket_pixels(render::read_png(out("window/dig-0000.png")));
+  const Mask whole = bucket_pixels(render::read_png(out("side/dig-0000.png")));
+  // the window (x from the bucket's back at -0.666 m to 0.42 m) is wider than 4:3 against its
+  // 0.475 m height: its width fills the 320 px but for render.view_margin 0.08 each side
+  EXPECT_NEAR(framed.min_x_px, 320.0 * 0.08 / 1.16, 3.0);
+  EXPECT_GT(framed.pixels, 2.5 * whole.pixels);
 }
 
 TEST_F(RenderCommand, MeasuredDataAddDashedCurvesToThePlotOnly) {
