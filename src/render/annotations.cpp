@@ -45,15 +45,17 @@ void draw_scale_bar(OverlayPainter& painter, double pixels_per_metre, const Rect
   const double length_m = scale_bar_length_m(view.width / pixels_per_metre);
   const double length = length_m * pixels_per_metre;
   if (!(length > 4.0)) return;
-  // top left, under the time stamp: air in every frame of a dig (the bucket starts low and
-  // lifts near the pile), where the bottom left is the floor's front edge in a close view
+  // on the time stamp's line, after the widest stamp (so it does not move as T grows): the
+  // top margin, air in every view, where below it the whole-bin view has the bin's top edge
+  // and the bottom left of a close view is the floor's front edge
   const int stamp_px = int(px * 1.3);
-  const double thick = std::max(2.0, px / 5.0), x = view.x + 0.6 * stamp_px;
-  const double y = view.y + 1.3 * stamp_px + 1.6 * px + 3.6 * thick;  // the bar's lower edge
+  const double thick = std::max(2.0, px / 5.0);
+  const double x = view.x + 0.6 * stamp_px + painter.text_width(time_stamp_text(-88.8), stamp_px) + 1.2 * px;
+  const double y = view.y + 1.3 * stamp_px;  // the bar's lower edge, on the stamp's baseline
   painter.fill_rect({x, y - thick, length, thick}, kInk);
   painter.fill_rect({x, y - 3.0 * thick, thick, 3.0 * thick}, kInk);
   painter.fill_rect({x + length - thick, y - 3.0 * thick, thick, 3.0 * thick}, kInk);
-  painter.text(scale_bar_label(length_m), x + 0.5 * length, y - 3.6 * thick, px, kInk, Anchor::centre);
+  painter.text(scale_bar_label(length_m), x + length + 0.5 * px, y, px, kInk);
 }
 
 void draw_legend(OverlayPainter& painter, const ParticleColouring& colouring, const FrameScene& scene,

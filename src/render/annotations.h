@@ -18,7 +18,8 @@ double scale_bar_length_m(double view_width_m);
 // "0.1 m", "0.05 m", "2 m": the length as the bar's label
 std::string scale_bar_label(double length_m);
 
-// a bar of scale_bar_length_m at the view's scale (orthographic views), top left under the time stamp
+// a bar of scale_bar_length_m at the view's scale (orthographic views), its length beside it,
+// top left on the time stamp's line
 void draw_scale_bar(OverlayPainter& painter, double pixels_per_metre, const Rect& view_px);
 
 // colour bar (height, speed) or shape swatches, top right
