@@ -23,7 +23,7 @@ const double kBucketExtent_m = std::hypot(0.166, 0.152);
 
 }  // namespace
 
-TEST(DigWindow, SpansTheBucketsStartThePileBoxAndTheLiftedBucket) {
+TEST(DigWindow, SpansTheBucketsStartThePileBoxAndTheLiftedBucketAndFollowsThem) {
   const app::RunSettings s = settings_of("series/series-1.yaml");
   const scene::PlanarPose start{-0.45, 0.04, 0.0};
   const render::ViewWindow w = app::dig_window_m(s.pile.bin, s.pile.pile.height_m, s.bucket.hull, start);
@@ -31,23 +31,19 @@ TEST(DigWindow, SpansTheBucketsStartThePileBoxAndTheLiftedBucket) {
   EXPECT_NEAR(w.x_max_m, 0.40 + 0.02, 1e-9);          // the pile box's back plate, outer face
   EXPECT_NEAR(w.z_min_m, -0.02, 1e-9);                // the floor slab's underside
   EXPECT_NEAR(w.z_max_m, 0.23 + kBucketExtent_m, 1e-9);
-}
 
-TEST(DigWindow, FollowsThePileHeightAndTheStartNotTheFrame) {
-  const app::RunSettings low = settings_of("series/series-1.yaml"), high = settings_of("series/series-9.yaml");
-  const scene::PlanarPose start{-0.45, 0.04, 0.0};
-  const render::ViewWindow a = app::dig_window_m(low.pile.bin, low.pile.pile.height_m, low.bucket.hull, start);
-  const render::ViewWindow b = app::dig_window_m(high.pile.bin, high.pile.pile.height_m, high.bucket.hull, start);
-  EXPECT_NEAR(b.z_max_m - a.z_max_m, 0.31 - 0.23, 1e-9);
+  // the H = 0.31 m pile's window is 8 cm taller
+  const app::RunSettings high = settings_of("series/series-9.yaml");
+  const render::ViewWindow taller = app::dig_window_m(high.pile.bin, high.pile.pile.height_m, high.bucket.hull, start);
+  EXPECT_NEAR(taller.z_max_m - w.z_max_m, 0.31 - 0.23, 1e-9);
   // a start 10 cm further back widens the window by 10 cm on the bucket's side only
-  const render::ViewWindow c =
-      app::dig_window_m(low.pile.bin, low.pile.pile.height_m, low.bucket.hull, {-0.55, 0.04, 0.0});
-  EXPECT_NEAR(c.x_min_m - a.x_min_m, -0.10, 1e-9);
-  EXPECT_EQ(c.x_max_m, a.x_max_m);
-  // a bucket starting high (series 9: h = 0.23 m) above the lifted-bucket line still fits
-  const render::ViewWindow d =
-      app::dig_window_m(low.pile.bin, low.pile.pile.height_m, low.bucket.hull, {-0.45, 0.60, 0.0});
-  EXPECT_NEAR(d.z_max_m, 0.60 + 0.146, 1e-9);
+  const render::ViewWindow wider = app::dig_window_m(s.pile.bin, s.pile.pile.height_m, s.bucket.hull, {-0.55, 0.04, 0.0});
+  EXPECT_NEAR(wider.x_min_m - w.x_min_m, -0.10, 1e-9);
+  EXPECT_EQ(wider.x_max_m, w.x_max_m);
+  // a bucket starting above the lifted-bucket line (its floor at 0.60 m) still fits
+  const render::ViewWindow high_start =
+      app::dig_window_m(s.pile.bin, s.pile.pile.height_m, s.bucket.hull, {-0.45, 0.60, 0.0});
+  EXPECT_NEAR(high_start.z_max_m, 0.60 + 0.146, 1e-9);
 }
 
 TEST(DigWindow, TheSeriesDrawFigureTenAtSixTimesInTheWindow) {
@@ -63,11 +59,9 @@ TEST(DigWindow, TheSeriesDrawFigureTenAtSixTimesInTheWindow) {
     ASSERT_TRUE(framed.view.window_m) << scene;
     EXPECT_NEAR(framed.view.window_m->x_max_m, 0.42, 1e-9) << scene;
   }
-}
-
-TEST(DigWindow, OtherCamerasAreLeftAsTheyAre) {
-  const app::RunSettings s = settings_of("series/series-1.yaml", {"render.camera=side"});
-  EXPECT_FALSE(app::with_dig_window(s.render, s, {-0.45, 0.04, 0.0}).view.window_m);
+  // other cameras are left as they are
+  const app::RunSettings side = settings_of("series/series-1.yaml", {"render.camera=side"});
+  EXPECT_FALSE(app::with_dig_window(side.render, side, {-0.45, 0.04, 0.0}).view.window_m);
 }
 
 TEST(DigWindow, AMisspeltCameraIsRefusedNamingTheKey) {
