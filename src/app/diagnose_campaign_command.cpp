@@ -38,6 +38,7 @@ thus name an effect that no record alone shows. The file (docs/analysis.md):
       runs: [base/1-1, base/1-2]     # its baseline runs (run directories)
 
 Paths are relative to the campaign file. Each record's re-simulations go to RUNS_DIR/NAME/.
+A record without a scene is not re-simulated: its physical candidates are skipped.
 )";
 
 constexpr const char* kFooter = R"(Exit codes: 0 diagnosis written (see its verdict), 2 bad command line, 3 bad campaign,
@@ -92,7 +93,9 @@ std::vector<DiagnosisSetup> read_campaign(const CampaignCommandLine& c, const st
     if (name.empty() || name.find('/') != std::string::npos) r.fail("name", "must be a non-empty folder name");
     names.push_back(name);
     DiagnosisSetup s;
-    s.scene = r.require_file("scene", "the scene the record's baseline runs were made from").string();
+    // without a scene the record's physical candidates are skipped (no re-simulation)
+    if (const auto scene = r.get_file("scene", "the scene the record's baseline runs were made from"))
+      s.scene = scene->string();
     s.measured = strings(r.require_paths("measured", false, "the measured record, or a series of the same dig"));
     s.runs = strings(r.require_paths("runs", true, "the record's baseline runs (bucketdem run output directories)"));
     s.runs_dir = runs_dir / name;

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "../analysis/surrogate_dig.h"
 
 #include "run_binary.h"
@@ -28,7 +30,8 @@ class AnalysisCommands : public ::testing::Test {
     for (int k = 1; k <= 5; ++k) {
       const auto d = dir_ / ("run" + std::to_string(k));
       analysis::testing::write_run_dir(d, analysis::testing::surrogate_simulation_run({}, static_cast<std::uint64_t>(k)));
-      runs_ += " " + d.string();
+      runs_ += ' ';  // not " " + d.string(): GCC 12's -Wrestrict misfires on it at -O3
+      runs_ += d.string();
     }
     analysis::testing::write_run_dir(dir_ / "truth", analysis::testing::surrogate_simulation_run({}, 4242));
   }
@@ -121,8 +124,39 @@ TEST_F(AnalysisCommands, BadCommandLinesAreExit2) {
   EXPECT_EQ(run("diagnose --measured m.csv").code, 2) << "no --runs";
 }
 
+// A campaign of two records without scenes (instrumental effects only, no re-simulation): each
+// record's own gain is its own; a bad campaign file is exit 3 naming the file, line and key
+TEST_F(AnalysisCommands, ACampaignKeepsEachRecordsGainItsOwnAndNamesBadKeys) {
+  ASSERT_EQ(run("synthesize --from " + path("truth") + " --effect sensor_gain=1.12 --seed 5 --out " + path("a.csv")).code, 0);
+  ASSERT_EQ(run("synthesize --from " + path("truth") + " --seed 6 --out " + path("b.csv")).code, 0);
+  std::string runs = "[run1, run2, run3, run4, run5]";
+  std::ofstream(path("campaign.yaml")) << "records:\n  - name: gained\n    measured: a.csv\n    runs: " << runs
+                                       << "\n  - name: plain\n    measured: [b.csv]\n    runs: " << runs << "\n";
+  const Result d = run("diagnose-campaign " + path("campaign.yaml") + " --out " + path("camp") + " --json -");
+  ASSERT_EQ(d.code, 0) << d.output;
+  const auto json = nlohmann::json::parse(d.output);
+  EXPECT_EQ(json["verdict"], "cause found");
+  ASSERT_EQ(json["records"].size(), 2u);
+  EXPECT_EQ(json["records"][0]["record"], "gained");
+  EXPECT_NE(json["records"][0].dump().find("\"effect\":\"sensor_gain\""), std::string::npos);
+  EXPECT_EQ(json["records"][1]["verdict"], "no significant discrepancy");
+  EXPECT_TRUE(json["named"].is_null()) << "no physical candidate without scenes";
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "camp" / "report.md"));
+
+  std::ofstream(path("bad.yaml")) << "records:\n  - name: a\n    mesured: a.csv\n    measured: a.csv\n    runs: " << runs << "\n";
+  const Result bad = run("diagnose-campaign " + path("bad.yaml") + " --out " + path("camp2"));
+  EXPECT_EQ(bad.code, 3) << bad.output;
+  EXPECT_NE(bad.output.find("bad.yaml:3"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("mesured"), std::string::npos) << bad.output;
+  std::ofstream(path("missing.yaml")) << "records:\n  - name: a\n    measured: a.csv\n    runs: [run1, nowhere]\n";
+  const Result missing = run("diagnose-campaign " + path("missing.yaml") + " --out " + path("camp3"));
+  EXPECT_EQ(missing.code, 3) << missing.output;
+  EXPECT_NE(missing.output.find("runs[1]"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
+}
+
 TEST_F(AnalysisCommands, EveryCommandHasHelp) {
-  for (const char* command : {"compare", "synthesize", "diagnose"}) {
+  for (const char* command : {"compare", "synthesize", "diagnose", "diagnose-campaign"}) {
     const Result h = run(std::string(command) + " --help");
     EXPECT_EQ(h.code, 0) << command;
     EXPECT_NE(h.output.find("usage: bucketdem " + std::string(command)), std::string::npos) << h.output;
