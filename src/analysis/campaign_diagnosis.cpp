@@ -68,6 +68,7 @@ SharedEffectFit fit_jointly(const JointProfile& joint, const std::vector<std::st
   const int points = 61;
   for (int g = 0; g < points; ++g) grid.push_back(info.min + (info.max - info.min) * g / (points - 1));
   for (const auto& [record, profile] : joint.profiles) {
+    if (profile->alone.baseline != f.baseline) f.baselines_differ = true;
     f.per_record.emplace_back(names[record], profile->alone);
     if (profile->scale > 0.0) ++f.records;
     grid.push_back(std::clamp(profile->alone.value, info.min, info.max));
@@ -168,6 +169,9 @@ void CampaignStages::fit_shared() {
     d_.ambiguity = a;
     return;
   }
+  if (best.baselines_differ)
+    d_.messages.push_back("the records' scenes hold different model values of " + best.effect +
+                          ": the joint value is one absolute value for all, its significance against the first's");
   if (best.consistency_p() < 0.01)
     d_.messages.push_back("the records disagree on " + best.effect + ": chi2 " + fmt(best.chi2_at_value) + " at the joint value for " +
                           std::to_string(best.records - 1) + " degrees of freedom (p = " + fmt(best.consistency_p(), 2) +

@@ -45,6 +45,7 @@ struct SharedEffectFit {
   double delta_chi2 = 0.0;   // chi2(baseline) - chi2(value): the joint evidence
   double chi2_at_value = 0.0;
   std::size_t records = 0;   // records that constrain it (a profile with a finite sigma)
+  bool baselines_differ = false;  // the records' scenes hold different model values of it
   std::vector<std::pair<std::string, ParameterEstimate>> per_record;  // each record alone
   double significance() const;
   // the probability of a chi2 this large at the joint value if the records shared one value

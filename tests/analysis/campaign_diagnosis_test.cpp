@@ -9,17 +9,13 @@
 #include <gtest/gtest.h>
 
 #include <deque>
-#include <filesystem>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "analysis/aligned_comparison.h"
 #include "analysis/campaign_diagnosis.h"
 #include "analysis/campaign_report.h"
-#include "analysis/measured_csv.h"
-#include "analysis/measured_data.h"
-#include "analysis/synthesis.h"
+#include "measured_round_trip.h"
 #include "surrogate_dig.h"
 
 namespace analysis {
@@ -65,13 +61,7 @@ SeriesRecord& add_record(std::deque<SeriesRecord>& out, const Series& s, double 
   so.noise_sigma_N = {0.5, 0.5, 0.5};
   so.seed = 99 + s.seed_base + realization;
   const SyntheticMeasurement m = synthesize(truth, so);
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("bucketdem-campaign-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  write_measured_csv(dir / "m.csv", m.record);
-  write_measured_metadata(dir / "m.meta.yaml", m.metadata);
-  const MeasuredData data = load_measured(dir / "m.csv");
-  std::filesystem::remove_all(dir);
+  const MeasuredData data = testing::through_files(m.record, m.metadata, "campaign");
   std::vector<Record> replicates;
   for (int k = 1; k <= kReplicates; ++k) replicates.push_back(series_run(s, {}, static_cast<std::uint64_t>(k)));
   SeriesRecord& r = out.emplace_back();

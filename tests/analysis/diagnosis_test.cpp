@@ -29,6 +29,7 @@
 #include "analysis/measured_data.h"
 #include "analysis/prediction_band.h"
 #include "analysis/synthesis.h"
+#include "measured_round_trip.h"
 #include "surrogate_dig.h"
 
 namespace analysis {
@@ -93,12 +94,7 @@ Outcome run_case(const Case& c, DiagnosisOptions options = {}) {
   SyntheticMeasurement m = synthesize(truth, so);
   if (!c.keep_unit_weight) m.metadata.bulk_unit_weight_kN_m3.reset();
   if (m.metadata.bulk_unit_weight_kN_m3) *m.metadata.bulk_unit_weight_kN_m3 *= c.unit_weight_scale;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bucketdem-diag-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  write_measured_csv(dir / "m.csv", m.record);
-  write_measured_metadata(dir / "m.meta.yaml", m.metadata);
-  const MeasuredData data = load_measured(dir / "m.csv");
-  std::filesystem::remove_all(dir);
+  const MeasuredData data = testing::through_files(m.record, m.metadata, "diag");
 
   std::vector<Record> replicates;
   std::vector<double> unit_weights;
