@@ -93,6 +93,14 @@ SharedEffectFit fit_jointly(const JointProfile& joint, const std::vector<std::st
                                          ((b - a) * (b - a))
                                    : 0.0;
   f.sigma = curvature > 0.0 ? std::sqrt(2.0 / curvature) : std::numeric_limits<double>::infinity();
+  // records that disagree beyond their sigmas (p < 0.05; each sigma is itself estimated from a
+  // few replicates): the sigma and the evidence scaled by the Birge ratio chi2 / (records - 1)
+  const double ratio = f.records > 1 ? f.chi2_at_value / static_cast<double>(f.records - 1) : 0.0;
+  if (ratio > 1.0 && f.consistency_p() < 0.05) {
+    f.scale_factor = std::sqrt(ratio);
+    f.sigma *= f.scale_factor;
+    f.delta_chi2 /= ratio;
+  }
   return f;
 }
 

@@ -10,6 +10,9 @@
 //      are summed, chi2(theta) = sum_r chi2_r(theta), each record's own instrumental terms
 //      refitted at every theta. The joint value minimises it; its sigma is
 //      sqrt(2 / chi2''); its evidence is the drop chi2(model's value) - chi2(joint value).
+//      Records that disagree beyond their sigmas (chi2 at the joint value beyond its 95 %
+//      point for records - 1 degrees of freedom) widen it: sigma times the root of the Birge
+//      ratio chi2 / (records - 1), the drop over the ratio.
 //      The best candidate is named when that drop exceeds selection_delta_bic, its value lies
 //      min_significance sigma from the model's and no rival's drop comes within
 //      ambiguity_delta_bic (a tie is reported, nothing named). One shared effect at most.
@@ -46,6 +49,9 @@ struct SharedEffectFit {
   double chi2_at_value = 0.0;
   std::size_t records = 0;   // records that constrain it (a profile with a finite sigma)
   bool baselines_differ = false;  // the records' scenes hold different model values of it
+  // sqrt(chi2_at_value / (records - 1)) when the records disagree (consistency_p < 0.05):
+  // sigma and delta_chi2 are scaled by it
+  double scale_factor = 1.0;
   std::vector<std::pair<std::string, ParameterEstimate>> per_record;  // each record alone
   double significance() const;
   // the probability of a chi2 this large at the joint value if the records shared one value

@@ -26,6 +26,7 @@ scene::Json shared_json(const SharedEffectFit& f) {
                      {"chi2_at_value", f.chi2_at_value},
                      {"records_constraining", f.records},
                      {"consistency_p", f.consistency_p()},
+                     {"scale_factor", f.scale_factor},
                      {"per_record", per_record}};
 }
 
