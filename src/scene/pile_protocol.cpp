@@ -125,7 +125,8 @@ bool PileProtocol::fill_is_done(dem::State& state) {
   if (g.surface_m < stop_m) return false;
   if (settings_.cut_slope_deg > 0.0) cut_slope(state);
   g.stage = PileStage::flow;
-  state.bodies[static_cast<size_t>(bin_.gate_body)].active = false;
+  // a level bed keeps its gate: the flow stage is then the fill's settling before the strike-off
+  if (settings_.mode == PileMode::slope) state.bodies[static_cast<size_t>(bin_.gate_body)].active = false;
   g.watch.start(state.time_s);
   return true;
 }
@@ -180,7 +181,10 @@ std::string PileProtocol::describe() const {
   else if (g.stage == PileStage::trim)
     std::snprintf(line, sizeof line, "trim: %d removed above H = %.3f m, settling", g.removed_by_trim, settings_.height_m);
   else
-    std::snprintf(line, sizeof line, "%s", g.stage == PileStage::flow ? "flow: gate removed, settling" : "done");
+    std::snprintf(line, sizeof line, "%s",
+                  g.stage != PileStage::flow                ? "done"
+                  : settings_.mode == PileMode::bed ? "bed: settling before the strike-off"
+                                                    : "flow: gate removed, settling");
   return line;
 }
 

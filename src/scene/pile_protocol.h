@@ -6,7 +6,9 @@
 //   cut:   (only with pile.cut_slope_deg > 0) every particle above the plane rising from
 //          the gate's foot at that angle is removed, the gate still in place;
 //   flow:  the gate goes (BodyState::active = false) and the pile flows until it settles;
-//   trim:  every particle whose centroid is above H is removed, the rest settles;
+//          with pile.mode bed the gate stays and the fill settles in the box;
+//   trim:  every particle whose centroid is above H is removed (a level bed's strike-off),
+//          the rest settles;
 //   done.
 // fill, flow and trim are the stages of a scene::RunDriver; the protocol's progress is plain
 // data, saved with checkpoints, so a killed run resumes exactly where it was.

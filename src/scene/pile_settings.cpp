@@ -29,6 +29,12 @@ PileSettings read_pile_settings(const Config& cfg) {
   const PileSettings d;
   PileSettings s;
   const Config pile = cfg.section("pile");
+  static const std::string modes[] = {"slope", "bed"};
+  s.mode = pile.get_choice("mode", "slope", modes,
+                           "slope: the gate goes and the pile flows (the paper); bed: the gate stays, a level bed struck "
+                           "off at H") == "bed"
+               ? PileMode::bed
+               : PileMode::slope;
   s.height_m = pile.get<double>("height_m", d.height_m, Range::positive(), "m",
                                 "H: after the flow every particle whose centroid is above H is removed (paper: 0.23, 0.31)");
   s.fill_margin = pile.get<double>("fill_margin", d.fill_margin, Range{1.0, 2.0}, "",
@@ -42,6 +48,8 @@ PileSettings read_pile_settings(const Config& cfg) {
   s.cut_slope_deg = pile.get<double>("cut_slope_deg", d.cut_slope_deg, Range{0.0, 60.0}, "deg",
                                      "> 0: cut the box's contents to this slope from the gate's foot before the gate goes "
                                      "(0: the paper's free flow)");
+  if (s.mode == PileMode::bed && s.cut_slope_deg > 0.0)
+    pile.fail("cut_slope_deg", "must be 0 with pile.mode bed (a level bed has no slope to cut)");
   s.half_domain = pile.get<bool>("half_domain", d.half_domain, {}, "",
                                  "simulate y > 0 only, with a frictionless symmetry plate at y = 0 (docs/scene-format.md)");
   s.settle = read_settle(pile.section("settle"), d.settle, "the flow and the trimmed pile");

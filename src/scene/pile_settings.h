@@ -22,7 +22,12 @@ struct SettleCriteria {
   double check_interval_s = 0.01;
 };
 
+// slope: the paper's pile (the gate goes and the pile flows); bed: a level bed in the box
+// (the gate stays; the fill settles, is struck off at H and settles again)
+enum class PileMode { slope, bed };
+
 struct PileSettings {
+  PileMode mode = PileMode::slope;
   double height_m = 0.23;      // H: every particle whose centroid is above it is removed
   double fill_margin = 1.10;   // the box is filled until the settled surface reaches margin x H
   int max_fill_batches = 12;   // drops before giving up (the box too small for the GSD?)
