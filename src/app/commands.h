@@ -27,5 +27,6 @@ int synthesize_command(const Args& args);  // synthesize_command.cpp
 int diagnose_command(const Args& args);    // diagnose_command.cpp
 int campaign_command(const Args& args);    // campaign_command.cpp
 int keys_command(const Args& args);        // keys_command.cpp
+int shear_command(const Args& args);       // shear_command.cpp
 
 }  // namespace app

@@ -22,6 +22,8 @@ const Command kCommands[] = {
     {"run", "run a scene: pile, dig, load-cell record (docs/run-output.md)", app::run_command},
     {"campaign", "run a list of scenes on this machine or a Slurm cluster (docs/campaigns.md)", app::campaign_command},
     {"calibrate-repose", "find the friction angle that gives the pile a target slope", app::calibrate_repose_command},
+    {"shear", "a DEM shear test of a scene's grains: phi and the bucket friction delta (docs/shear-test.md)",
+     app::shear_command},
     {"bench", "time the engine on a settled bed of N particles", app::bench_command},
     {"render", "draw a run again from its saved snapshots: PNGs, montage, video (no simulation)", app::render_command},
     {"imgdiff", "compare two rendered PNGs (jitter-tolerant); exit 1 if they differ", app::imgdiff_command},
