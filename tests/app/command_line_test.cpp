@@ -31,7 +31,7 @@ const std::map<std::string, std::string> kScalarOption = {
     {"run", "--threads 1"},         {"campaign", "--jobs 1"},         {"calibrate-repose", "--max-trials 2"},
     {"bench", "--steps 1"},         {"render", "--out x"},            {"imgdiff", "--tolerance 3"},
     {"compare", "--out x"},         {"synthesize", "--seed 1"},       {"diagnose", "--max-effects 1"},
-    {"calibrate", "--max-runs 1"},
+    {"calibrate", "--max-runs 1"},  {"shear", "--threads 1"},
 };
 
 TEST(CommandLine, TheCommandTableListsEveryCommand) {
