@@ -4,3 +4,8 @@ add_test(NAME validation.paper_table
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/paper_validation_test.py
           ${PROJECT_SOURCE_DIR}/scripts/paper-validation.py)
 set_tests_properties(validation.paper_table PROPERTIES LABELS code)
+# The blade check's theory and table (scripts/earth_pressure.py, scripts/blade-forces.py).
+add_test(NAME validation.blade_forces
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blade_forces_test.py
+          ${PROJECT_SOURCE_DIR}/scripts/blade-forces.py)
+set_tests_properties(validation.blade_forces PROPERTIES LABELS code)
