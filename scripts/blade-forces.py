@@ -7,6 +7,7 @@ Per run folder (forces.csv, run.json): the cutting depth d (bed height H minus t
 tip's z), the steady horizontal force H and vertical force V (upward on the blade), the means
 over the blade's displacement window --window (m); per metre of the slice's width and scaled
 to a 0.30 m blade. The prediction: P = gamma d^2 N_gamma w, H = P cos(delta), V = P sin(delta),
+delta at most phi (a blade rougher than the soil shears the soil beside it),
 gamma the bed's bulk unit weight (run.json's pile), N_gamma of the log-spiral failure
 (Hettiaratchi and Reece) and of McKyes's planar wedge (scripts/earth_pressure.py). Then the
 depth-squared check (the exponent n of H = k d^n, and H / d^2 against its mean) and V / H
@@ -71,12 +72,15 @@ def main():
     parser.add_argument("--blade-width", type=float, default=0.30, help="the blade the forces are scaled to (m)")
     args = parser.parse_args()
     phi, phi_sd, phis = shear_angle(args.phi, args.angle)
-    delta, delta_sd, deltas = shear_angle(args.delta, args.angle)
+    measured_delta, delta_sd, deltas = shear_angle(args.delta, args.angle)
+    # the blade cannot hold the soil by more than the soil holds itself: above phi a layer of
+    # grains moves with the blade and the interface is soil on soil
+    delta = min(measured_delta, phi)
     ng_spiral = earth_pressure.log_spiral_n_gamma(phi, delta)
     ng_wedge = earth_pressure.wedge_n_gamma(phi, delta)
     print(f"phi = {phi:.1f} ± {phi_sd:.1f} deg ({', '.join(f'{a:.1f}' for a in phis)}), "
-          f"delta = {delta:.1f} ± {delta_sd:.1f} deg ({', '.join(f'{a:.1f}' for a in deltas)}), {args.angle}; "
-          f"N_gamma {ng_spiral:.2f} (log spiral), {ng_wedge:.2f} (planar wedge); "
+          f"delta = {measured_delta:.1f} ± {delta_sd:.1f} deg ({', '.join(f'{a:.1f}' for a in deltas)}), "
+          f"{args.angle}; the prediction's delta {delta:.1f} deg (at most phi); N_gamma {ng_spiral:.2f} (log spiral), {ng_wedge:.2f} (planar wedge); "
           f"window {args.window[0]:g}-{args.window[1]:g} m of the blade's travel\n")
     print("| d (m) | H (N/m) | ± sd | V (N/m) | V/H | H, 0.30 m blade (N) | V, 0.30 m blade (N) "
           "| predicted H, log spiral (N/m) | H / predicted | predicted H, wedge (N/m) | wall (min) |")
