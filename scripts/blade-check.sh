@@ -55,6 +55,11 @@ export out bucketdem
 # the bed first, alone, so that the blade runs side by side do not make it twice
 nice -n 5 "$bucketdem" run scenes/blade/d012.yaml --pile-only --force --out "$out/bed" --threads 1 > "$out/bed.log" 2>&1
 steps | xargs -P "$jobs" -L 1 bash -c 'run_step "$@"' _
-python3 scripts/blade-forces.py "$out"/d0* --phi "$out"/shear/box-*/shear.json \
-  --delta "$out"/shear/plate-*/shear.json > "$out/blade-check.md"
+# the windows of travel of docs/validation.md's table
+for window in "0 0.01" "0.02 0.05" "0.05 0.10" "0.10 0.20"; do
+  # shellcheck disable=SC2086
+  python3 scripts/blade-forces.py "$out"/d0* --phi "$out"/shear/box-*/shear.json \
+    --delta "$out"/shear/plate-*/shear.json --window $window
+  echo
+done > "$out/blade-check.md"
 cat "$out/blade-check.md"

@@ -66,8 +66,9 @@ def main():
     parser.add_argument("--delta", nargs="+", required=True, help="shear.json files of kind plate (delta)")
     parser.add_argument("--angle", choices=["residual_angle_deg", "peak_angle_deg"], default="residual_angle_deg",
                         help="which angle of the shear tests the prediction takes")
-    parser.add_argument("--window", nargs=2, type=float, default=[0.10, 0.20], metavar=("FROM_M", "TO_M"),
-                        help="the blade's displacement window of the steady forces")
+    parser.add_argument("--window", nargs=2, type=float, default=[0.02, 0.05], metavar=("FROM_M", "TO_M"),
+                        help="the blade's displacement window of the steady forces (default: after the load has "
+                        "built up, before the spoil heaps in front of the blade; docs/validation.md, section 6)")
     parser.add_argument("--slice-width", type=float, default=0.10, help="the slice's width (m)")
     parser.add_argument("--blade-width", type=float, default=0.30, help="the blade the forces are scaled to (m)")
     args = parser.parse_args()

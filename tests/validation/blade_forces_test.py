@@ -51,7 +51,8 @@ with tempfile.TemporaryDirectory() as tmp:
     for name, kind, angle in (("box", "box", 35.0), ("plate", "plate", 25.0)):
         (root / f"{name}.json").write_text(json.dumps({"kind": kind, "residual_angle_deg": angle}))
     out = subprocess.run([sys.executable, str(script), *runs, "--phi", str(root / "box.json"),
-                          "--delta", str(root / "plate.json")], capture_output=True, text=True, check=True).stdout
+                          "--delta", str(root / "plate.json"), "--window", "0.10", "0.20"],
+                         capture_output=True, text=True, check=True).stdout
     print(out)
     assert "n = 2.00" in out, out
     table = [line for line in out.splitlines() if line.startswith("| 0.")]
