@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The blade check of docs/validation.md (section 6): the shear tests of the paper's grains
 # (scenes/shear/: phi in the split box, delta on the bucket material, each at two normal
-# stresses), the flat blade through the level bed at three cutting depths (scenes/blade/),
+# stresses and with a second specimen at the lower one), the flat blade through the level bed at three cutting depths (scenes/blade/),
 # then the comparison with the fundamental earthmoving equation (scripts/blade-forces.py).
 #
 #   scripts/blade-check.sh [--jobs N] [--out DIR]
@@ -33,6 +33,9 @@ steps() {
   echo "$out/shear/box-h020/shear.json shear scenes/shear/box.yaml --set shear.height_m=0.20 --out $out/shear/box-h020"
   echo "$out/shear/plate-h008/shear.json shear scenes/shear/plate.yaml --out $out/shear/plate-h008"
   echo "$out/shear/plate-h016/shear.json shear scenes/shear/plate.yaml --set shear.height_m=0.16 --out $out/shear/plate-h016"
+  # a second specimen of each at the lower stress: the scatter between specimens
+  echo "$out/shear/box-h014-s2/shear.json shear scenes/shear/box.yaml --set seed=2 --out $out/shear/box-h014-s2"
+  echo "$out/shear/plate-h008-s2/shear.json shear scenes/shear/plate.yaml --set seed=2 --out $out/shear/plate-h008-s2"
   # the first makes the bed; the others wait for it in the cache (one --jobs slot each)
   for d in d012 d009 d006; do
     echo "$out/$d/run.json run scenes/blade/$d.yaml --force --out $out/$d"
