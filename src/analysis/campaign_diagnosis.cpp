@@ -159,6 +159,11 @@ void CampaignStages::fit_shared() {
     return;
   }
   const SharedEffectFit& best = d_.shared.front();
+  // said whether or not it is named: records that disagree are a finding of their own
+  if (best.consistency_p() < 0.01)
+    d_.messages.push_back("the records disagree on " + best.effect + ": chi2 " + fmt(best.chi2_at_value) + " at the joint value for " +
+                          std::to_string(best.records - 1) + " degrees of freedom (p = " + fmt(best.consistency_p(), 2) +
+                          "); one value does not explain them all");
   if (!(best.delta_chi2 > options_.selection_delta_bic && best.significance() > options_.min_significance)) {
     d_.messages.push_back("no shared physical effect: the best, " + best.effect + " at " + fmt(best.value, 4) + " ± " +
                           fmt(best.sigma, 2) + " " + best.unit + ", lowers the joint chi2 by " + fmt(best.delta_chi2) +
@@ -180,10 +185,6 @@ void CampaignStages::fit_shared() {
   if (best.baselines_differ)
     d_.messages.push_back("the records' scenes hold different model values of " + best.effect +
                           ": the joint value is one absolute value for all, its significance against the first's");
-  if (best.consistency_p() < 0.01)
-    d_.messages.push_back("the records disagree on " + best.effect + ": chi2 " + fmt(best.chi2_at_value) + " at the joint value for " +
-                          std::to_string(best.records - 1) + " degrees of freedom (p = " + fmt(best.consistency_p(), 2) +
-                          "); one value does not explain them all");
   if (!options_.confirm_on_new_piles || confirm(best)) d_.named = best;
   else d_.suspect = best;
 }

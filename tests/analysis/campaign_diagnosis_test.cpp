@@ -178,8 +178,7 @@ TEST(Campaign, ThreeNullRecordsNameNothing) {
   for (const SharedEffectFit& f : d.shared) EXPECT_LT(f.significance(), 3.0) << f.effect;
 }
 
-// the joint fit without the profiles' sum (each record's value and sigma alone) would not be
-// a fit: a joint value far from every record's own must be refused by the records' consistency
+// two records whose frictions lie 20 deg apart cannot share one value: the campaign says so
 TEST(Campaign, RecordsThatDisagreeAreSaidToDisagree) {
   std::deque<SeriesRecord> two;
   add_record(two, kSeries[0], 25.0);
@@ -192,7 +191,7 @@ TEST(Campaign, RecordsThatDisagreeAreSaidToDisagree) {
   EXPECT_LT(friction->consistency_p(), 0.01);
   bool said = false;
   for (const std::string& m : d.messages) said = said || m.find("disagree") != std::string::npos;
-  EXPECT_TRUE(said || !d.named) << "a shared value named over records that disagree must say so";
+  EXPECT_TRUE(said) << "records that disagree are said to, named or not";
 }
 
 }  // namespace
