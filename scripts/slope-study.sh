@@ -4,11 +4,15 @@
 # seed, then a table of the slope (mean +- standard error over seeds) per arm.
 #
 #   scripts/slope-study.sh [--jobs N] [--seeds "1 2 3 4 5"] [--arms "base damping_0.3"] [--out DIR]
+#                          [--remeasure]
 #
 # Every pile is cached (output/cache/piles, keyed by everything that shapes it) and its
 # partial checkpoint is continued, so a killed study is resumed by running it again. Each
 # pile runs on one thread; --jobs piles run side by side (default 1). Writes
 # DIR/ARM/seed-S/pile.json and DIR/slope-study.md (default DIR: output/slope-study).
+# --remeasure writes again the pile.json of piles made before it held the surface profile
+# (the cached pile is measured, not remade), and then the estimators' table
+# DIR/slope-estimators.md (scripts/slope-estimators.py).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,16 +21,26 @@ declare -A ARM_SETS=(
   [base]=""
   [damping_0.1]="contact.particle_particle.damping_ratio=0.1 contact.particle_plate.damping_ratio=0.1"
   [damping_0.3]="contact.particle_particle.damping_ratio=0.3 contact.particle_plate.damping_ratio=0.3"
-  # ten times the Winkler stiffness (KN and KS) with the step over sqrt(10): vertices and edges stiffer
-  [stiff_x10]="contact.particle_particle.normal_stiffness_N_m=1.30e6 contact.particle_particle.shear_stiffness_N_m=1.02e6 contact.particle_plate.normal_stiffness_N_m=1.30e6 contact.particle_plate.shear_stiffness_N_m=1.02e6 time_step_s=3.845e-5"
+  # the vertex-stiffness hypothesis, two ways: the volume law's normal stiffness (KN, so k_w)
+  # ten times with the step over sqrt(10), KS kept; or KS a tenth, the step kept. Both bring a
+  # vertex contact's normal stiffness (k_w x its small area) and KS ten times closer
+  [stiff_x10]="contact.particle_particle.normal_stiffness_N_m=1.30e6 contact.particle_plate.normal_stiffness_N_m=1.30e6 time_step_s=3.845e-5"
+  [soft_shear_x0.1]="contact.particle_particle.shear_stiffness_N_m=1.02e4 contact.particle_plate.shear_stiffness_N_m=1.02e4"
   [rolling_0.1]="contact.particle_particle.rolling_resistance=0.1 contact.particle_plate.rolling_resistance=0.1"
+  # piles of one of the six shapes
+  [cubes]="soil.prototypes=scenes/slope/prototypes-cube.yaml"
+  [tetrahedra]="soil.prototypes=scenes/slope/prototypes-tetrahedron.yaml"
+  # the friction between grains (the paper's calibration of the slope), plates kept at 35 deg
+  [friction_40]="contact.particle_particle.friction_deg=40"
+  [friction_45]="contact.particle_particle.friction_deg=45"
 )
-ARM_ORDER="base damping_0.1 damping_0.3 stiff_x10 rolling_0.1"
+ARM_ORDER="base damping_0.1 damping_0.3 stiff_x10 soft_shear_x0.1 rolling_0.1 cubes tetrahedra friction_40 friction_45"
 
 jobs=1
 seeds="1 2 3 4 5"
 arms="$ARM_ORDER"
 out=output/slope-study
+remeasure=0
 bucketdem=${BUCKETDEM:-build/bucketdem}
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -34,7 +48,8 @@ while [ $# -gt 0 ]; do
     --seeds) seeds=$2; shift 2 ;;
     --arms) arms=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n 2,11p "$0"; exit 0 ;;
+    --remeasure) remeasure=1; shift ;;
+    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
     *) echo "slope-study.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -45,7 +60,18 @@ done
 one_pile() {  # arm seed
   local dir="$out/$1/seed-$2" sets=()
   for s in ${ARM_SETS[$1]}; do sets+=(--set "$s"); done
-  [ -f "$dir/pile.json" ] && return 0
+  if [ -f "$dir/pile.json" ]; then
+    [ "$remeasure" = 1 ] && ! grep -q surface_profile_m "$dir/pile.json" || return 0
+    # measured again from the cache into a scratch folder; the profile joins the pile.json
+    # of the run that made the pile (which keeps its wall time)
+    "$bucketdem" run scenes/slope/slice-H023.yaml --pile-only --threads 1 --force --quiet --out "$dir.remeasure" \
+      --set seed="$2" "${sets[@]}" > "$dir.remeasure.log" 2>&1 || { echo "pile $1 seed $2: remeasuring failed: $dir.remeasure.log" >&2; return 1; }
+    python3 -c 'import json,sys; p=json.load(open(sys.argv[1])); q=json.load(open(sys.argv[2]))
+assert p["key"] == q["key"], "not the same pile"
+p["surface_profile_m"] = q["surface_profile_m"]; json.dump(p, open(sys.argv[1], "w"), indent=2)' "$dir/pile.json" "$dir.remeasure/pile.json"
+    rm -rf "$dir.remeasure" "$dir.remeasure.log"
+    return 0
+  fi
   "$bucketdem" run scenes/slope/slice-H023.yaml --pile-only --threads 1 --force --out "$dir" \
     --set seed="$2" "${sets[@]}" > "$dir.log" 2>&1 || { echo "pile $1 seed $2 failed: $dir.log" >&2; return 1; }
   echo "pile $1 seed $2: $(python3 -c 'import json,sys; p=json.load(open(sys.argv[1])); print(p["particles"], "grains,", round(p["slope_deg"],2), "deg")' "$dir/pile.json")"
@@ -65,4 +91,8 @@ done
 while [ "$running" -gt 0 ]; do wait -n || status=1; running=$((running - 1)); done
 python3 scripts/slope-study-table.py "$out" --arms $arms > "$out/slope-study.md"
 cat "$out/slope-study.md"
+if [ "$remeasure" = 1 ]; then
+  python3 scripts/slope-estimators.py "$out" --arms $arms > "$out/slope-estimators.md"
+  cat "$out/slope-estimators.md"
+fi
 exit "$status"

@@ -150,6 +150,9 @@ scene::Json pile_json(const Pile& pile, const scene::PileScene& ps) {
   json["slope_deg"] = f.slope.angle_deg;
   json["slope_points"] = f.slope.points;
   json["slope_rms_residual_m"] = f.slope.rms_residual_m;
+  auto profile = scene::Json::array();
+  for (const scene::SurfacePoint& q : f.profile) profile.push_back({q.x_m, q.z_m});
+  json["surface_profile_m"] = profile;
   json["bulk_unit_weight_kN_m3"] = f.bulk_unit_weight_kN_m3;
   json["solid_fraction"] = f.solid_fraction;
   json["drops"] = pile.protocol.batches;

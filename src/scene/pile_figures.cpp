@@ -78,9 +78,8 @@ PileFigures measure_pile(const dem::Model& model, const dem::State& state, const
   const double y0 = half_domain ? 0.0 : bin.inner_min_y_m + side_clear, y1 = bin.inner_max_y_m - side_clear;
   // the slope's face reaches back into the box (the crest recedes as the box empties), so the
   // profile runs from the end wall to the box's back plate and the height band picks the face
-  const std::vector<SurfacePoint> profile =
-      surface_profile(state, bin.bin_min_x_m, bin.box_max_x_m - clear, 1.5 * largest_size_m, y0, y1);
-  f.slope = fit_slope(profile, height_m);
+  f.profile = surface_profile(state, bin.bin_min_x_m, bin.box_max_x_m - clear, 1.5 * largest_size_m, y0, y1);
+  f.slope = fit_slope(f.profile, height_m);
   // the back half of the box: away from the slope's crest at the gate, the walls, the floor and the top
   // a pile lower than five largest sizes keeps only H/4 off the floor and the top: two sizes
   // would leave less than one size of region (the coarse small-dig pile)

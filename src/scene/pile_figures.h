@@ -41,6 +41,7 @@ struct PileFigures {
   int particles = 0;
   double height_m = 0.0;
   SlopeFit slope;
+  std::vector<SurfacePoint> profile;  // the surface the slope is fitted to, end wall to box
   double bulk_unit_weight_kN_m3 = 0.0;
   dem::Vec3 unit_weight_region_lo_m = dem::Vec3::Zero(), unit_weight_region_hi_m = dem::Vec3::Zero();
   double solid_fraction = 0.0;  // in that region

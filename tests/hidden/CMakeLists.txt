@@ -8,7 +8,8 @@
 #   records on new piles, at most one may name an effect) is long. The series_* tests diagnose ten records of ten piles together against ten
 #   baselines (bucket friction, alone and with an offset, and a load-cell gain); they run in
 #   CI. series_paper_case is the paper's case on scenes/small-dig-through.yaml: ten records of
-#   a hidden finer gravel against twenty baselines, about an hour (label long).
+#   a hidden finer gravel against twenty baselines, about an hour (label long). campaign_physical
+#   is a campaign of three series (the small dig, through the pile, on a taller pile), long.
 # - label `hidden_fine`: scenes/small-dig-fine.yaml (about 620 grains of 20-40 mm), each run
 #   about six times the cost (about 20 min for all but the paper's case).
 # Tests not in CI carry `long` too. The CI set costs about 8 min of one core, baselines included.
@@ -55,6 +56,11 @@ function(add_hidden_tests prefix scene label in_ci with_series)
   add_test(NAME ${prefix}.series_paper_case COMMAND ${target} --gtest_filter=HiddenEffect.series_paper_case_*)
   set_tests_properties(${prefix}.series_paper_case PROPERTIES RESOURCE_LOCK ${prefix}_runs LABELS "${label};long"
     ENVIRONMENT "${env}" TIMEOUT 7200)
+  # a campaign of one record of each of three series (the floor, through the pile, a taller
+  # pile), six baselines of each scene of its own, long
+  add_test(NAME ${prefix}.campaign_physical COMMAND ${target} --gtest_filter=HiddenEffect.campaign_physical_*)
+  set_tests_properties(${prefix}.campaign_physical PROPERTIES FIXTURES_REQUIRED ${prefix}_baseline
+    RESOURCE_LOCK ${prefix}_runs LABELS "${label};long" ENVIRONMENT "${env}" TIMEOUT 7200)
   foreach(name IN ITEMS series_null series_instrumental series_physical series_pair)
     add_test(NAME ${prefix}.${name} COMMAND ${target} --gtest_filter=HiddenEffect.${name}_*)
     set_tests_properties(${prefix}.${name} PROPERTIES FIXTURES_REQUIRED "${prefix}_baseline;${prefix}_series_baseline"

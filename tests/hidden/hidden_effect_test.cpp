@@ -443,4 +443,65 @@ TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThe
   EXPECT_TRUE(penetration_seen);
 }
 
+
+// A campaign (docs/analysis.md, "A campaign of several series"): one record of each of three
+// series of the small dig (the dig along the floor, through the pile, and on a taller pile,
+// each against six baselines of its own scene) hides the same bucket friction, drawn in
+// [16, 19] deg (16-19 deg below the model's 35, just inside one record's detection limit of
+// 18.4 deg). The record of the first series alone must not name it; the campaign must name it
+// as shared, within the single-record test's 5 deg, confirmed on new piles of every scene with
+// no cell worse. About 20 min of one core from nothing (label long).
+TEST(HiddenEffect, campaign_physical_AFrictionNoOneRecordShowsIsNamedByThreeSeries) {
+  struct Series {
+    std::string name;
+    std::string scene;
+    fs::path work;
+  };
+  const std::string scenes = std::string(BUCKETDEM_SOURCE_DIR) + "/scenes/";
+  const std::vector<Series> series = {{"floor", kScene, kWork},
+                                      {"through", scenes + "small-dig-through.yaml", kWork / "through"},
+                                      {"tall", scenes + "small-dig-tall.yaml", kWork / "tall"}};
+  const double friction = secret_draw(0xca3f, 16.0, 19.0);
+  std::string records;
+  for (const Series& s : series) {
+    if (s.work != kWork) make_baselines(1, kReplicates, s.scene, s.work);  // the floor's: hidden.baseline
+    const fs::path csv = s.work / "measured" / "campaign_physical.csv";
+    const app_test::Result r = run("synthesize --scene " + s.scene + " --seed " + std::to_string(kTruthSeed) +
+                                   " --effect " + assignment("interface_friction", friction) +
+                                   " --noise-N 0.5 --spikes 2 --out " + path(csv) + " --truth-run " +
+                                   path(s.work / "truth-campaign-friction") + common());
+    ASSERT_EQ(r.code, 0) << r.output;
+    records += "  - name: " + s.name + "\n    scene: " + s.scene + "\n    measured: " + path(csv) + "\n    runs: [";
+    for (int k = 1; k <= kReplicates; ++k) records += (k > 1 ? ", " : "") + path(s.work / ("base-" + std::to_string(k)));
+    records += "]\n";
+  }
+
+  const fs::path alone = kWork / "diagnose" / "campaign_physical_alone";
+  const app_test::Result a = run("diagnose --measured " + path(kWork / "measured" / "campaign_physical.csv") + " --runs" +
+                                 baseline_runs() + " --scene " + kScene + " --candidates " + kCandidates + " --out " +
+                                 path(alone) + " --runs-dir " + path(kWork / "runs") + common());
+  ASSERT_EQ(a.code, 0) << a.output;
+  std::printf("one record: %s", a.output.c_str());
+  EXPECT_FALSE(contains(named_effects(read_diagnosis(alone)), "interface_friction")) << "hidden: " << friction;
+
+  const fs::path campaign = kWork / "campaign_physical.yaml";
+  std::ofstream(campaign) << "records:\n" << records;
+  const fs::path out = kWork / "diagnose" / "campaign_physical";
+  const app_test::Result c = run("diagnose-campaign " + path(campaign) + " --candidates " + kCandidates + " --out " +
+                                 path(out) + " --runs-dir " + path(kWork / "campaign-runs") + common());
+  ASSERT_EQ(c.code, 0) << c.output;
+  std::printf("campaign: %s", c.output.c_str());
+  const nlohmann::json d = read_json(out / "campaign.json");
+  ASSERT_TRUE(d.is_object() && d["named"].is_object()) << "hidden: interface_friction " << friction;
+  EXPECT_EQ(d["named"]["effect"].get<std::string>(), "interface_friction");
+  EXPECT_NEAR(d["named"]["value"].get<double>(), friction, kFrictionTolerance_deg);
+  for (const nlohmann::json& confirmation : d["confirmations"]) {
+    EXPECT_TRUE(confirmation["confirmed"].get<bool>()) << confirmation["record"].get<std::string>();
+    for (const nlohmann::json& cell : confirmation["cells"])
+      EXPECT_FALSE(cell["worse"].get<bool>()) << confirmation["record"].get<std::string>() << ": the "
+                                              << cell["phase"].get<std::string>() << " "
+                                              << cell["component"].get<std::string>() << " error is worse";
+  }
+}
+
 }  // namespace
