@@ -11,6 +11,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/tools/minima.hpp>
 
+#include "analysis/chi2_interval.h"
 #include "analysis/metrics.h"
 
 namespace analysis {
@@ -87,12 +88,7 @@ SharedEffectFit fit_jointly(const JointProfile& joint, const std::vector<std::st
   f.value = refined.second < chi2[best] ? refined.first : grid[best];
   f.chi2_at_value = std::min(refined.second, chi2[best]);
   f.delta_chi2 = joint.chi2_at(f.baseline) - f.chi2_at_value;
-  const double h = 0.02 * (info.max - info.min);
-  const double a = std::clamp(f.value - h, info.min, info.max), b = std::clamp(f.value + h, info.min, info.max);
-  const double curvature = (b > a) ? 4.0 * (joint.chi2_at(a) - 2.0 * joint.chi2_at(0.5 * (a + b)) + joint.chi2_at(b)) /
-                                         ((b - a) * (b - a))
-                                   : 0.0;
-  f.sigma = curvature > 0.0 ? std::sqrt(2.0 / curvature) : std::numeric_limits<double>::infinity();
+  f.sigma = chi2_interval_half_width([&](double t) { return joint.chi2_at(t); }, f.value, info.min, info.max);
   // records that disagree beyond their sigmas (p < 0.05; each sigma is itself estimated from a
   // few replicates): the sigma and the evidence scaled by the Birge ratio chi2 / (records - 1)
   const double ratio = f.records > 1 ? f.chi2_at_value / static_cast<double>(f.records - 1) : 0.0;

@@ -8,8 +8,9 @@
 //      every record, whether or not it stands out there (DiagnosisOptions::profiles).
 //   2. Shared physical effects, fitted jointly: each candidate's profiles (effect_profile.h)
 //      are summed, chi2(theta) = sum_r chi2_r(theta), each record's own instrumental terms
-//      refitted at every theta. The joint value minimises it; its sigma is
-//      sqrt(2 / chi2''); its evidence is the drop chi2(model's value) - chi2(joint value).
+//      refitted at every theta. The joint value minimises it; its sigma is the half-width
+//      of the interval where chi2 lies within 1 of its minimum (chi2_interval.h); its
+//      evidence is the drop chi2(model's value) - chi2(joint value).
 //      Records that disagree beyond their sigmas (chi2 at the joint value beyond its 95 %
 //      point for records - 1 degrees of freedom) widen it: sigma times the root of the Birge
 //      ratio chi2 / (records - 1), the drop over the ratio.

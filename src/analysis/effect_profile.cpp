@@ -1,5 +1,6 @@
 #include "analysis/effect_profile.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/effect_catalogue.h"
@@ -42,11 +43,21 @@ EffectProfile make_profile(std::shared_ptr<const RecordModel> model, const std::
   p.min_rss = p.fit_at(alone.value).rss;
   const EffectInfo* info = find_effect(effect);
   if (!info || !std::isfinite(alone.sigma) || !(alone.sigma > 0.0)) return p;
-  // the RSS's curvature over 2 % of the range each side (as the fit's own sigma)
-  const double h = 0.02 * (info->max - info->min);
-  const double curvature = (p.fit_at(alone.value - h).rss - 2.0 * p.min_rss + p.fit_at(alone.value + h).rss) / (h * h);
-  // chi2 = (theta - value)^2 / sigma^2 near the minimum: rss - min = curvature / 2 (theta - value)^2
-  if (curvature > 0.0) p.scale = 2.0 / (curvature * alone.sigma * alone.sigma);
+  // chi2 = 1 one sigma from the record's own value: the RSS's rise there, averaged over the
+  // two sides (not the curvature at the value: a profile learnt from probe runs is a piecewise
+  // quadratic, and a value on a kink has a curvature that says nothing of the rise a sigma
+  // away). A side that leaves the catalogue's range is read at its edge, its rise taken as
+  // quadratic out to the sigma.
+  double rise = 0.0;
+  int sides = 0;
+  for (const double direction : {-1.0, 1.0}) {
+    const double theta = std::clamp(alone.value + direction * alone.sigma, info->min, info->max);
+    const double reach = std::abs(theta - alone.value);
+    if (!(reach > 0.0)) continue;
+    rise += (p.fit_at(theta).rss - p.min_rss) * std::pow(alone.sigma / reach, 2);
+    ++sides;
+  }
+  if (sides > 0 && rise > 0.0) p.scale = sides / rise;
   return p;
 }
 

@@ -1,9 +1,10 @@
 // A physical effect's fit profile on one record (or series) of a campaign
 // (campaign_diagnosis.h): the record's model refitted with the effect's parameter held at any
 // value, its own instrumental terms fitted again at each (a rig may re-zero its cells between
-// records). The profile is the record's RSS scaled to a chi-square whose curvature at the
-// record's own best value is 1 / sigma^2, sigma the record's full uncertainty (the fit's, the
-// pile scatter and the response scatter: diagnosis.h, step 3), so that records of different
+// records). The profile is the record's RSS scaled to a chi-square that rises by 1 one sigma
+// from the record's own best value (the mean of both sides), sigma the record's full
+// uncertainty (the fit's, the pile scatter and the response scatter: diagnosis.h, step 3), so
+// that records of different
 // scenes, noise and scatter add: sum_r chi2_r(theta) is the campaign's joint misfit.
 #pragma once
 

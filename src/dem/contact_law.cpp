@@ -74,7 +74,8 @@ ContactForce contact_force(const ContactParameters& p, double friction_coefficie
   // incremental shear displacement vt * dt; the spring pulls against it
   shear -= p.shear_stiffness_N_m * dt_s * vt;
 
-  const double limit = friction_coefficient * out.normal_force_N;
+  const double limit =
+      friction_coefficient * (p.coulomb_on_elastic_force ? std::max(0.0, spring.force_N) : out.normal_force_N);
   // the shear dashpot acts along the sliding direction (no sliding: no damping force)
   const double vt_norm = vt.norm();
   const double cs = vt_norm > 0.0 ? 2.0 * p.damping_ratio *

@@ -21,6 +21,10 @@ struct ContactParameters {
   // mu_r: an elastic-plastic rolling torque limited to mu_r F_n R, R = half the reference
   // size (0: none, as in the paper; the `rolling_resistance` effect of docs/analysis.md)
   double rolling_resistance = 0.0;
+  // The normal force of the Coulomb limit: the elastic force alone (true) or with the
+  // normal dashpot's (false, the default): a dashpot that lowers the limit while a
+  // contact opens lets a vibrating contact slip a little at every opening
+  bool coulomb_on_elastic_force = false;
 
   double friction_coefficient() const { return std::tan(friction_deg * std::numbers::pi / 180.0); }
 };

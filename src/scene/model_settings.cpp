@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "dem/time_step.h"
 #include "scene/input_error.h"
@@ -33,6 +34,11 @@ dem::ContactParameters read_contact(const Config& c, const std::string& what) {
                                   std::string("beta_d, contact damping as a fraction of critical, ") + what);
   p.rolling_resistance = c.get<double>("rolling_resistance", d.rolling_resistance, Range{0.0, 1.0}, "",
                                        std::string("mu_r, rolling torque limit mu_r F_n d/2 (0: none), ") + what);
+  static const std::vector<std::string> kCoulombForces = {"total", "elastic"};
+  p.coulomb_on_elastic_force =
+      c.get_choice("coulomb_normal_force", "total", kCoulombForces,
+                   std::string("the normal force of the Coulomb limit: with the dashpot's (total) or the spring's "
+                               "alone (elastic), ") + what) == "elastic";
   return p;
 }
 

@@ -224,3 +224,30 @@ TEST(RollingResistance, GrowsElasticallyThenHoldsAtMuRTimesFnTimesR) {
   dem::ContactHistory none;
   EXPECT_EQ(dem::patch_couple(p, mu, spring, 10.0, normal, rolling, 1e-6, radius, dt, none).norm(), 0.0);
 }
+
+// The normal force of the Coulomb limit: a sliding contact that opens (v_n > 0) has its
+// normal force lowered by the dashpot; with coulomb_on_elastic_force the limit ignores that.
+// A grain on a plate (0.01 kg, the plate kinematic), 10 N of spring, opening at 0.05 m/s.
+TEST(CoulombLimit, OnTheElasticForceIgnoresTheNormalDashpot) {
+  dem::ContactParameters p;
+  p.damping_ratio = 0.3;
+  dem::NormalSpring spring;
+  spring.force_N = 10.0;
+  spring.stiffness_N_m = 1e5;
+  spring.patch_area_m2 = 1e-4;
+  const dem::ContactBody plate, grain{100.0, dem::Vec3::Zero(), dem::Quat::Identity(), dem::Vec3::Zero()};
+  const dem::Vec3 normal(0, 0, 1), velocity(1.0, 0, 0.05);  // sliding fast along x, opening
+  const double mu = p.friction_coefficient(), dt = 1e-4;
+  const double dashpot_N = 2.0 * 0.3 * std::sqrt(0.01 * 1e5) * 0.05;
+
+  dem::ContactHistory total_history;
+  const dem::ContactForce total = dem::contact_force(p, mu, spring, normal, velocity, plate, grain, dt, total_history);
+  EXPECT_NEAR(total.normal_force_N, 10.0 - dashpot_N, 1e-12);
+  EXPECT_NEAR(-total.force_on_b_N.x(), mu * (10.0 - dashpot_N), 1e-12);  // the lowered limit
+
+  p.coulomb_on_elastic_force = true;
+  dem::ContactHistory elastic_history;
+  const dem::ContactForce elastic = dem::contact_force(p, mu, spring, normal, velocity, plate, grain, dt, elastic_history);
+  EXPECT_NEAR(elastic.normal_force_N, 10.0 - dashpot_N, 1e-12);  // the normal force itself is the same
+  EXPECT_NEAR(-elastic.force_on_b_N.x(), mu * 10.0, 1e-12);
+}

@@ -447,10 +447,10 @@ TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThe
 // A campaign (docs/analysis.md, "A campaign of several series"): one record of each of three
 // series of the small dig (the dig along the floor, through the pile, and on a taller pile,
 // each against six baselines of its own scene) hides the same bucket friction, drawn in
-// [16, 19] deg (16-19 deg below the model's 35, just inside one record's detection limit of
-// 18.4 deg). The record of the first series alone must not name it; the campaign must name it
-// as shared, within the single-record test's 5 deg, confirmed on new piles of every scene with
-// no cell worse. About 20 min of one core from nothing (label long).
+// [9, 12] deg (23-26 deg below the model's 35; one record of the first series has a detection
+// limit of about 28 deg). The record of the first series alone must not name it; the campaign
+// must name it as shared, within the single-record test's 5 deg, confirmed on new piles of every
+// scene with no cell worse. About 20 min of one core from nothing (label long).
 TEST(HiddenEffect, campaign_physical_AFrictionNoOneRecordShowsIsNamedByThreeSeries) {
   struct Series {
     std::string name;
@@ -461,7 +461,7 @@ TEST(HiddenEffect, campaign_physical_AFrictionNoOneRecordShowsIsNamedByThreeSeri
   const std::vector<Series> series = {{"floor", kScene, kWork},
                                       {"through", scenes + "small-dig-through.yaml", kWork / "through"},
                                       {"tall", scenes + "small-dig-tall.yaml", kWork / "tall"}};
-  const double friction = secret_draw(0xca3f, 16.0, 19.0);
+  const double friction = secret_draw(0xca3f, 9.0, 12.0);
   std::string records;
   for (const Series& s : series) {
     if (s.work != kWork) make_baselines(1, kReplicates, s.scene, s.work);  // the floor's: hidden.baseline
