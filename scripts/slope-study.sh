@@ -27,6 +27,7 @@ declare -A ARM_SETS=(
   [stiff_x10]="contact.particle_particle.normal_stiffness_N_m=1.30e6 contact.particle_plate.normal_stiffness_N_m=1.30e6 time_step_s=3.845e-5"
   [soft_shear_x0.1]="contact.particle_particle.shear_stiffness_N_m=1.02e4 contact.particle_plate.shear_stiffness_N_m=1.02e4"
   [rolling_0.1]="contact.particle_particle.rolling_resistance=0.1 contact.particle_plate.rolling_resistance=0.1"
+  [rolling_0.3]="contact.particle_particle.rolling_resistance=0.3 contact.particle_plate.rolling_resistance=0.3"
   # the Coulomb limit on the spring's normal force alone (the normal dashpot's kept out of
   # it), at the paper's damping and at 0.1: does the dashpot let vibrating contacts ratchet?
   [elastic_limit]="contact.particle_particle.coulomb_normal_force=elastic contact.particle_plate.coulomb_normal_force=elastic"
@@ -38,7 +39,7 @@ declare -A ARM_SETS=(
   [friction_40]="contact.particle_particle.friction_deg=40"
   [friction_45]="contact.particle_particle.friction_deg=45"
 )
-ARM_ORDER="base damping_0.1 damping_0.3 elastic_limit damping_0.1_elastic_limit stiff_x10 soft_shear_x0.1 rolling_0.1 cubes tetrahedra friction_40 friction_45"
+ARM_ORDER="base damping_0.1 damping_0.3 elastic_limit damping_0.1_elastic_limit stiff_x10 soft_shear_x0.1 rolling_0.1 rolling_0.3 cubes tetrahedra friction_40 friction_45"
 
 jobs=1
 seeds="1 2 3 4 5"

@@ -9,7 +9,8 @@
 #   baselines (bucket friction, alone and with an offset, and a load-cell gain); they run in
 #   CI. series_paper_case is the paper's case on scenes/small-dig-through.yaml: ten records of
 #   a hidden finer gravel against twenty baselines, about an hour (label long). campaign_physical
-#   is a campaign of three series (the small dig, through the pile, on a taller pile), long.
+#   is a campaign of three series (the small dig, through the pile, on a taller pile), long; it
+#   fails on these scenes (docs/analysis.md, "On real simulations").
 # - label `hidden_fine`: scenes/small-dig-fine.yaml (about 620 grains of 20-40 mm), each run
 #   about six times the cost (about 20 min for all but the paper's case).
 # Tests not in CI carry `long` too. The CI set costs about 8 min of one core, baselines included.

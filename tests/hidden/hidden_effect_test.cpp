@@ -443,15 +443,16 @@ TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThe
   EXPECT_TRUE(penetration_seen);
 }
 
-
 // A campaign (docs/analysis.md, "A campaign of several series"): one record of each of three
 // series of the small dig (the dig along the floor, through the pile, and on a taller pile,
-// each against six baselines of its own scene) hides the same bucket friction, drawn in
-// [9, 12] deg (23-26 deg below the model's 35; one record of the first series has a detection
-// limit of about 28 deg). The record of the first series alone must not name it; the campaign
-// must name it as shared, within the single-record test's 5 deg, confirmed on new piles of every
-// scene with no cell worse. About 20 min of one core from nothing (label long).
-TEST(HiddenEffect, campaign_physical_AFrictionNoOneRecordShowsIsNamedByThreeSeries) {
+// each against six baselines of its own scene) hides the same rolling resistance between
+// grains, drawn in [0.055, 0.07] (one record of the first series has a detection limit of
+// 0.075, three records of it 0.051). The record of the first series alone must not name it;
+// the campaign must name it as shared, within 3 of its sigmas, confirmed on new piles of every
+// scene with no cell worse. About 8 min of one core from nothing (label long). It fails on
+// these scenes, as a bucket friction of 9.6 or 16.6 deg does: each record's fit lies several of
+// its sigmas from the truth, on the model's side (docs/analysis.md, "On real simulations").
+TEST(HiddenEffect, campaign_physical_ARollingResistanceNoOneRecordShowsIsNamedByThreeSeries) {
   struct Series {
     std::string name;
     std::string scene;
@@ -461,15 +462,16 @@ TEST(HiddenEffect, campaign_physical_AFrictionNoOneRecordShowsIsNamedByThreeSeri
   const std::vector<Series> series = {{"floor", kScene, kWork},
                                       {"through", scenes + "small-dig-through.yaml", kWork / "through"},
                                       {"tall", scenes + "small-dig-tall.yaml", kWork / "tall"}};
-  const double friction = secret_draw(0xca3f, 9.0, 12.0);
+  const double rolling = secret_draw(0xca3f, 0.055, 0.07);
+  const std::string candidates = "rolling_resistance,sensor_gain,sensor_offset,time_lag,spikes";
   std::string records;
   for (const Series& s : series) {
     if (s.work != kWork) make_baselines(1, kReplicates, s.scene, s.work);  // the floor's: hidden.baseline
     const fs::path csv = s.work / "measured" / "campaign_physical.csv";
     const app_test::Result r = run("synthesize --scene " + s.scene + " --seed " + std::to_string(kTruthSeed) +
-                                   " --effect " + assignment("interface_friction", friction) +
+                                   " --effect " + assignment("rolling_resistance", rolling) +
                                    " --noise-N 0.5 --spikes 2 --out " + path(csv) + " --truth-run " +
-                                   path(s.work / "truth-campaign-friction") + common());
+                                   path(s.work / "truth-campaign-rolling") + common());
     ASSERT_EQ(r.code, 0) << r.output;
     records += "  - name: " + s.name + "\n    scene: " + s.scene + "\n    measured: " + path(csv) + "\n    runs: [";
     for (int k = 1; k <= kReplicates; ++k) records += (k > 1 ? ", " : "") + path(s.work / ("base-" + std::to_string(k)));
@@ -478,23 +480,23 @@ TEST(HiddenEffect, campaign_physical_AFrictionNoOneRecordShowsIsNamedByThreeSeri
 
   const fs::path alone = kWork / "diagnose" / "campaign_physical_alone";
   const app_test::Result a = run("diagnose --measured " + path(kWork / "measured" / "campaign_physical.csv") + " --runs" +
-                                 baseline_runs() + " --scene " + kScene + " --candidates " + kCandidates + " --out " +
+                                 baseline_runs() + " --scene " + kScene + " --candidates " + candidates + " --out " +
                                  path(alone) + " --runs-dir " + path(kWork / "runs") + common());
   ASSERT_EQ(a.code, 0) << a.output;
   std::printf("one record: %s", a.output.c_str());
-  EXPECT_FALSE(contains(named_effects(read_diagnosis(alone)), "interface_friction")) << "hidden: " << friction;
+  EXPECT_FALSE(contains(named_effects(read_diagnosis(alone)), "rolling_resistance")) << "hidden: " << rolling;
 
   const fs::path campaign = kWork / "campaign_physical.yaml";
   std::ofstream(campaign) << "records:\n" << records;
   const fs::path out = kWork / "diagnose" / "campaign_physical";
-  const app_test::Result c = run("diagnose-campaign " + path(campaign) + " --candidates " + kCandidates + " --out " +
+  const app_test::Result c = run("diagnose-campaign " + path(campaign) + " --candidates " + candidates + " --out " +
                                  path(out) + " --runs-dir " + path(kWork / "campaign-runs") + common());
   ASSERT_EQ(c.code, 0) << c.output;
   std::printf("campaign: %s", c.output.c_str());
   const nlohmann::json d = read_json(out / "campaign.json");
-  ASSERT_TRUE(d.is_object() && d["named"].is_object()) << "hidden: interface_friction " << friction;
-  EXPECT_EQ(d["named"]["effect"].get<std::string>(), "interface_friction");
-  EXPECT_NEAR(d["named"]["value"].get<double>(), friction, kFrictionTolerance_deg);
+  ASSERT_TRUE(d.is_object() && d["named"].is_object()) << "hidden: rolling_resistance " << rolling;
+  EXPECT_EQ(d["named"]["effect"].get<std::string>(), "rolling_resistance");
+  EXPECT_NEAR(d["named"]["value"].get<double>(), rolling, 3.0 * d["named"]["sigma"].get<double>());
   for (const nlohmann::json& confirmation : d["confirmations"]) {
     EXPECT_TRUE(confirmation["confirmed"].get<bool>()) << confirmation["record"].get<std::string>();
     for (const nlohmann::json& cell : confirmation["cells"])
