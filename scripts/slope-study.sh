@@ -35,11 +35,18 @@ declare -A ARM_SETS=(
   # piles of one of the six shapes
   [cubes]="soil.prototypes=scenes/slope/prototypes-cube.yaml"
   [tetrahedra]="soil.prototypes=scenes/slope/prototypes-tetrahedron.yaml"
+  # the protocol: a fuller box before the gate goes; a final settling three times as long,
+  # to criteria five times as strict (does the trimmed pile go on creeping down?)
+  [fill_margin_1.3]="pile.fill_margin=1.3"
+  [settle_long]="pile.settle.max_s=15 pile.settle.max_speed_m_s=0.01 pile.settle.kinetic_energy_J_kg=6e-5"
   # the friction between grains (the paper's calibration of the slope), plates kept at 35 deg
   [friction_40]="contact.particle_particle.friction_deg=40"
   [friction_45]="contact.particle_particle.friction_deg=45"
+  # and on the bin's plates (the floor the flow runs out on): does the pile slide on its base?
+  [friction_45_all]="contact.particle_particle.friction_deg=45 contact.particle_plate.friction_deg=45"
+  [floor_friction_45]="contact.particle_plate.friction_deg=45"
 )
-ARM_ORDER="base damping_0.1 damping_0.3 elastic_limit damping_0.1_elastic_limit stiff_x10 soft_shear_x0.1 rolling_0.1 rolling_0.3 cubes tetrahedra friction_40 friction_45"
+ARM_ORDER="base damping_0.1 damping_0.3 elastic_limit damping_0.1_elastic_limit stiff_x10 soft_shear_x0.1 rolling_0.1 rolling_0.3 cubes tetrahedra fill_margin_1.3 settle_long friction_40 friction_45 friction_45_all floor_friction_45"
 
 jobs=1
 seeds="1 2 3 4 5"

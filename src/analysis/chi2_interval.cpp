@@ -17,7 +17,7 @@ bool crossing(const std::function<double(double)>& chi2, double value, double ed
     theta = direction > 0.0 ? std::min(edge, theta + step) : std::max(edge, theta - step);
     if (chi2(theta) >= target) {
       double lo = inside, hi = theta;  // chi2(lo) < target <= chi2(hi)
-      for (int k = 0; k < 60; ++k) {
+      for (int k = 0; k < 40; ++k) {
         const double mid = 0.5 * (lo + hi);
         (chi2(mid) < target ? lo : hi) = mid;
       }

@@ -13,6 +13,6 @@ namespace analysis {
 // each side (a scan of `steps` over the range, then bisection); a side that does not cross
 // within the range ends at the range's edge. +infinity when neither side crosses.
 double chi2_interval_half_width(const std::function<double(double)>& chi2, double value, double min, double max,
-                                double level = 1.0, int steps = 240);
+                                double level = 1.0, int steps = 120);
 
 }  // namespace analysis

@@ -4,8 +4,8 @@
 // records). The profile is the record's RSS scaled to a chi-square that rises by 1 one sigma
 // from the record's own best value (the mean of both sides), sigma the record's full
 // uncertainty (the fit's, the pile scatter and the response scatter: diagnosis.h, step 3), so
-// that records of different
-// scenes, noise and scatter add: sum_r chi2_r(theta) is the campaign's joint misfit.
+// that records of different scenes, noise and scatter add: sum_r chi2_r(theta) is the
+// campaign's joint misfit.
 #pragma once
 
 #include <map>
