@@ -181,9 +181,7 @@ int calibrate_command(const Args& args) {
   if (parse_command_line(app, args)) return kExitOk;
   CalibrationSetup s;
   s.problem = checked_problem(c);
-  const std::filesystem::path out_dir =
-      c.out.empty() ? std::filesystem::path("output/calibrate") / std::filesystem::path(c.measured.front()).stem()
-                    : std::filesystem::path(c.out);
+  const std::filesystem::path out_dir = out_dir_or_default(c.out, "calibrate", c.measured.front());
   set_up(c, out_dir, s);
   analysis::CalibrationOptions options;
   options.max_runs = c.max_runs;

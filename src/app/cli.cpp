@@ -109,6 +109,12 @@ void set_up_command(CLI::App& app, const std::string& footer) {
   app.footer(footer);
 }
 
+std::filesystem::path out_dir_or_default(const std::string& out, const std::string& command,
+                                         const std::string& named_after) {
+  if (!out.empty()) return out;
+  return std::filesystem::path("output") / command / std::filesystem::path(named_after).stem();
+}
+
 bool parse_command_line(CLI::App& app, const Args& args) {
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them from the back
   try {

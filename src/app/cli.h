@@ -24,6 +24,11 @@ void set_up_command(CLI::App& app, const std::string& footer);
 // and returns exit 2. A command's own checks throw usage_error for the same treatment.
 bool parse_command_line(CLI::App& app, const Args& args);
 
+// The folder a command writes to: `out` when given, else output/COMMAND/NAME, NAME the stem of
+// the file the command is about (output/diagnose/rig for --measured rig.csv)
+std::filesystem::path out_dir_or_default(const std::string& out, const std::string& command,
+                                         const std::string& named_after);
+
 // "bucketdem COMMAND: what", exit 2, for a check CLI11 cannot express (options that
 // exclude each other, a list that must match another)
 CLI::ValidationError usage_error(const std::string& what);

@@ -77,9 +77,7 @@ int compare_command(const Args& args) {
   set_up_command(app, kFooter);
   add_options(app, c);
   if (parse_command_line(app, args)) return kExitOk;
-  const std::filesystem::path out_dir =
-      c.out.empty() ? std::filesystem::path("output/compare") / std::filesystem::path(c.measured.front()).stem()
-                    : std::filesystem::path(c.out);
+  const std::filesystem::path out_dir = out_dir_or_default(c.out, "compare", c.measured.front());
   std::vector<analysis::MeasuredData> series;
   for (const std::string& m : c.measured) series.push_back(analysis::load_measured(m));
   const std::string measured_text = joined(c.measured);

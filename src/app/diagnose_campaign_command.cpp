@@ -122,9 +122,7 @@ int diagnose_campaign_command(const Args& args) {
   add_options(app, c);
   if (parse_command_line(app, args)) return kExitOk;
   const std::vector<std::string> candidates = split_candidates(c.candidates);
-  const std::filesystem::path out_dir = c.out.empty() ? std::filesystem::path("output/diagnose-campaign") /
-                                                            std::filesystem::path(c.campaign).stem()
-                                                      : std::filesystem::path(c.out);
+  const std::filesystem::path out_dir = out_dir_or_default(c.out, "diagnose-campaign", c.campaign);
   std::vector<std::string> names;
   const std::vector<DiagnosisSetup> setups =
       read_campaign(c, candidates, c.runs_dir.empty() ? out_dir / "runs" : std::filesystem::path(c.runs_dir), names);

@@ -143,9 +143,7 @@ int diagnose_command(const Args& args) {
   add_options(app, c);
   if (parse_command_line(app, args)) return kExitOk;
   const std::vector<std::string> candidates = split_candidates(c.candidates);
-  const std::filesystem::path out_dir =
-      c.out.empty() ? std::filesystem::path("output/diagnose") / std::filesystem::path(c.measured.front()).stem()
-                    : std::filesystem::path(c.out);
+  const std::filesystem::path out_dir = out_dir_or_default(c.out, "diagnose", c.measured.front());
   DiagnosisSetup setup{c.measured, c.runs, c.scene,
                        c.runs_dir.empty() ? out_dir / "runs" : std::filesystem::path(c.runs_dir), c.cache, c.threads,
                        c.probe_piles, c.confirm_piles, candidates, c.run_on};
