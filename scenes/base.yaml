@@ -3,7 +3,9 @@
 # method", IJNAMG 31:1147-1162, Table II. Experiment scenes extend this file and give
 # only what differs. Keys, types, defaults and units: docs/scene-format.md.
 
-time_step_s: 1.216e-4        # s, Table II dt (85 % of the critical step for 10 mm particles)
+# s: 82 % of the stable step of two 10 mm grains (docs/engine.md, "Time step"). Table II's
+# 1.216e-4 s is past it: 98 % of the undamped critical step, beyond it once damped at 0.02
+time_step_s: 1.0e-4
 gravity_m_s2: [0, 0, -9.81]  # m/s^2, z up
 global_damping: 0            # alpha_d, dimensionless, Table II
 neighbour_skin_m: 0.002      # m, Verlet skin of the neighbour lists (not from the paper)

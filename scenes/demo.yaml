@@ -5,7 +5,7 @@
 # Not a reproduction of the paper's figures: scenes/series/ holds those.
 extends: base.yaml
 
-time_step_s: 3.0e-4          # s, 74 % of the critical step of the 20 mm particles
+time_step_s: 3.0e-4          # s, 86 % of the critical step of the 20 mm particles (88 % of the stable one)
 soil:
   size_scale: 2              # 20-40 mm instead of 10-20 mm
 trajectory:

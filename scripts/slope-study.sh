@@ -45,8 +45,27 @@ declare -A ARM_SETS=(
   # and on the bin's plates (the floor the flow runs out on): does the pile slide on its base?
   [friction_45_all]="contact.particle_particle.friction_deg=45 contact.particle_plate.friction_deg=45"
   [floor_friction_45]="contact.particle_plate.friction_deg=45"
+  # the step: the paper's 1.216e-4 s is 98 % of the critical step of two 10 mm square pyramids
+  # base to base, undamped and without rotation; an offset contact or a dashpot lowers it
+  [dt_half]="time_step_s=6.08e-5"
+  [dt_quarter]="time_step_s=3.04e-5"
+  # the damping at a stable step (the paper's is unstable past beta_d 0.02, docs/engine.md)
+  [damping_0.1_dt_half]="contact.particle_particle.damping_ratio=0.1 contact.particle_plate.damping_ratio=0.1 time_step_s=6.08e-5"
+  [damping_0.3_dt_half]="contact.particle_particle.damping_ratio=0.3 contact.particle_plate.damping_ratio=0.3 time_step_s=6.08e-5"
+  [friction_45_dt_half]="contact.particle_particle.friction_deg=45 time_step_s=6.08e-5"
+  # a static angle, not an arrest angle: the box's contents cut to a face steeper than the
+  # pile stands at before the gate goes, so that the face slumps to what the grains hold;
+  # at the paper's friction and at 45 deg
+  [cut_45]="pile.cut_slope_deg=45"
+  [cut_45_friction_45]="pile.cut_slope_deg=45 contact.particle_particle.friction_deg=45"
+  [cut_35]="pile.cut_slope_deg=35"
+  [cut_31]="pile.cut_slope_deg=31"
+  # the gate lifted, not removed in one step: the box empties under it as it rises (at the
+  # half step, against dt_half)
+  [gate_lift_0.5_dt_half]="pile.gate_lift_speed_m_s=0.5 time_step_s=6.08e-5"
+  [gate_lift_0.1_dt_half]="pile.gate_lift_speed_m_s=0.1 time_step_s=6.08e-5"
 )
-ARM_ORDER="base damping_0.1 damping_0.3 elastic_limit damping_0.1_elastic_limit stiff_x10 soft_shear_x0.1 rolling_0.1 rolling_0.3 cubes tetrahedra fill_margin_1.3 settle_long friction_40 friction_45 friction_45_all floor_friction_45"
+ARM_ORDER="base damping_0.1 damping_0.3 elastic_limit damping_0.1_elastic_limit stiff_x10 soft_shear_x0.1 rolling_0.1 rolling_0.3 cubes tetrahedra fill_margin_1.3 settle_long friction_40 friction_45 friction_45_all floor_friction_45 dt_half dt_quarter damping_0.1_dt_half damping_0.3_dt_half friction_45_dt_half cut_45 cut_45_friction_45 cut_35 cut_31 gate_lift_0.5_dt_half gate_lift_0.1_dt_half"
 
 jobs=1
 seeds="1 2 3 4 5"

@@ -29,4 +29,14 @@ double critical_time_step_s(const Model& model, double min_size_m) {
   return 2.0 * std::sqrt(0.5 * mass_kg / (stiffest_N_m * std::max(area, 1.0)));
 }
 
+double damped_step_factor(double damping_ratio) {
+  return std::sqrt(1.0 + damping_ratio * damping_ratio) - damping_ratio;
+}
+
+double stable_time_step_s(const Model& model, double min_size_m) {
+  double damping_ratio = 0.0;
+  for (const ContactParameters& p : model.pair_parameters) damping_ratio = std::max(damping_ratio, p.damping_ratio);
+  return critical_time_step_s(model, min_size_m) * damped_step_factor(damping_ratio);
+}
+
 }  // namespace dem

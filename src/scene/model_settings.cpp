@@ -83,8 +83,8 @@ std::vector<dem::GsdPoint> default_gsd_points() { return {{0.010, 0.0}, {0.014, 
 EngineSettings read_engine_settings(const Config& cfg, const std::filesystem::path& default_prototypes_file) {
   dem::Model model;
   const dem::Model d;
-  model.dt_s = cfg.get<double>("time_step_s", 1.216e-4, Range::positive(), "s",
-                               "integration time step (the paper's 1.216e-4 s)");
+  model.dt_s = cfg.get<double>("time_step_s", 1.0e-4, Range::positive(), "s",
+                               "integration time step (the paper's 1.216e-4 s is past the stable step)");
   // wins over time_step_s, which the base scene a scene extends usually sets
   const double step_fraction = cfg.get<double>(
       "time_step_fraction", 0.0, Range{0.0, 1.0, false, true}, "",
@@ -125,17 +125,23 @@ EngineSettings read_engine_settings(const Config& cfg, const std::filesystem::pa
   mirror.friction_deg = 0.0;
   model.set_parameters(dem::kParticleMaterial, kSymmetryMaterial, mirror);
 
-  // an unstable step blows the run up after minutes of work: refuse it at start-up
-  const double limit_s = dem::critical_time_step_s(model, gsd.min_size_m());
+  // an unstable step blows the run up after minutes of work, or keeps a pile ringing that
+  // should come to rest: refuse it at start-up
+  const double critical_s = dem::critical_time_step_s(model, gsd.min_size_m());
   // a step tied to the grains' critical step follows them when they are scaled (e.g. by
   // diagnose's particle_size probes): a fixed one would be refused for smaller grains
-  if (step_fraction > 0.0) model.dt_s = step_fraction * limit_s;
-  if (model.dt_s > limit_s)
-    cfg.fail("time_step_s", std::string("time step ") + three_digits(model.dt_s) +
-                                " s exceeds the critical step " + three_digits(limit_s) +
-                                " s of the smallest particles (" + three_digits(gsd.min_size_m()) +
-                                " m, soil.gsd) at the stiffest contact; use e.g. time_step_s: " +
-                                three_digits(0.75 * limit_s) + " (75 % of the limit)");
+  if (step_fraction > 0.0) model.dt_s = step_fraction * critical_s;
+  const double limit_s = dem::stable_time_step_s(model, gsd.min_size_m());
+  if (model.dt_s > limit_s) {
+    const std::string damped =
+        limit_s < critical_s ? ", times " + three_digits(limit_s / critical_s) + " for the contact damping" : "";
+    cfg.fail(step_fraction > 0.0 ? "time_step_fraction" : "time_step_s",
+             std::string("time step ") + three_digits(model.dt_s) + " s exceeds the stable step " +
+                 three_digits(limit_s) + " s (the critical step " + three_digits(critical_s) +
+                 " s of the smallest particles, " + three_digits(gsd.min_size_m()) +
+                 " m (soil.gsd), at the stiffest contact" + damped + "); use e.g. time_step_s: " +
+                 three_digits(0.75 * limit_s) + " (75 % of the limit)");
+  }
 
   return {std::move(model), std::move(gsd), std::move(prototypes)};
 }

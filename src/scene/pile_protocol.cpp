@@ -23,6 +23,16 @@ double largest_radius_m(const dem::Model& model, const dem::GrainSizeDistributio
   return r * gsd.max_size_m();
 }
 
+// the highest point of any grain (m): its bounding sphere's top
+double top_of_grains_m(const dem::Model& model, const dem::State& state, double floor_z_m) {
+  const dem::Particles& p = state.particles;
+  double top_m = floor_z_m;
+  for (size_t i = 0; i < p.size(); ++i)
+    top_m = std::max(top_m, p.position_m[i].z() +
+                                p.size_m[i] * model.shapes[static_cast<size_t>(p.shape[i])].shape.bounding_radius_m());
+  return top_m;
+}
+
 double solid_volume_m3(const dem::State& state) {
   double v = 0.0;
   for (double d : state.particles.size_m) v += d * d * d;
@@ -63,11 +73,7 @@ double PileProtocol::box_surface_m(const dem::State& state) const {
 }
 
 void PileProtocol::drop_batch(dem::State& state) {
-  const dem::Particles& p = state.particles;
-  double top_m = bin_.floor_z_m;
-  for (size_t i = 0; i < p.size(); ++i)
-    top_m = std::max(top_m, p.position_m[i].z() +
-                                p.size_m[i] * model_.shapes[static_cast<size_t>(p.shape[i])].shape.bounding_radius_m());
+  const double top_m = top_of_grains_m(model_, state, bin_.floor_z_m);
   const double gap_m = 0.001;
   FillRegion region;
   region.min_m = dem::Vec3(bin_.box_min_x_m + gap_m, (settings_.half_domain ? 0.0 : bin_.inner_min_y_m) + gap_m,
@@ -126,7 +132,11 @@ bool PileProtocol::fill_is_done(dem::State& state) {
   if (settings_.cut_slope_deg > 0.0) cut_slope(state);
   g.stage = PileStage::flow;
   // a level bed keeps its gate: the flow stage is then the fill's settling before the strike-off
-  if (settings_.mode == PileMode::slope) state.bodies[static_cast<size_t>(bin_.gate_body)].active = false;
+  if (settings_.mode == PileMode::slope) {
+    dem::BodyState& gate = state.bodies[static_cast<size_t>(bin_.gate_body)];
+    if (settings_.gate_lift_speed_m_s > 0.0) gate.velocity_m_s = dem::Vec3(0.0, 0.0, settings_.gate_lift_speed_m_s);
+    else gate.active = false;
+  }
   g.watch.start(state.time_s);
   return true;
 }
@@ -152,7 +162,21 @@ void PileProtocol::watch_drop(const dem::State& state) {
   }
 }
 
+// The gate's lower edge starts on the floor (bin_settings.cpp) and rises with its pose; the
+// flow's settling is timed from the moment it goes.
+bool PileProtocol::gate_still_rising(dem::State& state) {
+  dem::BodyState& gate = state.bodies[static_cast<size_t>(bin_.gate_body)];
+  if (settings_.mode != PileMode::slope || !gate.active) return false;
+  gate_rising_ = bin_.floor_z_m + gate.pose.position_m.z() < top_of_grains_m(model_, state, bin_.floor_z_m);
+  if (gate_rising_) return true;
+  gate.active = false;
+  gate.velocity_m_s = dem::Vec3::Zero();
+  progress_.watch.start(state.time_s);
+  return true;
+}
+
 void PileProtocol::trim_once_flowed(dem::State& state) {
+  if (gate_still_rising(state)) return;
   PileProgress& g = progress_;
   SettleCriteria flow = settings_.settle;
   flow.min_s = std::max(flow.min_s, settings_.flow_min_s);
@@ -184,6 +208,7 @@ std::string PileProtocol::describe() const {
     std::snprintf(line, sizeof line, "%s",
                   g.stage != PileStage::flow                ? "done"
                   : settings_.mode == PileMode::bed ? "bed: settling before the strike-off"
+                  : gate_rising_                    ? "flow: gate rising"
                                                     : "flow: gate removed, settling");
   return line;
 }

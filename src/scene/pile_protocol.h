@@ -5,8 +5,9 @@
 //          surface stands at fill_margin x H;
 //   cut:   (only with pile.cut_slope_deg > 0) every particle above the plane rising from
 //          the gate's foot at that angle is removed, the gate still in place;
-//   flow:  the gate goes (BodyState::active = false) and the pile flows until it settles;
-//          with pile.mode bed the gate stays and the fill settles in the box;
+//   flow:  the gate goes (BodyState::active = false), at once or, with
+//          pile.gate_lift_speed_m_s > 0, once it has risen clear of the grains, and the pile
+//          flows until it settles; with pile.mode bed the gate stays and the fill settles;
 //   trim:  every particle whose centroid is above H is removed (a level bed's strike-off),
 //          the rest settles;
 //   done.
@@ -69,6 +70,7 @@ class PileProtocol {
   void drop_once_settled(dem::State& state);  // the next batch, once the last one settled
   void watch_drop(const dem::State& state);
   void trim_once_flowed(dem::State& state);   // the flow settled: what stands above H removed
+  bool gate_still_rising(dem::State& state);  // pile.gate_lift_speed_m_s: the gate goes once clear
   void end_once_trimmed(const dem::State& state);
   void drop_batch(dem::State& state);
   void cut_slope(dem::State& state);  // pile.cut_slope_deg: remove what stands above the slope
@@ -81,6 +83,7 @@ class PileProtocol {
   PileSettings settings_;
   std::uint64_t seed_;
   PileProgress progress_;
+  bool gate_rising_ = false;  // for describe() only: the state says it (gate active in the flow)
   RunDriver driver_;  // last: its stages use the members above
 };
 

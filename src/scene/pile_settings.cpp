@@ -48,6 +48,11 @@ PileSettings read_pile_settings(const Config& cfg) {
   s.cut_slope_deg = pile.get<double>("cut_slope_deg", d.cut_slope_deg, Range{0.0, 60.0}, "deg",
                                      "> 0: cut the box's contents to this slope from the gate's foot before the gate goes "
                                      "(0: the paper's free flow)");
+  s.gate_lift_speed_m_s = pile.get<double>(
+      "gate_lift_speed_m_s", d.gate_lift_speed_m_s, Range{0.0, 100.0}, "m/s",
+      "> 0: the gate rises at this speed and goes once clear of the grains (0: it goes in one step)");
+  if (s.mode == PileMode::bed && s.gate_lift_speed_m_s > 0.0)
+    pile.fail("gate_lift_speed_m_s", "must be 0 with pile.mode bed (the gate stays)");
   if (s.mode == PileMode::bed && s.cut_slope_deg > 0.0)
     pile.fail("cut_slope_deg", "must be 0 with pile.mode bed (a level bed has no slope to cut)");
   s.half_domain = pile.get<bool>("half_domain", d.half_domain, {}, "",

@@ -38,6 +38,9 @@ struct PileSettings {
   // to the free flow (which does not repeat for piles a few grains high). 0: the paper's
   // protocol.
   double cut_slope_deg = 0.0;
+  // > 0: the gate rises at this speed (m/s) and goes once its lower edge clears the highest
+  // grain; 0: it goes in one step (the paper's plate "removed quickly")
+  double gate_lift_speed_m_s = 0.0;
   SettleCriteria settle;       // the flow and the trimmed pile
   // each drop into the box: loose, the next drop lands on it anyway
   SettleCriteria drop_settle = {0.2, 1e-3, 0.02, 0.1, 5.0, 0.01};

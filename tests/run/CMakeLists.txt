@@ -1,6 +1,6 @@
 # The run pipeline on a reduced scene: a pile is made once (fixture), the dig and the
 # kill-and-resume test use it from the cache in the build tree.
-add_executable(run_tests run_pipeline_test.cpp level_bed_test.cpp)
+add_executable(run_tests run_pipeline_test.cpp level_bed_test.cpp gate_lift_test.cpp)
 target_link_libraries(run_tests PRIVATE bucketdem_app GTest::gtest_main bucketdem_warnings)
 target_compile_definitions(run_tests PRIVATE BUCKETDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BUCKETDEM_RUN_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
@@ -24,6 +24,8 @@ add_test(NAME run.cut_pile COMMAND run_tests --gtest_filter=RunPipeline.ACutSlop
 set_tests_properties(run.cut_pile PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 300)
 add_test(NAME run.level_bed COMMAND run_tests --gtest_filter=LevelBed.*)
 set_tests_properties(run.level_bed PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 300)
+add_test(NAME run.gate_lift COMMAND run_tests --gtest_filter=GateLift.*)
+set_tests_properties(run.gate_lift PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 300)
 add_test(NAME run.bad_scenes COMMAND run_tests --gtest_filter=RunCommand.*)
 set_tests_properties(run.bad_scenes PROPERTIES LABELS run ENVIRONMENT "${RUN_TEST_ENV}" TIMEOUT 120)
 add_test(NAME run.kill_and_resume_trajectory

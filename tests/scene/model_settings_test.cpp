@@ -47,7 +47,7 @@ TEST(ModelSettings, DefaultsAreTableII) {
   const Config cfg = Config::parse("", "empty.yaml");
   const scene::EngineSettings e = scene::read_engine_settings(cfg, kPrototypes);
   const dem::Model& m = e.model;
-  EXPECT_EQ(m.dt_s, 1.216e-4);
+  EXPECT_EQ(m.dt_s, 1.0e-4);  // not Table II's 1.216e-4 s, which is past the stable step
   EXPECT_EQ(m.gravity_m_s2, dem::Vec3(0, 0, -9.81));
   EXPECT_EQ(m.global_damping, 0.0);
   EXPECT_EQ(m.skin_m, 0.002);
@@ -69,7 +69,7 @@ TEST(ModelSettings, ShippedBaseSceneLoads) {
   // a default that does not exist: base.yaml must name its library itself
   const scene::EngineSettings e = scene::read_engine_settings(cfg, kSource / "no_such_prototypes.yaml");
   EXPECT_EQ(e.prototypes_file, kPrototypes.lexically_normal());
-  EXPECT_EQ(e.model.dt_s, 1.216e-4);
+  EXPECT_EQ(e.model.dt_s, 1.0e-4);
   EXPECT_EQ(e.model.particle_density_kg_m3, 2400.0);
   EXPECT_EQ(e.model.shapes.size(), 6u);
   for (int b : {dem::kParticleMaterial, scene::kPlateMaterial, scene::kBucketMaterial})
@@ -180,15 +180,17 @@ TEST(ModelSettings, PrototypesResolveRelativeToTheSceneFile) {
 TEST(ModelSettings, TooLargeTimeStepIsRefusedWithASuggestion) {
   // the limit the engine computes for the default soil and contacts
   const dem::Model defaults = scene::read_model(Config::parse("", "d.yaml"), kPrototypes);
-  const double limit_s = dem::critical_time_step_s(defaults, 0.010);
+  const double limit_s = dem::stable_time_step_s(defaults, 0.010);
   ASSERT_GT(limit_s, defaults.dt_s);  // the paper's step is stable
+  // beta_d = 0.02: 0.98 of the undamped limit
+  EXPECT_NEAR(limit_s / dem::critical_time_step_s(defaults, 0.010), 0.980, 5e-4);
 
   const Config at = Config::parse("time_step_s: " + scene::format_number(0.99 * limit_s) + "\n", "ok.yaml");
   EXPECT_NO_THROW(scene::read_model(at, kPrototypes));
 
   const Config cfg = Config::parse("time_step_s: 2.0e-4\n", "s.yaml");
   const std::string message = error_of([&] { scene::read_model(cfg, kPrototypes); });
-  EXPECT_EQ(message.rfind("s.yaml:1:14: time_step_s: time step 0.0002 s exceeds the critical step ", 0), 0u)
+  EXPECT_EQ(message.rfind("s.yaml:1:14: time_step_s: time step 0.0002 s exceeds the stable step ", 0), 0u)
       << message;
   std::ostringstream limit, suggestion;
   limit.precision(3);
@@ -198,14 +200,19 @@ TEST(ModelSettings, TooLargeTimeStepIsRefusedWithASuggestion) {
   EXPECT_NE(message.find(limit.str() + " s"), std::string::npos) << message;
   EXPECT_NE(message.find("time_step_s: " + suggestion.str() + " (75 % of the limit)"), std::string::npos) << message;
 
-  // a stiffer bucket contact lowers the limit below the paper's default step
+  // a stiffer bucket contact lowers the limit below the default step
   const Config stiff = Config::parse("contact: {particle_bucket: {normal_stiffness_N_m: 1.0e6}}\n", "k.yaml");
-  EXPECT_NE(error_of([&] { scene::read_model(stiff, kPrototypes); }).find("time_step_s: time step 0.000122 s"),
+  EXPECT_NE(error_of([&] { scene::read_model(stiff, kPrototypes); }).find("time_step_s: time step 0.0001 s"),
             std::string::npos);
+  // so does a heavier dashpot: the default step, 81 % of the undamped limit, is unstable at
+  // beta_d = 0.3 (limit factor 0.744), and the message says why
+  const Config damped = Config::parse("contact: {particle_particle: {damping_ratio: 0.3}}\n", "b.yaml");
+  const std::string damped_message = error_of([&] { scene::read_model(damped, kPrototypes); });
+  EXPECT_NE(damped_message.find("times 0.744 for the contact damping"), std::string::npos) << damped_message;
   // smaller particles do too
   const Config fine = Config::parse(
       "soil: {gsd: [{size_m: 0.005, percent_finer: 0}, {size_m: 0.010, percent_finer: 100}]}\n", "f.yaml");
-  EXPECT_NE(error_of([&] { scene::read_model(fine, kPrototypes); }).find("0.005 m, soil.gsd"), std::string::npos);
+  EXPECT_NE(error_of([&] { scene::read_model(fine, kPrototypes); }).find("0.005 m (soil.gsd)"), std::string::npos);
 }
 
 // time_step_fraction ties the step to the critical step, so scaled grains keep a stable one
@@ -223,6 +230,12 @@ TEST(ModelSettings, AStepFractionFollowsTheGrainsCriticalStep) {
   const dem::Model scaled = scene::read_model(Config::parse(fine + "time_step_fraction: 0.7\n", "f.yaml"), kPrototypes);
   EXPECT_LT(scaled.dt_s, 0.7 * limit_s);
   EXPECT_DOUBLE_EQ(scaled.dt_s, 0.7 * dem::critical_time_step_s(scaled, 0.006));
+  // it is a fraction of the undamped limit: past the dashpot's factor it is refused, by its key
+  const std::string damped = "contact: {particle_particle: {damping_ratio: 0.3}}\n";
+  EXPECT_NO_THROW(scene::read_model(Config::parse(damped + "time_step_fraction: 0.7\n", "d7.yaml"), kPrototypes));
+  EXPECT_NE(error_of([&] { scene::read_model(Config::parse(damped + "time_step_fraction: 0.8\n", "d8.yaml"), kPrototypes); })
+                .find("d8.yaml:2:21: time_step_fraction: time step"),
+            std::string::npos);
   // it replaces a time_step_s (which a base scene sets)
   EXPECT_DOUBLE_EQ(
       scene::read_model(Config::parse("time_step_s: 1e-4\ntime_step_fraction: 0.5\n", "b.yaml"), kPrototypes).dt_s,
