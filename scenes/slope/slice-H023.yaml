@@ -7,3 +7,10 @@ extends: ../pile-H023.yaml
 bin:
   width_m: 0.06              # m, three of the largest grains
   frictionless_sides: true
+# the paper's protocol, not the formed face of pile-H023.yaml: the study asks what the dam
+# break leaves, and its arms vary this pile
+pile_box:
+  length_m: 0.40             # m, the paper's box
+pile:
+  fill_margin: 1.10
+  cut_slope_deg: 0
