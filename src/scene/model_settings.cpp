@@ -135,12 +135,13 @@ EngineSettings read_engine_settings(const Config& cfg, const std::filesystem::pa
   if (model.dt_s > limit_s) {
     const std::string damped =
         limit_s < critical_s ? ", times " + three_digits(limit_s / critical_s) + " for the contact damping" : "";
-    cfg.fail(step_fraction > 0.0 ? "time_step_fraction" : "time_step_s",
-             std::string("time step ") + three_digits(model.dt_s) + " s exceeds the stable step " +
-                 three_digits(limit_s) + " s (the critical step " + three_digits(critical_s) +
-                 " s of the smallest particles, " + three_digits(gsd.min_size_m()) +
-                 " m (soil.gsd), at the stiffest contact" + damped + "); use e.g. time_step_s: " +
-                 three_digits(0.75 * limit_s) + " (75 % of the limit)");
+    const std::string key = step_fraction > 0.0 ? "time_step_fraction" : "time_step_s";
+    const double suggestion = step_fraction > 0.0 ? 0.75 * limit_s / critical_s : 0.75 * limit_s;
+    cfg.fail(key, std::string("time step ") + three_digits(model.dt_s) + " s exceeds the stable step " +
+                      three_digits(limit_s) + " s (the critical step " + three_digits(critical_s) +
+                      " s of the smallest particles, " + three_digits(gsd.min_size_m()) +
+                      " m (soil.gsd), at the stiffest contact" + damped + "); use e.g. " + key + ": " +
+                      three_digits(suggestion) + " (75 % of the limit)");
   }
 
   return {std::move(model), std::move(gsd), std::move(prototypes)};

@@ -236,6 +236,9 @@ TEST(ModelSettings, AStepFractionFollowsTheGrainsCriticalStep) {
   EXPECT_NE(error_of([&] { scene::read_model(Config::parse(damped + "time_step_fraction: 0.8\n", "d8.yaml"), kPrototypes); })
                 .find("d8.yaml:2:21: time_step_fraction: time step"),
             std::string::npos);
+  EXPECT_NE(error_of([&] { scene::read_model(Config::parse(damped + "time_step_fraction: 0.8\n", "d8.yaml"), kPrototypes); })
+                .find("use e.g. time_step_fraction: 0.558 (75 % of the limit)"),
+            std::string::npos);
   // it replaces a time_step_s (which a base scene sets)
   EXPECT_DOUBLE_EQ(
       scene::read_model(Config::parse("time_step_s: 1e-4\ntime_step_fraction: 0.5\n", "b.yaml"), kPrototypes).dt_s,
