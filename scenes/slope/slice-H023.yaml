@@ -7,8 +7,8 @@ extends: ../pile-H023.yaml
 bin:
   width_m: 0.06              # m, three of the largest grains
   frictionless_sides: true
-# the paper's protocol, not the formed face of pile-H023.yaml: the study asks what the dam
-# break leaves, and its arms vary this pile
+# the paper's protocol, written out: the study asks what the dam break leaves, and its arms
+# vary it
 pile_box:
   length_m: 0.40             # m, the paper's box
 pile:
