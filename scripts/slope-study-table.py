@@ -24,7 +24,9 @@ def toe_and_crest_m(pile):
     if not profile:
         return None
     top = max(z for _, z in profile)
-    toe = min(x for x, z in profile if z > 0.1 * pile["height_m"])
+    toe = min((x for x, z in profile if z > 0.1 * pile["height_m"]), default=None)
+    if toe is None:
+        return None
     crest = min(x for x, z in profile if z > 0.95 * top)
     return -toe, crest
 

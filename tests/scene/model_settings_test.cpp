@@ -233,12 +233,10 @@ TEST(ModelSettings, AStepFractionFollowsTheGrainsCriticalStep) {
   // it is a fraction of the undamped limit: past the dashpot's factor it is refused, by its key
   const std::string damped = "contact: {particle_particle: {damping_ratio: 0.3}}\n";
   EXPECT_NO_THROW(scene::read_model(Config::parse(damped + "time_step_fraction: 0.7\n", "d7.yaml"), kPrototypes));
-  EXPECT_NE(error_of([&] { scene::read_model(Config::parse(damped + "time_step_fraction: 0.8\n", "d8.yaml"), kPrototypes); })
-                .find("d8.yaml:2:21: time_step_fraction: time step"),
-            std::string::npos);
-  EXPECT_NE(error_of([&] { scene::read_model(Config::parse(damped + "time_step_fraction: 0.8\n", "d8.yaml"), kPrototypes); })
-                .find("use e.g. time_step_fraction: 0.558 (75 % of the limit)"),
-            std::string::npos);
+  const std::string past = error_of(
+      [&] { scene::read_model(Config::parse(damped + "time_step_fraction: 0.8\n", "d8.yaml"), kPrototypes); });
+  EXPECT_NE(past.find("d8.yaml:2:21: time_step_fraction: time step"), std::string::npos) << past;
+  EXPECT_NE(past.find("use e.g. time_step_fraction: 0.558 (75 % of the limit)"), std::string::npos) << past;
   // it replaces a time_step_s (which a base scene sets)
   EXPECT_DOUBLE_EQ(
       scene::read_model(Config::parse("time_step_s: 1e-4\ntime_step_fraction: 0.5\n", "b.yaml"), kPrototypes).dt_s,
