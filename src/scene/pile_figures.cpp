@@ -8,7 +8,7 @@
 namespace scene {
 
 std::vector<SurfacePoint> surface_profile(const dem::State& state, double min_x_m, double max_x_m, double bin_m,
-                                          double min_y_m, double max_y_m) {
+                                          double min_y_m, double max_y_m, double layer_m) {
   const int columns = std::max(1, static_cast<int>(std::floor((max_x_m - min_x_m) / bin_m)));
   std::vector<std::vector<double>> tops(static_cast<size_t>(columns));
   const dem::Particles& p = state.particles;
@@ -22,7 +22,9 @@ std::vector<SurfacePoint> surface_profile(const dem::State& state, double min_x_
   for (int c = 0; c < columns; ++c) {
     std::vector<double>& t = tops[static_cast<size_t>(c)];
     if (t.empty()) continue;
-    const size_t k = static_cast<size_t>(std::floor(0.9 * static_cast<double>(t.size() - 1)));
+    const double highest_m = *std::max_element(t.begin(), t.end());
+    std::erase_if(t, [&](double z) { return z < highest_m - layer_m; });
+    const size_t k = t.size() / 2;
     std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
     out.push_back({min_x_m + (c + 0.5) * bin_m, t[k]});
   }
@@ -78,7 +80,8 @@ PileFigures measure_pile(const dem::Model& model, const dem::State& state, const
   const double y0 = half_domain ? 0.0 : bin.inner_min_y_m + side_clear, y1 = bin.inner_max_y_m - side_clear;
   // the slope's face reaches back into the box (the crest recedes as the box empties), so the
   // profile runs from the end wall to the box's back plate and the height band picks the face
-  f.profile = surface_profile(state, bin.bin_min_x_m, bin.box_max_x_m - clear, 1.5 * largest_size_m, y0, y1);
+  f.profile =
+      surface_profile(state, bin.bin_min_x_m, bin.box_max_x_m - clear, 1.5 * largest_size_m, y0, y1, largest_size_m);
   f.slope = fit_slope(f.profile, height_m);
   // the back half of the box: away from the slope's crest at the gate, the walls, the floor and the top
   // a pile lower than five largest sizes keeps only H/4 off the floor and the top: two sizes

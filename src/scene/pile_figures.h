@@ -10,15 +10,16 @@
 
 namespace scene {
 
-// Surface height along x: columns of width bin_m across the bin's middle (|y| less
-// than half the width minus `wall_clearance_m`); in each column the height is the
-// 90th percentile of the particles' tops (centroid z + size / 2), robust to a stray
-// particle sitting high. Columns with no particle are left out.
+// Surface height along x: columns of width bin_m between min_y_m and max_y_m; a column's
+// height is the median top (centroid z + size / 2) of its surface layer, the particles whose
+// tops lie within layer_m of the column's highest top. The layer makes the height independent
+// of the column's depth: a percentile over every particle in the column would read a fixed
+// fraction of the height, and tilt every slope. Columns with no particle are left out.
 struct SurfacePoint {
   double x_m, z_m;
 };
 std::vector<SurfacePoint> surface_profile(const dem::State& state, double min_x_m, double max_x_m, double bin_m,
-                                          double min_y_m, double max_y_m);
+                                          double min_y_m, double max_y_m, double layer_m);
 
 // Slope of the heap that flowed out of the gate (towards -x): a least-squares line
 // through the surface points whose height lies between 20 % and 80 % of H (the crest

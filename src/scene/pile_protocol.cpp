@@ -65,7 +65,8 @@ double PileProtocol::box_surface_m(const dem::State& state) const {
   std::vector<double> heights;
   const double column_m = 1.5 * gsd_.max_size_m();
   for (double y = y0; y + column_m <= bin_.inner_max_y_m + 1e-12; y += column_m)
-    for (const SurfacePoint& q : surface_profile(state, bin_.box_min_x_m, bin_.box_max_x_m, column_m, y, y + column_m))
+    for (const SurfacePoint& q :
+         surface_profile(state, bin_.box_min_x_m, bin_.box_max_x_m, column_m, y, y + column_m, gsd_.max_size_m()))
       heights.push_back(q.z_m);
   if (heights.empty()) return bin_.floor_z_m;
   std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2), heights.end());

@@ -17,8 +17,9 @@ namespace scene {
 
 // bumped when the protocol or the engine changes what it makes from the same inputs
 // (v2: the engine's closed-form overlaps and direct search, other last bits; v3: the
-// contact dashpots on the effective mass at the contact point, other piles)
-inline constexpr const char* kPileRecipe = "pile-v3";
+// contact dashpots on the effective mass at the contact point, other piles; v4: the fill
+// stops on the surface layer's height, not a percentile over the whole depth)
+inline constexpr const char* kPileRecipe = "pile-v4";
 
 struct PileScene {
   EngineSettings engine;  // engine.model holds the bin's bodies (and the half-domain mirror)

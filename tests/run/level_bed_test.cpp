@@ -55,7 +55,7 @@ TEST(LevelBed, IsStruckOffLevelWithTheGateInPlaceAndResumesExactly) {
   }
   // level: every column of the surface stands within a largest grain of H
   const std::vector<scene::SurfacePoint> surface = scene::surface_profile(
-      state, ps.bin.box_min_x_m, ps.bin.box_max_x_m, 1.5 * d_max, ps.bin.inner_min_y_m, ps.bin.inner_max_y_m);
+      state, ps.bin.box_min_x_m, ps.bin.box_max_x_m, 1.5 * d_max, ps.bin.inner_min_y_m, ps.bin.inner_max_y_m, d_max);
   ASSERT_GE(surface.size(), 2u);
   for (const scene::SurfacePoint& q : surface) EXPECT_NEAR(q.z_m, h, d_max) << "column at x = " << q.x_m;
   std::printf("level bed: %zu grains, %d struck off, surface %.3f-%.3f m (H %.3f m), %.2f s simulated\n",
