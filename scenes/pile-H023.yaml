@@ -2,8 +2,18 @@
 # (10-20 mm, D50 14 mm; the paper's had 15 144 particles). Every series scene on this
 # pile reuses its cached checkpoint.
 extends: base.yaml
+# The paper calibrated its particle friction until the pile stood at 31 deg. Here no
+# grain-scale parameter moves the slope a dam break leaves (docs/validation.md, section 1:
+# the deposit of a collapse, 27-28 deg whatever phi), so the face is formed: the box's
+# contents are cut at 32 deg from the gate's foot before the gate goes, and the face stands
+# at 31.5 +- 0.5 deg (the slope study's slice, five seeds; calibrated on the slope alone).
+# The box is lengthened by the face's run (0.38 m at 31 deg), so that the flat top behind the
+# crest is the paper's 0.40 m box.
+pile_box:
+  length_m: 0.78             # m: 0.40 + 0.38 (start_x_m, the back plate, stays at 0.40)
 pile:
   height_m: 0.23
+  cut_slope_deg: 32          # deg, calibrated on the slope: the face stands at 31 deg
 render:
   camera: dig_window         # the pile and the bucket's path, fixed: the paper's Figure 10 framing
   snapshot_times_s: [0, 4.4, 8.8, 13.2, 17.6, 22]   # s since first contact: Figure 10's six panels

@@ -60,6 +60,8 @@ declare -A ARM_SETS=(
   [cut_45_friction_45]="pile.cut_slope_deg=45 contact.particle_particle.friction_deg=45"
   [cut_35]="pile.cut_slope_deg=35"
   [cut_31]="pile.cut_slope_deg=31"
+  [cut_32]="pile.cut_slope_deg=32"
+  [cut_33]="pile.cut_slope_deg=33"
   # the face cut at 35 deg in a box filled to 1.3 H: what the fill's subsidence leaves at H
   [formed_35]="pile.cut_slope_deg=35 pile.fill_margin=1.3"
   # the gate lifted, not removed in one step: the box empties under it as it rises (at the
@@ -67,7 +69,7 @@ declare -A ARM_SETS=(
   [gate_lift_0.5_dt_half]="pile.gate_lift_speed_m_s=0.5 time_step_s=6.08e-5"
   [gate_lift_0.1_dt_half]="pile.gate_lift_speed_m_s=0.1 time_step_s=6.08e-5"
 )
-ARM_ORDER="base damping_0.1 damping_0.3 elastic_limit damping_0.1_elastic_limit stiff_x10 soft_shear_x0.1 rolling_0.1 rolling_0.3 cubes tetrahedra fill_margin_1.3 settle_long friction_40 friction_45 friction_45_all floor_friction_45 dt_half dt_quarter damping_0.1_dt_half damping_0.3_dt_half friction_45_dt_half cut_45 cut_45_friction_45 cut_35 cut_31 formed_35 gate_lift_0.5_dt_half gate_lift_0.1_dt_half"
+ARM_ORDER="base damping_0.1 damping_0.3 elastic_limit damping_0.1_elastic_limit stiff_x10 soft_shear_x0.1 rolling_0.1 rolling_0.3 cubes tetrahedra fill_margin_1.3 settle_long friction_40 friction_45 friction_45_all floor_friction_45 dt_half dt_quarter damping_0.1_dt_half damping_0.3_dt_half friction_45_dt_half cut_45 cut_45_friction_45 cut_35 cut_31 cut_32 cut_33 formed_35 gate_lift_0.5_dt_half gate_lift_0.1_dt_half"
 
 jobs=1
 seeds="1 2 3 4 5"
