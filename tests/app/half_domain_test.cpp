@@ -1,7 +1,7 @@
 // The half domain (pile.half_domain) end to end through the bucketdem binary, on the
 // small dig: no grain crosses the symmetry plane, the lateral force is 0, the doubled
-// payload is the full domain's, and the records of three half-domain piles lie within
-// the scatter of three full-domain piles (`bucketdem compare`, the records made
+// payload is the full domain's, and the records of five half-domain piles lie within
+// the scatter of five full-domain piles (`bucketdem compare`, the records made
 // measured-format by `synthesize --from`).
 #include <gtest/gtest.h>
 
@@ -23,7 +23,9 @@ namespace {
 using app_test::Result;
 using app_test::run;
 
-constexpr int kPiles = 3;
+// five: a band from three replicates is too rough for a phase of 1.3 s, and records that
+// agree fall outside it by chance too often
+constexpr int kPiles = 5;
 constexpr double kGravity_m_s2 = 9.81;
 
 // forces.csv as columns by header name
