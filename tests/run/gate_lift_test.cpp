@@ -22,7 +22,7 @@ namespace {
 const std::filesystem::path kSource(BUCKETDEM_SOURCE_DIR);
 const std::filesystem::path kWork(BUCKETDEM_RUN_TEST_DIR);
 
-constexpr double kLiftSpeed_m_s = 1.0;
+constexpr double kLiftSpeed_m_s = 0.5;
 
 // the small dig's 30-60 mm grains in a slice 0.2 m wide and 0.3 m long (about 60 grains)
 const std::vector<std::string> kSlice = {"bin.width_m=0.2", "bin.frictionless_sides=true", "pile_box.length_m=0.3",
