@@ -3,13 +3,13 @@
 extends: base.yaml
 # The paper calibrated its particle friction until the pile stood at 31 deg. Here no
 # grain-scale parameter moves the slope a dam break leaves (docs/validation.md, section 1:
-# the deposit of a collapse, 27-28 deg whatever phi), so the face is formed: the box's
+# the deposit of a collapse, 26-28 deg whatever phi), so the face is formed: the box's
 # contents are cut at 32 deg from the gate's foot before the gate goes, and the face stands
 # at 31.5 +- 0.5 deg (the slope study's slice, five seeds; calibrated on the slope alone).
-# The box is lengthened by the face's run (0.52 m at 31 deg), so that the flat top behind the
-# crest is the paper's 0.40 m box.
+# The box is lengthened by half the face's run at 31 deg (0.26 m of 0.52), so that the
+# pile holds what the paper's 0.40 m box held filled to H, the grains it let flow out.
 pile_box:
-  length_m: 0.92             # m: 0.40 + 0.52 (start_x_m, the back plate, stays at 0.40)
+  length_m: 0.66             # m: 0.40 + 0.26 (start_x_m, the back plate, stays at 0.40)
 pile:
   height_m: 0.31
   cut_slope_deg: 32          # deg, calibrated on the slope: the face stands at 31 deg
