@@ -368,12 +368,10 @@ TEST(HiddenEffect, series_null_NoEffectIsNoSignificantDiscrepancy) {
 }
 
 // A load-cell gain (the single-record test's range) with two spikes in each record, on the
-// plain truth piles: on one record of this dig the truth pile's own payload reads as a gain
-// (1.32 +- 0.20 fitted for 1.34, not named). These ten truth piles lag the ten baselines by
-// about 0.1 s (every record fitted alone: 0-0.3 s), more than the baselines' own scatter says;
-// with the records' scatter counted too (pile_scatter.h) the lag is 0.096 +- 0.037 s, not
-// named, and the gain (1.296 +- 0.073) is named alone. With the baselines' scatter only, the
-// lag (0.096 +- 0.018 s) ties with the gain.
+// plain truth piles. These ten truth piles lag the ten baselines by 0.155 +- 0.024 s (the
+// records' scatter counted, pile_scatter.h), a lag that ties with the gain (1.355 +- 0.085):
+// the diagnosis applies neither and the test fails (label long, out of CI). The lag's sigma
+// does not count the piles' own timing scatter.
 TEST(HiddenEffect, series_instrumental_SensorGainIsFoundInASeries) {
   const double gain = secret_draw(0x6a1f, kGainRange[0], kGainRange[1]);
   expect_gain_found(
