@@ -62,7 +62,7 @@ declare -A ARM_SETS=(
   [cut_31]="pile.cut_slope_deg=31"
   [cut_32]="pile.cut_slope_deg=32"
   [cut_33]="pile.cut_slope_deg=33"
-  # the face cut at 35 deg in a box filled to 1.3 H: what the fill's subsidence leaves at H
+  # the face cut at 35 deg in a box filled to 1.3 H: does a deeper fill before the cut change it?
   [formed_35]="pile.cut_slope_deg=35 pile.fill_margin=1.3"
   # the gate lifted, not removed in one step: the box empties under it as it rises (at the
   # half step, against dt_half)
