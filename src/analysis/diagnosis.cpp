@@ -426,7 +426,7 @@ const Record& DiagnosisStages::reference_for(const EffectInfo& effect, std::size
 
 // a model's fit: sigmas at least the pile scatter, widened by the physical responses' own
 ModelFit DiagnosisStages::fit_terms(const std::vector<std::string>& terms) {
-  ModelFit fit = fit_with_pile_scatter(a_, context_, terms);
+  ModelFit fit = fit_with_pile_scatter(a_, context_, terms, piles_.size());
   add_response_scatter(fit, context_, terms, learnt_, a_.measured_records);
   return fit;
 }

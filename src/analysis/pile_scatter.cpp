@@ -6,34 +6,96 @@
 #include "analysis/comparison.h"
 #include "analysis/effect_catalogue.h"
 #include "analysis/prediction_band.h"
+#include "analysis/sample_weights.h"
+#include "analysis/seeded_random.h"
 
 namespace analysis {
 
 namespace {
 
-// Each of `records` in turn plays the measurement against the mean of the others, fitted with
-// `effects`: per parameter (in the fit's order), the squared distances from its model value,
-// summed and scaled from "one of n against n - 1" to one pile against the rest
-std::vector<std::pair<std::string, double>> leave_one_out(const std::vector<Record>& records,
-                                                          const ModelContext& context,
-                                                          const std::vector<std::string>& effects) {
+// The groups of `size` of the indices 0 .. n - 1 that play the measurement: every one when
+// there are at most kMaxGroups, else kMaxGroups drawn with a fixed seed (the same every run)
+constexpr std::size_t kMaxGroups = 64;
+
+std::vector<std::vector<std::size_t>> measurement_groups(std::size_t n, std::size_t size) {
+  double count = 1.0;  // n choose size
+  for (std::size_t i = 0; i < size; ++i) count = count * static_cast<double>(n - i) / static_cast<double>(i + 1);
+  std::vector<std::vector<std::size_t>> groups;
+  if (count <= static_cast<double>(kMaxGroups)) {
+    std::vector<std::size_t> g(size);
+    for (std::size_t i = 0; i < size; ++i) g[i] = i;
+    while (true) {  // lexicographic combinations
+      groups.push_back(g);
+      std::size_t i = size;
+      while (i > 0 && g[i - 1] == n - size + i - 1) --i;
+      if (i == 0) return groups;
+      ++g[i - 1];
+      for (std::size_t j = i; j < size; ++j) g[j] = g[j - 1] + 1;
+    }
+  }
+  SeededRandom random(0x9e3779b97f4a7c15ULL ^ (n << 8) ^ size);
+  for (std::size_t k = 0; k < kMaxGroups; ++k) {
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    for (std::size_t i = 0; i < size; ++i) std::swap(order[i], order[i + random.index(n - i)]);
+    std::vector<std::size_t> g(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(size));
+    std::sort(g.begin(), g.end());
+    groups.push_back(std::move(g));
+  }
+  return groups;
+}
+
+// `a` as it would be with `measured` (the mean of `records` piles) against `replicates` alone
+AlignedComparison held_out_comparison(const AlignedComparison& a, const Record& measured, std::vector<Record> replicates,
+                                      std::size_t records) {
+  AlignedComparison out;
+  out.measured = measured;
+  out.measured_records = records;
+  out.band = band_from_replicates(replicates, BandKind::mean_std);
+  out.replicates = std::move(replicates);
+  out.noise_sigma_N = a.noise_sigma_N;
+  return out;
+}
+
+// Each group of `size` of `records` in turn plays the measurement (their mean) against the
+// mean of the others, fitted with `effects`: per parameter (in the fit's order), the mean
+// squared distance from its model value, scaled from "the mean of m against the mean of
+// n - m" to the variance of one pile, by 1 / (1/m + 1/(n - m)); the groups are drawn from
+// records[first ..] (the others all go into the mean). With `reweigh` (the
+// comparison the records are the replicates of) and weighted fits, the weights are learnt
+// from the others alone: weights from every replicate trust the samples where the left-out
+// ones happen to agree with the rest, and a lag read off a few such samples of the first
+// contact scattered a third as much as on new piles (the small dig's series).
+std::vector<std::pair<std::string, double>> leave_group_out(const std::vector<Record>& records, std::size_t size,
+                                                            const ModelContext& context,
+                                                            const std::vector<std::string>& effects,
+                                                            const AlignedComparison* reweigh, std::size_t first = 0) {
   std::vector<std::pair<std::string, double>> squares;
-  for (std::size_t r = 0; r < records.size(); ++r) {
-    std::vector<Record> others = records;
-    others.erase(others.begin() + static_cast<std::ptrdiff_t>(r));
-    const Record centre = band_from_replicates(others, BandKind::mean_std).centre_record();
+  std::vector<std::vector<std::size_t>> groups = measurement_groups(records.size() - first, size);
+  for (std::vector<std::size_t>& group : groups) {
+    for (std::size_t& r : group) r += first;
+    std::vector<Record> in, out;
+    for (std::size_t r = 0; r < records.size(); ++r)
+      (std::binary_search(group.begin(), group.end(), r) ? in : out).push_back(records[r]);
+    const Record measured = in.size() == 1 ? in.front() : band_from_replicates(in, BandKind::mean_std).centre_record();
+    const Record centre = band_from_replicates(out, BandKind::mean_std).centre_record();
     ModelContext pseudo = context;
-    pseudo.measured = &records[r];
+    pseudo.measured = &measured;
     pseudo.centre = &centre;
     pseudo.chaos = nullptr;  // only the values are used: skip the sigmas' inflation
+    SampleWeights weights;
+    if (reweigh && context.weights) {
+      weights = sample_weights(held_out_comparison(*reweigh, measured, std::move(out), size));
+      pseudo.weights = &weights;
+    }
     const std::vector<ParameterEstimate> fitted = fit_effect_model(pseudo, effects).parameters;
     if (squares.empty())
       for (const ParameterEstimate& p : fitted) squares.emplace_back(p.name, 0.0);
     for (std::size_t j = 0; j < fitted.size(); ++j)
       squares[j].second += (fitted[j].value - fitted[j].baseline) * (fitted[j].value - fitted[j].baseline);
   }
-  const double n = static_cast<double>(records.size());
-  for (auto& entry : squares) entry.second /= 1.0 + 1.0 / (n - 1.0);
+  const double m = static_cast<double>(size), n = static_cast<double>(records.size());
+  for (auto& entry : squares) entry.second /= static_cast<double>(groups.size()) * (1.0 / m + 1.0 / (n - m));
   return squares;
 }
 
@@ -46,22 +108,39 @@ bool instrumental_parameter(const std::string& name) {
 }  // namespace
 
 std::vector<std::pair<std::string, double>> pile_scatter(const AlignedComparison& a, const ModelContext& context,
-                                                         const std::vector<std::string>& effects) {
+                                                         const std::vector<std::string>& effects,
+                                                         std::size_t response_piles) {
   const std::size_t n = a.replicates.size();
   if (n < 3 || effects.empty()) return {};
-  std::vector<std::pair<std::string, double>> out = leave_one_out(a.replicates, context, effects);
+  // The measurement is the mean of K records: the pseudo-measurements are means of as many
+  // replicates as the rest can spare (K, at most half of them).
+  const std::size_t group = std::clamp<std::size_t>(a.measured_records, 1, n / 2);
+  std::vector<std::pair<std::string, double>> out = leave_group_out(a.replicates, group, context, effects, &a);
+  // A physical parameter is read through a response learnt on the first replicates' piles,
+  // whose own chaos the response carries: played as the measurement, such a pile fits near
+  // the model's value. Its scatter is measured on the piles that taught no response.
+  const std::size_t fresh = n > response_piles ? n - response_piles : 0;
+  if (response_piles > 0 && fresh >= 3 &&
+      std::any_of(out.begin(), out.end(), [](const auto& e) { return !instrumental_parameter(e.first); })) {
+    const std::size_t fresh_group = std::clamp<std::size_t>(a.measured_records, 1, fresh / 2);
+    const std::vector<std::pair<std::string, double>> on_fresh =
+        leave_group_out(a.replicates, fresh_group, context, effects, &a, response_piles);
+    for (std::size_t j = 0; j < out.size(); ++j)
+      if (!instrumental_parameter(out[j].first)) out[j].second = on_fresh[j].second;
+  }
   // A series' records are piles too, each with the effects of the rig: an instrumental effect
-  // common to them cancels when one is fitted against the mean of the others, so their own
-  // scatter counts with the replicates', per pile. A physical effect moves the response the
-  // parameter is read through: its parameters keep the replicates' scatter alone.
+  // common to them cancels when one half is fitted against the mean of the others, so their
+  // own scatter counts with the replicates', per pile. A physical effect moves the response
+  // the parameter is read through: its parameters keep the replicates' scatter alone.
   const std::size_t k = a.measured_series.size();
   const std::vector<std::pair<std::string, double>> records =
-      k >= 3 ? leave_one_out(a.measured_series, context, effects) : std::vector<std::pair<std::string, double>>{};
+      k >= 3 ? leave_group_out(a.measured_series, k / 2, context, effects, nullptr)
+             : std::vector<std::pair<std::string, double>>{};
   const double scale = std::sqrt(new_draws_variance_factor(n, a.measured_records));
   for (std::size_t j = 0; j < out.size(); ++j) {
-    double sum = out[j].second, piles = static_cast<double>(n);
+    double sum = out[j].second * static_cast<double>(n), piles = static_cast<double>(n);
     if (j < records.size() && instrumental_parameter(out[j].first)) {
-      sum += records[j].second;
+      sum += records[j].second * static_cast<double>(k);
       piles += static_cast<double>(k);
     }
     out[j].second = scale * std::sqrt(sum / piles);
@@ -70,9 +149,9 @@ std::vector<std::pair<std::string, double>> pile_scatter(const AlignedComparison
 }
 
 ModelFit fit_with_pile_scatter(const AlignedComparison& a, const ModelContext& context,
-                               const std::vector<std::string>& effects) {
+                               const std::vector<std::string>& effects, std::size_t response_piles) {
   ModelFit fit = fit_effect_model(context, effects);
-  for (const auto& [name, scatter] : pile_scatter(a, context, effects))
+  for (const auto& [name, scatter] : pile_scatter(a, context, effects, response_piles))
     for (ParameterEstimate& p : fit.parameters)
       if (p.name == name) p.sigma = std::max(p.sigma, scatter);
   return fit;

@@ -2,11 +2,15 @@
 // (one pile holds more gravel), which no lag-1 correlation model sees.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "analysis/comparison.h"
 #include "analysis/pile_scatter.h"
+#include "analysis/sample_weights.h"
 
 namespace analysis {
 namespace {
@@ -82,38 +86,45 @@ double gain_scatter(const AlignedComparison& a) {
   return pile_scatter(a, context, {"sensor_gain"}).front().second;
 }
 
-// A gain fitted to each record in turn against the mean of the others, by least squares
-// over both components: sum m c / sum c^2 (the oracle of a gain-only model); the squared
-// distances from 1, each "one of n against n - 1" scaled to one pile against the rest
-double leave_one_out_squares(const std::vector<Record>& records) {
-  const double n = static_cast<double>(records.size());
-  double sum = 0.0;
-  for (std::size_t j = 0; j < records.size(); ++j) {
+// A gain fitted to the mean of each group of m of the records in turn against the mean of
+// the others, by least squares over both components: sum m c / sum c^2 (the oracle of a
+// gain-only model); the mean squared distance from 1 over every such group, scaled from "m
+// against n - m" to one pile: the variance of one pile's gain
+double group_variance(const std::vector<Record>& records, std::size_t m) {
+  const std::size_t n = records.size();
+  double sum = 0.0, groups = 0.0;
+  for (unsigned mask = 0; mask < (1u << n); ++mask) {
+    if (static_cast<std::size_t>(std::popcount(mask)) != m) continue;
     double mc = 0.0, cc = 0.0;
     for (std::size_t c = 0; c < 2; ++c)
       for (std::size_t i = 0; i < kSamples; ++i) {
-        double centre = 0.0;
-        for (std::size_t k = 0; k < records.size(); ++k)
-          if (k != j) centre += records[k].force_N[c][i] / (n - 1.0);
-        mc += records[j].force_N[c][i] * centre;
-        cc += centre * centre;
+        double in = 0.0, out = 0.0;
+        for (std::size_t k = 0; k < n; ++k)
+          ((mask >> k) & 1u ? in : out) += records[k].force_N[c][i];
+        in /= static_cast<double>(m);
+        out /= static_cast<double>(n - m);
+        mc += in * out;
+        cc += out * out;
       }
     sum += (mc / cc - 1.0) * (mc / cc - 1.0);
+    groups += 1.0;
   }
-  return sum / (1.0 + 1.0 / (n - 1.0));
+  return sum / groups / (1.0 / static_cast<double>(m) + 1.0 / static_cast<double>(n - m));
 }
 
 // The records of a series are piles too: the gain's pile scatter pools the replicates' and
-// the records' leave-one-out fits, per pile, and scales the variance to the mean of K new
-// piles against n (1/K + 1/n). Where the records scatter more than the few replicates
-// showed (a level of 0.3 against 0.1), it follows them.
+// the records' variances, per pile, and scales it to the mean of K new piles against n
+// (1/K + 1/n). The measurement is the mean of K piles, so each pseudo-measurement is the mean
+// of as many as the rest can spare: half the replicates (2 of 4), half the records (3 of 6).
+// Where the records scatter more than the few replicates showed (a level of 0.3 against
+// 0.1), it follows them.
 TEST(PileScatter, ASeriesRecordsCountAsPilesOfItsInstrumentalParameters) {
   std::mt19937_64 rng(41);
   double with = 0.0, without = 0.0;
   for (int trial = 0; trial < 20; ++trial) {
-    AlignedComparison a = series_case(rng, 4, 8, 0.3, 1.0, 0.0);
-    const double expected = std::sqrt((leave_one_out_squares(a.replicates) + leave_one_out_squares(a.measured_series)) /
-                                      12.0 * (1.0 / 8.0 + 1.0 / 4.0));
+    AlignedComparison a = series_case(rng, 4, 6, 0.3, 1.0, 0.0);
+    const double expected = std::sqrt((4.0 * group_variance(a.replicates, 2) + 6.0 * group_variance(a.measured_series, 3)) /
+                                      10.0 * (1.0 / 6.0 + 1.0 / 4.0));
     const double scatter = gain_scatter(a);
     EXPECT_NEAR(scatter, expected, 1e-9 * expected) << trial;
     with += scatter;
@@ -137,6 +148,54 @@ TEST(PileScatter, TheRigsEffectsCommonToTheRecordsDoNotCountAsScatter) {
   }
   EXPECT_GT(with / without, 0.7);
   EXPECT_LT(with / without, 1.5);
+}
+
+// a pile with a transient of its own: a smooth push (the path's, the same in every pile), a
+// 20 N knock 0.03 s wide at a random time (a grain the edge met), 0.5 N of white noise
+Record knocked_pile(std::mt19937_64& rng) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> when(0.3, 2.7);
+  const double knock_s = when(rng);
+  Record r;
+  for (std::size_t i = 0; i < kSamples; ++i) {
+    const double t = 0.01 * static_cast<double>(i);
+    const double push = 150.0 * std::pow(std::sin(std::numbers::pi * t / 3.0), 2);
+    const double knock = 20.0 * std::max(0.0, 1.0 - std::abs(t - knock_s) / 0.03);
+    r.time_s.push_back(t);
+    r.force_N[0].push_back(push + knock + 0.5 * unit(rng));
+    r.force_N[1].push_back(-0.4 * push + 0.5 * unit(rng));
+  }
+  return r;
+}
+
+// The weights trust the samples where the replicates agree, which is where one more pile's
+// knock lands, and the knock pulls its lag. A replicate left out against weights learnt from
+// all of them has its own knock weighed as the others' scatter: its lag stays near zero, and
+// the pile scatter would be a third of one more pile's lag. Learnt from the others alone, the
+// weights treat the left-out pile as they treat a new one.
+TEST(PileScatter, AWeightedLagOfOneMorePileScattersAsTheLeftOutPilesWithWeightsLearntWithoutThem) {
+  std::mt19937_64 rng(7);
+  constexpr int kTrials = 40;
+  double lag_squares = 0.0, scatter_squares = 0.0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    AlignedComparison a;
+    for (int k = 0; k < 6; ++k) a.replicates.push_back(knocked_pile(rng));
+    a.band = band_from_replicates(a.replicates);
+    a.measured = knocked_pile(rng);  // no lag: any fitted lag is the pile's
+    a.noise_sigma_N = {0.5, 0.5, 0.0};
+    const Record centre = a.band.centre_record();
+    const SampleWeights weights = sample_weights(a);
+    ModelContext context{&a.measured, &centre, {}, 0.05, 41};
+    context.weights = &weights;
+    const double lag = fit_effect_model(context, {"time_lag"}).parameters.front().value;
+    const double scatter = pile_scatter(a, context, {"time_lag"}).front().second;
+    lag_squares += lag * lag;
+    scatter_squares += scatter * scatter;
+  }
+  // measured: 0.91; with weights learnt from every replicate, 0.30
+  const double ratio = std::sqrt(scatter_squares / lag_squares);
+  EXPECT_GT(ratio, 0.7) << "the pile scatter against one more pile's lag (RMS over the trials)";
+  EXPECT_LT(ratio, 1.4);
 }
 
 TEST(PileScatter, NeedsThreeReplicates) {

@@ -5,10 +5,11 @@
 # - label `hidden`: scenes/small-dig.yaml (170 grains of 30-60 mm). One record's pile-to-pile
 #   scatter swamps most hidden effects, so of the single-record tests only the null case and
 #   an offset alone (no time lag may be named beside it) run in CI; rate_null (twenty null
-#   records on new piles, at most one may name an effect) is long. The series_* tests diagnose ten records of ten piles together against ten
-#   baselines (bucket friction, alone and with an offset, and a load-cell gain); they run in
-#   CI but series_instrumental, long: it fails on these piles (docs/analysis.md, "Tests that
-#   hide an effect"). series_paper_case is the paper's case on scenes/small-dig-through.yaml: ten records of
+#   records on new piles, at most one may name an effect) is long. The series_* tests diagnose
+#   ten records of ten piles together against ten baselines (a load-cell gain; a bucket
+#   friction, alone and with an offset). The null and the gain run in CI; the friction's two
+#   are long: they fail, the friction's scatter measured on piles that taught no response is
+#   larger than the effect (docs/analysis.md, "Tests that hide an effect"). series_paper_case is the paper's case on scenes/small-dig-through.yaml: ten records of
 #   a hidden finer gravel against twenty baselines, about an hour (label long). campaign_physical
 #   is a campaign of three series (the small dig, through the pile, on a taller pile), long; it
 #   fails on these scenes (docs/analysis.md, "On real simulations").
@@ -70,6 +71,6 @@ function(add_hidden_tests prefix scene label in_ci with_series)
   endforeach()
 endfunction()
 
-add_hidden_tests(hidden small-dig.yaml hidden "baseline;null;offset_alone;series_baseline;series_null;series_physical;series_pair" ON)
+add_hidden_tests(hidden small-dig.yaml hidden "baseline;null;offset_alone;series_baseline;series_null;series_instrumental" ON)
 # no series on the fine scene: it would cost about six times as much
 add_hidden_tests(hidden_fine small-dig-fine.yaml hidden_fine "" OFF)

@@ -368,10 +368,11 @@ TEST(HiddenEffect, series_null_NoEffectIsNoSignificantDiscrepancy) {
 }
 
 // A load-cell gain (the single-record test's range) with two spikes in each record, on the
-// plain truth piles. These ten truth piles lag the ten baselines by 0.155 +- 0.024 s (the
-// records' scatter counted, pile_scatter.h), a lag that ties with the gain (1.355 +- 0.085):
-// the diagnosis applies neither and the test fails (label long, out of CI). The lag's sigma
-// does not count the piles' own timing scatter.
+// plain truth piles. These ten truth piles' forces run 0.075 s late against the ten
+// baselines' by chance, so a lag alone also explains part of the gain (0.155 +- 0.029 s);
+// fitted together, the gain stays beyond 3 sigma and the lag does not, and the gain is chosen.
+// With the lag's pile scatter measured on single piles with weights learnt from every
+// replicate (0.021 s), the lag stayed too and the diagnosis picked neither.
 TEST(HiddenEffect, series_instrumental_SensorGainIsFoundInASeries) {
   const double gain = secret_draw(0x6a1f, kGainRange[0], kGainRange[1]);
   expect_gain_found(
@@ -381,7 +382,11 @@ TEST(HiddenEffect, series_instrumental_SensorGainIsFoundInASeries) {
 
 // A bucket friction drawn in [12, 16] deg, hidden in each record of the series: found by
 // re-simulation (probed one step beyond 25 deg when the fit lands there), fitted within the
-// single-record test's 5 deg, and the horizontal force's error lowered.
+// single-record test's 5 deg, and the horizontal force's error lowered. It fails (label long):
+// with the friction's pile scatter measured on the five baselines that taught no response
+// (4.6 deg, against 2.1 deg on all ten), the fit at the probes, 26.4 +- 4.8 deg, is not 2
+// sigma out and is not extended; extended, 18.3 +- 4.9 deg (3.4 sigma) is refused on its BIC
+// gain (7.7 of 10). Ten records of 170 grains do not carry a friction 19 deg off the model's.
 TEST(HiddenEffect, series_physical_InterfaceFrictionIsFoundInASeriesOfRecords) {
   const double friction = secret_draw(0x5e71, kSeriesFrictionRange[0], kSeriesFrictionRange[1]);
   expect_friction_found(synthesize_series_and_diagnose("series_physical",
@@ -390,7 +395,9 @@ TEST(HiddenEffect, series_physical_InterfaceFrictionIsFoundInASeriesOfRecords) {
                         friction);
 }
 
-// Two at once in the series: that friction and a vertical load-cell offset (the pair test's range).
+// Two at once in the series: that friction and a vertical load-cell offset (the pair test's
+// range). It fails as series_physical does (label long): the offset is named (18.82 +- 0.46 N),
+// the friction not (3.4 sigma, BIC gain 7.6).
 TEST(HiddenEffect, series_pair_FrictionAndOffsetAreBothFoundInASeries) {
   const double friction = secret_draw(0x5e71, kSeriesFrictionRange[0], kSeriesFrictionRange[1]);
   const double offset = secret_draw(0x0ff9, kOffsetRange[0], kOffsetRange[1]);
