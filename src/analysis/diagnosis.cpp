@@ -77,12 +77,10 @@ double new_parameter_significance(const ModelFit& fit, const std::string& effect
   return best;
 }
 
-// a lag within 3 % of the fit's bound: the fit would have gone further, and stands in for
-// something else (on the small dig, single records were fitted with 0.302 s where no lag was
-// hidden and 0.295 s where 0.15 s was, beside a gain)
+// the fit's lag at its bound (effect_model_fit.h)
 bool lag_at_its_bound(const ModelFit& fit, double max_lag_s) {
   for (const ParameterEstimate& p : fit.parameters)
-    if (p.name == "time_lag" && std::abs(p.value) >= 0.97 * max_lag_s) return true;
+    if (lag_at_its_bound(p, max_lag_s)) return true;
   return false;
 }
 

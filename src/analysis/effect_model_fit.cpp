@@ -298,6 +298,10 @@ std::vector<const EffectInfo*> physical_infos(const Setup& s) {
 
 }  // namespace
 
+bool lag_at_its_bound(const ParameterEstimate& p, double max_lag_s) {
+  return p.name == "time_lag" && std::abs(p.value) >= 0.97 * max_lag_s;
+}
+
 ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::string>& effects) {
   const Setup s = make_setup(context, effects);
   const std::vector<const EffectInfo*> infos = physical_infos(s);

@@ -73,6 +73,11 @@ struct ModelContext {
   const ChaosProfile* chaos = nullptr;
 };
 
+// a time lag within 3 % of the fit's bound: the fit would have gone further, and the value
+// stands in for something else (on the small dig, single records were fitted with 0.302 s
+// where no lag was hidden and 0.295 s where 0.15 s was, beside a gain); never named
+bool lag_at_its_bound(const ParameterEstimate& p, double max_lag_s);
+
 // Throws std::invalid_argument for an unknown or unavailable effect.
 ModelFit fit_effect_model(const ModelContext& context, const std::vector<std::string>& effects);
 

@@ -64,13 +64,17 @@ AlignedComparison held_out_comparison(const AlignedComparison& a, const Record& 
 // records[first ..] (the others all go into the mean). With `reweigh` (the
 // comparison the records are the replicates of) and weighted fits, the weights are learnt
 // from the others alone: weights from every replicate trust the samples where the left-out
-// ones happen to agree with the rest, and a lag read off a few such samples of the first
-// contact scattered a third as much as on new piles (the small dig's series).
+// ones happen to agree with the rest (test PileScatter.AWeightedLagOfOneMorePile...: a
+// scatter 0.30 of one more pile's lag; on the small dig's series, 0.021 s for 0.030 s learnt
+// without them). A lag fitted at
+// its bound does not count (one of six piles of the small dig put a single record's lag
+// scatter at 0.13 s); when every one is there, the scatter is the whole range.
 std::vector<std::pair<std::string, double>> leave_group_out(const std::vector<Record>& records, std::size_t size,
                                                             const ModelContext& context,
                                                             const std::vector<std::string>& effects,
                                                             const AlignedComparison* reweigh, std::size_t first = 0) {
   std::vector<std::pair<std::string, double>> squares;
+  std::vector<double> counted;  // per parameter: the groups whose value counts
   std::vector<std::vector<std::size_t>> groups = measurement_groups(records.size() - first, size);
   for (std::vector<std::size_t>& group : groups) {
     for (std::size_t& r : group) r += first;
@@ -89,13 +93,23 @@ std::vector<std::pair<std::string, double>> leave_group_out(const std::vector<Re
       pseudo.weights = &weights;
     }
     const std::vector<ParameterEstimate> fitted = fit_effect_model(pseudo, effects).parameters;
-    if (squares.empty())
+    if (squares.empty()) {
       for (const ParameterEstimate& p : fitted) squares.emplace_back(p.name, 0.0);
-    for (std::size_t j = 0; j < fitted.size(); ++j)
-      squares[j].second += (fitted[j].value - fitted[j].baseline) * (fitted[j].value - fitted[j].baseline);
+      counted.assign(fitted.size(), 0.0);
+    }
+    for (std::size_t j = 0; j < fitted.size(); ++j) {
+      const ParameterEstimate& p = fitted[j];
+      // a lag at its bound is no lag found (and never named): it says nothing of how far a
+      // found one strays
+      if (lag_at_its_bound(p, context.max_lag_s)) continue;
+      squares[j].second += (p.value - p.baseline) * (p.value - p.baseline);
+      counted[j] += 1.0;
+    }
   }
   const double m = static_cast<double>(size), n = static_cast<double>(records.size());
-  for (auto& entry : squares) entry.second /= static_cast<double>(groups.size()) * (1.0 / m + 1.0 / (n - m));
+  for (std::size_t j = 0; j < squares.size(); ++j)
+    squares[j].second = counted[j] > 0.0 ? squares[j].second / (counted[j] * (1.0 / m + 1.0 / (n - m)))
+                                         : context.max_lag_s * context.max_lag_s;
   return squares;
 }
 
