@@ -57,52 +57,55 @@ AlignedComparison held_out_comparison(const AlignedComparison& a, const Record& 
   return out;
 }
 
-// Each group of `size` of `records` in turn plays the measurement (their mean) against the
-// mean of the others, fitted with `effects`: per parameter (in the fit's order), the mean
-// squared distance from its model value, scaled from "the mean of m against the mean of
-// n - m" to the variance of one pile, by 1 / (1/m + 1/(n - m)); the groups are drawn from
-// records[first ..] (the others all go into the mean). With `reweigh` (the
-// comparison the records are the replicates of) and weighted fits, the weights are learnt
-// from the others alone: weights from every replicate trust the samples where the left-out
-// ones happen to agree with the rest (test PileScatter.AWeightedLagOfOneMorePile...: a
-// scatter 0.30 of one more pile's lag; on the small dig's series, 0.021 s for 0.030 s learnt
-// without them). A lag fitted at
-// its bound does not count (one of six piles of the small dig put a single record's lag
-// scatter at 0.13 s); when every one is there, the scatter is the whole range.
+// The model fitted to the mean of records[group] against the mean of the others. With
+// `reweigh` (the comparison the records are the replicates of) and weighted fits, the weights
+// are learnt from the others alone: weights from every replicate trust the samples where the
+// left-out piles happen to agree with the rest (test PileScatter.AWeightedLagOfOneMorePile...:
+// a scatter 0.30 of one more pile's lag; the small dig's series: 0.021 s, against 0.030 s
+// learnt without them).
+std::vector<ParameterEstimate> fit_as_measurement(const std::vector<Record>& records,
+                                                  const std::vector<std::size_t>& group, const ModelContext& context,
+                                                  const std::vector<std::string>& effects,
+                                                  const AlignedComparison* reweigh) {
+  std::vector<Record> in, out;
+  for (std::size_t r = 0; r < records.size(); ++r)
+    (std::binary_search(group.begin(), group.end(), r) ? in : out).push_back(records[r]);
+  const Record measured = in.size() == 1 ? in.front() : band_from_replicates(in, BandKind::mean_std).centre_record();
+  const Record centre = band_from_replicates(out, BandKind::mean_std).centre_record();
+  ModelContext pseudo = context;
+  pseudo.measured = &measured;
+  pseudo.centre = &centre;
+  pseudo.chaos = nullptr;  // only the values are used: skip the sigmas' inflation
+  SampleWeights weights;
+  if (reweigh && context.weights) {
+    weights = sample_weights(held_out_comparison(*reweigh, measured, std::move(out), in.size()));
+    pseudo.weights = &weights;
+  }
+  return fit_effect_model(pseudo, effects).parameters;
+}
+
+// Each group of `size` of records[first ..] in turn plays the measurement against the mean of
+// all the others (fit_as_measurement): per parameter (in the fit's order), the mean squared
+// distance from its model value, scaled from "m against n - m" to the variance of one pile by
+// 1 / (1/m + 1/(n - m)). A lag fitted at its bound does not count: it is no lag found (and
+// never named), and one such pile of six put a single record's lag limit at 0.40 s, beyond
+// the range. When every one is there, the variance is the whole range's.
 std::vector<std::pair<std::string, double>> leave_group_out(const std::vector<Record>& records, std::size_t size,
                                                             const ModelContext& context,
                                                             const std::vector<std::string>& effects,
                                                             const AlignedComparison* reweigh, std::size_t first = 0) {
   std::vector<std::pair<std::string, double>> squares;
   std::vector<double> counted;  // per parameter: the groups whose value counts
-  std::vector<std::vector<std::size_t>> groups = measurement_groups(records.size() - first, size);
-  for (std::vector<std::size_t>& group : groups) {
+  for (std::vector<std::size_t> group : measurement_groups(records.size() - first, size)) {
     for (std::size_t& r : group) r += first;
-    std::vector<Record> in, out;
-    for (std::size_t r = 0; r < records.size(); ++r)
-      (std::binary_search(group.begin(), group.end(), r) ? in : out).push_back(records[r]);
-    const Record measured = in.size() == 1 ? in.front() : band_from_replicates(in, BandKind::mean_std).centre_record();
-    const Record centre = band_from_replicates(out, BandKind::mean_std).centre_record();
-    ModelContext pseudo = context;
-    pseudo.measured = &measured;
-    pseudo.centre = &centre;
-    pseudo.chaos = nullptr;  // only the values are used: skip the sigmas' inflation
-    SampleWeights weights;
-    if (reweigh && context.weights) {
-      weights = sample_weights(held_out_comparison(*reweigh, measured, std::move(out), size));
-      pseudo.weights = &weights;
-    }
-    const std::vector<ParameterEstimate> fitted = fit_effect_model(pseudo, effects).parameters;
+    const std::vector<ParameterEstimate> fitted = fit_as_measurement(records, group, context, effects, reweigh);
     if (squares.empty()) {
       for (const ParameterEstimate& p : fitted) squares.emplace_back(p.name, 0.0);
       counted.assign(fitted.size(), 0.0);
     }
     for (std::size_t j = 0; j < fitted.size(); ++j) {
-      const ParameterEstimate& p = fitted[j];
-      // a lag at its bound is no lag found (and never named): it says nothing of how far a
-      // found one strays
-      if (lag_at_its_bound(p, context.max_lag_s)) continue;
-      squares[j].second += (p.value - p.baseline) * (p.value - p.baseline);
+      if (lag_at_its_bound(fitted[j], context.max_lag_s)) continue;
+      squares[j].second += (fitted[j].value - fitted[j].baseline) * (fitted[j].value - fitted[j].baseline);
       counted[j] += 1.0;
     }
   }
@@ -119,6 +122,24 @@ bool instrumental_parameter(const std::string& name) {
   return info != nullptr && info->kind == EffectKind::instrumental;
 }
 
+// A physical parameter is read through a response learnt on the first `response_piles`
+// replicates' piles, whose own chaos the response carries: played as the measurement, such a
+// pile fits near the model's value. So the physical parameters' variances in `variances` are
+// measured again on the piles that taught no response, when 3 or more did not.
+void physical_on_fresh_piles(std::vector<std::pair<std::string, double>>& variances, const AlignedComparison& a,
+                             const ModelContext& context, const std::vector<std::string>& effects,
+                             std::size_t response_piles) {
+  const std::size_t n = a.replicates.size();
+  const std::size_t fresh = n > response_piles ? n - response_piles : 0;
+  const auto physical = [](const auto& entry) { return !instrumental_parameter(entry.first); };
+  if (response_piles == 0 || fresh < 3 || std::none_of(variances.begin(), variances.end(), physical)) return;
+  const std::size_t group = std::clamp<std::size_t>(a.measured_records, 1, fresh / 2);
+  const std::vector<std::pair<std::string, double>> on_fresh =
+      leave_group_out(a.replicates, group, context, effects, &a, response_piles);
+  for (std::size_t j = 0; j < variances.size(); ++j)
+    if (physical(variances[j])) variances[j].second = on_fresh[j].second;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, double>> pile_scatter(const AlignedComparison& a, const ModelContext& context,
@@ -130,18 +151,7 @@ std::vector<std::pair<std::string, double>> pile_scatter(const AlignedComparison
   // replicates as the rest can spare (K, at most half of them).
   const std::size_t group = std::clamp<std::size_t>(a.measured_records, 1, n / 2);
   std::vector<std::pair<std::string, double>> out = leave_group_out(a.replicates, group, context, effects, &a);
-  // A physical parameter is read through a response learnt on the first replicates' piles,
-  // whose own chaos the response carries: played as the measurement, such a pile fits near
-  // the model's value. Its scatter is measured on the piles that taught no response.
-  const std::size_t fresh = n > response_piles ? n - response_piles : 0;
-  if (response_piles > 0 && fresh >= 3 &&
-      std::any_of(out.begin(), out.end(), [](const auto& e) { return !instrumental_parameter(e.first); })) {
-    const std::size_t fresh_group = std::clamp<std::size_t>(a.measured_records, 1, fresh / 2);
-    const std::vector<std::pair<std::string, double>> on_fresh =
-        leave_group_out(a.replicates, fresh_group, context, effects, &a, response_piles);
-    for (std::size_t j = 0; j < out.size(); ++j)
-      if (!instrumental_parameter(out[j].first)) out[j].second = on_fresh[j].second;
-  }
+  physical_on_fresh_piles(out, a, context, effects, response_piles);
   // A series' records are piles too, each with the effects of the rig: an instrumental effect
   // common to them cancels when one half is fitted against the mean of the others, so their
   // own scatter counts with the replicates', per pile. A physical effect moves the response
