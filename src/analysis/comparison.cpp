@@ -32,6 +32,7 @@ ScatterBand band_from_replicates(std::span<const Record> replicates, BandKind ki
   band.replicates = replicates.size();
   band.members.assign(replicates.begin(), replicates.end());
   band.new_draws = new_draws;
+  if (kind == BandKind::prediction) band.coverage = gaussian_coverage(k);
   const std::size_t n = band.time_s.size();
   const auto count = static_cast<double>(replicates.size());
   for (Component c : components) {
@@ -101,6 +102,18 @@ double phase_mean_tolerance_N(const ScatterBand& band, std::span<const Record> m
   return std::sqrt(scatter_N * scatter_N + noise_width_N * noise_width_N);
 }
 
+// The factor that takes a prediction band's half-width from its own coverage to the cell's
+// (the family's share of each cell; 1 for other bands or without the family rule). A pile's
+// chaos is partly a level that lasts a phase (the payload it holds): then one cell's samples
+// lie outside the band together, and a cell at the band's own 95 % is a 5 % test of its own.
+// On the small dig 12 of 20 null records had a cell judged so out of its 15 (8 of them the
+// held payload's vertical force); the family's coverage is asked of every rule.
+double family_widening(const ScatterBand& band, double cell_coverage) {
+  if (band.coverage <= 0.0 || cell_coverage <= band.coverage || band.replicates < 2) return 1.0;
+  return prediction_factor(band.replicates, cell_coverage, band.new_draws) /
+         prediction_factor(band.replicates, band.coverage, band.new_draws);
+}
+
 ComponentComparison judge(const Record& measured, std::span<const Record> measured_series, const ScatterBand& band,
                           Component c, std::size_t begin, std::size_t end, double noise_sigma_N, double cell_coverage,
                           const SignificanceOptions& options) {
@@ -109,11 +122,12 @@ ComponentComparison judge(const Record& measured, std::span<const Record> measur
   out.samples = end - begin;
   const auto ci = static_cast<std::size_t>(c);
   const double noise_width_N = options.noise_sigmas * noise_sigma_N;
+  const double widening = family_widening(band, cell_coverage);
   double residual_sum = 0.0, tolerance_sum = 0.0;
   std::size_t outside = 0;
   for (std::size_t i = begin; i < end; ++i) {
     const double r = measured.force(c)[i] - band.centre_N[ci][i];
-    const double h = band.half_width_N[ci][i];
+    const double h = widening * band.half_width_N[ci][i];
     const double tau = std::sqrt(h * h + noise_width_N * noise_width_N);
     residual_sum += r;
     tolerance_sum += tau;

@@ -48,6 +48,8 @@ struct ScatterBand {
   // directly) and how many more draws the band holds the mean of: the phase-mean rule
   std::vector<Record> members;
   std::size_t new_draws = 1;
+  // of a prediction band: the share of new draws (or means of new_draws) it holds; 0: another kind
+  double coverage = 0.0;
 
   // the centre as a record (forces only), for metrics
   Record centre_record() const;

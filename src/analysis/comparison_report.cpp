@@ -155,11 +155,11 @@ std::string comparison_markdown(const ComparisonReportInput& in, const std::vect
   md << "A difference is significant when the phase-mean residual exceeds the mean tolerance tau = sqrt(h^2 + ("
      << format_number(in.significance.noise_sigmas) << " sigma_n)^2) (offset), or more than "
      << format_number(100.0 * in.significance.max_outside_fraction) << " % of the samples lie outside tau (shape); h "
-        "is the band's half-width, sigma_n the measurement noise. With two or more runs the phase mean is also "
-        "judged against the scatter of the runs' own phase means (phase-mean tolerance; all the cells together "
-        "pass a measurement within the scatter as often as +-"
+        "is the band's half-width, widened to each cell's share of the family's coverage, sigma_n the measurement "
+        "noise. With two or more runs the phase mean is also judged against the scatter of the runs' own phase "
+        "means (phase-mean tolerance). All the cells together pass a measurement within the scatter as often as +-"
      << format_number(in.significance.mean_family_sigmas)
-     << " sigma hold a Gaussian draw; docs/measured-data.md).\n\n## Plots\n\n";
+     << " sigma hold a Gaussian draw (docs/measured-data.md).\n\n## Plots\n\n";
   for (const std::string& f : plot_files) md << "![" << f << "](" << f << ")\n\n";
   return md.str();
 }

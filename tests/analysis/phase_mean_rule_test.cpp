@@ -114,6 +114,35 @@ TEST(PhaseMeanRule, PassesAMeasurementWithinTheScatterAsOftenAsTheFamilyAsks) {
   EXPECT_LT(rates(3, kTrials, 10, 10, 30.0, 10.0, 0.0, 2.0).phase_mean, allowed);
 }
 
+// A pile whose chaos is also a level that lasts each phase (the payload a pile holds, a force
+// chain that stays): a cell's samples then lie outside the band together. Every rule, the
+// per-sample ones too, must pass one more such pile as often as the family asks.
+TEST(PhaseMeanRule, PassesOneMorePileWhoseChaosIsALevelPerPhaseAsOftenAsTheFamilyAsks) {
+  constexpr int kLevelTrials = 2000;
+  SeededRandom random(6);
+  const PhaseSegmentation phases = three_phases();
+  auto levelled = [&](double level_N) {
+    Record r = pile(random, 10.0);
+    for (const PhaseInterval& p : phases.intervals) {
+      if (p.phase == Phase::approach) continue;  // the bucket is in the air
+      for (Component c : {Component::horizontal, Component::vertical}) {
+        const double level = level_N * random.normal();
+        for (std::size_t i = p.begin; i < p.end; ++i) r.force(c)[i] += level;
+      }
+    }
+    return r;
+  };
+  int flagged = 0;
+  for (int t = 0; t < kLevelTrials; ++t) {
+    std::vector<Record> runs;
+    for (int j = 0; j < 6; ++j) runs.push_back(levelled(30.0));
+    const Comparison c = compare(levelled(30.0), band_from_replicates(runs), phases, {0.5, 0.5, 0.5});
+    flagged += c.any_significant;
+  }
+  // measured: 4.1 %; with the per-sample rules at the band's own coverage, 22.5 %
+  EXPECT_LT(static_cast<double>(flagged) / kLevelTrials, 1.0 - gaussian_coverage(2.0) + 0.015);
+}
+
 // without the family's share (each cell at 2 sigma) the same null is flagged far more often (18 %
 // of the trials measured)
 TEST(PhaseMeanRule, EachCellAtTwoSigmaWouldFlagTheNullTooOften) {
