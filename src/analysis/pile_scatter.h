@@ -19,8 +19,9 @@
 // else 64 drawn with a fixed seed). The squared distances from the model's value, scaled from
 // "m against n - m" to one pile by 1/(1/m + 1/(n - m)), and from one pile to "the mean of K
 // more against n" by (1/K + 1/n), give the pile scatter; a parameter's sigma becomes the
-// larger of its fit's and that. Needs 3 or more replicates (else left alone). No runs are
-// spent: the physical responses are those already simulated.
+// larger of its fit's and that. A lag fitted at its bound (never named) counts in none. Needs 3
+// or more replicates (else left alone). No runs are spent: the physical responses are those
+// already simulated.
 //
 // A physical parameter is read through a response learnt on the first replicates' piles (the
 // probe piles), which carries their chaos: played as the measurement, such a pile fits near
