@@ -45,15 +45,16 @@ std::vector<std::vector<std::size_t>> measurement_groups(std::size_t n, std::siz
   return groups;
 }
 
-// `a` as it would be with `measured` (the mean of `records` piles) against `replicates` alone
-AlignedComparison held_out_comparison(const AlignedComparison& a, const Record& measured, std::vector<Record> replicates,
-                                      std::size_t records) {
+// A comparison of `measured` (the mean of `records` piles) against the replicates of `band`
+// alone, with the measurement's noise: what sample_weights learns from
+AlignedComparison held_out_comparison(const Record& measured, std::size_t records, ScatterBand band,
+                                      const PerComponent& noise_sigma_N) {
   AlignedComparison out;
   out.measured = measured;
   out.measured_records = records;
-  out.band = band_from_replicates(replicates, BandKind::mean_std);
-  out.replicates = std::move(replicates);
-  out.noise_sigma_N = a.noise_sigma_N;
+  out.replicates = band.members;
+  out.band = std::move(band);
+  out.noise_sigma_N = noise_sigma_N;
   return out;
 }
 
@@ -71,14 +72,15 @@ std::vector<ParameterEstimate> fit_as_measurement(const std::vector<Record>& rec
   for (std::size_t r = 0; r < records.size(); ++r)
     (std::binary_search(group.begin(), group.end(), r) ? in : out).push_back(records[r]);
   const Record measured = in.size() == 1 ? in.front() : band_from_replicates(in, BandKind::mean_std).centre_record();
-  const Record centre = band_from_replicates(out, BandKind::mean_std).centre_record();
+  ScatterBand others = band_from_replicates(out, BandKind::mean_std);
+  const Record centre = others.centre_record();
   ModelContext pseudo = context;
   pseudo.measured = &measured;
   pseudo.centre = &centre;
   pseudo.chaos = nullptr;  // only the values are used: skip the sigmas' inflation
   SampleWeights weights;
   if (reweigh && context.weights) {
-    weights = sample_weights(held_out_comparison(*reweigh, measured, std::move(out), in.size()));
+    weights = sample_weights(held_out_comparison(measured, in.size(), std::move(others), reweigh->noise_sigma_N));
     pseudo.weights = &weights;
   }
   return fit_effect_model(pseudo, effects).parameters;
