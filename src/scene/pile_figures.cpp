@@ -69,6 +69,14 @@ double bulk_unit_weight_kN_m3(const dem::State& state, const dem::Vec3& gravity_
   return mass_kg * gravity_m_s2.norm() / (hi_m - lo_m).prod() / 1000.0;
 }
 
+double unit_weight_region_start_x_m(const SlopeFit& slope, double height_m, const BinBodies& bin, double end_x_m,
+                                    double clear_m) {
+  const double middle_x_m = 0.5 * (bin.box_min_x_m + bin.box_max_x_m);
+  if (!std::isfinite(slope.slope) || slope.slope <= 0.0) return middle_x_m;  // a level bed: no face
+  const double crest_x_m = (height_m - slope.intercept_m) / slope.slope;
+  return std::max(middle_x_m, std::min(crest_x_m + clear_m, end_x_m - clear_m));
+}
+
 PileFigures measure_pile(const dem::Model& model, const dem::State& state, const BinBodies& bin, double height_m,
                          double largest_size_m, bool half_domain) {
   PileFigures f;
@@ -83,12 +91,13 @@ PileFigures measure_pile(const dem::Model& model, const dem::State& state, const
   f.profile =
       surface_profile(state, bin.bin_min_x_m, bin.box_max_x_m - clear, 1.5 * largest_size_m, y0, y1, largest_size_m);
   f.slope = fit_slope(f.profile, height_m);
-  // the back half of the box: away from the slope's crest at the gate, the walls, the floor and the top
   // a pile lower than five largest sizes keeps only H/4 off the floor and the top: two sizes
   // would leave less than one size of region (the coarse small-dig pile)
   const double clear_z = height_m < 5.0 * largest_size_m ? 0.25 * height_m : clear;
-  f.unit_weight_region_lo_m = dem::Vec3(0.5 * (bin.box_min_x_m + bin.box_max_x_m), y0, bin.floor_z_m + clear_z);
-  f.unit_weight_region_hi_m = dem::Vec3(bin.box_max_x_m - clear, y1, height_m - clear_z);
+  const double end_x_m = bin.box_max_x_m - clear;
+  f.unit_weight_region_lo_m = dem::Vec3(unit_weight_region_start_x_m(f.slope, height_m, bin, end_x_m, clear), y0,
+                                        bin.floor_z_m + clear_z);
+  f.unit_weight_region_hi_m = dem::Vec3(end_x_m, y1, height_m - clear_z);
   f.bulk_unit_weight_kN_m3 =
       bulk_unit_weight_kN_m3(state, model.gravity_m_s2, f.unit_weight_region_lo_m, f.unit_weight_region_hi_m);
   f.solid_fraction = f.bulk_unit_weight_kN_m3 * 1000.0 / (model.particle_density_kg_m3 * model.gravity_m_s2.norm());

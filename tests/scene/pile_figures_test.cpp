@@ -1,5 +1,6 @@
-// The surface profile and slope fit against packings whose surface is known by construction:
-// stacks of cubes hung from a known surface, each stack's top up to half a cube under it.
+// The surface profile, the slope fit and the bulk unit weight's region against packings whose
+// surface is known by construction: stacks of cubes hung from a known surface, each stack's top
+// up to half a cube under it.
 #include "scene/pile_figures.h"
 
 #include <gtest/gtest.h>
@@ -73,6 +74,32 @@ TEST(SurfaceProfile, OneGrainRestingOnTheSurfaceRaisesItsColumnByLessThanHalfIts
   const double after_m = profile(s, 0.15).front().z_m;
   EXPECT_GT(after_m, before_m);
   EXPECT_LT(after_m - before_m, 0.5 * size_m);  // the layer's median: the many under it, not the one on top
+}
+
+// A face that reaches back past the box's middle, as in a box lengthened for a cut face (the
+// H = 0.31 m pile): the region the bulk unit weight is read in must hold no air above the face.
+TEST(PileFigures, TheUnitWeightRegionStartsBehindTheCrestWhenTheFaceReachesPastTheBoxsMiddle) {
+  const double height_m = 0.20, rise = std::tan(30.0 * std::numbers::pi / 180.0), length_m = 0.46;
+  const Stack s = cube_stack(length_m, [&](double x) { return std::min(height_m, rise * x); });
+  scene::BinBodies bin;
+  bin.bin_min_x_m = bin.box_min_x_m = 0.0;  // the gate at the face's foot
+  bin.box_max_x_m = bin.bin_max_x_m = length_m;
+  bin.inner_min_y_m = 0.0;
+  bin.inner_max_y_m = kWidth_m;
+  const scene::PileFigures f = scene::measure_pile(s.model, s.state, bin, height_m, kSize_m, false);
+  ASSERT_GE(f.slope.points, 3);
+  const double top_m = f.unit_weight_region_hi_m.z();
+  const auto air_between = [&](double from_x_m) {
+    for (const scene::SurfacePoint& q : f.profile)
+      if (q.x_m >= from_x_m && q.x_m < f.unit_weight_region_hi_m.x() && q.z_m < top_m) return true;
+    return false;
+  };
+  // the box's middle lies on the face, under the region's top: the case is there to be missed
+  ASSERT_TRUE(air_between(0.5 * length_m));
+  EXPECT_FALSE(air_between(f.unit_weight_region_lo_m.x())) << "region from x = " << f.unit_weight_region_lo_m.x();
+  // solid cubes: a solid fraction of 1, but for one column's worth at the region's ends in x
+  const double ends = kSize_m / (f.unit_weight_region_hi_m.x() - f.unit_weight_region_lo_m.x());
+  EXPECT_NEAR(f.solid_fraction, 1.0, ends);
 }
 
 }  // namespace
