@@ -73,8 +73,10 @@ double unit_weight_region_start_x_m(const SlopeFit& slope, double height_m, cons
                                     double clear_m) {
   const double middle_x_m = 0.5 * (bin.box_min_x_m + bin.box_max_x_m);
   if (!std::isfinite(slope.slope) || slope.slope <= 0.0) return middle_x_m;  // a level bed: no face
+  // behind the crest the face stands at least as far above the region as H does
   const double crest_x_m = (height_m - slope.intercept_m) / slope.slope;
-  return std::max(middle_x_m, std::min(crest_x_m + clear_m, end_x_m - clear_m));
+  if (crest_x_m <= middle_x_m || crest_x_m > end_x_m - clear_m) return middle_x_m;
+  return crest_x_m;
 }
 
 PileFigures measure_pile(const dem::Model& model, const dem::State& state, const BinBodies& bin, double height_m,

@@ -38,11 +38,11 @@ SlopeFit fit_slope(const std::vector<SurfacePoint>& profile, double height_m);
 double bulk_unit_weight_kN_m3(const dem::State& state, const dem::Vec3& gravity_m_s2, const dem::Vec3& lo_m,
                               const dem::Vec3& hi_m);
 
-// Where the bulk unit weight's region starts along x: the box's middle, or two sizes (clear_m)
-// behind the face's crest (where the fitted face reaches H) when the crest lies further back,
-// as in a box lengthened for a cut face, where the middle lies on the face with air above it.
-// The region keeps at least clear_m of length: a coarse pile whose crest lies nearer the back
-// plate than that is read from the middle, face included.
+// Where the bulk unit weight's region starts along x: the box's middle, or the face's crest
+// (where the fitted face reaches H) when the crest lies further back, as in a box lengthened for
+// a cut face, where the middle lies on the face with air above the region's top.
+// Where that would leave the region shorter than clear_m (a coarse pile whose whole box is
+// face), it starts at the middle, face included.
 double unit_weight_region_start_x_m(const SlopeFit& slope, double height_m, const BinBodies& bin, double end_x_m,
                                     double clear_m);
 
