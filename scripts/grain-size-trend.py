@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""The grain-size trend of series 9 (docs/validation.md, section 5) from its run folders.
+
+    scripts/grain-size-trend.py D50_MM=RUN_DIR [D50_MM=RUN_DIR ...] [--out TABLE.md]
+
+Each RUN_DIR is a `bucketdem run` folder of series 9 at one grain size (complete, or stopped or
+still running: its first seconds are what counts). Per run: the domain, the grains, the pile's
+bulk unit weight, the time step, the most negative vertical force during penetration (the
+operator's push after first contact) within the first WINDOW_S of the dig and when, the end
+of penetration, the dig time recorded, and the wall seconds per simulated second; the paper's
+numbers beside them (its initial negative vertical force: 100, 50 and 35 N at D50 14, 11 and
+9 mm; bulk unit weight 14.3, 14.4 and 14.7 kN/m^3).
+"""
+import argparse
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+WINDOW_S = 4.0  # s of dig: the paper's negative force peaks in the first seconds
+PUSH_PHASE = 0  # forces.csv `phase`: 0 push
+PAPER = {14: (100.0, 14.3), 11: (50.0, 14.4), 9: (35.0, 14.7)}  # D50 mm: (-min fz N, kN/m^3)
+
+
+def figures(d50_mm, run_dir):
+    run = json.loads((run_dir / "run.json").read_text())
+    pile = json.loads((run_dir / "pile.json").read_text())
+    with open(run_dir / "forces.csv", newline="") as f:
+        rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+    dig = [r for r in rows if 0.0 <= r["time_s"] <= WINDOW_S]
+    push = [r for r in dig if int(r["phase"]) == PUSH_PHASE]
+    lowest = min(push, key=lambda r: r["fz_N"]) if push else None
+    push_end = next((s["time_s"] for s in run.get("operator_switches", []) if s.get("from") == "push"), None)
+    return {
+        "d50_mm": d50_mm,
+        "domain": "half" if run.get("half_domain") else "full",
+        "particles": run.get("particles"),
+        "bulk_kN_m3": pile.get("bulk_unit_weight_kN_m3"),
+        "dt_s": run.get("dt_s"),
+        "min_fz_N": lowest["fz_N"] if lowest else math.nan,
+        "min_fz_time_s": lowest["time_s"] if lowest else math.nan,
+        "push_end_s": push_end,
+        "recorded_s": rows[-1]["time_s"] if rows else math.nan,
+        "wall_s_per_s": run.get("wall_s_per_simulated_s"),
+        "complete": run.get("complete"),
+    }
+
+
+def number(v, digits=1):
+    return "" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
+
+
+def table(runs):
+    out = ["| D50 | domain | grains | bulk unit weight (paper) | time step | most negative vertical force in "
+           f"the first {WINDOW_S:g} s of penetration (paper) | at | push ends | dig recorded | wall s per simulated s |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
+    for f in runs:
+        paper_fz, paper_bulk = PAPER.get(round(f["d50_mm"]), (None, None))
+        recorded = number(f["recorded_s"], 2) + " s" + ("" if f["complete"] else " (not complete)")
+        out.append(f"| {f['d50_mm']:g} mm | {f['domain']} | {f['particles']} | {number(f['bulk_kN_m3'], 2)} kN/m³ "
+                   f"({number(paper_bulk)}) | {f['dt_s']:.3g} s | {number(f['min_fz_N'])} N "
+                   f"({'' if paper_fz is None else f'−{paper_fz:g}'} N) | {number(f['min_fz_time_s'], 2)} s | "
+                   f"{number(f['push_end_s'], 2)} s | {recorded} | {number(f['wall_s_per_s'], 0)} |")
+    return "\n".join(out) + "\n"
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("runs", nargs="+", metavar="D50_MM=RUN_DIR")
+    p.add_argument("--out", type=Path, help="write the table here (default: stdout)")
+    a = p.parse_args()
+    runs = []
+    for arg in a.runs:
+        d50, sep, path = arg.partition("=")
+        run_dir = Path(path)
+        if not sep or not (run_dir / "run.json").exists() or not (run_dir / "forces.csv").exists():
+            print(f"grain-size-trend: {arg}: not D50_MM=RUN_DIR with run.json and forces.csv", file=sys.stderr)
+            return 2
+        runs.append(figures(float(d50), run_dir))
+    text = table(runs)
+    if a.out:
+        a.out.write_text(text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
