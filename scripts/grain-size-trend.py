@@ -51,17 +51,22 @@ def number(v, digits=1):
     return "" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
 
 
+def seconds(v):
+    text = number(v, 2)
+    return text + " s" if text else ""
+
+
 def table(runs):
     out = ["| D50 | domain | grains | bulk unit weight (paper) | time step | most negative vertical force in "
            f"the first {WINDOW_S:g} s of penetration (paper) | at | push ends | dig recorded | wall s per simulated s |",
            "|---|---|---|---|---|---|---|---|---|---|"]
     for f in runs:
         paper_fz, paper_bulk = PAPER.get(round(f["d50_mm"]), (None, None))
-        recorded = number(f["recorded_s"], 2) + " s" + ("" if f["complete"] else " (not complete)")
+        recorded = seconds(f["recorded_s"]) + ("" if f["complete"] else " (not complete)")
         out.append(f"| {f['d50_mm']:g} mm | {f['domain']} | {f['particles']} | {number(f['bulk_kN_m3'], 2)} kN/m³ "
                    f"({number(paper_bulk)}) | {f['dt_s']:.3g} s | {number(f['min_fz_N'])} N "
-                   f"({'' if paper_fz is None else f'−{paper_fz:g}'} N) | {number(f['min_fz_time_s'], 2)} s | "
-                   f"{number(f['push_end_s'], 2)} s | {recorded} | {number(f['wall_s_per_s'], 0)} |")
+                   f"({'' if paper_fz is None else f'−{paper_fz:g}'} N) | {seconds(f['min_fz_time_s'])} | "
+                   f"{seconds(f['push_end_s'])} | {recorded} | {number(f['wall_s_per_s'], 0)} |")
     return "\n".join(out) + "\n"
 
 

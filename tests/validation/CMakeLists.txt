@@ -9,3 +9,8 @@ add_test(NAME validation.blade_forces
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blade_forces_test.py
           ${PROJECT_SOURCE_DIR}/scripts/blade-forces.py)
 set_tests_properties(validation.blade_forces PROPERTIES LABELS code)
+# The grain-size trend's table (scripts/grain-size-trend.py).
+add_test(NAME validation.grain_size_trend
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grain_size_trend_test.py
+          ${PROJECT_SOURCE_DIR}/scripts/grain-size-trend.py)
+set_tests_properties(validation.grain_size_trend PROPERTIES LABELS code)
