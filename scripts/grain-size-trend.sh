@@ -4,8 +4,8 @@
 # 11 and 9 mm on the half domain (scenes/grain-size/), each on its own pile, the first 5 s of the
 # dig; then the table of scripts/grain-size-trend.py. `bucketdem campaign` resumes what a killed
 # run left, so giving the same command again goes on where it stopped. Cost on two cores (the
-# scenes' steps, docs/validation.md, section 5): the three piles about 9 h, their digs about 4.5 h,
-# series 9's whole record 3.4 h (its first seconds are all the table reads).
+# scenes' steps, docs/validation.md, section 5): the three piles about 8 h, their digs about 4.5 h,
+# series 9 40 min.
 # Further arguments go to both campaigns (e.g. --jobs 1 --threads-per-run 2).
 # Usage: scripts/grain-size-trend.sh [CAMPAIGN OPTIONS]   (BUCKETDEM_PAPER_DIR, default output/paper;
 #        BUCKETDEM_GRAIN_SIZE_DIR, default output/grain-size)
