@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 G_M_S2 = 9.81
-PUSH_PHASE = 0  # forces.csv `phase`: 0 push, 1 rotate and lift, 2 hold
+PUSH_PHASE, LIFT_PHASE = 0, 1  # forces.csv `phase`: 0 push, 1 rotate and lift, 2 hold
 FINAL_WINDOW_S = 1.0
 # a force "falls to zero": below this share of its peak half a second after separation
 ZERO_SHARE = 0.05
@@ -55,6 +55,7 @@ def series_figures(run_dir):
     final = [r for r in dig if r["time_s"] >= end_s - FINAL_WINDOW_S]
     peak = max(dig, key=lambda r: r["fx_N"])
     lowest = min(push, key=lambda r: r["fz_N"]) if push else None
+    lift = [r for r in dig if int(r["phase"]) == LIFT_PHASE]
     separation = separation_time_s(run)
     after = [r for r in dig if separation is not None and r["time_s"] >= separation + 0.5]
     payload_kg = final[-1]["payload_kg"]
@@ -66,6 +67,8 @@ def series_figures(run_dir):
         "push_min_fz_N": lowest["fz_N"] if lowest else math.nan,
         "push_min_fz_time_s": lowest["time_s"] if lowest else math.nan,
         "first_fz_N": min((r["fz_N"] for r in push if r["time_s"] <= 2.0), default=math.nan),
+        "push_mean_fz_N": sum(r["fz_N"] for r in push) / len(push) if push else math.nan,
+        "lift_mean_fz_N": sum(r["fz_N"] for r in lift) / len(lift) if lift else math.nan,
         "final_fz_N": sum(r["fz_N"] for r in final) / len(final),
         "payload_kg": payload_kg,
         "payload_weight_N": payload_kg * G_M_S2,
@@ -97,6 +100,13 @@ def statements(figures):
         lines.append(f"- {f['name']}: the series starts with a negative vertical force: "
                      f"{'agree' if negative else 'disagree'} (lowest {number(f['first_fz_N'])} N in the "
                      f"first 2 s of penetration)")
+    for f in figures:
+        deeper = f["push_mean_fz_N"] < f["lift_mean_fz_N"]
+        lines.append(f"- {f['name']}: the vertical force is more negative while the bucket moves horizontally than "
+                     f"once it moves up (the simulation's side of the paper's discrepancy, worst where the "
+                     f"trajectory stays horizontal): {'agree' if deeper else 'disagree'} (mean "
+                     f"{number(f['push_mean_fz_N'])} N in the push, {number(f['lift_mean_fz_N'])} N in the curl "
+                     f"and lift)")
     lines.append("- the discrepancy is worst where the trajectory stays horizontal or dips, and jumps come "
                  "from a grain lodged between bucket and pile: not checked here (they compare with the "
                  "measured records, which `bucketdem compare` reads)")
