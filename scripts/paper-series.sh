@@ -13,10 +13,14 @@ out=${BUCKETDEM_PAPER_DIR:-output/paper}
 build/bucketdem campaign scenes/series/*.yaml --out "$out" --set render.enabled=true "$@"
 python3 scripts/paper-validation.py "$out" --out "$out/validation-table.md"
 echo "paper-series: $out/validation-table.md, $out/series-N/images/montage.png and dig.mp4"
-figure10="$out/series-1/images/montage.png"
-if [[ -f $figure10 ]]; then
-  cp "$figure10" docs/figure10_series1.png
-  echo "paper-series: Figure 10 (series 1's montage) copied to docs/figure10_series1.png"
+# Figure 10: six panels spanning series 1's record (the paper's 0-22 s; a record here ends when
+# the operator holds), drawn again from the run's snapshots
+series1="$out/series-1"
+if grep -q '"complete": true' "$series1/run.json" 2>/dev/null; then
+  times=$(tail -1 "$series1/forces.csv" | awk -F, '{printf "[%.2f,%.2f,%.2f,%.2f,%.2f,%.2f]", 0, $1/5, 2*$1/5, 3*$1/5, 4*$1/5, $1}')
+  build/bucketdem render "$series1" --out "$series1/figure10" --force --set "render.snapshot_times_s=$times"
+  cp "$series1/figure10/montage.png" docs/figure10_series1.png
+  echo "paper-series: Figure 10 (series 1 at T = $times s) copied to docs/figure10_series1.png"
 else
-  echo "paper-series: no $figure10 (series 1 not run to its end): docs/figure10_series1.png not made"
+  echo "paper-series: series 1 not run to its end: docs/figure10_series1.png not made"
 fi
