@@ -11,19 +11,15 @@ of all of them and of those within 6 mm under the cutting edge's height H (the f
 the bucket's 6 mm floor plate, docs/bucket.md). Used for docs/validation.md, section 3.
 """
 import argparse
-import xml.etree.ElementTree as ET
+import pathlib
+import sys
 
 import numpy as np
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import vtk_polydata  # noqa: E402
+
 FLOOR_PLATE_M = 0.006  # the floor plate's thickness under the cutting edge (docs/bucket.md)
-
-
-def values(parent, name, components=1):
-    for a in parent.iter("DataArray"):
-        if a.get("Name") == name:
-            v = np.array(a.text.split(), float)
-            return v.reshape(-1, components) if components > 1 else v
-    raise SystemExit(f"bucket-contacts: no DataArray {name!r}")
 
 
 def main():
@@ -33,11 +29,13 @@ def main():
     p.add_argument("--bin-end-x-m", type=float, default=0.39, help="contacts beyond this x are the back plate's (m)")
     p.add_argument("--show", type=int, default=10, help="how many of the strongest to list")
     a = p.parse_args()
-    piece = ET.parse(a.contacts).getroot().find("PolyData/Piece")
-    points = np.array(piece.find("Points/DataArray").text.split(), float).reshape(-1, 3)
-    lines, cells = piece.find("Lines"), piece.find("CellData")
-    conn, ends = values(lines, "connectivity").astype(int), values(lines, "offsets").astype(int)
-    other, force, normal = values(cells, "particle_b"), values(cells, "force_N", 3), values(cells, "normal_force_N")
+    p = vtk_polydata.piece(a.contacts)
+    points = vtk_polydata.points(p)
+    lines, cells = p.find("Lines"), p.find("CellData")
+    conn = vtk_polydata.array(lines, "connectivity").astype(int)
+    ends = vtk_polydata.array(lines, "offsets").astype(int)
+    other, normal = vtk_polydata.array(cells, "particle_b"), vtk_polydata.array(cells, "normal_force_N")
+    force = vtk_polydata.array(cells, "force_N", 3)
     at = points[conn[ends - 1]]  # a contact with a part ends at its contact point
     part = (other < 0) & (at[:, 2] > 0.001) & (np.abs(at[:, 1]) < 0.29) & (at[:, 0] < a.bin_end_x_m)
     for i in sorted(np.flatnonzero(part), key=lambda i: -normal[i])[: a.show]:

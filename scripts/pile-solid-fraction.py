@@ -13,31 +13,28 @@ Used for docs/validation.md, section 2 (where the H = 0.31 m pile is dense and w
 Usage: scripts/pile-solid-fraction.py SNAPSHOT.vtp --height-m 0.31 --from-x-m 0.07 --crest-x-m 0.28
 """
 import argparse
-import xml.etree.ElementTree as ET
+import pathlib
+import sys
 
 import numpy as np
 
-
-def data_array(piece, name):
-    for a in piece.iter("DataArray"):
-        if a.get("Name") == name:
-            return a
-    raise SystemExit(f"pile-solid-fraction: no DataArray {name!r} in the snapshot")
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import vtk_polydata  # noqa: E402
 
 
 def grains(path):
     """Volume (m^3) and centroid (m) of every grain, from its faces (divergence theorem)."""
-    piece = ET.parse(path).getroot().find("PolyData/Piece")
-    points = np.array(piece.find("Points/DataArray").text.split(), float).reshape(-1, 3)
-    polys = piece.find("Polys")
-    conn = np.array(data_array(polys, "connectivity").text.split(), np.int64)
-    ends = np.array(data_array(polys, "offsets").text.split(), np.int64)
-    ids = np.array(data_array(piece.find("CellData"), "id").text.split(), np.int64)
+    p = vtk_polydata.piece(path)
+    vertices = vtk_polydata.points(p)
+    polys = p.find("Polys")
+    conn = vtk_polydata.array(polys, "connectivity").astype(np.int64)
+    ends = vtk_polydata.array(polys, "offsets").astype(np.int64)
+    ids = vtk_polydata.array(p.find("CellData"), "id").astype(np.int64)
     volume = np.zeros(ids.max() + 1)
     moment = np.zeros((ids.max() + 1, 3))
     start = 0
     for face, end in enumerate(ends):
-        corners = points[conn[start:end]]
+        corners = vertices[conn[start:end]]
         start = end
         for b, c in zip(corners[1:-1], corners[2:]):  # a fan of triangles from the first corner
             v = np.dot(corners[0], np.cross(b, c)) / 6.0  # the tetrahedron with the origin
