@@ -4,7 +4,8 @@
 # killed campaign left (docs/campaigns.md), then scripts/paper-validation.py reads the runs,
 # and series 1's montage becomes the paper's Figure 10, docs/figure10_series1.png
 # (docs/validation.md, section 4).
-# About 3 h a series on two cores at the scenes' 1.0e-4 s step (docs/validation.md, section 3).
+# A series costs 20-55 min of two cores at the scenes' 1.0e-4 s step (its record ends when the operator
+# holds, 3-4.5 s in), after its pile (1-2 h; docs/validation.md, sections 2 and 3).
 # Further arguments go to the campaign (e.g. --jobs 2 --threads-per-run 1, or --executor slurm ...).
 # Usage: scripts/paper-series.sh [CAMPAIGN OPTIONS]   (BUCKETDEM_PAPER_DIR, default output/paper)
 set -euo pipefail

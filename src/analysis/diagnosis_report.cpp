@@ -90,6 +90,16 @@ void confirmation_markdown(std::ostringstream& md, const Diagnosis& d) {
   }
 }
 
+// "time_lag within 0.18 s of <of>0"; a fit at a bound of its range has an unbounded sigma,
+// and so no limit to print
+std::string limit_text(const DetectionLimit& l, const std::string& of) {
+  if (!std::isfinite(l.limit))
+    return l.parameter + ": no value in the range a fit may take can be told (the fits lie at a bound of the range, "
+                         "so their sigma is unbounded)";
+  return l.parameter + " within " + format_number(l.limit, 3) + (l.unit.empty() ? "" : " " + l.unit) + " of " + of +
+         format_number(l.model_value, 4) + (l.whole_range ? ": no value in the range a fit may take can be told" : "");
+}
+
 // what these runs and this many records cannot tell from the pile scatter and the noise
 void detection_limits_markdown(std::ostringstream& md, const Diagnosis& d, std::size_t records) {
   if (d.detection_limits.empty() && d.limits_missing.empty()) return;
@@ -100,10 +110,7 @@ void detection_limits_markdown(std::ostringstream& md, const Diagnosis& d, std::
      << " sigma of the parameter's fit, its sigma at least the scatter of the same fit with each baseline run as "
         "the measurement against the others' mean, and the response's). Naming also asks a BIC gain, an RMS drop "
         "and the confirmation on new piles, so an effect at its limit may still go unnamed.\n\n";
-  for (const DetectionLimit& l : d.detection_limits)
-    md << "- " << l.parameter << " within " << format_number(l.limit, 3) << (l.unit.empty() ? "" : " " + l.unit)
-       << " of the model's " << format_number(l.model_value, 4)
-       << (l.whole_range ? ": no value in the range a fit may take can be told" : "") << "\n";
+  for (const DetectionLimit& l : d.detection_limits) md << "- " << limit_text(l, "the model's ") << "\n";
   for (const std::string& m : d.limits_missing) md << "- no limit for " << m << "\n";
 }
 
@@ -126,10 +133,7 @@ std::string diagnosis_summary(const Diagnosis& d) {
     out << "\n  note: " << d.messages.front();
   for (const std::string& m : d.messages)
     if (m.find("but not named") != std::string::npos) out << "\n  note: " << m;
-  for (const DetectionLimit& l : d.detection_limits)
-    out << "\n  detection limit: " << l.parameter << " within " << format_number(l.limit, 3)
-        << (l.unit.empty() ? "" : " " + l.unit) << " of " << format_number(l.model_value, 4)
-        << (l.whole_range ? " (its whole range)" : "");
+  for (const DetectionLimit& l : d.detection_limits) out << "\n  detection limit: " << limit_text(l, "");
   out << "\n  simulation runs spent: " << d.runs_spent;
   return out.str();
 }

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <set>
 
 #include "analysis/aligned_comparison.h"
@@ -299,6 +300,23 @@ TEST(Diagnosis, ALagFittedAtTheEdgeOfItsRangeIsNotNamed) {
   within.instrumental.push_back(parse_effect_assignment("time_lag=0.22"));
   within.candidates = {"time_lag"};
   EXPECT_NE(named(run_case(within).diagnosis, "time_lag"), nullptr) << "a lag inside the range is named";
+}
+
+// A parameter whose fits lie at a bound of its range has an unbounded sigma: its detection
+// limit is reported as the whole range, never as a number "within inf"
+TEST(Diagnosis, AnUnboundedDetectionLimitIsReportedAsTheWholeRange) {
+  Case c;
+  c.candidates = {"sensor_gain"};
+  const Outcome o = run_case(c);
+  Diagnosis d = o.diagnosis;
+  d.detection_limits.push_back(
+      {"time_lag", "time_lag", "s", 0.0, std::numeric_limits<double>::infinity(), true});
+  const std::string summary = diagnosis_summary(d);
+  EXPECT_EQ(summary.find("inf"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("time_lag: no value in the range a fit may take can be told"), std::string::npos) << summary;
+  const std::string markdown = diagnosis_markdown(DiagnosisReportInput{"m.csv", {}, &o.aligned, &d}, {});
+  EXPECT_EQ(markdown.find("within inf"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("- time_lag: no value in the range"), std::string::npos) << markdown;
 }
 
 // Every run a diagnosis spends is announced in a batch before it is simulated (the
