@@ -213,3 +213,29 @@ TEST(ToolMesh, CurvedBucketWithTeethLoadsAsConvexParts) {
   EXPECT_NEAR(bounds(part_named(parts, "bottom").shape).hi.z(), 0.0, kTol_m);
   EXPECT_NEAR(all.hi.z(), 0.146, kTol_m);  // the top lip, 0.14 m above the floor plus the plate
 }
+
+// the bevelled cutting edge (docs/bucket.md): the flat bucket's parts, but the floor ends in
+// a sharp edge at the origin; its underside rises at 30 deg, so no floor vertex at the front
+// lies below the inner face, and the floor's volume is the flat plate's less the wedge cut off
+TEST(ToolMesh, BevelledBucketEndsItsFloorInASharpEdge) {
+  const std::filesystem::path assets = std::filesystem::path(BUCKETDEM_SOURCE_DIR) / "assets";
+  const auto flat = scene::load_tool_mesh(assets / "bucket.obj");
+  const auto bevelled = scene::load_tool_mesh(assets / "bucket_bevelled.obj");
+  ASSERT_EQ(bevelled.size(), flat.size());
+  const auto& floor = part_named(bevelled, "bottom").shape;
+  for (const Vec3& v : floor.vertices()) {
+    if (v.x() > -1e-9) {
+      EXPECT_NEAR(v.z(), 0.0, kTol_m) << "a floor vertex at the edge below its inner face";
+    }
+  }
+  const double bevel_m = kThickness_m / std::tan(30.0 * M_PI / 180.0);
+  const double wedge_m3 = 0.5 * bevel_m * kThickness_m * (0.31 - 2 * kThickness_m);
+  // the file's coordinates carry 1e-6 m: the wedge's length to that, over half the edge's area
+  const double file_precision_m3 = 0.5 * 1e-6 * kThickness_m * 0.31;
+  EXPECT_NEAR(floor.mass_properties().volume_m3,
+              part_named(flat, "bottom").shape.mass_properties().volume_m3 - wedge_m3, file_precision_m3);
+  for (const char* name : {"back", "top", "side_left", "side_right"}) {
+    const Box a = bounds(part_named(flat, name).shape), b = bounds(part_named(bevelled, name).shape);
+    EXPECT_TRUE(a.lo.isApprox(b.lo, 1e-12) && a.hi.isApprox(b.hi, 1e-12)) << name;
+  }
+}
