@@ -9,7 +9,7 @@ run.json. Per series: peak horizontal force; mean horizontal force during penetr
 operator's push phase after first contact); the most negative vertical force during
 penetration and when; the final vertical force (mean of the last second) against the
 payload's weight; the payload's mass; the time of separation (the operator's switch to
-hold); wall time. Then the paper's statements that a run alone can check, each marked agree
+hold); the dig's wall time (summed over resumes). Then the paper's statements that a run alone can check, each marked agree
 or disagree with its number. Folders without a complete run are listed as missing.
 """
 import argparse
@@ -74,7 +74,9 @@ def series_figures(run_dir):
         "payload_weight_N": payload_kg * G_M_S2,
         "separation_s": separation,
         "fx_after_separation_N": max((abs(r["fx_N"]) for r in after), default=math.nan),
-        "wall_s": run.get("wall_time_s", math.nan),
+        # the dig's wall time summed over every process that made it (a resumed run's
+        # wall_time_s is its last process's only)
+        "wall_s": run.get("dig_wall_time_s", math.nan),
         "particles": run.get("particles"),
     }
 
@@ -121,7 +123,7 @@ def table(campaign_dir):
         f = series_figures(d)
         (figures if f else missing).append(f or d.name)
     out = ["| series | grains | peak fx (N) at (s) | mean fx in penetration (N) | lowest fz in penetration "
-           "(N) at (s) | final fz (N) | payload weight (N) | payload (kg) | separation (s) | wall (s) |",
+           "(N) at (s) | final fz (N) | payload weight (N) | payload (kg) | separation (s) | dig wall (s) |",
            "|---|---|---|---|---|---|---|---|---|---|"]
     for f in figures:
         out.append(f"| {f['name']} | {f['particles']} | {number(f['peak_fx_N'])} at {number(f['peak_fx_time_s'], 2)} | "

@@ -23,7 +23,7 @@ def write_run(folder, complete=True, lodged=0.0, lift_fz=19.62):
         fz = (-30.0 * t if t < 1.0 else -30.0 + 15.0 * (t - 1.0)) if 0 <= t < 3.0 else lift_fz if t < 4.0 else 19.62 if t >= 3.0 else 0.0
         rows.append(f"{t},{fx},{fz},0,{2.0 if t >= 3.0 else 0.0},{phase}")
     (folder / "forces.csv").write_text("\n".join(rows) + "\n")
-    run = {"complete": complete, "particles": 123, "wall_time_s": 42.0,
+    run = {"complete": complete, "particles": 123, "wall_time_s": 42.0, "dig_wall_time_s": 40.0,
            "operator_switches": [{"time_s": 3.0, "to": "rotate_lift"}, {"time_s": 4.0, "to": "hold"}]}
     (folder / "run.json").write_text(json.dumps(run))
 
@@ -43,6 +43,7 @@ with tempfile.TemporaryDirectory() as tmp:
     assert cells[3] == "89.7", cells           # the mean of 60 t over 0 to 2.99 s
     assert cells[4] == "-30.0 at 1.00", cells
     assert cells[5] == "19.6" and cells[6] == "19.6" and cells[7] == "2.00" and cells[8] == "4.00", cells
+    assert cells[9] == "40", cells             # the dig's wall over every process, not the last one's
     assert "series-1: the horizontal force falls to zero when the bucket separates: agree" in out
     assert "series-2: the horizontal force falls to zero when the bucket separates: disagree" in out
     assert "series-1: the final vertical force equals the weight of the gravel inside: agree" in out
