@@ -34,6 +34,10 @@ std::vector<std::size_t> scored_samples(const ModelContext& context) {
 
 namespace {
 
+// the score less the responses' noise keeps at least this share of the plain RSS (the noise's
+// estimate is itself a sample: where it is most of the RSS, it is no measurement of the rest)
+constexpr double kLeastRssShare = 0.1;
+
 struct Evaluation {
   Record prediction;
   double rss = 0.0;
@@ -51,6 +55,29 @@ struct Setup {
   bool offset = false, gain = false, lag = false;
   unsigned offset_components = 0b111;  // "sensor_offset.fz": that cell alone
 };
+
+// The chaos the mean responses carry, as the score sees it: the sum over the scored samples of
+// w gain^2 var(delta(theta)). A mean response learnt on K piles is the true response plus that
+// chaos, so the RSS with it exceeds the true response's by this much in expectation, and by
+// nothing at the model's value (var 0 there). Left in, it is a bowl around the model's value
+// that draws every fit back to it and narrows its sigma: on the small dig a hidden rolling
+// resistance of 0.2 was fitted 0.008 +- 0.014. Taken out, the score is unbiased for the true
+// response's RSS.
+double response_noise(const Setup& s, const std::vector<double>& thetas, double gain) {
+  double noise = 0.0;
+  for (std::size_t j = 0; j < s.physical.size(); ++j) {
+    const Record v = s.context.responses.at(s.physical[j])->noise_variance_at(thetas[j]);
+    for (Component c : s.components) {
+      if (!v.has(c)) continue;
+      const auto ci = static_cast<std::size_t>(c);
+      const std::vector<double>* w = s.context.weights != nullptr && !(*s.context.weights)[ci].empty()
+                                         ? &(*s.context.weights)[ci]
+                                         : nullptr;
+      for (std::size_t i : s.samples) noise += (w != nullptr ? (*w)[i] : 1.0) * gain * gain * v.force(c)[i];
+    }
+  }
+  return noise;
+}
 
 Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
   Record reference = *s.context.centre;
@@ -102,6 +129,7 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
   }
   e.samples = s.samples.size() * s.components.size();
   e.rho = e.rss > 0.0 ? std::clamp(numerator / e.rss, 0.0, 0.999) : 0.0;
+  e.rss = std::max(e.rss - response_noise(s, thetas, gain), kLeastRssShare * e.rss);
   return e;
 }
 

@@ -15,6 +15,14 @@
 // k the number of fitted parameters. Two models are compared on one n_eff (the
 // diagnosis takes the larger model's: diagnosis.cpp). RSS is taken over the same samples for
 // every model (the grid less max_lag_s at each end), so scores compare.
+// A mean physical response learnt on a few piles carries their chaos (physical_response.h:
+// noise_variances), none at the model's value and more the further a probe lies from it. That
+// chaos is no part of the true response, yet it adds its energy to the RSS at every other
+// theta: a bowl around the model's value that draws the fit back to it and narrows its sigma
+// (on the small dig a hidden rolling resistance of 0.2 was fitted 0.008 +- 0.014, a limit of
+// 0.042 claimed). So RSS(theta) is taken less its expected share, sum w gain^2 var(delta(theta)),
+// which makes it unbiased for the true response's RSS; it keeps at least a tenth of the plain
+// RSS (the variance is itself estimated on a few piles).
 // Uncertainty of a physical theta: 2 sigma^2 / RSS''(theta) x n/n_eff, as for
 // the lag in instrumental_fit.h. With sample weights RSS is sum w r^2 and rho that of
 // sqrt(w) r; the RMS reported stays the plain one, in N.

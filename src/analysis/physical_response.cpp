@@ -39,6 +39,7 @@ Record force_difference(const Record& run, const Record& reference) {
 }
 
 void PhysicalResponse::add(double theta, Record delta) {
+  if (!noise_variances.empty()) throw std::logic_error("a point added to a mean response: add it to its piles'");
   const auto it = std::lower_bound(values.begin(), values.end(), theta);
   const auto k = it - values.begin();
   if (it != values.end() && std::abs(*it - theta) < 1e-12) {
@@ -49,36 +50,61 @@ void PhysicalResponse::add(double theta, Record delta) {
   deltas.insert(deltas.begin() + k, std::move(delta));
 }
 
-Record PhysicalResponse::delta_at(double theta) const {
-  if (values.empty()) throw std::logic_error("physical response without points");
-  Record out;
-  out.time_s = deltas.front().time_s;
-  if (values.size() == 1) {
-    out.force_N = deltas.front().force_N;
-    return out;
-  }
-  // the three known values nearest theta (two if only two are known)
+namespace {
+
+// the quadratic through the three known values nearest theta (two if only two are known):
+// their indices and Lagrange weights at theta
+std::vector<std::pair<std::size_t, double>> interpolation_weights(const std::vector<double>& values, double theta) {
   std::vector<std::size_t> order(values.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return std::abs(values[a] - theta) < std::abs(values[b] - theta); });
   order.resize(std::min<std::size_t>(3, order.size()));
-  std::vector<double> weight(order.size(), 1.0);  // Lagrange basis at theta
-  for (std::size_t a = 0; a < order.size(); ++a)
-    for (std::size_t b = 0; b < order.size(); ++b)
-      if (a != b) weight[a] *= (theta - values[order[b]]) / (values[order[a]] - values[order[b]]);
-  for (Component c : deltas.front().components()) {
+  std::vector<std::pair<std::size_t, double>> out;
+  for (std::size_t a : order) {
+    double weight = 1.0;
+    for (std::size_t b : order)
+      if (a != b) weight *= (theta - values[b]) / (values[a] - values[b]);
+    out.emplace_back(a, weight);
+  }
+  return out;
+}
+
+// sum over the interpolation's points of factor(weight) * series, per component
+Record combine(const std::vector<Record>& series, const std::vector<std::pair<std::size_t, double>>& weights,
+               double (*factor)(double)) {
+  Record out;
+  out.time_s = series.front().time_s;
+  for (Component c : series.front().components()) {
     std::vector<double>& f = out.force(c);
     f.assign(out.time_s.size(), 0.0);
-    for (std::size_t a = 0; a < order.size(); ++a) {
-      const std::vector<double>& d = deltas[order[a]].force(c);
-      for (std::size_t i = 0; i < f.size(); ++i) f[i] += weight[a] * d[i];
+    for (const auto& [k, weight] : weights) {
+      const std::vector<double>& d = series[k].force(c);
+      const double w = factor(weight);
+      for (std::size_t i = 0; i < f.size(); ++i) f[i] += w * d[i];
     }
   }
   return out;
 }
 
-PhysicalResponse mean_response(std::span<const PhysicalResponse> piles) {
+}  // namespace
+
+Record PhysicalResponse::delta_at(double theta) const {
+  if (values.empty()) throw std::logic_error("physical response without points");
+  if (values.size() == 1) return combine(deltas, {{0, 1.0}}, [](double w) { return w; });
+  return combine(deltas, interpolation_weights(values, theta), [](double w) { return w; });
+}
+
+Record PhysicalResponse::noise_variance_at(double theta) const {
+  if (noise_variances.empty()) return {};
+  if (values.size() == 1) return noise_variances.front();
+  return combine(noise_variances, interpolation_weights(values, theta), [](double w) { return w * w; });
+}
+
+namespace {
+
+// the piles' deltas averaged, value by value
+PhysicalResponse mean_of_deltas(std::span<const PhysicalResponse> piles) {
   if (piles.empty()) throw std::invalid_argument("mean response of no piles");
   PhysicalResponse mean = piles.front();
   const double share = 1.0 / static_cast<double>(piles.size());
@@ -95,7 +121,39 @@ PhysicalResponse mean_response(std::span<const PhysicalResponse> piles) {
         for (std::size_t i = 0; i < f.size(); ++i) f[i] += share * g[i];
       }
   }
+  mean.noise_variances.clear();
   return mean;
+}
+
+}  // namespace
+
+PhysicalResponse mean_response(std::span<const PhysicalResponse> piles) {
+  PhysicalResponse mean = mean_of_deltas(piles);
+  if (piles.size() < 2) return mean;
+  mean.noise_variances = delta_variances(piles);
+  const double share = 1.0 / static_cast<double>(piles.size());
+  for (Record& v : mean.noise_variances)
+    for (std::vector<double>& f : v.force_N)
+      for (double& x : f) x *= share;
+  return mean;
+}
+
+std::vector<Record> delta_variances(std::span<const PhysicalResponse> piles) {
+  if (piles.size() < 2) throw std::invalid_argument("delta variances of fewer than two piles");
+  const PhysicalResponse mean = mean_of_deltas(piles);
+  std::vector<Record> out = mean.deltas;
+  const double dof = static_cast<double>(piles.size() - 1);
+  for (std::size_t k = 0; k < out.size(); ++k)
+    for (std::size_t c = 0; c < 3; ++c) {
+      std::vector<double>& v = out[k].force_N[c];
+      std::fill(v.begin(), v.end(), 0.0);
+      for (const PhysicalResponse& p : piles) {
+        const std::vector<double>& g = p.deltas[k].force_N[c];
+        const std::vector<double>& m = mean.deltas[k].force_N[c];
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] += (g[i] - m[i]) * (g[i] - m[i]) / dof;
+      }
+    }
+  return out;
 }
 
 std::optional<double> next_probe_outward(std::span<const double> known, double fitted, double min, double max) {

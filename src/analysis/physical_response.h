@@ -31,11 +31,18 @@ struct PhysicalResponse {
   double baseline = 0.0;
   std::vector<double> values;              // sorted, baseline included
   std::vector<Record> deltas;              // per value: forces (and times) on the grid; 0 at baseline
+  // per value: the variance of each delta sample (N^2) from the chaos of the runs it was learnt
+  // from, 0 at the baseline; empty when not known (a response learnt on one pile)
+  std::vector<Record> noise_variances;
   double probe_min() const { return values.front(); }
   double probe_max() const { return values.back(); }
   // delta forces at theta, per component, on the grid
   Record delta_at(double theta) const;
-  // adds a simulated point (e.g. a confirmation run), keeping values sorted
+  // the variance of delta_at(theta) per sample (N^2): the probes' noise through the same
+  // interpolation (independent runs: the sum of the squared weights times their variances);
+  // an empty record when noise_variances is
+  Record noise_variance_at(double theta) const;
+  // adds a simulated point to a response of one pile (no noise_variances), keeping values sorted
   void add(double theta, Record delta);
 };
 
@@ -51,7 +58,15 @@ Record force_difference(const Record& run, const Record& reference);
 // small dig, penetration fx for 25 deg of bucket friction instead of 35: +66, +30, -54 N on
 // piles 1-3), the systematic part shows in the mean. Throws std::invalid_argument for none
 // or for responses at different values.
+//
+// Its noise_variances are the piles' sample variance over their number (needs two or more
+// piles): the chaos left in the mean. A fit of a weak response must not take that chaos for
+// the response (effect_model_fit.h: the score less the noise's expected share).
 PhysicalResponse mean_response(std::span<const PhysicalResponse> piles);
+
+// The sample variance over the piles of each delta sample (N^2), per value: one pile's chaos
+// (the same values and grid on every pile; two or more piles)
+std::vector<Record> delta_variances(std::span<const PhysicalResponse> piles);
 
 // Where to probe next when a fit lands at the edge of what was learnt. The response beyond
 // the outermost probes is an extrapolation of the quadratic through the last three values,

@@ -135,6 +135,59 @@ TEST(ResponseScatter, OtherGrainsTheSigmaCoversTheMeanResponsesOwnError) {
   EXPECT_LT(covered_plain, 170) << "the fit's own sigma sees the response's chaos in part only";
 }
 
+// A weak response among chaotic probe runs: the friction's systematic push (delta above) plus,
+// on each of three probe piles and at each probe value, 60 N of AR(1) chaos that the common pile
+// does not cancel; the measurement a friction of 25 deg plus 40 N of its own chaos. The mean
+// response then carries 60/sqrt(3) N of chaos at 25 and 45 deg and none at 35, and a fit that
+// takes it for the response is drawn back towards 35 deg, where a miss costs no chaos (measured:
+// a mean fit of 29.0 deg over 100 trials). With the chaos's expected share taken out of the
+// score (effect_model_fit.h) the fits centre on the hidden value (24.0 deg, within three
+// standard errors of the mean).
+TEST(MeanResponse, ItsChaosDoesNotDrawTheFitBackToTheModelsValue) {
+  SeededRandom random(47);
+  const double phi = std::exp(-0.01 / 0.3);
+  auto ar1 = [&](double sd) {
+    std::vector<double> out;
+    double x = sd * random.normal();
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      x = phi * x + std::sqrt(1.0 - phi * phi) * sd * random.normal();
+      out.push_back(x);
+    }
+    return out;
+  };
+  auto chaotic_pile = [&] {
+    PhysicalResponse r = probed(0.0);
+    for (std::size_t k = 0; k < r.values.size(); ++k) {
+      if (r.values[k] == kBaseline_deg) continue;
+      const std::vector<double> chaos = ar1(60.0);
+      for (std::size_t i = 0; i < kSamples; ++i) r.deltas[k].force_N[0][i] += chaos[i];
+    }
+    return r;
+  };
+  constexpr int kTrials = 100;
+  constexpr double kHidden_deg = 25.0;
+  double sum = 0.0, sum_plain = 0.0, squares = 0.0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const std::vector<PhysicalResponse> piles{chaotic_pile(), chaotic_pile(), chaotic_pile()};
+    const PhysicalResponse mean = mean_response(piles);
+    PhysicalResponse plain = mean;
+    plain.noise_variances.clear();
+    Record measured = delta(kHidden_deg, 0.0), centre = delta(kBaseline_deg, 0.0);
+    const std::vector<double> chaos = ar1(40.0);
+    for (std::size_t i = 0; i < kSamples; ++i) measured.force_N[0][i] += chaos[i];
+    const ModelContext context{&measured, &centre, {{"interface_friction", &mean}}, 0.05, 41};
+    const ModelContext plain_context{&measured, &centre, {{"interface_friction", &plain}}, 0.05, 41};
+    const double fitted = fit_effect_model(context, {"interface_friction"}).parameters.front().value;
+    sum += fitted;
+    squares += fitted * fitted;
+    sum_plain += fit_effect_model(plain_context, {"interface_friction"}).parameters.front().value;
+  }
+  const double mean_fit = sum / kTrials;
+  const double standard_error = std::sqrt((squares / kTrials - mean_fit * mean_fit) / (kTrials - 1));
+  EXPECT_NEAR(mean_fit, kHidden_deg, 3.0 * standard_error) << "standard error " << standard_error;
+  EXPECT_GT(sum_plain / kTrials, kHidden_deg + 3.0) << "the chaos left in draws the fit back";
+}
+
 TEST(ResponseScatter, PilesThatRespondAlikeAddNothingAndOnePileIsLeftAlone) {
   Record measured = delta(28.0, 0.0), centre = delta(kBaseline_deg, 0.0);
   PileResponses same;
