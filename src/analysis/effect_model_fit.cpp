@@ -34,9 +34,9 @@ std::vector<std::size_t> scored_samples(const ModelContext& context) {
 
 namespace {
 
-// the score less the responses' noise keeps at least this share of the plain RSS (the noise's
-// estimate is itself a sample: where it is most of the RSS, it is no measurement of the rest)
-constexpr double kLeastRssShare = 0.1;
+// the score less the responses' noise stays positive for its logarithm (the noise's estimate
+// is itself a sample); held at the outermost probe's, the noise is a fraction of the RSS
+constexpr double kLeastRssShare = 1e-3;
 
 struct Evaluation {
   Record prediction;

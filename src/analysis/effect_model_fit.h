@@ -21,8 +21,8 @@
 // theta: a bowl around the model's value that draws the fit back to it and narrows its sigma
 // (on the small dig a hidden rolling resistance of 0.2 was fitted 0.008 +- 0.014, a limit of
 // 0.042 claimed). So RSS(theta) is taken less its expected share, sum w gain^2 var(delta(theta)),
-// which makes it unbiased for the true response's RSS; it keeps at least a tenth of the plain
-// RSS (the variance is itself estimated on a few piles).
+// which makes it unbiased for the true response's RSS within the probes (beyond them the noise
+// is held at the outermost probe's: physical_response.h).
 // Uncertainty of a physical theta: 2 sigma^2 / RSS''(theta) x n/n_eff, as for
 // the lag in instrumental_fit.h. With sample weights RSS is sum w r^2 and rho that of
 // sqrt(w) r; the RMS reported stays the plain one, in N.

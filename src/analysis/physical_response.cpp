@@ -98,7 +98,8 @@ Record PhysicalResponse::delta_at(double theta) const {
 Record PhysicalResponse::noise_variance_at(double theta) const {
   if (noise_variances.empty()) return {};
   if (values.size() == 1) return noise_variances.front();
-  return combine(noise_variances, interpolation_weights(values, theta), [](double w) { return w * w; });
+  const double within = std::clamp(theta, values.front(), values.back());
+  return combine(noise_variances, interpolation_weights(values, within), [](double w) { return w * w; });
 }
 
 namespace {

@@ -39,7 +39,9 @@ struct PhysicalResponse {
   // delta forces at theta, per component, on the grid
   Record delta_at(double theta) const;
   // the variance of delta_at(theta) per sample (N^2): the probes' noise through the same
-  // interpolation (independent runs: the sum of the squared weights times their variances);
+  // interpolation (independent runs: the sum of the squared weights times their variances),
+  // held at the outermost probe's beyond the probes (an extrapolation's growing noise is no
+  // measurement, and a fit that would go there is probed further out: next_probe_outward);
   // an empty record when noise_variances is
   Record noise_variance_at(double theta) const;
   // adds a simulated point to a response of one pile (no noise_variances), keeping values sorted

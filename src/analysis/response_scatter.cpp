@@ -50,14 +50,8 @@ std::vector<std::pair<std::string, double>> response_scatter(const ModelContext&
       out.emplace_back(effect, 0.5 * student_t_factor(k, gaussian_coverage(2.0)) * jackknife);
       continue;
     }
-    // each pile's response carries one pile's chaos, which its fit must not take for the
-    // response either (effect_model_fit.h)
-    const std::vector<Record> one_pile_noise = delta_variances(responses);
     std::vector<double> values;
-    for (PhysicalResponse one : responses) {
-      one.noise_variances = one_pile_noise;
-      values.push_back(fitted_with(context, effects, effect, one));
-    }
+    for (const PhysicalResponse& one : responses) values.push_back(fitted_with(context, effects, effect, one));
     // the half-width of the band that holds one more pile's value (the mean of the measured
     // piles') as often as +-2 sigma hold a Gaussian draw, over 2: a sigma whose 2-sigma
     // interval means what it says with K piles

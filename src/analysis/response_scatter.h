@@ -7,7 +7,10 @@
 // is a fraction of that. One pile's response fitted a hidden 21.8 deg as 29.2 +- 2.7 deg:
 // the sigma counted the chaos of the measurement, not that of the response.
 //
-// So the fit is repeated with each pile's response alone in place of the mean; the spread
+// So the fit is repeated with each pile's response alone in place of the mean (with the plain
+// score: one pile's chaos, taken out of it as the mean's is (effect_model_fit.h), scattered those
+// fits so widely that no friction within the whole range could be told on one record of the small
+// dig, where twenty null records' fits had an RMS of half their sigma); the spread
 // of those K values is how far one pile's response moves the estimate. The measurement's
 // pile strays from the mean as one more pile does: the band that holds one more pile's
 // value as often as +-2 sigma hold a Gaussian draw is t(K-1) sqrt(1 + 1/K) std wide each
