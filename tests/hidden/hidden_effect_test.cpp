@@ -451,12 +451,13 @@ TEST(HiddenEffect, series_paper_case_SmallerParticlesAreFoundInASeriesThroughThe
 // A campaign (docs/analysis.md, "A campaign of several series"): one record of each of three
 // series of the small dig (the dig along the floor, through the pile, and on a taller pile,
 // each against six baselines of its own scene) hides the same rolling resistance between
-// grains, drawn in [0.055, 0.07] (one record of the first series has a detection limit of
-// 0.075, three records of it 0.051). The record of the first series alone must not name it;
-// the campaign must name it as shared, within 3 of its sigmas, confirmed on new piles of every
-// scene with no cell worse. About 8 min of one core from nothing (label long). It fails on
-// these scenes, as a bucket friction of 9.6 or 16.6 deg does: each record's fit lies several of
-// its sigmas from the truth, on the model's side (docs/analysis.md, "On real simulations").
+// grains, drawn in [0.18, 0.24]: past the detection limit of three records of the small dig
+// (0.17) and under one record's (0.26-0.30; docs/analysis.md, "Detection limits"). The record of
+// the first series alone must not name it; the campaign must name it as shared, within 3 of its
+// sigmas, confirmed on new piles of every scene with no cell worse. About 10 min of one core
+// from nothing (label long). It fails: for the hidden 0.191 the records fit 0.037 +- 0.089,
+// 0.169 +- 0.107 and 0.032 +- 0.128, jointly 0.035 +- 0.056 (delta chi2 0.27): each fit lies
+// under the truth, which is beyond the outermost probe (0.15).
 TEST(HiddenEffect, campaign_physical_ARollingResistanceNoOneRecordShowsIsNamedByThreeSeries) {
   struct Series {
     std::string name;
@@ -467,7 +468,7 @@ TEST(HiddenEffect, campaign_physical_ARollingResistanceNoOneRecordShowsIsNamedBy
   const std::vector<Series> series = {{"floor", kScene, kWork},
                                       {"through", scenes + "small-dig-through.yaml", kWork / "through"},
                                       {"tall", scenes + "small-dig-tall.yaml", kWork / "tall"}};
-  const double rolling = secret_draw(0xca3f, 0.055, 0.07);
+  const double rolling = secret_draw(0xca3f, 0.18, 0.24);
   const std::string candidates = "rolling_resistance,sensor_gain,sensor_offset,time_lag,spikes";
   std::string records;
   for (const Series& s : series) {
