@@ -384,9 +384,9 @@ TEST(HiddenEffect, series_instrumental_SensorGainIsFoundInASeries) {
 // re-simulation (probed one step beyond 25 deg when the fit lands there), fitted within the
 // single-record test's 5 deg, and the horizontal force's error lowered. It fails (label long):
 // with the friction's pile scatter measured on the five baselines that taught no response
-// (4.6 deg, against 2.1 deg on all ten), the fit at the probes, 26.4 +- 4.8 deg, is not 2
-// sigma out and is not extended; extended, 18.3 +- 4.9 deg (3.4 sigma) is refused on its BIC
-// gain (7.7 of 10). Ten records of 170 grains do not carry a friction 19 deg off the model's.
+// (4.6 deg, against 2.1 deg on all ten), the fit lands on the probe at 25 deg, 25.0 +- 5.5 deg,
+// is not 2 sigma out and is not extended. Ten records of 170 grains do not carry a friction
+// 19 deg off the model's.
 TEST(HiddenEffect, series_physical_InterfaceFrictionIsFoundInASeriesOfRecords) {
   const double friction = secret_draw(0x5e71, kSeriesFrictionRange[0], kSeriesFrictionRange[1]);
   expect_friction_found(synthesize_series_and_diagnose("series_physical",
@@ -397,7 +397,7 @@ TEST(HiddenEffect, series_physical_InterfaceFrictionIsFoundInASeriesOfRecords) {
 
 // Two at once in the series: that friction and a vertical load-cell offset (the pair test's
 // range). It fails as series_physical does (label long): the offset is named (18.82 +- 0.46 N),
-// the friction not (3.4 sigma, BIC gain 7.6).
+// the friction not (23.3 +- 9.6 deg for 15.9, probed at 15 deg too).
 TEST(HiddenEffect, series_pair_FrictionAndOffsetAreBothFoundInASeries) {
   const double friction = secret_draw(0x5e71, kSeriesFrictionRange[0], kSeriesFrictionRange[1]);
   const double offset = secret_draw(0x0ff9, kOffsetRange[0], kOffsetRange[1]);
