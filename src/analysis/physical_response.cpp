@@ -126,35 +126,30 @@ PhysicalResponse mean_of_deltas(std::span<const PhysicalResponse> piles) {
   return mean;
 }
 
+// the variance of the mean's delta samples from the piles' chaos (N^2), per value: the piles'
+// sample variance over their number
+std::vector<Record> mean_noise_variances(std::span<const PhysicalResponse> piles, const PhysicalResponse& mean) {
+  std::vector<Record> out = mean.deltas;
+  const double k = static_cast<double>(piles.size());
+  for (std::size_t value = 0; value < out.size(); ++value)
+    for (std::size_t c = 0; c < 3; ++c) {
+      std::vector<double>& v = out[value].force_N[c];
+      const std::vector<double>& m = mean.deltas[value].force_N[c];
+      std::fill(v.begin(), v.end(), 0.0);
+      for (const PhysicalResponse& p : piles) {
+        const std::vector<double>& g = p.deltas[value].force_N[c];
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] += (g[i] - m[i]) * (g[i] - m[i]) / ((k - 1.0) * k);
+      }
+    }
+  return out;
+}
+
 }  // namespace
 
 PhysicalResponse mean_response(std::span<const PhysicalResponse> piles) {
   PhysicalResponse mean = mean_of_deltas(piles);
-  if (piles.size() < 2) return mean;
-  mean.noise_variances = delta_variances(piles);
-  const double share = 1.0 / static_cast<double>(piles.size());
-  for (Record& v : mean.noise_variances)
-    for (std::vector<double>& f : v.force_N)
-      for (double& x : f) x *= share;
+  if (piles.size() >= 2) mean.noise_variances = mean_noise_variances(piles, mean);
   return mean;
-}
-
-std::vector<Record> delta_variances(std::span<const PhysicalResponse> piles) {
-  if (piles.size() < 2) throw std::invalid_argument("delta variances of fewer than two piles");
-  const PhysicalResponse mean = mean_of_deltas(piles);
-  std::vector<Record> out = mean.deltas;
-  const double dof = static_cast<double>(piles.size() - 1);
-  for (std::size_t k = 0; k < out.size(); ++k)
-    for (std::size_t c = 0; c < 3; ++c) {
-      std::vector<double>& v = out[k].force_N[c];
-      std::fill(v.begin(), v.end(), 0.0);
-      for (const PhysicalResponse& p : piles) {
-        const std::vector<double>& g = p.deltas[k].force_N[c];
-        const std::vector<double>& m = mean.deltas[k].force_N[c];
-        for (std::size_t i = 0; i < v.size(); ++i) v[i] += (g[i] - m[i]) * (g[i] - m[i]) / dof;
-      }
-    }
-  return out;
 }
 
 std::optional<double> next_probe_outward(std::span<const double> known, double fitted, double min, double max) {

@@ -66,10 +66,6 @@ Record force_difference(const Record& run, const Record& reference);
 // the response (effect_model_fit.h: the score less the noise's expected share).
 PhysicalResponse mean_response(std::span<const PhysicalResponse> piles);
 
-// The sample variance over the piles of each delta sample (N^2), per value: one pile's chaos
-// (the same values and grid on every pile; two or more piles)
-std::vector<Record> delta_variances(std::span<const PhysicalResponse> piles);
-
 // Where to probe next when a fit lands at the edge of what was learnt. The response beyond
 // the outermost probes is an extrapolation of the quadratic through the last three values,
 // and on chaotic runs that curve is mostly noise: on the small dig (six records of a hidden
