@@ -56,6 +56,12 @@ struct Setup {
   unsigned offset_components = 0b111;  // "sensor_offset.fz": that cell alone
 };
 
+// the component's sample weights, or nullptr for an unweighted fit
+const std::vector<double>* sample_weights_of(const ModelContext& context, Component c) {
+  const auto ci = static_cast<std::size_t>(c);
+  return context.weights != nullptr && !(*context.weights)[ci].empty() ? &(*context.weights)[ci] : nullptr;
+}
+
 // The chaos the mean responses carry, as the score sees it: the sum over the scored samples of
 // w gain^2 var(delta(theta)). A mean response learnt on K piles is the true response plus that
 // chaos, so the RSS with it exceeds the true response's by this much in expectation, and by
@@ -69,10 +75,7 @@ double response_noise(const Setup& s, const std::vector<double>& thetas, double 
     const Record v = s.context.responses.at(s.physical[j])->noise_variance_at(thetas[j]);
     for (Component c : s.components) {
       if (!v.has(c)) continue;
-      const auto ci = static_cast<std::size_t>(c);
-      const std::vector<double>* w = s.context.weights != nullptr && !(*s.context.weights)[ci].empty()
-                                         ? &(*s.context.weights)[ci]
-                                         : nullptr;
+      const std::vector<double>* w = sample_weights_of(s.context, c);
       for (std::size_t i : s.samples) noise += (w != nullptr ? (*w)[i] : 1.0) * gain * gain * v.force(c)[i];
     }
   }
@@ -112,9 +115,7 @@ Evaluation evaluate(const Setup& s, const std::vector<double>& thetas) {
     LinearCursor shifted(reference.time_s, reference.force(c));
     for (std::size_t i = 0; i < reference.size(); ++i)
       p[i] = gain * (lag_s == 0.0 ? reference.force(c)[i] : shifted.at(reference.time_s[i] - lag_s)) + offset[ci];
-    const std::vector<double>* w = s.context.weights != nullptr && !(*s.context.weights)[ci].empty()
-                                       ? &(*s.context.weights)[ci]
-                                       : nullptr;
+    const std::vector<double>* w = sample_weights_of(s.context, c);
     double previous = 0.0;
     bool first = true;
     for (std::size_t i : s.samples) {

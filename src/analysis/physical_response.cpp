@@ -70,9 +70,8 @@ std::vector<std::pair<std::size_t, double>> interpolation_weights(const std::vec
   return out;
 }
 
-// sum over the interpolation's points of factor(weight) * series, per component
-Record combine(const std::vector<Record>& series, const std::vector<std::pair<std::size_t, double>>& weights,
-               double (*factor)(double)) {
+// sum over the interpolation's points of weight * series, per component
+Record combine(const std::vector<Record>& series, const std::vector<std::pair<std::size_t, double>>& weights) {
   Record out;
   out.time_s = series.front().time_s;
   for (Component c : series.front().components()) {
@@ -80,8 +79,7 @@ Record combine(const std::vector<Record>& series, const std::vector<std::pair<st
     f.assign(out.time_s.size(), 0.0);
     for (const auto& [k, weight] : weights) {
       const std::vector<double>& d = series[k].force(c);
-      const double w = factor(weight);
-      for (std::size_t i = 0; i < f.size(); ++i) f[i] += w * d[i];
+      for (std::size_t i = 0; i < f.size(); ++i) f[i] += weight * d[i];
     }
   }
   return out;
@@ -91,15 +89,14 @@ Record combine(const std::vector<Record>& series, const std::vector<std::pair<st
 
 Record PhysicalResponse::delta_at(double theta) const {
   if (values.empty()) throw std::logic_error("physical response without points");
-  if (values.size() == 1) return combine(deltas, {{0, 1.0}}, [](double w) { return w; });
-  return combine(deltas, interpolation_weights(values, theta), [](double w) { return w; });
+  return combine(deltas, interpolation_weights(values, theta));
 }
 
 Record PhysicalResponse::noise_variance_at(double theta) const {
   if (noise_variances.empty()) return {};
-  if (values.size() == 1) return noise_variances.front();
-  const double within = std::clamp(theta, values.front(), values.back());
-  return combine(noise_variances, interpolation_weights(values, within), [](double w) { return w * w; });
+  auto weights = interpolation_weights(values, std::clamp(theta, values.front(), values.back()));
+  for (auto& [k, weight] : weights) weight *= weight;  // independent runs: variances add squared
+  return combine(noise_variances, weights);
 }
 
 namespace {
