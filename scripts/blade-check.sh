@@ -61,7 +61,7 @@ steps | xargs -P "$jobs" -L 1 bash -c 'run_step "$@"' _
 # the windows of travel of docs/validation.md's table
 for window in "0 0.01" "0.02 0.05" "0.05 0.10" "0.10 0.20"; do
   # shellcheck disable=SC2086
-  python3 scripts/blade-forces.py "$out"/d0* --phi "$out"/shear/box-*/shear.json \
+  python3 scripts/blade-forces.py "$out"/d0*/ --phi "$out"/shear/box-*/shear.json \
     --delta "$out"/shear/plate-*/shear.json --window $window
   echo
 done > "$out/blade-check.md"
