@@ -73,11 +73,12 @@ OperatorCommand OperatorModel::step(double dt_s, double horizontal_force_N) {
   const PlanarVelocity v = velocity_of_phase();
   OperatorCommand command{pose_, v, phase_};
   if (phase_ == OperatorPhase::RotateLift) {
-    // the hinge rises (up to the lift limit) while the bucket turns about it; the
+    // the hinge rises (up to the lift limit) and crowds while the bucket turns about it; the
     // cutting edge follows, and its velocity over the step is the difference quotient
     const double px = settings_.pivot_x_m, pz = settings_.pivot_z_m;
     const double c0 = std::cos(pose_.pitch_rad), s0 = std::sin(pose_.pitch_rad);
-    const double hinge_x = pose_.x_m + px * c0 - pz * s0;
+    const double crowd_m_s = horizontal_force_N < settings_.force_limit_N ? settings_.crowd_speed_m_s : 0.0;
+    const double hinge_x = pose_.x_m + px * c0 - pz * s0 + crowd_m_s * dt_s;
     const double hinge_z = std::min(pivot_z_m(pose_) + v.vz_m_s * dt_s, lift_start_z_m_ + settings_.max_lift_m);
     const double pitch = std::min(pose_.pitch_rad + v.pitch_rate_rad_s * dt_s,
                                   std::max(pose_.pitch_rad, settings_.max_pitch_rad));

@@ -2,7 +2,8 @@
 //   push:        move horizontally at push_speed until the soil's horizontal force
 //                reaches force_limit (the rig's capacity, about 200 N);
 //   rotate+lift: curl at rotate_rate about the hinge (pivot) while the hinge rises at
-//                lift_speed, until separated — the
+//                lift_speed, the hinge advancing at crowd_speed while the horizontal
+//                force is under force_limit (0 by default: no crowd), until separated — the
 //                horizontal force stays below separation_force for separation_time
 //                (the payload still presses on the bucket, so the total contact force
 //                is no sign of separation) — or the lift limit is reached; the curl
@@ -26,6 +27,9 @@ struct OperatorSettings {
   double max_push_distance_m = 1.0;        // ends the push even if the limit is never reached
   double rotate_rate_rad_s = 0.17453292519943295;  // 10 deg/s, curl (cutting edge up)
   double lift_speed_m_s = 0.03;
+  // the hinge's forward speed during rotate+lift while the horizontal force is under
+  // force_limit: a loader's operator crowds into the pile as the bucket curls
+  double crowd_speed_m_s = 0.0;
   double max_pitch_rad = 1.5707963267948966;  // 90 deg: the curl stops here
   double max_lift_m = 0.5;                 // rise above the height at the switch; then hold
   double separation_force_N = 2.0;         // |horizontal force| below this counts as no soil contact

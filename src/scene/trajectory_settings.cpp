@@ -39,6 +39,8 @@ TrajectorySettings read_trajectory_settings(const Config& t) {
                                               "deg/s", "curl rate after the push (cutting edge up)");
   s.lift_speed_m_s = op.get<double>("lift_speed_m_s", d.lift_speed_m_s, Range::at_least(0), "m/s",
                                     "vertical speed after the push");
+  s.crowd_speed_m_s = op.get<double>("crowd_speed_m_s", d.crowd_speed_m_s, Range::at_least(0), "m/s",
+                                     "horizontal speed after the push while the horizontal force is under force_limit_N");
   s.max_pitch_rad = kRad * op.get<double>("max_pitch_deg", d.max_pitch_rad / kRad, Range{-90, 180}, "deg",
                                           "the curl stops at this pitch");
   s.max_lift_m = op.get<double>("max_lift_m", d.max_lift_m, Range::positive(), "m",

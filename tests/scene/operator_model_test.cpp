@@ -104,6 +104,24 @@ TEST(OperatorModel, RotatesAndLiftsAtTheSetRatesThenHoldsAfterSeparation) {
   EXPECT_EQ(op.switches().size(), 2u);
 }
 
+// The crowd: during the curl the hinge advances at crowd_speed while the horizontal force is
+// under the limit, and stands still in a step that starts at or over it
+TEST(OperatorModel, CrowdsIntoThePileWhileTheForceIsUnderTheLimit) {
+  OperatorSettings s;
+  s.crowd_speed_m_s = 0.02;
+  const scene::PlanarPose start{-0.2, 0.04, 0.0};
+  OperatorModel op(s, start);
+  const double dt_s = 1e-3;
+  op.step(dt_s, s.force_limit_N);  // the limit at once: rotate+lift from the first step
+  ASSERT_EQ(op.phase(), OperatorPhase::RotateLift);
+  const double hinge_x0 = hinge(op.pose(), s).x_m;
+  for (int i = 0; i < 500; ++i) op.step(dt_s, 0.5 * s.force_limit_N);
+  EXPECT_NEAR(hinge(op.pose(), s).x_m - hinge_x0, 0.02 * 0.5, 1e-12);
+  const double hinge_x1 = hinge(op.pose(), s).x_m;
+  for (int i = 0; i < 500; ++i) op.step(dt_s, s.force_limit_N);
+  EXPECT_NEAR(hinge(op.pose(), s).x_m, hinge_x1, 1e-12);
+}
+
 TEST(OperatorModel, ForceSpikeDuringLiftRestartsTheSeparationClock) {
   OperatorSettings s;
   s.force_limit_N = 10.0;

@@ -15,7 +15,8 @@ TEST(TrajectorySettings, OperatorKeysWithDefaults) {
       "  start: {z_m: 0.08}\n"
       "  operator:\n"
       "    force_limit_N: 150\n"
-      "    rotate_rate_deg_s: 5\n",
+      "    rotate_rate_deg_s: 5\n"
+      "    crowd_speed_m_s: 0.01\n",
       "s.yaml");
   const auto t = scene::read_trajectory_settings(cfg.section("trajectory"));
   EXPECT_EQ(t.kind, "operator");
@@ -23,6 +24,8 @@ TEST(TrajectorySettings, OperatorKeysWithDefaults) {
   EXPECT_EQ(t.operator_settings.force_limit_N, 150.0);
   EXPECT_NEAR(t.operator_settings.rotate_rate_rad_s, 5 * std::numbers::pi / 180, 1e-15);
   EXPECT_EQ(t.operator_settings.push_speed_m_s, scene::OperatorSettings{}.push_speed_m_s);
+  EXPECT_EQ(t.operator_settings.crowd_speed_m_s, 0.01);
+  EXPECT_EQ(scene::OperatorSettings{}.crowd_speed_m_s, 0.0);
   EXPECT_NO_THROW(cfg.reject_unused());
 }
 
