@@ -20,7 +20,9 @@ namespace {
 
 class LocalExecutor : public RunExecutor {
  public:
-  explicit LocalExecutor(int jobs) : jobs_(jobs < 1 ? 1 : jobs) {}
+  // the executable's path is read now: a rebuild while the tasks run replaces the file, and
+  // /proc/self/exe then names the deleted one
+  explicit LocalExecutor(int jobs) : jobs_(jobs < 1 ? 1 : jobs), exe_(own_executable().string()) {}
 
   std::vector<TaskOutcome> run(const std::vector<RunTask>& tasks) override {
     watch_interrupts();
@@ -64,8 +66,7 @@ class LocalExecutor : public RunExecutor {
 
  private:
   pid_t start(const RunTask& task) {
-    const std::string exe = own_executable().string();
-    std::vector<std::string> argv_text{exe};
+    std::vector<std::string> argv_text{exe_};
     argv_text.insert(argv_text.end(), task.arguments.begin(), task.arguments.end());
     std::vector<char*> argv;
     for (std::string& a : argv_text) argv.push_back(a.data());
@@ -75,13 +76,14 @@ class LocalExecutor : public RunExecutor {
     posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, task.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
     pid_t pid = 0;
-    const int err = posix_spawn(&pid, exe.c_str(), &files, nullptr, argv.data(), environ);
+    const int err = posix_spawn(&pid, exe_.c_str(), &files, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&files);
-    if (err != 0) throw std::runtime_error("cannot start " + exe + ": " + std::strerror(err));
+    if (err != 0) throw std::runtime_error("cannot start " + exe_ + ": " + std::strerror(err));
     return pid;
   }
 
   int jobs_;
+  std::string exe_;
 };
 
 }  // namespace
