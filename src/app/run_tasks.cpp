@@ -13,9 +13,9 @@ Args run_arguments(const RunOptions& r, int threads, bool pile_only) {
   const std::string cache = std::filesystem::absolute(r.cache_dir).string();
   const std::string out = std::filesystem::absolute(r.out_dir).string();
   if (!pile_only && std::filesystem::exists(r.out_dir / "checkpoint.bin"))  // a run stopped part-way: continued
-    return {"run", "--resume", out, "--cache", cache, "--threads", std::to_string(threads), "--quiet"};
+    return {"run", "--resume", out, "--cache", cache, "--threads", std::to_string(threads)};
   Args a{"run", std::filesystem::absolute(r.scene).string(), "--out", out, "--cache", cache,
-         "--threads", std::to_string(threads), "--quiet"};
+         "--threads", std::to_string(threads)};
   if (pile_only) a.push_back("--pile-only");
   if (std::filesystem::exists(r.out_dir)) a.push_back("--force");  // a failed run or another request: made again
   for (const std::string& o : r.overrides) a.insert(a.end(), {"--set", o});

@@ -14,7 +14,8 @@
 namespace app {
 
 // `run` arguments for request r on `threads` threads: a run stopped part-way (its
-// checkpoint kept) is resumed; a folder holding anything else is cleared (--force)
+// checkpoint kept) is resumed; a folder holding anything else is cleared (--force). Not
+// --quiet: a task's log (not a terminal) gets a line per stage and one a minute of progress
 Args run_arguments(const RunOptions& r, int threads, bool pile_only);
 
 // the pile cache's key of request r's pile (scene::PileScene::key, in hex)

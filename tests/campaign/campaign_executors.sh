@@ -25,7 +25,9 @@ local, slurm = runs(sys.argv[1]), runs(sys.argv[2])
 assert len(local) == 2 and all(r[2] and r[3] for r in local), local
 assert local == slurm, (local, slurm)
 PY
-echo "local and slurm: the same forces.csv, state hashes and campaign.json runs"
+# each task's log shows its progress: its stages as they start
+for dir in local slurm; do grep -q "^bucketdem: dig csv" "$work/$dir/logs/small-dig.log"; done
+echo "local and slurm: the same forces.csv, state hashes and campaign.json runs; progress in the logs"
 again=$("$bin" campaign "${scenes[@]}" "${short[@]}" --executor slurm --poll-s 1 --out "$work/slurm" --cache "$work/cache-slurm" 2>&1)
 if grep -q submitted <<< "$again"; then echo "a complete campaign was submitted again: $again"; exit 1; fi
 # a local campaign stopped by SIGINT part-way stops its run (which keeps its checkpoint);
