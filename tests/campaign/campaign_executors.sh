@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # bucketdem campaign through both executors: two small digs run side by side on this
 # machine and as a job array of a real one-node Slurm (munged, slurmctld, slurmd started
-# here, stopped at the end) give byte-identical forces.csv and the same state hashes; a
-# complete campaign submits nothing again; one stopped by SIGINT resumes; a task that fails is reported with its log,
-# exit 1, and is run once more with --retry.
+# here, stopped at the end) give byte-identical forces.csv and the same state hashes, and
+# each task's log shows its stages; a complete campaign submits nothing again; one stopped
+# by SIGINT resumes; a task that fails is reported with its log, exit 1, and is run once
+# more with --retry.
 # Usage: campaign_executors.sh BUCKETDEM SOURCE_DIR WORK
 set -euo pipefail
 bin=$1 src=$2 work=$3
