@@ -1,6 +1,6 @@
 // bucketdem campaign: a list of scenes run through an executor (app/run_executor.h),
-// on this machine or as a Slurm job array. The piles first (one task per distinct pile
-// missing from the cache), then the digs; complete runs are not run again.
+// on this machine or as a Slurm job array. The piles that several runs share first (one
+// task each, if missing from the cache), then the runs; complete runs are not run again.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -25,8 +25,9 @@ namespace app {
 namespace {
 
 constexpr const char* kDescription = R"(Runs every SCENE (e.g. scenes/series/*.yaml) as `bucketdem run SCENE --out DIR/NAME`, NAME
-the scene file's name without .yaml: first one --pile-only task for each distinct pile not
-yet in the cache, then the digs. A run folder that holds a complete run of the same request
+the scene file's name without .yaml: first one --pile-only task for each pile that two or
+more of the runs need and the cache lacks, then the runs (a run with a pile of its own makes
+it first). A run folder that holds a complete run of the same request
 is left as it is, one stopped part-way is resumed, one that holds anything else (a failed
 run, another request) is cleared and run again. Writes DIR/campaign.json (each scene's run folder, state, log and
 state_hash) and DIR/logs/*.log. The results do not depend on the executor.
@@ -83,6 +84,19 @@ void write_campaign_json(const CampaignOptions& c, const std::vector<SceneRun>& 
                                scene::json_text(scene::Json{{"executor", c.run_on.executor}, {"runs", list}}) + "\n");
 }
 
+// the runs whose pile another run here also needs: those piles are made first, once. A run
+// with a pile of its own makes it in its own task, so that its dig does not wait for the
+// campaign's other piles
+std::vector<RunOptions> sharing_a_pile(const std::vector<RunOptions>& runs) {
+  std::vector<std::string> keys;
+  std::map<std::string, int> uses;
+  for (const RunOptions& r : runs) keys.push_back(pile_key(r)), ++uses[keys.back()];
+  std::vector<RunOptions> out;
+  for (size_t k = 0; k < runs.size(); ++k)
+    if (uses[keys[k]] > 1) out.push_back(runs[k]);
+  return out;
+}
+
 int run_campaign(const CampaignOptions& c) {
   require_folder_path("--out", c.out_dir);
   require_folder_path("--cache", c.cache_dir);
@@ -105,8 +119,8 @@ int run_campaign(const CampaignOptions& c) {
   std::vector<RunOptions> to_run;
   for (const SceneRun& r : runs)
     if (!r.complete) to_run.push_back(r.request);
-  for (const TaskOutcome& o : run_tasks(*executor, pile_tasks(to_run, c.out_dir / "piles", c.out_dir / "logs", threads),
-                                        c.run_on.retry)) {
+  const std::vector<RunTask> piles = pile_tasks(sharing_a_pile(to_run), c.out_dir / "piles", c.out_dir / "logs", threads);
+  for (const TaskOutcome& o : run_tasks(*executor, piles, c.run_on.retry)) {
     std::printf("campaign: %s: %s\n", o.name.c_str(), o.state.c_str());
     if (!o.succeeded) std::printf("campaign:   log %s\n", o.log.string().c_str()), piles_ok = false;
   }

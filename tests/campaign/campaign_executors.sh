@@ -2,9 +2,10 @@
 # bucketdem campaign through both executors: two small digs run side by side on this
 # machine and as a job array of a real one-node Slurm (munged, slurmctld, slurmd started
 # here, stopped at the end) give byte-identical forces.csv and the same state hashes, and
-# each task's log shows its stages; a complete campaign submits nothing again; one stopped
-# by SIGINT resumes; a task that fails is reported with its log, exit 1, and is run once
-# more with --retry.
+# each task's log shows its stages; a pile two scenes share is made once, by a task of its
+# own, and a pile one scene needs by that scene's run; a complete campaign submits nothing
+# again; one stopped by SIGINT resumes; a task that fails is reported with its log, exit 1,
+# and is run once more with --retry.
 # Usage: campaign_executors.sh BUCKETDEM SOURCE_DIR WORK
 set -euo pipefail
 bin=$1 src=$2 work=$3
@@ -26,9 +27,22 @@ local, slurm = runs(sys.argv[1]), runs(sys.argv[2])
 assert len(local) == 2 and all(r[2] and r[3] for r in local), local
 assert local == slurm, (local, slurm)
 PY
-# each task's log shows its progress: its stages as they start
-for dir in local slurm; do grep -q "^bucketdem: dig csv" "$work/$dir/logs/small-dig.log"; done
+# each task's log shows its progress: its stages as they start; the two scenes' piles differ,
+# so each run made its own in its task, and no pile task ran before them
+for dir in local slurm; do
+  for name in small-dig small-dig-fine; do
+    grep -q "^bucketdem: dig csv" "$work/$dir/logs/$name.log"
+    grep -q "^bucketdem: pile: no pile in the cache" "$work/$dir/logs/$name.log"
+  done
+  if ls "$work/$dir/logs" | grep -q '^pile-'; then echo "$dir: a pile task for a pile one run needs"; exit 1; fi
+done
 echo "local and slurm: the same forces.csv, state hashes and campaign.json runs; progress in the logs"
+# two scenes on one pile: it is made once, by a task of its own, before both runs
+"$bin" campaign "${scenes[0]}" "$src/scenes/small-dig-through.yaml" "${short[@]}" --jobs 2 --out "$work/shared" \
+  --cache "$work/cache-shared"
+[ "$(ls "$work/shared/logs" | grep -c '^pile-')" -eq 1 ] || { echo "shared pile: not one pile task"; exit 1; }
+for name in small-dig small-dig-through; do grep -q "^bucketdem: pile: reusing" "$work/shared/logs/$name.log"; done
+echo "a pile two runs share: one pile task, both runs reuse it"
 again=$("$bin" campaign "${scenes[@]}" "${short[@]}" --executor slurm --poll-s 1 --out "$work/slurm" --cache "$work/cache-slurm" 2>&1)
 if grep -q submitted <<< "$again"; then echo "a complete campaign was submitted again: $again"; exit 1; fi
 # a local campaign stopped by SIGINT part-way stops its run (which keeps its checkpoint);
