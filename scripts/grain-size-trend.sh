@@ -4,8 +4,8 @@
 # 11 and 9 mm on the half domain (scenes/grain-size/), each on its own pile, the first 5 s of the
 # dig; then the table of scripts/grain-size-trend.py. `bucketdem campaign` resumes what a killed
 # run left, so giving the same command again goes on where it stopped. Cost, one thread a run
-# (the scenes' steps, docs/validation.md, section 5): the piles about 1 h (14 mm), 8.5 h (11 mm)
-# and 14 h (9 mm), their digs about 0.5, 2.2 and 5.5 h; series 9 40 min on two threads. Each
+# (the scenes' steps, docs/validation.md, section 5): the piles about 1 h (14 mm), 3.3 h (11 mm)
+# and 8 h (9 mm), their digs about 0.5, 1.8 and 5 h; series 9 40 min on two threads. Each
 # arm is on a pile of its own, which its run makes first: with --jobs 2 --threads-per-run 1
 # two arms go side by side from pile to dig.
 # Further arguments go to both campaigns (e.g. --jobs 1 --threads-per-run 2).
