@@ -4,7 +4,8 @@
     scripts/grain-size-trend.py D50_MM=RUN_DIR [D50_MM=RUN_DIR ...] [--out TABLE.md]
 
 Each RUN_DIR is a `bucketdem run` folder of series 9 at one grain size (complete, or stopped or
-still running: its first seconds are what counts). Per run: the domain, the grains, the pile's
+still running: its first seconds are what counts; a folder without run.json yet, its pile still
+forming, gets a row that says so). Per run: the domain, the grains, the pile's
 bulk unit weight, the time step, the most negative vertical force during penetration (the
 operator's push after first contact) within the first WINDOW_S of the dig and when, the end
 of penetration, the dig time recorded, and the wall seconds per simulated second; the paper's
@@ -47,13 +48,29 @@ def figures(d50_mm, run_dir):
     }
 
 
+def not_started(d50_mm):
+    """The row of a run whose dig has not started (no run.json yet): the paper's numbers alone."""
+    return {"d50_mm": d50_mm, "domain": "", "particles": "", "bulk_kN_m3": None, "dt_s": None,
+            "min_fz_N": None, "min_fz_time_s": None, "push_end_s": None, "recorded_s": None,
+            "wall_s_per_s": None, "complete": None}
+
+
 def number(v, digits=1):
     return "" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
 
 
+def quantity(v, digits, unit):
+    text = number(v, digits)
+    return f"{text} {unit}" if text else ""
+
+
 def seconds(v):
-    text = number(v, 2)
-    return text + " s" if text else ""
+    return quantity(v, 2, "s")
+
+
+def beside(ours, paper):
+    """Our figure with the paper's in brackets after it."""
+    return f"{ours} ({paper})".strip()
 
 
 def table(runs):
@@ -62,10 +79,13 @@ def table(runs):
            "|---|---|---|---|---|---|---|---|---|---|"]
     for f in runs:
         paper_fz, paper_bulk = PAPER.get(round(f["d50_mm"]), (None, None))
-        recorded = seconds(f["recorded_s"]) + ("" if f["complete"] else " (not complete)")
-        out.append(f"| {f['d50_mm']:g} mm | {f['domain']} | {f['particles']} | {number(f['bulk_kN_m3'], 2)} kN/m³ "
-                   f"({number(paper_bulk)}) | {f['dt_s']:.3g} s | {number(f['min_fz_N'])} N "
-                   f"({'' if paper_fz is None else f'−{paper_fz:g}'} N) | {seconds(f['min_fz_time_s'])} | "
+        recorded = ("no dig yet" if f["complete"] is None else
+                    seconds(f["recorded_s"]) + ("" if f["complete"] else " (not complete)"))
+        step = "" if f["dt_s"] is None else f"{f['dt_s']:.3g} s"
+        paper_fz_text = "" if paper_fz is None else f"−{paper_fz:g} N"
+        out.append(f"| {f['d50_mm']:g} mm | {f['domain']} | {f['particles']} | "
+                   f"{beside(quantity(f['bulk_kN_m3'], 2, 'kN/m³'), number(paper_bulk))} | {step} | "
+                   f"{beside(quantity(f['min_fz_N'], 1, 'N'), paper_fz_text)} | {seconds(f['min_fz_time_s'])} | "
                    f"{seconds(f['push_end_s'])} | {recorded} | {number(f['wall_s_per_s'], 0)} |")
     return "\n".join(out) + "\n"
 
@@ -79,9 +99,14 @@ def main():
     for arg in a.runs:
         d50, sep, path = arg.partition("=")
         run_dir = Path(path)
-        if not sep or not (run_dir / "run.json").exists() or not (run_dir / "forces.csv").exists():
-            print(f"grain-size-trend: {arg}: not D50_MM=RUN_DIR with run.json and forces.csv", file=sys.stderr)
+        if not sep:
+            print(f"grain-size-trend: {arg}: not D50_MM=RUN_DIR", file=sys.stderr)
             return 2
+        if not (run_dir / "run.json").exists() or not (run_dir / "forces.csv").exists():
+            print(f"grain-size-trend: {run_dir}: no run.json and forces.csv yet: its dig has not started",
+                  file=sys.stderr)
+            runs.append(not_started(float(d50)))
+            continue
         runs.append(figures(float(d50), run_dir))
     text = table(runs)
     if a.out:

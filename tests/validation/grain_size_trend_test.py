@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """scripts/grain-size-trend.py on run folders whose figures are known by construction: one
-whose push outlasts the window (its lowest vertical force after 4 s must not count), and one
-still running on the half domain."""
+whose push outlasts the window (its lowest vertical force after 4 s must not count), one
+still running on the half domain, and one whose pile is still forming (no run.json yet)."""
 import json
 import subprocess
 import sys
@@ -30,20 +30,24 @@ def write_run(folder, half, end_s, complete):
 with tempfile.TemporaryDirectory() as tmp:
     write_run(Path(tmp) / "d14", half=False, end_s=6.0, complete=True)
     write_run(Path(tmp) / "d11", half=True, end_s=2.5, complete=False)
-    out = subprocess.run([sys.executable, str(script), f"14={tmp}/d14", f"11={tmp}/d11"], capture_output=True,
-                         text=True, check=True).stdout
+    (Path(tmp) / "d09").mkdir()  # its pile still forming
+    done = subprocess.run([sys.executable, str(script), f"14={tmp}/d14", f"11={tmp}/d11", f"9={tmp}/d09"],
+                          capture_output=True, text=True, check=True)
+    out = done.stdout
     print(out)
     cells = {}
     for line in out.splitlines():
-        if line.startswith("| 14 mm") or line.startswith("| 11 mm"):
+        if line.startswith(("| 14 mm", "| 11 mm", "| 9 mm")):
             row = [c.strip() for c in line.strip("|").split("|")]
             cells[row[0]] = row
-    d14, d11 = cells["14 mm"], cells["11 mm"]
+    d14, d11, d09 = cells["14 mm"], cells["11 mm"], cells["9 mm"]
     assert d14[1] == "full" and d14[2] == "456" and d14[3] == "14.12 kN/m³ (14.3)", d14
     assert d14[4] == "7e-05 s", d14
     assert d14[5] == "-30.0 N (−100 N)" and d14[6] == "1.00 s", d14  # the -50 N at 4.5 s is past the window
     assert d14[7] == "5.00 s" and d14[8] == "6.00 s" and d14[9] == "321", d14
     assert d11[1] == "half" and d11[5] == "-30.0 N (−50 N)" and d11[7] == "" and d11[8] == "2.50 s (not complete)", d11
+    assert d09[2] == "" and d09[3] == "(14.7)" and d09[5] == "(−35 N)" and d09[8] == "no dig yet", d09
+    assert "d09: no run.json" in done.stderr, done.stderr
     bad = subprocess.run([sys.executable, str(script), f"{tmp}/d14"], capture_output=True, text=True)
     assert bad.returncode == 2 and "not D50_MM=RUN_DIR" in bad.stderr, bad
 print("grain-size-trend: ok")
