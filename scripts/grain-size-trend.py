@@ -45,6 +45,7 @@ def figures(d50_mm, run_dir):
         "recorded_s": rows[-1]["time_s"] if rows else math.nan,
         "wall_s_per_s": run.get("wall_s_per_simulated_s"),
         "complete": run.get("complete"),
+        "started": True,
     }
 
 
@@ -52,7 +53,7 @@ def not_started(d50_mm):
     """The row of a run whose dig has not started (no run.json yet): the paper's numbers alone."""
     return {"d50_mm": d50_mm, "domain": "", "particles": "", "bulk_kN_m3": None, "dt_s": None,
             "min_fz_N": None, "min_fz_time_s": None, "push_end_s": None, "recorded_s": None,
-            "wall_s_per_s": None, "complete": None}
+            "wall_s_per_s": None, "complete": False, "started": False}
 
 
 def number(v, digits=1):
@@ -79,7 +80,7 @@ def table(runs):
            "|---|---|---|---|---|---|---|---|---|---|"]
     for f in runs:
         paper_fz, paper_bulk = PAPER.get(round(f["d50_mm"]), (None, None))
-        recorded = ("no dig yet" if f["complete"] is None else
+        recorded = ("no dig yet" if not f["started"] else
                     seconds(f["recorded_s"]) + ("" if f["complete"] else " (not complete)"))
         step = "" if f["dt_s"] is None else f"{f['dt_s']:.3g} s"
         paper_fz_text = "" if paper_fz is None else f"−{paper_fz:g} N"
