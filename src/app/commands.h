@@ -29,5 +29,6 @@ int diagnose_campaign_command(const Args& args);  // diagnose_campaign_command.c
 int campaign_command(const Args& args);    // campaign_command.cpp
 int keys_command(const Args& args);        // keys_command.cpp
 int shear_command(const Args& args);       // shear_command.cpp
+int step_check_command(const Args& args);  // step_check_command.cpp
 
 }  // namespace app

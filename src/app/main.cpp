@@ -24,6 +24,8 @@ const Command kCommands[] = {
     {"calibrate-repose", "find the friction angle that gives the pile a target slope", app::calibrate_repose_command},
     {"shear", "a DEM shear test of a scene's grains: phi and the bucket friction delta (docs/shear-test.md)",
      app::shear_command},
+    {"step-check", "is a scene's time step stable on its settled pile? (docs/engine.md, \"Time step\")",
+     app::step_check_command},
     {"bench", "time the engine on a settled bed of N particles", app::bench_command},
     {"render", "draw a run again from its saved snapshots: PNGs, montage, video (no simulation)", app::render_command},
     {"imgdiff", "compare two rendered PNGs (jitter-tolerant); exit 1 if they differ", app::imgdiff_command},

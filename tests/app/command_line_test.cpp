@@ -32,6 +32,7 @@ const std::map<std::string, std::string> kScalarOption = {
     {"bench", "--steps 1"},         {"render", "--out x"},            {"imgdiff", "--tolerance 3"},
     {"compare", "--out x"},         {"synthesize", "--seed 1"},       {"diagnose", "--max-effects 1"},
     {"calibrate", "--max-runs 1"},  {"diagnose-campaign", "--max-effects 1"}, {"shear", "--threads 1"},
+    {"step-check", "--steps 1"},
 };
 
 TEST(CommandLine, TheCommandTableListsEveryCommand) {

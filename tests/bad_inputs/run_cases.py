@@ -27,7 +27,7 @@ MAX_FIRST_LINE = 1000  # characters: a huge cell or key is quoted short, never e
 # README's exit-code table: the codes each command may return besides 0, 1, 2 and 3
 EXTRA_CODES = {
     "run": {4, 5}, "calibrate-repose": {4}, "bench": {4, 5}, "compare": {4, 5}, "synthesize": {4, 5},
-    "diagnose": {4, 5}, "calibrate": {4, 5}, "render": {5}, "imgdiff": {5},
+    "diagnose": {4, 5}, "calibrate": {4, 5}, "render": {5}, "imgdiff": {5}, "step-check": {4},
 }
 
 
